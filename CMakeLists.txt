@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.25)
+project(wellclear VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every executable of a build lands in <build>/bin (the presets pass this too;
+# the default keeps a plain `cmake -B` build the same shape).
+if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif()
+
+option(WELLCLEAR_BUILD_TESTS "Build the test binaries" ON)
+option(WELLCLEAR_BUILD_BENCHMARKS "Build the Google Benchmark binaries under tests/perf" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(libs)
+
+if(WELLCLEAR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs the Debian packages wellclear builds and tests with (DESIGN.md §6).
+# Idempotent: when every package is present it runs no apt-get at all.
+#
+#   deploy/install-deps.sh            build + test packages
+#   deploy/install-deps.sh --build    build packages only
+#   deploy/install-deps.sh --list     print the packages and exit
+set -euo pipefail
+
+build_packages=(
+  cmake g++ make
+  libeigen3-dev
+)
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+mode=all
+case "${1:-}" in
+  --build) mode=build ;;
+  --list) printf '%s\n' "${build_packages[@]}" "${test_packages[@]}"; exit 0 ;;
+  -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  "") ;;
+  *) echo "install-deps.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+esac
+
+wanted=("${build_packages[@]}")
+[[ $mode == all ]] && wanted+=("${test_packages[@]}")
+
+missing=()
+for pkg in "${wanted[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$pkg" 2>/dev/null || true)
+  [[ $status == installed ]] || missing+=("$pkg")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#wanted[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo=()
+[[ $(id -u) -eq 0 ]] || sudo=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -q
+"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,4 @@
+# Dependency direction (DESIGN.md §5): services -> bus/config/record/web ->
+# monitor/tracking/sim/feeds/geo -> avoidance -> core.
+add_subdirectory(core)
+add_subdirectory(avoidance)

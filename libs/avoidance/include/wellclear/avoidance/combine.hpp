@@ -1,0 +1,53 @@
+#pragma once
+
+// Combined obstacles (paper §IV-E(1), DESIGN.md §4 "beyond the paper"):
+// obstacles that move in parallel and are too close for the law to pass
+// between them one at a time become one obstacle.
+
+#include <span>
+#include <vector>
+
+#include "wellclear/core/vec2.hpp"
+
+namespace wellclear::avoidance {
+
+/// A circle in the plane: centre (m) and radius (m).
+struct Circle {
+  Vec2 centre = Vec2::Zero();
+  double radius_m = 0.0;
+};
+
+/// The smallest circle that encloses every given circle (exact, not a
+/// bounding box): a randomised incremental construction (Welzl's scheme
+/// applied to circles), deterministic for a given input. An empty input
+/// gives a zero circle at the origin.
+Circle SmallestEnclosingCircle(std::span<const Circle> circles);
+
+/// An obstacle with its true (unfiltered) motion.
+struct MovingObstacle {
+  Vec2 position = Vec2::Zero();  ///< centre p_k, m
+  Vec2 velocity = Vec2::Zero();  ///< v_k, m/s
+  double radius_m = 0.0;         ///< r_k
+};
+
+/// One group of obstacles and the single obstacle that stands for it.
+struct CombinedObstacle {
+  MovingObstacle obstacle;   ///< enclosing circle, moving with the members' mean velocity
+  std::vector<int> members;  ///< indices into the input, ascending
+};
+
+struct CombineParams {
+  double avoidance_radius_m = 0.0;      ///< r_a of the vehicle doing the grouping
+  double velocity_tolerance_mps = 0.5;  ///< "parallel": ‖v_i − v_j‖ ≤ this
+};
+
+/// Groups obstacles transitively: i and j are linked when ‖v_i − v_j‖ ≤ the
+/// tolerance and ‖p_i − p_j‖ < 2 r_a + r_i + r_j (the negation of the paper's
+/// separation condition, eq. 38). Each group becomes the smallest circle
+/// enclosing its members' circles, moving with their mean velocity; a group
+/// of one is the obstacle itself. Groups come out ordered by their smallest
+/// member index.
+std::vector<CombinedObstacle> CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
+                                                       const CombineParams& params);
+
+}  // namespace wellclear::avoidance

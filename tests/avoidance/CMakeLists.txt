@@ -1,0 +1,3 @@
+wellclear_add_test(avoidance_test
+  SOURCES functions_test.cpp law_test.cpp command_test.cpp combine_test.cpp vehicle_model_test.cpp
+  LIBRARIES wellclear::avoidance LABELS unit)

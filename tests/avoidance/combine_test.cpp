@@ -1,0 +1,138 @@
+// Property 10 of the foundation issue: combined obstacles (paper §IV-E(1)).
+#include "wellclear/avoidance/combine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <random>
+#include <vector>
+
+namespace wellclear::avoidance {
+namespace {
+
+// The five "V" obstacles of paper §V-A(2): centres (15i − 45, 70 − 15|i − 3|),
+// radii 10 + 2i, all moving (0, −8) m/s.
+std::vector<MovingObstacle> PaperVFormation() {
+  std::vector<MovingObstacle> out;
+  for (int i = 1; i <= 5; ++i) {
+    out.push_back(
+        {Vec2(15.0 * i - 45.0, 70.0 - 15.0 * std::abs(i - 3)), Vec2(0.0, -8.0), 10.0 + 2.0 * i});
+  }
+  return out;
+}
+
+TEST(Combine, PaperVFormationIsOneObstacleOfRadius46) {
+  const auto groups = CombineParallelObstacles(PaperVFormation(), {7.5, 0.5});
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].members, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_NEAR(groups[0].obstacle.radius_m, 46.0, 0.05);
+  EXPECT_EQ(groups[0].obstacle.velocity, Vec2(0.0, -8.0));
+  for (const MovingObstacle& member : PaperVFormation()) {
+    EXPECT_LE((member.position - groups[0].obstacle.position).norm() + member.radius_m,
+              groups[0].obstacle.radius_m + 1e-6);
+  }
+}
+
+TEST(Combine, PairFartherThanThePaperConditionStaysTwo) {
+  // ‖p_i − p_j‖ ≥ 2 r_a + r_i + r_j = 15 + 10 + 10 = 35: the paper's
+  // condition (38) holds, so they are avoided one at a time.
+  const std::vector<MovingObstacle> pair = {{Vec2(0.0, 0.0), Vec2(0.0, -8.0), 10.0},
+                                            {Vec2(35.0, 0.0), Vec2(0.0, -8.0), 10.0}};
+  EXPECT_EQ(CombineParallelObstacles(pair, {7.5, 0.5}).size(), 2u);
+  const std::vector<MovingObstacle> closer = {{Vec2(0.0, 0.0), Vec2(0.0, -8.0), 10.0},
+                                              {Vec2(34.9, 0.0), Vec2(0.0, -8.0), 10.0}};
+  const auto groups = CombineParallelObstacles(closer, {7.5, 0.5});
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_NEAR(groups[0].obstacle.radius_m, (34.9 + 20.0) / 2.0, 1e-9);
+  EXPECT_NEAR((groups[0].obstacle.position - Vec2(17.45, 0.0)).norm(), 0.0, 1e-9);
+}
+
+TEST(Combine, PairWithDifferentVelocitiesIsNotCombined) {
+  const std::vector<MovingObstacle> pair = {{Vec2(0.0, 0.0), Vec2(0.0, -8.0), 10.0},
+                                            {Vec2(20.0, 0.0), Vec2(0.6, -8.0), 10.0}};
+  EXPECT_EQ(CombineParallelObstacles(pair, {7.5, 0.5}).size(), 2u);
+  // Within the tolerance they are parallel, and the group moves with the mean.
+  const std::vector<MovingObstacle> near_parallel = {{Vec2(0.0, 0.0), Vec2(0.0, -8.0), 10.0},
+                                                     {Vec2(20.0, 0.0), Vec2(0.4, -8.0), 10.0}};
+  const auto groups = CombineParallelObstacles(near_parallel, {7.5, 0.5});
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_NEAR((groups[0].obstacle.velocity - Vec2(0.2, -8.0)).norm(), 0.0, 1e-12);
+}
+
+TEST(Combine, GroupingIsTransitive) {
+  // a–b and b–c are closer than 2 r_a + r_i + r_j = 19, a–c is not: all
+  // three form one group.
+  const Vec2 v(3.0, 1.0);
+  const std::vector<MovingObstacle> chain = {{Vec2(0.0, 0.0), v, 2.0},
+                                             {Vec2(18.0, 0.0), v, 2.0},
+                                             {Vec2(36.0, 0.0), v, 2.0},
+                                             {Vec2(0.0, 100.0), v, 2.0}};
+  const auto groups = CombineParallelObstacles(chain, {7.5, 0.5});
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].members, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(groups[1].members, (std::vector<int>{3}));
+  EXPECT_EQ(groups[1].obstacle.position, Vec2(0.0, 100.0));
+}
+
+// Brute force for the enclosing circle: the radius needed around centre c is
+// f(c) = max_i (‖c − c_i‖ + r_i), a convex function, so nested ternary
+// searches over x and y find its minimum to any precision.
+double RadiusNeeded(const std::vector<Circle>& circles, const Vec2& c) {
+  double f = 0.0;
+  for (const Circle& circle : circles)
+    f = std::max(f, (c - circle.centre).norm() + circle.radius_m);
+  return f;
+}
+
+template <typename F>
+double TernaryMinimum(double lo, double hi, F f) {
+  for (int i = 0; i < 100; ++i) {
+    const double m1 = lo + (hi - lo) / 3.0, m2 = hi - (hi - lo) / 3.0;
+    if (f(m1) < f(m2))
+      hi = m2;
+    else
+      lo = m1;
+  }
+  return f(0.5 * (lo + hi));
+}
+
+double BruteForceEnclosingRadius(const std::vector<Circle>& circles) {
+  return TernaryMinimum(-200.0, 200.0, [&](double x) {
+    return TernaryMinimum(-200.0, 200.0,
+                          [&](double y) { return RadiusNeeded(circles, Vec2(x, y)); });
+  });
+}
+
+TEST(SmallestEnclosingCircle, MatchesBruteForceOnRandomSets) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> position(-50.0, 50.0);
+  std::uniform_real_distribution<double> radius(0.0, 20.0);
+  for (int trial = 0; trial < 150; ++trial) {
+    const int n = 1 + trial % 12;
+    std::vector<Circle> circles;
+    for (int i = 0; i < n; ++i)
+      circles.push_back({Vec2(position(rng), position(rng)), radius(rng)});
+    if (trial % 10 == 0) circles.push_back({circles[0].centre, circles[0].radius_m});  // duplicate
+    const Circle c = SmallestEnclosingCircle(circles);
+    for (const Circle& member : circles) {
+      EXPECT_LE((member.centre - c.centre).norm() + member.radius_m, c.radius_m + 1e-6)
+          << "trial " << trial;
+    }
+    EXPECT_NEAR(c.radius_m, BruteForceEnclosingRadius(circles), 1e-6) << "trial " << trial;
+  }
+}
+
+TEST(SmallestEnclosingCircle, HandlesNestedAndSingleCircles) {
+  EXPECT_EQ(SmallestEnclosingCircle({}).radius_m, 0.0);
+  const std::vector<Circle> nested = {{Vec2(1.0, 1.0), 2.0}, {Vec2(0.0, 0.0), 10.0}};
+  const Circle c = SmallestEnclosingCircle(nested);
+  EXPECT_EQ(c.centre, Vec2(0.0, 0.0));
+  EXPECT_EQ(c.radius_m, 10.0);
+  const std::vector<Circle> collinear = {
+      {Vec2(0.0, 0.0), 1.0}, {Vec2(5.0, 0.0), 1.0}, {Vec2(10.0, 0.0), 1.0}};
+  EXPECT_NEAR(SmallestEnclosingCircle(collinear).radius_m, 6.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace wellclear::avoidance

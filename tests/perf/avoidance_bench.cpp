@@ -1,0 +1,54 @@
+// The velocity command of paper eq. (20) with N obstacles. Reported as
+// time per obstacle (the counter "per_obstacle", seconds, shown with an SI
+// prefix: "3n" is 3 ns). Run: build/release/bin/avoidance_bench
+#include <benchmark/benchmark.h>
+#include <random>
+#include <vector>
+
+#include "wellclear/avoidance/law.hpp"
+
+namespace wellclear::avoidance {
+namespace {
+
+const VehicleParams kVehicle{6.0, 5.0, 5.0, 7.5};
+
+// `spread_m` is the half-width of the square the obstacles are scattered in
+// around the vehicle: 1000 m leaves most outside the avoidance area (the
+// common case), 15 m puts every one inside (the worst case).
+std::vector<FilteredObstacle> Scatter(int n, double spread_m) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> pos(-spread_m, spread_m);
+  std::uniform_real_distribution<double> radius(0.5, 10.0);
+  std::vector<FilteredObstacle> out;
+  for (int i = 0; i < n; ++i) out.push_back({Vec2(pos(rng), pos(rng)), radius(rng)});
+  return out;
+}
+
+void Run(benchmark::State& state, double spread_m) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<FilteredObstacle> obstacles = Scatter(n, spread_m);
+  const LawParams law;
+  CommandResult out;
+  Vec2 xi(0.0, 0.0);
+  const Vec2 waypoint(300.0, 200.0);
+  for (auto _ : state) {
+    ComputeCommand(xi, waypoint, obstacles, kVehicle, law, out);
+    benchmark::DoNotOptimize(out.command);
+    benchmark::ClobberMemory();
+  }
+  state.counters["per_obstacle"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+  state.counters["active"] = out.active_count;
+}
+
+void BM_CommandSparse(benchmark::State& state) { Run(state, 1000.0); }
+void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0); }
+
+BENCHMARK(BM_CommandSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK(BM_CommandAllActive)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
+
+}  // namespace
+}  // namespace wellclear::avoidance
+
+BENCHMARK_MAIN();
