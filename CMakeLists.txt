@@ -15,9 +15,15 @@ endif()
 option(WELLCLEAR_BUILD_TESTS "Build the test binaries" ON)
 option(WELLCLEAR_BUILD_BENCHMARKS "Build the Google Benchmark binaries under tests/perf" ON)
 
+# Every dependency is a Debian package (DESIGN.md §6), found once here.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Protobuf REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 
+add_subdirectory(idl/proto)
 add_subdirectory(libs)
+add_subdirectory(services)
 
 if(WELLCLEAR_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,8 @@ set -euo pipefail
 build_packages=(
   cmake g++ make
   libeigen3-dev
+  libprotobuf-dev protobuf-compiler
+  libcli11-dev nlohmann-json3-dev
 )
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev

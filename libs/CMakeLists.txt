@@ -2,3 +2,5 @@
 # monitor/tracking/sim/feeds/geo -> avoidance -> core.
 add_subdirectory(core)
 add_subdirectory(avoidance)
+add_subdirectory(sim)
+add_subdirectory(config)

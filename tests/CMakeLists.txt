@@ -12,6 +12,8 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(avoidance)
+add_subdirectory(sim)
+add_subdirectory(config)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

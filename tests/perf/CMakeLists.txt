@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(avoidance_bench avoidance_bench.cpp)
 target_link_libraries(avoidance_bench PRIVATE wellclear::avoidance benchmark::benchmark)
+
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE wellclear::sim wellclear::config benchmark::benchmark)
+target_compile_definitions(sim_bench PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -74,7 +74,7 @@ Validation Validate(const LawParams& law, const VehicleParams& vehicle,
           << " is large: the push at the safety area edge, k2/(eps R^2) = " << push
           << " m/s with R = gamma r_s + r_k = " << inner
           << " m, is below 10 v_m = " << 10.0 * vehicle.max_speed_mps
-          << " m/s, so the vehicle may fly through obstacles";
+          << " m/s: inside the safety area the push may not dominate the attraction";
       result.warnings.push_back(out.str());
     }
   }

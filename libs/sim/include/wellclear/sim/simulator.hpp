@@ -1,0 +1,124 @@
+#pragma once
+
+// The offline, deterministic scenario runner: every vehicle runs the same law
+// the live agents run (libs/avoidance) on the paper's model, with the command
+// held over each control period (exact discretisation, DESIGN.md §4).
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wellclear/avoidance/combine.hpp"
+#include "wellclear/avoidance/law.hpp"
+#include "wellclear/avoidance/vehicle_model.hpp"
+#include "wellclear/sim/obstacle_motion.hpp"
+#include "wellclear/sim/scenario.hpp"
+
+namespace wellclear::sim {
+
+/// Flight mode of a simulated vehicle (a subset of the agent's modes).
+enum class SimMode { kEnRoute, kAvoiding, kArrived };
+const char* ModeName(SimMode mode);  ///< "EN_ROUTE", "AVOIDING", "ARRIVED"
+
+struct VehicleSample {
+  Vec2 position = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();
+  Vec2 filtered_position = Vec2::Zero();  ///< ξ = p + v/l
+  Vec2 command = Vec2::Zero();            ///< v_c held over the period that starts here
+  int waypoint_index = 0;
+  SimMode mode = SimMode::kEnRoute;
+  double waypoint_distance_m = 0.0;  ///< ‖ξ − p_wp‖, current waypoint
+  /// min over real obstacles of ‖ξ − ξ_k‖ − r_k (ξ_k with this vehicle's l);
+  /// empty with no obstacles.
+  std::optional<double> obstacle_clearance_m;
+  /// min over other vehicles of ‖ξ − ξ_j‖ − r_s,j; empty when alone.
+  std::optional<double> vehicle_clearance_m;
+};
+
+/// The whole state at one instant.
+struct Snapshot {
+  double time_s = 0.0;
+  std::vector<VehicleSample> vehicles;   ///< in scenario order
+  std::vector<ObstacleState> obstacles;  ///< in scenario order
+};
+
+struct VehicleSummary {
+  std::string id;
+  bool arrived = false;
+  std::optional<double> arrival_time_s;
+  double final_waypoint_distance_m = 0.0;
+  std::optional<double> min_obstacle_clearance_m;
+  std::optional<double> min_obstacle_clearance_true_m;
+  std::optional<double> min_vehicle_separation_m;
+  double path_length_m = 0.0;
+};
+
+/// The figures of the summary JSON (issue «Offline simulator»).
+struct Summary {
+  std::string scenario;
+  double duration_s = 0.0;
+  double control_period_s = 0.0;
+  std::vector<VehicleSummary> vehicles;
+  int conflicts = 0;
+  std::optional<double> last_conflict_end_s;
+};
+
+/// Steps a scenario. The caller owns the clock: each Step() advances one
+/// control period. Preconditions (std::invalid_argument): CheckScenario has
+/// no errors.
+class Simulator {
+ public:
+  explicit Simulator(Scenario scenario);
+
+  /// The state at the current instant, including the commands that Step()
+  /// will hold over the next period.
+  [[nodiscard]] const Snapshot& snapshot() const { return snapshot_; }
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] long step_index() const { return step_; }
+  [[nodiscard]] long total_steps() const { return total_steps_; }
+  [[nodiscard]] bool done() const { return step_ >= total_steps_; }
+
+  /// Advances vehicles and obstacles by one control period.
+  void Step();
+
+  /// Summary of everything from t = 0 up to the current instant.
+  [[nodiscard]] Summary summary() const;
+
+ private:
+  struct VehicleRuntime;
+  struct PairState {
+    bool in_conflict = false;
+  };
+
+  void ComputeCommands();
+  void Observe();
+
+  Scenario scenario_;
+  long step_ = 0;
+  long total_steps_ = 0;
+  std::vector<avoidance::Kinematics> kinematics_;
+  std::vector<int> waypoint_index_;
+  std::vector<int> chase_target_;  // per obstacle, vehicle index or −1
+  Snapshot snapshot_;
+  std::vector<VehicleSummary> per_vehicle_;
+  std::vector<double> last_outside_time_;  // −1: never outside tolerance
+  std::vector<bool> outside_now_;
+  std::vector<PairState> pairs_;  // vehicle–obstacle then vehicle–vehicle
+  int conflicts_ = 0;
+  std::optional<double> last_conflict_end_s_;
+  // Reused buffers so a step does not allocate.
+  std::vector<avoidance::FilteredObstacle> law_obstacles_;
+  std::vector<avoidance::MovingObstacle> moving_;
+  std::vector<double> separation_scratch_;
+  std::vector<double> clearance_scratch_;
+  avoidance::CommandResult command_;
+};
+
+/// Runs a scenario to its end. `on_sample` (optional) sees a Snapshot every
+/// output period, starting at t = 0 and ending with the final instant;
+/// `on_progress` (optional) is told the fraction done about 100 times.
+Summary Run(const Scenario& scenario, const std::function<void(const Snapshot&)>& on_sample = {},
+            const std::function<void(double)>& on_progress = {});
+
+}  // namespace wellclear::sim

@@ -1,0 +1,229 @@
+#include "wellclear/sim/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "wellclear/avoidance/functions.hpp"
+
+namespace wellclear::sim {
+namespace {
+
+std::string Num(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+bool IsStatic(const ObstacleSpec& o) {
+  switch (o.motion) {
+    case MotionKind::kConstantVelocity:
+      return o.velocity.isZero(0.0);
+    case MotionKind::kPath:
+      return o.path.empty() || o.speed_mps == 0.0;
+    case MotionKind::kChase:
+      return false;
+  }
+  return false;
+}
+
+// Initial velocity of an obstacle for the start-in-conflict check (a chase
+// obstacle aims at its target's initial position).
+Vec2 InitialVelocity(const ObstacleSpec& o, const Scenario& s) {
+  Vec2 target = o.position;
+  switch (o.motion) {
+    case MotionKind::kConstantVelocity:
+      return o.velocity;
+    case MotionKind::kPath:
+      if (IsStatic(o)) return Vec2::Zero();
+      target = o.path.front();
+      break;
+    case MotionKind::kChase:
+      for (const VehicleSpec& v : s.vehicles) {
+        if (v.id == o.target_vehicle_id) target = v.position;
+      }
+      break;
+  }
+  const Vec2 offset = target - o.position;
+  return offset.norm() > 1e-12 ? Vec2(offset.normalized() * o.speed_mps) : Vec2(Vec2::Zero());
+}
+
+// The parameter a Validate() message names ("gamma = 0.9: ...") → its field.
+FieldPath LawFieldPath(int vehicle, const std::string& message) {
+  const std::string name = message.substr(0, message.find(' '));
+  for (const char* law_field : {"k1", "k2", "epsilon", "epsilon_s", "gamma"}) {
+    if (name == law_field) return {{"vehicles", vehicle}, {"law"}, {name}};
+  }
+  return {{"vehicles", vehicle}, {name}};
+}
+
+}  // namespace
+
+std::vector<Finding> CheckScenario(const Scenario& s) {
+  std::vector<Finding> out;
+  auto error = [&](FieldPath path, std::string message) {
+    out.push_back({Finding::Severity::kError, std::move(path), std::move(message)});
+  };
+  auto warning = [&](FieldPath path, std::string message) {
+    out.push_back({Finding::Severity::kWarning, std::move(path), std::move(message)});
+  };
+
+  if (!(s.duration_s > 0.0)) {
+    error({{"duration_s"}}, "duration_s = " + Num(s.duration_s) + ": missing or not > 0");
+  }
+  if (!(s.control_period_s > 0.0)) {
+    error({{"control_period_s"}},
+          "control_period_s = " + Num(s.control_period_s) + ": must be > 0");
+  } else if (s.duration_s > 0.0 && s.control_period_s > s.duration_s) {
+    error({{"control_period_s"}}, "control_period_s = " + Num(s.control_period_s) +
+                                      ": longer than duration_s = " + Num(s.duration_s));
+  }
+  if (!(s.output_period_s > 0.0)) {
+    error({{"output_period_s"}}, "output_period_s = " + Num(s.output_period_s) + ": must be > 0");
+  }
+  if (!(s.combine_velocity_tolerance_mps >= 0.0)) {
+    error({{"combine_velocity_tolerance_mps"}},
+          "combine_velocity_tolerance_mps = " + Num(s.combine_velocity_tolerance_mps) +
+              ": must be >= 0");
+  }
+
+  std::set<std::string> ids;
+  double largest_obstacle_radius = 0.0;
+  for (const ObstacleSpec& o : s.obstacles)
+    largest_obstacle_radius = std::max(largest_obstacle_radius, o.radius_m);
+  if (s.vehicles_avoid_each_other) {
+    for (const VehicleSpec& v : s.vehicles) {
+      largest_obstacle_radius = std::max(largest_obstacle_radius, v.params.safety_radius_m);
+    }
+  }
+
+  // The ε warning tends to hold for every vehicle of a scenario alike: say it
+  // once, for the first vehicle, with how many more it applies to.
+  std::optional<std::size_t> law_warning_at;
+  int law_warning_others = 0;
+  for (std::size_t vi = 0; vi < s.vehicles.size(); ++vi) {
+    const VehicleSpec& v = s.vehicles[vi];
+    const int i = static_cast<int>(vi);
+    const std::string who = "vehicle '" + v.id + "': ";
+    if (v.id.empty())
+      error({{"vehicles", i}, {"id"}}, "vehicles[" + std::to_string(i) + "].id: missing");
+    else if (!ids.insert(v.id).second)
+      error({{"vehicles", i}, {"id"}}, "id '" + v.id + "': used twice");
+    bool basics = true;
+    auto positive = [&](const char* field, double value) {
+      if (!(value > 0.0)) {
+        error({{"vehicles", i}, {field}},
+              who + field + " = " + Num(value) + ": missing or not > 0");
+        basics = false;
+      }
+    };
+    positive("max_speed_mps", v.params.max_speed_mps);
+    positive("gain_l", v.params.gain_l);
+    positive("safety_radius_m", v.params.safety_radius_m);
+    positive("avoidance_radius_m", v.params.avoidance_radius_m);
+    positive("arrival_tolerance_m", v.arrival_tolerance_m);
+    if (v.waypoints.empty()) {
+      error({{"vehicles", i}, {"waypoints"}}, who + "waypoints: missing (at least one)");
+    }
+    if (!basics) continue;
+    const avoidance::Validation law = avoidance::Validate(v.law, v.params, largest_obstacle_radius);
+    for (const std::string& e : law.errors) error(LawFieldPath(i, e), who + e);
+    if (!law.warnings.empty()) {
+      if (law_warning_at) {
+        ++law_warning_others;
+      } else {
+        law_warning_at = out.size();
+        warning({{"vehicles", i}}, who + law.warnings.front());
+      }
+    }
+    if (v.velocity.norm() > v.params.max_speed_mps) {
+      warning({{"vehicles", i}, {"velocity"}},
+              who + "initial speed " + Num(v.velocity.norm()) + " m/s exceeds max_speed_mps = " +
+                  Num(v.params.max_speed_mps) + " (Proposition 1 assumes it does not)");
+    }
+  }
+
+  if (law_warning_others > 0) {
+    out[*law_warning_at].message +=
+        " (the same holds for " + std::to_string(law_warning_others) + " more vehicle(s))";
+  }
+
+  for (std::size_t ki = 0; ki < s.obstacles.size(); ++ki) {
+    const ObstacleSpec& o = s.obstacles[ki];
+    const int k = static_cast<int>(ki);
+    const std::string who = "obstacle '" + o.id + "': ";
+    if (o.id.empty())
+      error({{"obstacles", k}, {"id"}}, "obstacles[" + std::to_string(k) + "].id: missing");
+    else if (!ids.insert(o.id).second)
+      error({{"obstacles", k}, {"id"}}, "id '" + o.id + "': used twice");
+    if (!(o.radius_m > 0.0)) {
+      error({{"obstacles", k}, {"radius_m"}},
+            who + "radius_m = " + Num(o.radius_m) + ": missing or not > 0");
+    }
+    if (o.motion == MotionKind::kPath && !o.path.empty() && !(o.speed_mps > 0.0)) {
+      error({{"obstacles", k}, {"path"}, {"speed_mps"}},
+            who + "path.speed_mps = " + Num(o.speed_mps) + ": missing or not > 0");
+    }
+    if (o.motion == MotionKind::kChase) {
+      if (!(o.speed_mps > 0.0)) {
+        error({{"obstacles", k}, {"chase"}, {"speed_mps"}},
+              who + "chase.speed_mps = " + Num(o.speed_mps) + ": missing or not > 0");
+      }
+      const bool found =
+          std::any_of(s.vehicles.begin(), s.vehicles.end(),
+                      [&](const VehicleSpec& v) { return v.id == o.target_vehicle_id; });
+      if (!found) {
+        error({{"obstacles", k}, {"chase"}, {"target_vehicle_id"}},
+              who + "chase.target_vehicle_id '" + o.target_vehicle_id + "': no such vehicle");
+      }
+    }
+  }
+  const bool any_error = std::any_of(out.begin(), out.end(), [](const Finding& f) {
+    return f.severity == Finding::Severity::kError;
+  });
+  if (any_error) return out;  // geometry checks need valid radii and gains
+
+  for (std::size_t vi = 0; vi < s.vehicles.size(); ++vi) {
+    const VehicleSpec& v = s.vehicles[vi];
+    const int i = static_cast<int>(vi);
+    const double l = v.params.gain_l;
+    const Vec2 xi = avoidance::FilteredPosition(v.position, v.velocity, l);
+    for (const ObstacleSpec& o : s.obstacles) {
+      if (IsStatic(o)) {
+        for (std::size_t w = 0; w < v.waypoints.size(); ++w) {
+          const double d = (v.waypoints[w] - o.position).norm();
+          const double need = v.params.avoidance_radius_m + o.radius_m;
+          if (d < need) {
+            error({{"vehicles", i}, {"waypoints", static_cast<int>(w)}},
+                  "vehicle '" + v.id + "': waypoint " + std::to_string(w) + " is " + Num(d) +
+                      " m from static obstacle '" + o.id +
+                      "', closer than r_a + r_o = " + Num(need) + " m (Assumption 3)");
+          }
+        }
+      }
+      const Vec2 xi_o = avoidance::FilteredPosition(o.position, InitialVelocity(o, s), l);
+      const double clearance = (xi - xi_o).norm() - o.radius_m;
+      if (clearance <= v.params.safety_radius_m) {
+        warning({{"vehicles", i}}, "vehicle '" + v.id + "' starts in conflict with obstacle '" +
+                                       o.id + "': filtered clearance " + Num(clearance) +
+                                       " m <= r_s = " + Num(v.params.safety_radius_m) + " m");
+      }
+    }
+    for (std::size_t vj = vi + 1; vj < s.vehicles.size(); ++vj) {
+      const VehicleSpec& u = s.vehicles[vj];
+      const double d =
+          (xi - avoidance::FilteredPosition(u.position, u.velocity, u.params.gain_l)).norm();
+      if (d <= v.params.safety_radius_m + u.params.safety_radius_m) {
+        warning({{"vehicles", i}},
+                "vehicle '" + v.id + "' starts in conflict with vehicle '" + u.id +
+                    "': filtered separation " + Num(d) + " m <= r_s,i + r_s,j = " +
+                    Num(v.params.safety_radius_m + u.params.safety_radius_m) + " m");
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace wellclear::sim

@@ -1,0 +1,26 @@
+// wellclear-sim: the offline, deterministic scenario runner (no DDS).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "sim_app.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"wellclear-sim: run a scenario offline, deterministically, with the avoidance law"};
+  app.require_subcommand(1);
+  wellclear::sim_app::RunOptions options;
+  CLI::App* run = app.add_subcommand("run", "Run SCENARIO (Protobuf text file) to its end");
+  run->add_option("SCENARIO", options.scenario_path, "scenario file (.textproto)")->required();
+  run->add_option("--summary-json", options.summary_json_path, "write the summary JSON here");
+  run->add_option("--csv", options.csv_path, "write one row per vehicle per output sample here");
+  run->add_option("--trajectory-svg", options.trajectory_svg_path,
+                  "write the positions figure here");
+  run->add_option("--distance-svg", options.distance_svg_path, "write the distances figure here");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return wellclear::sim_app::RunScenarioCommand(options, std::cout, std::cerr);
+  } catch (const std::exception& e) {
+    std::cerr << "wellclear-sim: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,11 @@
+wellclear_add_test(sim_test SOURCES sim_test.cpp LIBRARIES wellclear::sim LABELS unit)
+
+# The paper's outcomes and the golden summaries run the shipped scenario files.
+wellclear_add_test(sim_paper_test SOURCES paper_test.cpp golden_test.cpp
+  LIBRARIES wellclear::sim wellclear::config wellclear_sim_app LABELS sim)
+target_compile_definitions(sim_paper_test PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+wellclear_add_test(sim_cli_test SOURCES cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(sim_cli_test PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WELLCLEAR_SIM_EXE="$<TARGET_FILE:wellclear-sim>")
+add_dependencies(sim_cli_test wellclear-sim)
