@@ -12,9 +12,11 @@ build_packages=(
   libeigen3-dev
   libprotobuf-dev protobuf-compiler
   libcli11-dev nlohmann-json3-dev
+  cyclonedds-dev cyclonedds-tools libspdlog-dev
 )
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
+  valgrind
 )
 
 mode=all

@@ -14,6 +14,7 @@ add_subdirectory(core)
 add_subdirectory(avoidance)
 add_subdirectory(sim)
 add_subdirectory(config)
+add_subdirectory(bus)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

@@ -1,0 +1,141 @@
+#pragma once
+
+/// The domain messages exchanged between wellclear services (DESIGN.md §3):
+/// plain structs with the field names of `idl/wellclear.idl`, in SI units in
+/// the local east/north tangent plane (DESIGN.md §2). libs/bus converts them
+/// to and from the IDL samples and validates what it receives; everything
+/// else in the project sees only these types.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "wellclear/core/time.hpp"
+#include "wellclear/core/vec2.hpp"
+
+namespace wellclear {
+
+/// What a vehicle agent is doing.
+enum class VehicleMode : std::int32_t { kIdle, kEnRoute, kAvoiding, kArrived, kFailsafe };
+
+/// Where a track comes from.
+enum class TrackSource : std::int32_t { kRadar, kAdsb, kRemoteId, kFused, kSimulated };
+
+/// Track life cycle.
+enum class TrackStatus : std::int32_t { kTentative, kConfirmed, kCoasting, kDeleted };
+
+/// Severity of a pairwise encounter, in increasing order.
+enum class AlertLevel : std::int32_t { kClear, kAdvisory, kWarning, kConflict, kCollision };
+
+/// Coarse health of a service.
+enum class ServiceState : std::int32_t { kStarting, kRunning, kDegraded, kStopping };
+
+/// State of one vehicle (topic wellclear/vehicle_state).
+struct VehicleState {
+  std::string vehicle_id;
+  StampNs stamp_ns = 0;
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+  Vec2 command = Vec2::Zero();   ///< m/s, last v_c (eq. 20)
+  double max_speed_mps = 0.0;    ///< v_m
+  double gain_l = 0.0;           ///< 1/s, l
+  double safety_radius_m = 0.0;
+  double avoidance_radius_m = 0.0;
+  VehicleMode mode = VehicleMode::kIdle;
+  std::uint32_t waypoint_index = 0;
+  std::string nearest_obstacle_id;  ///< empty = none
+  double nearest_clearance_m = 0.0;
+
+  bool operator==(const VehicleState&) const = default;
+};
+
+/// Ordered waypoints for one vehicle (topic wellclear/mission).
+struct Mission {
+  std::string vehicle_id;
+  StampNs stamp_ns = 0;
+  std::vector<Vec2> waypoints;   ///< m
+  double speed_limit_mps = 0.0;  ///< 0 = no limit beyond the vehicle's v_m
+  std::uint32_t revision = 0;
+
+  bool operator==(const Mission&) const = default;
+};
+
+/// One sensor detection (topic wellclear/plot).
+struct Plot {
+  std::string sensor_id;
+  StampNs stamp_ns = 0;
+  Vec2 position = Vec2::Zero();    ///< m
+  Mat2 covariance = Mat2::Zero();  ///< m²
+  std::string external_id;         ///< empty = none
+  bool has_altitude = false;
+  double altitude_m = 0.0;  ///< meaningful when has_altitude
+
+  bool operator==(const Plot&) const = default;
+};
+
+/// The tracker's estimate of one object (topic wellclear/track).
+struct Track {
+  std::string track_id;
+  StampNs stamp_ns = 0;
+  TrackSource source = TrackSource::kRadar;
+  std::string external_id;                  ///< e.g. ICAO hex; empty = unknown
+  std::string callsign;                     ///< empty = unknown
+  Vec2 position = Vec2::Zero();             ///< m
+  Vec2 velocity = Vec2::Zero();             ///< m/s
+  Mat2 position_covariance = Mat2::Zero();  ///< m²
+  double radius_m = 0.0;                    ///< r_k
+  double altitude_m = 0.0;
+  TrackStatus status = TrackStatus::kTentative;
+  double quality = 0.0;  ///< 0..1
+
+  bool operator==(const Track&) const = default;
+};
+
+/// State of one pair of objects (topic wellclear/conflict).
+struct ConflictAlert {
+  std::string first_id;
+  std::string second_id;
+  AlertLevel level = AlertLevel::kClear;
+  double distance_m = 0.0;
+  double filtered_distance_m = 0.0;  ///< ‖ξ_1 − ξ_2‖ (eq. 5)
+  double time_to_cpa_s = 0.0;
+  double distance_at_cpa_m = 0.0;
+  StampNs since_ns = 0;
+  StampNs stamp_ns = 0;
+
+  bool operator==(const ConflictAlert&) const = default;
+};
+
+/// Ground truth of one simulated object (topic wellclear/truth).
+struct TruthState {
+  std::string object_id;
+  StampNs stamp_ns = 0;
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+  double radius_m = 0.0;
+
+  bool operator==(const TruthState&) const = default;
+};
+
+/// One named counter of a service status.
+struct StatusCounter {
+  std::string name;
+  std::int64_t value = 0;
+
+  bool operator==(const StatusCounter&) const = default;
+};
+
+/// Health of one service process (topic wellclear/status).
+struct ServiceStatus {
+  std::string service_id;
+  std::string kind;
+  ServiceState state = ServiceState::kStarting;
+  std::string detail;
+  StampNs start_stamp_ns = 0;
+  StampNs stamp_ns = 0;
+  std::vector<StatusCounter> counters;
+
+  bool operator==(const ServiceStatus&) const = default;
+};
+
+}  // namespace wellclear

@@ -1,0 +1,132 @@
+// Domain message <-> IDL sample <-> JSON round trips of every field. Run under
+// valgrind (ctest bus_test_valgrind) this also checks that samples own and
+// free their strings and sequences.
+
+#include <cstring>
+#include <gtest/gtest.h>
+#include <string>
+#include <type_traits>
+
+#include "test_messages.hpp"
+
+#include "wellclear/bus/fields.hpp"
+#include "wellclear/bus/json.hpp"
+#include "wellclear/bus/samples.hpp"
+#include "wellclear/bus/topics.hpp"
+
+namespace wellclear::bus {
+namespace {
+
+using testing::FullConflictAlert;
+using testing::FullMission;
+using testing::FullPlot;
+using testing::FullServiceStatus;
+using testing::FullTrack;
+using testing::FullTruthState;
+using testing::FullVehicleState;
+
+template <typename T>
+class Conversion : public ::testing::Test {};
+
+template <typename T>
+T Full();
+template <>
+VehicleState Full<VehicleState>() {
+  return FullVehicleState();
+}
+template <>
+Mission Full<Mission>() {
+  return FullMission();
+}
+template <>
+Plot Full<Plot>() {
+  return FullPlot();
+}
+template <>
+Track Full<Track>() {
+  return FullTrack();
+}
+template <>
+ConflictAlert Full<ConflictAlert>() {
+  return FullConflictAlert();
+}
+template <>
+TruthState Full<TruthState>() {
+  return FullTruthState();
+}
+template <>
+ServiceStatus Full<ServiceStatus>() {
+  return FullServiceStatus();
+}
+
+using AllTopics =
+    ::testing::Types<VehicleState, Mission, Plot, Track, ConflictAlert, TruthState, ServiceStatus>;
+TYPED_TEST_SUITE(Conversion, AllTopics);
+
+TYPED_TEST(Conversion, EveryFieldSurvivesTheSampleRoundTrip) {
+  // Given a message with every field set
+  const TypeParam original = Full<TypeParam>();
+  // When it goes through an owning IDL sample and back
+  const OwnedSample<TypeParam> sample(original);
+  const TypeParam back = FromSample<TypeParam>(sample.get());
+  // Then nothing changed
+  EXPECT_EQ(back, original);
+}
+
+TYPED_TEST(Conversion, EveryFieldIsSetInTheFullMessage) {
+  // Guards the test itself: each field of Full<T>() differs from a default
+  // message, so the round trips above cover every field.
+  const TypeParam full = Full<TypeParam>();
+  const TypeParam empty{};
+  ForEachField<TypeParam>([&](const auto& field) {
+    EXPECT_FALSE(full.*field.domain == empty.*field.domain) << field.name << " is not set";
+  });
+}
+
+TYPED_TEST(Conversion, EveryFieldSurvivesTheJsonRoundTrip) {
+  const TypeParam original = Full<TypeParam>();
+  const nlohmann::json j = ToJson(original);
+  // Field names are those of the IDL, one member per field.
+  ForEachField<TypeParam>(
+      [&](const auto& field) { EXPECT_TRUE(j.contains(std::string(field.name))) << field.name; });
+  EXPECT_EQ(j.size(), std::tuple_size_v<decltype(Fields<TypeParam>::kAll)>);
+  const Result<TypeParam> back = FromJson<TypeParam>(nlohmann::json::parse(j.dump()));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back.value(), original);
+}
+
+TYPED_TEST(Conversion, ADefaultMessageRoundTripsWithEmptyStringsAndSequences) {
+  const TypeParam empty{};
+  const OwnedSample<TypeParam> sample(empty);
+  EXPECT_EQ(FromSample<TypeParam>(sample.get()), empty);
+}
+
+TEST(SampleConversion, StringsAndSequencesAreOwnedCopies) {
+  Mission m = FullMission();
+  const OwnedSample<Mission> sample(m);
+  // The sample does not alias the domain message's storage.
+  EXPECT_NE(static_cast<const void*>(sample.get().vehicle_id),
+            static_cast<const void*>(m.vehicle_id.data()));
+  EXPECT_STREQ(sample.get().vehicle_id, "uav-7");
+  ASSERT_EQ(sample.get().waypoints._length, 3u);
+  EXPECT_TRUE(sample.get().waypoints._release);
+  m.waypoints.clear();
+  m.vehicle_id = "changed";
+  EXPECT_DOUBLE_EQ(sample.get().waypoints._buffer[2].y, 1000.25);
+  EXPECT_STREQ(sample.get().vehicle_id, "uav-7");
+}
+
+TEST(SampleConversion, NullStringsInAReceivedSampleBecomeEmpty) {
+  wellclear_Track sample{};  // all pointers null
+  const Track t = FromSample<Track>(sample);
+  EXPECT_EQ(t.track_id, "");
+  EXPECT_EQ(t.callsign, "");
+}
+
+TEST(SampleConversion, EnumeratorsKeepTheirIdlValues) {
+  const OwnedSample<VehicleState> s(FullVehicleState());
+  EXPECT_EQ(s.get().mode, wellclear_AVOIDING);
+}
+
+}  // namespace
+}  // namespace wellclear::bus

@@ -1,0 +1,14 @@
+#pragma once
+
+// DDS tests run on the loopback configuration only (DESIGN.md §3, network
+// rule) and on a domain of their own, so that two test binaries running at
+// once do not see each other's samples.
+
+#include <dds/dds.h>
+
+namespace wellclear::bus::testing {
+
+/// WELLCLEAR_TEST_DOMAIN if set (ctest sets it per test), else 42.
+dds_domainid_t TestDomain();
+
+}  // namespace wellclear::bus::testing
