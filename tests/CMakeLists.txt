@@ -15,6 +15,7 @@ add_subdirectory(avoidance)
 add_subdirectory(sim)
 add_subdirectory(config)
 add_subdirectory(bus)
+add_subdirectory(integration)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

@@ -32,5 +32,8 @@ echo "== configure ($preset)"
 cmake --preset "$preset" "${configure_args[@]}" >/dev/null
 echo "== build ($preset)"
 cmake --build --preset "$preset" -j "$(nproc)"
+# Every DDS participant the tests start uses the loopback configuration
+# (DESIGN.md §3, network rule); ctest sets it on each DDS test as well.
+export CYCLONEDDS_URI="file://$PWD/deploy/cyclonedds/loopback.xml"
 echo "== test ($preset)"
 ctest --preset "$preset" "${ctest_args[@]}"

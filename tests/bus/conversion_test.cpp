@@ -17,55 +17,17 @@
 namespace wellclear::bus {
 namespace {
 
-using testing::FullConflictAlert;
 using testing::FullMission;
-using testing::FullPlot;
-using testing::FullServiceStatus;
-using testing::FullTrack;
-using testing::FullTruthState;
 using testing::FullVehicleState;
 
 template <typename T>
 class Conversion : public ::testing::Test {};
 
-template <typename T>
-T Full();
-template <>
-VehicleState Full<VehicleState>() {
-  return FullVehicleState();
-}
-template <>
-Mission Full<Mission>() {
-  return FullMission();
-}
-template <>
-Plot Full<Plot>() {
-  return FullPlot();
-}
-template <>
-Track Full<Track>() {
-  return FullTrack();
-}
-template <>
-ConflictAlert Full<ConflictAlert>() {
-  return FullConflictAlert();
-}
-template <>
-TruthState Full<TruthState>() {
-  return FullTruthState();
-}
-template <>
-ServiceStatus Full<ServiceStatus>() {
-  return FullServiceStatus();
-}
-
-using AllTopics =
-    ::testing::Types<VehicleState, Mission, Plot, Track, ConflictAlert, TruthState, ServiceStatus>;
-TYPED_TEST_SUITE(Conversion, AllTopics);
+TYPED_TEST_SUITE(Conversion, testing::AllTopicTypes);
 
 TYPED_TEST(Conversion, EveryFieldSurvivesTheSampleRoundTrip) {
   // Given a message with every field set
-  const TypeParam original = Full<TypeParam>();
+  const TypeParam original = testing::Full<TypeParam>();
   // When it goes through an owning IDL sample and back
   const OwnedSample<TypeParam> sample(original);
   const TypeParam back = FromSample<TypeParam>(sample.get());
@@ -76,7 +38,7 @@ TYPED_TEST(Conversion, EveryFieldSurvivesTheSampleRoundTrip) {
 TYPED_TEST(Conversion, EveryFieldIsSetInTheFullMessage) {
   // Guards the test itself: each field of Full<T>() differs from a default
   // message, so the round trips above cover every field.
-  const TypeParam full = Full<TypeParam>();
+  const TypeParam full = testing::Full<TypeParam>();
   const TypeParam empty{};
   ForEachField<TypeParam>([&](const auto& field) {
     EXPECT_FALSE(full.*field.domain == empty.*field.domain) << field.name << " is not set";
@@ -84,8 +46,8 @@ TYPED_TEST(Conversion, EveryFieldIsSetInTheFullMessage) {
 }
 
 TYPED_TEST(Conversion, EveryFieldSurvivesTheJsonRoundTrip) {
-  const TypeParam original = Full<TypeParam>();
-  const nlohmann::json j = ToJson(original);
+  const TypeParam original = testing::Full<TypeParam>();
+  const nlohmann::ordered_json j = ToJson(original);
   // Field names are those of the IDL, one member per field.
   ForEachField<TypeParam>(
       [&](const auto& field) { EXPECT_TRUE(j.contains(std::string(field.name))) << field.name; });

@@ -13,6 +13,7 @@ namespace wellclear::bus {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 template <typename T>
 std::string ErrorOf(const std::string& text) {
@@ -22,18 +23,24 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST(Json, UsesTheIdlLayoutForEachKindOfField) {
-  const json plot = ToJson(testing::FullPlot());
-  EXPECT_EQ(plot["position"], json::parse(R"({"x": -300.0, "y": 812.5})"));
-  EXPECT_EQ(plot["covariance"], json::parse("[[4.0, 0.5], [0.25, 9.0]]"));
+  // Fields come in IDL order.
+  EXPECT_EQ(
+      ToJson(testing::FullTruthState()).dump(),
+      R"({"object_id":"bird-3","stamp_ns":1700000000000000006,"position":{"x":10.0,"y":20.0},)"
+      R"("velocity":{"x":-5.0,"y":2.5},"radius_m":2.0})");
+  const ordered_json plot = ToJson(testing::FullPlot());
+  EXPECT_EQ(plot["position"], ordered_json::parse(R"({"x": -300.0, "y": 812.5})"));
+  EXPECT_EQ(plot["covariance"], ordered_json::parse("[[4.0, 0.5], [0.25, 9.0]]"));
   EXPECT_EQ(plot["has_altitude"], true);
-  const json state = ToJson(testing::FullVehicleState());
+  const ordered_json state = ToJson(testing::FullVehicleState());
   EXPECT_EQ(state["mode"], "AVOIDING");
   EXPECT_EQ(state["stamp_ns"], 1'700'000'000'123'456'789);
   EXPECT_EQ(state["waypoint_index"], 3);
-  const json status = ToJson(testing::FullServiceStatus());
-  EXPECT_EQ(status["counters"][0], json::parse(R"({"name": "track.received", "value": 42})"));
-  const json mission = ToJson(testing::FullMission());
-  EXPECT_EQ(mission["waypoints"][1], json::parse(R"({"x": 100.0, "y": 50.0})"));
+  const ordered_json status = ToJson(testing::FullServiceStatus());
+  EXPECT_EQ(status["counters"][0],
+            ordered_json::parse(R"({"name": "track.received", "value": 42})"));
+  const ordered_json mission = ToJson(testing::FullMission());
+  EXPECT_EQ(mission["waypoints"][1], ordered_json::parse(R"({"x": 100.0, "y": 50.0})"));
 }
 
 TEST(Json, AbsentFieldsKeepTheirDefaults) {

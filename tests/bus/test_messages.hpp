@@ -3,6 +3,8 @@
 // One message of each topic type with every field set to a value different
 // from its default, so that a conversion that drops or swaps a field fails.
 
+#include <gtest/gtest.h>
+
 #include "wellclear/core/messages.hpp"
 
 namespace wellclear::bus::testing {
@@ -99,5 +101,41 @@ inline ServiceStatus FullServiceStatus() {
   m.counters = {{"track.received", 42}, {"track.rejected", 3}, {"empty", 0}};
   return m;
 }
+
+/// Full<T>(): the message above of type T, for typed tests.
+template <typename T>
+T Full();
+template <>
+inline VehicleState Full<VehicleState>() {
+  return FullVehicleState();
+}
+template <>
+inline Mission Full<Mission>() {
+  return FullMission();
+}
+template <>
+inline Plot Full<Plot>() {
+  return FullPlot();
+}
+template <>
+inline Track Full<Track>() {
+  return FullTrack();
+}
+template <>
+inline ConflictAlert Full<ConflictAlert>() {
+  return FullConflictAlert();
+}
+template <>
+inline TruthState Full<TruthState>() {
+  return FullTruthState();
+}
+template <>
+inline ServiceStatus Full<ServiceStatus>() {
+  return FullServiceStatus();
+}
+
+/// The seven topic message types, for TYPED_TEST_SUITE.
+using AllTopicTypes =
+    ::testing::Types<VehicleState, Mission, Plot, Track, ConflictAlert, TruthState, ServiceStatus>;
 
 }  // namespace wellclear::bus::testing

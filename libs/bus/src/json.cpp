@@ -14,32 +14,35 @@ namespace wellclear::bus {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 // --- domain -> JSON ---------------------------------------------------------
 
-json Dump(const std::string& v) { return v; }
-json Dump(std::int64_t v) { return v; }
-json Dump(std::uint32_t v) { return v; }
-json Dump(double v) { return v; }
-json Dump(bool v) { return v; }
-json Dump(const Vec2& v) { return json{{"x", v.x()}, {"y", v.y()}}; }
-json Dump(const Mat2& m) { return json::array({{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}}); }
+ordered_json Dump(const std::string& v) { return v; }
+ordered_json Dump(std::int64_t v) { return v; }
+ordered_json Dump(std::uint32_t v) { return v; }
+ordered_json Dump(double v) { return v; }
+ordered_json Dump(bool v) { return v; }
+ordered_json Dump(const Vec2& v) { return ordered_json{{"x", v.x()}, {"y", v.y()}}; }
+ordered_json Dump(const Mat2& m) {
+  return ordered_json::array({{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}});
+}
 template <NamedEnum E>
-json Dump(E v) {
+ordered_json Dump(E v) {
   if (IsKnown(v)) return std::string(EnumName(v));
   return static_cast<int>(v);
 }
 template <HasFields T>
-json Dump(const T& message);
+ordered_json Dump(const T& message);
 template <typename T>
-json Dump(const std::vector<T>& v) {
-  json out = json::array();
+ordered_json Dump(const std::vector<T>& v) {
+  ordered_json out = ordered_json::array();
   for (const T& element : v) out.push_back(Dump(element));
   return out;
 }
 template <HasFields T>
-json Dump(const T& message) {
-  json out = json::object();
+ordered_json Dump(const T& message) {
+  ordered_json out = ordered_json::object();
   ForEachField<T>(
       [&](const auto& field) { out[std::string(field.name)] = Dump(message.*field.domain); });
   return out;
@@ -208,7 +211,7 @@ void Load(const json& j, const std::string& path, T& out) {
 }  // namespace
 
 template <typename T>
-nlohmann::json ToJson(const T& message) {
+nlohmann::ordered_json ToJson(const T& message) {
   return Dump(message);
 }
 
@@ -225,8 +228,8 @@ Result<T> FromJson(const nlohmann::json& object) {
   return message;
 }
 
-#define WELLCLEAR_BUS_JSON_INSTANTIATE(T)              \
-  template nlohmann::json ToJson<T>(const T& message); \
+#define WELLCLEAR_BUS_JSON_INSTANTIATE(T)                      \
+  template nlohmann::ordered_json ToJson<T>(const T& message); \
   template Result<T> FromJson<T>(const nlohmann::json& object);
 WELLCLEAR_BUS_JSON_INSTANTIATE(VehicleState)
 WELLCLEAR_BUS_JSON_INSTANTIATE(Mission)

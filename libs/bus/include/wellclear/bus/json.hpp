@@ -11,9 +11,9 @@
 
 namespace wellclear::bus {
 
-/// Every field of `message`. Defined for the seven topic types.
+/// Every field of `message`, in IDL order. Defined for the seven topic types.
 template <typename T>
-nlohmann::json ToJson(const T& message);
+nlohmann::ordered_json ToJson(const T& message);
 
 /// Builds a message from a JSON object. Absent fields keep their defaults
 /// (0, empty, the first enumerator). Strict otherwise: an unknown field or

@@ -1,0 +1,32 @@
+# Process-level tests of the bus and wellclear-topic (DESIGN.md §3): real
+# processes on the loopback configuration, each test binary on its own domain.
+set(loopback_xml "${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
+set(loopback_env "CYCLONEDDS_URI=file://${loopback_xml}")
+
+add_library(wellclear_integration_support STATIC subprocess.cpp ../bus/loopback_env.cpp)
+target_compile_definitions(wellclear_integration_support PUBLIC WELLCLEAR_LOOPBACK_XML="${loopback_xml}")
+target_link_libraries(wellclear_integration_support PUBLIC wellclear::bus)
+
+find_package(CLI11 REQUIRED)
+
+# One participant of the discovery test.
+add_executable(bus_peer bus_peer.cpp)
+target_link_libraries(bus_peer PRIVATE wellclear::bus CLI11::CLI11)
+
+wellclear_add_test(topic_tool_integration_test
+  SOURCES topic_tool_test.cpp
+  LIBRARIES wellclear_integration_support LABELS integration)
+target_compile_definitions(topic_tool_integration_test PRIVATE
+  WELLCLEAR_TOPIC_EXE="$<TARGET_FILE:wellclear-topic>")
+add_dependencies(topic_tool_integration_test wellclear-topic)
+set_tests_properties(topic_tool_integration_test PROPERTIES
+  ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=44" TIMEOUT 180)
+
+wellclear_add_test(discovery_integration_test
+  SOURCES discovery_test.cpp
+  LIBRARIES wellclear_integration_support LABELS integration)
+target_compile_definitions(discovery_integration_test PRIVATE
+  WELLCLEAR_TOPIC_EXE="$<TARGET_FILE:wellclear-topic>" BUS_PEER_EXE="$<TARGET_FILE:bus_peer>")
+add_dependencies(discovery_integration_test wellclear-topic bus_peer)
+set_tests_properties(discovery_integration_test PROPERTIES
+  ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=45" TIMEOUT 120)
