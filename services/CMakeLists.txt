@@ -1,2 +1,3 @@
 add_subdirectory(sim)
 add_subdirectory(topic_tool)
+add_subdirectory(vehicle_agent)

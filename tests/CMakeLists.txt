@@ -16,6 +16,7 @@ add_subdirectory(sim)
 add_subdirectory(config)
 add_subdirectory(bus)
 add_subdirectory(integration)
+add_subdirectory(vehicle_agent)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

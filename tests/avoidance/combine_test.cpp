@@ -75,6 +75,73 @@ TEST(Combine, GroupingIsTransitive) {
   EXPECT_EQ(groups[1].obstacle.position, Vec2(0.0, 100.0));
 }
 
+// The grouping by definition, O(n²): connected components of "parallel and
+// closer than 2 r_a + r_i + r_j", each listed by ascending member index.
+std::vector<std::vector<int>> BruteForceGroups(const std::vector<MovingObstacle>& o, double r_a,
+                                               double tolerance) {
+  const int n = static_cast<int>(o.size());
+  std::vector<int> group(n, -1);
+  std::vector<std::vector<int>> groups;
+  for (int seed = 0; seed < n; ++seed) {
+    if (group[seed] >= 0) continue;
+    const int g = static_cast<int>(groups.size());
+    groups.emplace_back();
+    std::vector<int> stack = {seed};
+    group[seed] = g;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      groups[g].push_back(i);
+      for (int j = 0; j < n; ++j) {
+        if (group[j] >= 0) continue;
+        const bool parallel = (o[i].velocity - o[j].velocity).norm() <= tolerance;
+        const bool close =
+            (o[i].position - o[j].position).norm() < 2 * r_a + o[i].radius_m + o[j].radius_m;
+        if (parallel && close) {
+          group[j] = g;
+          stack.push_back(j);
+        }
+      }
+    }
+    std::sort(groups[g].begin(), groups[g].end());
+  }
+  return groups;
+}
+
+TEST(Combine, GridGroupingEqualsBruteForceOnRandomSets) {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 40 + 60 * trial;  // above the grid threshold
+    std::uniform_real_distribution<double> pos(-50.0 * std::sqrt(n), 50.0 * std::sqrt(n));
+    std::uniform_real_distribution<double> radius(0.5, 15.0);
+    std::uniform_int_distribution<int> flock(0, 3);  // a few shared velocities: many parallel pairs
+    std::vector<MovingObstacle> obstacles;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 v =
+          flock(rng) == 0 ? Vec2(pos(rng) / 50.0, pos(rng) / 50.0) : Vec2(3.0 * flock(rng), -2.0);
+      obstacles.push_back(
+          {Vec2(pos(rng), pos(rng)), v + Vec2(0.1 * (trial % 3), 0.0), radius(rng)});
+    }
+    const auto groups = CombineParallelObstacles(obstacles, {7.5, 0.5});
+    const auto expected = BruteForceGroups(obstacles, 7.5, 0.5);
+    ASSERT_EQ(groups.size(), expected.size()) << "trial " << trial;
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      EXPECT_EQ(groups[g].members, expected[g]) << "trial " << trial;
+    // The allocation-free form gives the same obstacles, reusing its buffers.
+    CombineWorkspace ws;
+    std::vector<MovingObstacle> lean;
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      CombineParallelObstacles(obstacles, {7.5, 0.5}, ws, lean);
+      ASSERT_EQ(lean.size(), groups.size());
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        EXPECT_EQ(lean[g].position, groups[g].obstacle.position);
+        EXPECT_EQ(lean[g].radius_m, groups[g].obstacle.radius_m);
+        EXPECT_EQ(lean[g].velocity, groups[g].obstacle.velocity);
+      }
+    }
+  }
+}
+
 // Brute force for the enclosing circle: the radius needed around centre c is
 // f(c) = max_i (‖c − c_i‖ + r_i), a convex function, so nested ternary
 // searches over x and y find its minimum to any precision.

@@ -162,7 +162,9 @@ TEST(Validate, RejectsEachViolatedConstraintNamingParameterAndValue) {
   for (const Violation& v : violations) {
     const Validation result = Validate(v.law, v.vehicle);
     ASSERT_EQ(result.errors.size(), 1u) << v.what;
-    EXPECT_THAT(result.errors.front(), HasSubstr(v.message)) << v.what;
+    EXPECT_THAT(result.errors.front().message, HasSubstr(v.message)) << v.what;
+    EXPECT_EQ(result.errors.front().parameter,
+              std::string(v.message).substr(0, std::string(v.message).find(' ')));
     EXPECT_THROW(ComputeCommand(Vec2::Zero(), Vec2::Zero(), {}, v.vehicle, v.law),
                  std::invalid_argument)
         << v.what;
@@ -180,7 +182,10 @@ TEST(Validate, WarnsWhenEpsilonIsTooLargeForTheObstacles) {
   const Validation result = Validate(law, {6.0, 5.0, 5.0, 7.5}, 40.0);
   EXPECT_TRUE(result.ok());
   ASSERT_EQ(result.warnings.size(), 1u);
-  EXPECT_THAT(result.warnings.front(), HasSubstr("epsilon = 0.01 is large"));
+  EXPECT_THAT(result.warnings.front().message, HasSubstr("epsilon = 0.01 is large"));
+  EXPECT_EQ(result.warnings.front().parameter, "epsilon");
+  EXPECT_TRUE(IsLawParameter("epsilon"));
+  EXPECT_FALSE(IsLawParameter("gain_l"));
 }
 
 }  // namespace

@@ -3,14 +3,19 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <optional>
 #include <random>
+#include <utility>
 
 namespace wellclear::avoidance {
 namespace {
 
 constexpr double kContainTolerance_m = 1e-7;
+
+// Below this many obstacles the pairwise loop is cheaper than a grid.
+constexpr std::size_t kGridThreshold = 32;
 
 bool Contains(const Circle& outer, const Circle& inner) {
   return (inner.centre - outer.centre).norm() + inner.radius_m <=
@@ -96,26 +101,6 @@ Circle EncloseThree(const Circle& a, const Circle& b, const Circle& c) {
   return best ? *best : EncloseTwo(EncloseTwo(a, b), c);
 }
 
-// Union-find with path halving, for the transitive grouping.
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  std::size_t Find(std::size_t i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void Unite(std::size_t i, std::size_t j) {
-    i = Find(i);
-    j = Find(j);
-    if (i != j) parent_[std::max(i, j)] = std::min(i, j);
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
-
 }  // namespace
 
 Circle SmallestEnclosingCircle(std::span<const Circle> input) {
@@ -141,48 +126,155 @@ Circle SmallestEnclosingCircle(std::span<const Circle> input) {
   return enclosing;
 }
 
+namespace {
+
+std::size_t Find(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];  // path halving
+  return i;
+}
+
+}  // namespace
+
+int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const CombineParams& params,
+                        CombineWorkspace& ws, std::vector<int>& labels) {
+  const std::size_t n = obstacles.size();
+  std::vector<std::size_t>& parent = ws.parent;
+  parent.resize(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  const double tol_sq = params.velocity_tolerance_mps * params.velocity_tolerance_mps;
+  auto link_if_close = [&](std::size_t i, std::size_t j) {
+    const MovingObstacle& a = obstacles[i];
+    const MovingObstacle& b = obstacles[j];
+    if ((a.velocity - b.velocity).squaredNorm() > tol_sq) return;
+    const double reach = 2.0 * params.avoidance_radius_m + a.radius_m + b.radius_m;
+    if ((a.position - b.position).squaredNorm() >= reach * reach) return;
+    std::size_t ri = Find(parent, i), rj = Find(parent, j);
+    if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+  };
+
+  double largest_radius = 0.0;
+  for (const MovingObstacle& o : obstacles) largest_radius = std::max(largest_radius, o.radius_m);
+  const double cell = 2.0 * params.avoidance_radius_m + 2.0 * largest_radius;
+  if (n < kGridThreshold || !(cell > 0.0)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) link_if_close(i, j);
+    }
+  } else {
+    // Uniform grid with cells as wide as the longest possible link: linked
+    // obstacles are in the same or neighbouring cells, so the cost grows with
+    // the local density, not with n². The cells are runs of a sorted array
+    // (no hashing, no allocation once the workspace has grown).
+    // A cell is one 64-bit key (column in the high half, row in the low
+    // half, both offset to unsigned), so neighbouring cells are key ± small
+    // constants and sorted keys make each cell a run.
+    auto coordinate = [cell](double x) {
+      const double c = std::clamp(std::floor(x / cell), -2.0e9, 2.0e9);
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + (std::int64_t{1} << 31));
+    };
+    std::vector<CombineWorkspace::Entry>& sorted = ws.cells;
+    sorted.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      sorted[i] = {
+          (coordinate(obstacles[i].position.x()) << 32) | coordinate(obstacles[i].position.y()), i};
+    }
+    // Order within a cell does not matter: labels follow member indices.
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+    // Pairs within a cell, then with the four neighbours "after" it — (c, r+1),
+    // (c+1, r−1), (c+1, r), (c+1, r+1) — so each pair of cells is seen once.
+    // Cells are visited in key order, so the neighbour keys only grow and each
+    // neighbour is found by a pointer that only moves forward: O(n) overall.
+    constexpr std::uint64_t kColumn = std::uint64_t{1} << 32;
+    constexpr std::uint64_t kOffsets[4] = {1, kColumn - 1, kColumn, kColumn + 1};
+    std::size_t cursor[4] = {0, 0, 0, 0};
+    for (std::size_t run_begin = 0; run_begin < n;) {
+      const std::uint64_t key = sorted[run_begin].key;
+      std::size_t run_end = run_begin;
+      while (run_end < n && sorted[run_end].key == key) ++run_end;
+      for (std::size_t a = run_begin; a < run_end; ++a) {
+        for (std::size_t b = a + 1; b < run_end; ++b)
+          link_if_close(sorted[a].index, sorted[b].index);
+      }
+      for (int d = 0; d < 4; ++d) {
+        const std::uint64_t target = key + kOffsets[d];
+        std::size_t& c = cursor[d];
+        while (c < n && sorted[c].key < target) ++c;
+        for (std::size_t b = c; b < n && sorted[b].key == target; ++b) {
+          for (std::size_t a = run_begin; a < run_end; ++a)
+            link_if_close(sorted[a].index, sorted[b].index);
+        }
+      }
+      run_begin = run_end;
+    }
+  }
+
+  // Labels in order of each group's smallest member.
+  labels.assign(n, -1);
+  std::vector<int>& label_of_root = ws.label_of_root;
+  label_of_root.assign(n, -1);
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    int& root_label = label_of_root[Find(parent, i)];
+    if (root_label < 0) root_label = count++;
+    labels[i] = root_label;
+  }
+  return count;
+}
+
+namespace {
+
+// The obstacle that stands for a group: the smallest circle enclosing the
+// members' circles, moving with their mean velocity.
+MovingObstacle Combine(std::span<const MovingObstacle> obstacles, const std::vector<int>& members,
+                       std::vector<Circle>& circles) {
+  circles.clear();
+  Vec2 velocity_sum = Vec2::Zero();
+  for (int m : members) {
+    const MovingObstacle& o = obstacles[static_cast<std::size_t>(m)];
+    circles.push_back({o.position, o.radius_m});
+    velocity_sum += o.velocity;
+  }
+  const Circle enclosing = SmallestEnclosingCircle(circles);
+  return {enclosing.centre, velocity_sum / static_cast<double>(members.size()), enclosing.radius_m};
+}
+
+}  // namespace
+
+void CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
+                              const CombineParams& params, CombineWorkspace& ws,
+                              std::vector<MovingObstacle>& out) {
+  const int groups = LabelParallelGroups(obstacles, params, ws, ws.labels);
+  out.resize(static_cast<std::size_t>(groups));
+  ws.group_size.assign(static_cast<std::size_t>(groups), 0);
+  for (int label : ws.labels) ++ws.group_size[static_cast<std::size_t>(label)];
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const auto g = static_cast<std::size_t>(ws.labels[i]);
+    if (ws.group_size[g] == 1) out[g] = obstacles[i];
+  }
+  if (static_cast<std::size_t>(groups) == obstacles.size()) return;  // nothing to combine
+  for (std::size_t g = 0; g < ws.group_size.size(); ++g) {
+    if (ws.group_size[g] < 2) continue;
+    ws.members.clear();
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (ws.labels[i] == static_cast<int>(g)) ws.members.push_back(static_cast<int>(i));
+    }
+    out[g] = Combine(obstacles, ws.members, ws.circles);
+  }
+}
+
 std::vector<CombinedObstacle> CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
                                                        const CombineParams& params) {
-  const std::size_t n = obstacles.size();
-  DisjointSets sets(n);
-  const double tol_sq = params.velocity_tolerance_mps * params.velocity_tolerance_mps;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const MovingObstacle& a = obstacles[i];
-      const MovingObstacle& b = obstacles[j];
-      if ((a.velocity - b.velocity).squaredNorm() > tol_sq) continue;
-      const double reach = 2.0 * params.avoidance_radius_m + a.radius_m + b.radius_m;
-      if ((a.position - b.position).squaredNorm() < reach * reach) sets.Unite(i, j);
-    }
+  CombineWorkspace ws;
+  std::vector<int> labels;
+  const int count = LabelParallelGroups(obstacles, params, ws, labels);
+  std::vector<CombinedObstacle> groups(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    groups[static_cast<std::size_t>(labels[i])].members.push_back(static_cast<int>(i));
   }
-
-  std::vector<CombinedObstacle> groups;
-  std::vector<int> group_of_root(n, -1);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t root = sets.Find(i);
-    if (group_of_root[root] < 0) {
-      group_of_root[root] = static_cast<int>(groups.size());
-      groups.emplace_back();
-    }
-    groups[static_cast<std::size_t>(group_of_root[root])].members.push_back(static_cast<int>(i));
-  }
-
   std::vector<Circle> circles;
   for (CombinedObstacle& group : groups) {
-    if (group.members.size() == 1) {
-      group.obstacle = obstacles[static_cast<std::size_t>(group.members[0])];
-      continue;
-    }
-    circles.clear();
-    Vec2 velocity_sum = Vec2::Zero();
-    for (int m : group.members) {
-      const MovingObstacle& o = obstacles[static_cast<std::size_t>(m)];
-      circles.push_back({o.position, o.radius_m});
-      velocity_sum += o.velocity;
-    }
-    const Circle enclosing = SmallestEnclosingCircle(circles);
-    group.obstacle = {enclosing.centre, velocity_sum / static_cast<double>(group.members.size()),
-                      enclosing.radius_m};
+    group.obstacle = group.members.size() == 1
+                         ? obstacles[static_cast<std::size_t>(group.members[0])]
+                         : Combine(obstacles, group.members, circles);
   }
   return groups;
 }

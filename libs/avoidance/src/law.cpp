@@ -39,11 +39,17 @@ bool PreconditionsHold(const VehicleParams& v, const LawParams& law) {
 
 }  // namespace
 
+bool IsLawParameter(std::string_view name) {
+  return name == "k1" || name == "k2" || name == "epsilon" || name == "epsilon_s" ||
+         name == "gamma";
+}
+
 Validation Validate(const LawParams& law, const VehicleParams& vehicle,
                     double largest_obstacle_radius_m) {
   Validation result;
   auto require = [&](bool ok, std::string message) {
-    if (!ok) result.errors.push_back(std::move(message));
+    // Every message starts with the parameter it is about ("gamma = 0.9: ...").
+    if (!ok) result.errors.push_back({message.substr(0, message.find(' ')), std::move(message)});
   };
   // Written as !(x > 0) style checks so NaN fails every one of them.
   require(law.k1 > 0.0, Describe("k1", law.k1) + ": must be > 0");
@@ -75,7 +81,7 @@ Validation Validate(const LawParams& law, const VehicleParams& vehicle,
           << " m/s with R = gamma r_s + r_k = " << inner
           << " m, is below 10 v_m = " << 10.0 * vehicle.max_speed_mps
           << " m/s: inside the safety area the push may not dominate the attraction";
-      result.warnings.push_back(out.str());
+      result.warnings.push_back({"epsilon", out.str()});
     }
   }
   return result;
@@ -110,7 +116,7 @@ void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
     const Validation v = Validate(law, vehicle);
     throw std::invalid_argument("ComputeCommand: " + (v.errors.empty()
                                                           ? std::string("invalid parameters")
-                                                          : v.errors.front()));
+                                                          : v.errors.front().message));
   }
   const double v_m = vehicle.max_speed_mps;
   out.attraction = Sat(law.k1 * (filtered_position - waypoint), v_m);

@@ -3,6 +3,7 @@
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/message.h>
 
+#include "wellclear/config/law_params.hpp"
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/scenario.pb.h"
 
@@ -14,23 +15,6 @@ namespace pb = google::protobuf;
 // The proto package is wellclear.config too, so in here the unqualified
 // message names (Vec2, Scenario, ...) are the Protobuf ones.
 ::wellclear::Vec2 ToVec2(const Vec2& v) { return {v.x(), v.y()}; }
-
-// The vehicle's law overrides the scenario's field by field; unset fields
-// keep the defaults of DESIGN.md §4.
-avoidance::LawParams MergeLaw(const LawParams& scenario, const LawParams& vehicle) {
-  avoidance::LawParams out;
-  auto set = [](bool has, double value, double& into) {
-    if (has) into = value;
-  };
-  for (const LawParams* layer : {&scenario, &vehicle}) {
-    set(layer->has_k1(), layer->k1(), out.k1);
-    set(layer->has_k2(), layer->k2(), out.k2);
-    set(layer->has_epsilon(), layer->epsilon(), out.epsilon);
-    set(layer->has_epsilon_s(), layer->epsilon_s(), out.epsilon_s);
-    set(layer->has_gamma(), layer->gamma(), out.gamma);
-  }
-  return out;
-}
 
 sim::Scenario ToDomain(const Scenario& in) {
   sim::Scenario out;
@@ -53,7 +37,7 @@ sim::Scenario ToDomain(const Scenario& in) {
     s.velocity = ToVec2(v.velocity());
     for (const auto& w : v.waypoints()) s.waypoints.push_back(ToVec2(w));
     s.params = {v.max_speed_mps(), v.gain_l(), v.safety_radius_m(), v.avoidance_radius_m()};
-    s.law = MergeLaw(in.law(), v.law());
+    s.law = MergeLaw({&in.law(), &v.law()});
     if (v.has_arrival_tolerance_m()) s.arrival_tolerance_m = v.arrival_tolerance_m();
     out.vehicles.push_back(std::move(s));
   }

@@ -50,15 +50,6 @@ Vec2 InitialVelocity(const ObstacleSpec& o, const Scenario& s) {
   return offset.norm() > 1e-12 ? Vec2(offset.normalized() * o.speed_mps) : Vec2(Vec2::Zero());
 }
 
-// The parameter a Validate() message names ("gamma = 0.9: ...") → its field.
-FieldPath LawFieldPath(int vehicle, const std::string& message) {
-  const std::string name = message.substr(0, message.find(' '));
-  for (const char* law_field : {"k1", "k2", "epsilon", "epsilon_s", "gamma"}) {
-    if (name == law_field) return {{"vehicles", vehicle}, {"law"}, {name}};
-  }
-  return {{"vehicles", vehicle}, {name}};
-}
-
 }  // namespace
 
 std::vector<Finding> CheckScenario(const Scenario& s) {
@@ -129,13 +120,18 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
     }
     if (!basics) continue;
     const avoidance::Validation law = avoidance::Validate(v.law, v.params, largest_obstacle_radius);
-    for (const std::string& e : law.errors) error(LawFieldPath(i, e), who + e);
+    for (const avoidance::Validation::Issue& e : law.errors) {
+      error(avoidance::IsLawParameter(e.parameter)
+                ? FieldPath{{"vehicles", i}, {"law"}, {e.parameter}}
+                : FieldPath{{"vehicles", i}, {e.parameter}},
+            who + e.message);
+    }
     if (!law.warnings.empty()) {
       if (law_warning_at) {
         ++law_warning_others;
       } else {
         law_warning_at = out.size();
-        warning({{"vehicles", i}}, who + law.warnings.front());
+        warning({{"vehicles", i}}, who + law.warnings.front().message);
       }
     }
     if (v.velocity.norm() > v.params.max_speed_mps) {

@@ -4,6 +4,8 @@
 // obstacles that move in parallel and are too close for the law to pass
 // between them one at a time become one obstacle.
 
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -46,8 +48,34 @@ struct CombineParams {
 /// separation condition, eq. 38). Each group becomes the smallest circle
 /// enclosing its members' circles, moving with their mean velocity; a group
 /// of one is the obstacle itself. Groups come out ordered by their smallest
-/// member index.
+/// member index. Pairs are found with a uniform grid (cells 2 r_a + 2 max r_k
+/// wide), so the cost grows with local density rather than n².
 std::vector<CombinedObstacle> CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
                                                        const CombineParams& params);
+
+/// Buffers reused by the allocation-free forms below (a control loop keeps
+/// one).
+struct CombineWorkspace {
+  struct Entry {
+    std::uint64_t key;  // grid cell
+    std::size_t index;  // obstacle
+  };
+  std::vector<Entry> cells;
+  std::vector<std::size_t> parent;
+  std::vector<int> label_of_root, labels, group_size, members;
+  std::vector<Circle> circles;
+};
+
+/// The grouping alone: labels[i] is the group of obstacle i, groups numbered
+/// 0.. in order of their smallest member; returns the number of groups.
+int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const CombineParams& params,
+                        CombineWorkspace& workspace, std::vector<int>& labels);
+
+/// Same grouping as above, into `out`: one obstacle per group in the same
+/// order (a group of one is the obstacle itself). Does not allocate once the
+/// workspace and `out` have grown.
+void CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
+                              const CombineParams& params, CombineWorkspace& workspace,
+                              std::vector<MovingObstacle>& out);
 
 }  // namespace wellclear::avoidance

@@ -6,6 +6,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wellclear/core/vec2.hpp"
@@ -32,10 +33,18 @@ struct VehicleParams {
 /// Outcome of checking parameters: every violated constraint of DESIGN.md §4
 /// is one error naming the parameter and its value; warnings do not stop.
 struct Validation {
-  std::vector<std::string> errors;
-  std::vector<std::string> warnings;
+  struct Issue {
+    std::string parameter;  ///< field name: a LawParams or VehicleParams member
+    std::string message;    ///< starts with "parameter = value: "
+  };
+  std::vector<Issue> errors;
+  std::vector<Issue> warnings;
   [[nodiscard]] bool ok() const { return errors.empty(); }
 };
+
+/// Whether `name` is a LawParams field (k1, k2, epsilon, epsilon_s, gamma)
+/// rather than a VehicleParams one.
+bool IsLawParameter(std::string_view name);
 
 /// Checks 1 < γ, γ r_s < r_a, ε > 0, 0 < ε_s ≤ tan67.5°/(tan67.5° sin45° − 1),
 /// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0; and warns when

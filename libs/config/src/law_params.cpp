@@ -1,0 +1,26 @@
+#include "wellclear/config/law_params.hpp"
+
+namespace wellclear::config {
+
+avoidance::LawParams MergeLaw(std::initializer_list<const LawParams*> layers) {
+  avoidance::LawParams out;
+  auto set = [](bool has, double value, double& into) {
+    if (has) into = value;
+  };
+  for (const LawParams* layer : layers) {
+    set(layer->has_k1(), layer->k1(), out.k1);
+    set(layer->has_k2(), layer->k2(), out.k2);
+    set(layer->has_epsilon(), layer->epsilon(), out.epsilon);
+    set(layer->has_epsilon_s(), layer->epsilon_s(), out.epsilon_s);
+    set(layer->has_gamma(), layer->gamma(), out.gamma);
+  }
+  return out;
+}
+
+FieldPath IssueFieldPath(const avoidance::Validation::Issue& issue, FieldPath owner) {
+  if (avoidance::IsLawParameter(issue.parameter)) owner.push_back({"law"});
+  owner.push_back({issue.parameter});
+  return owner;
+}
+
+}  // namespace wellclear::config

@@ -1,0 +1,158 @@
+#include "agent_config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "wellclear/agent.pb.h"
+#include "wellclear/config/law_params.hpp"
+#include "wellclear/config/text_proto.hpp"
+
+namespace wellclear::agent {
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// The proto package is wellclear.config: spell the domain Vec2 in full.
+::wellclear::Vec2 ToVec2(const config::Vec2& v) { return {v.x(), v.y()}; }
+
+}  // namespace
+
+Result<Vec2> ParsePoint(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) return Error{"'" + text + "': expected X,Y in metres"};
+  const std::string xs = text.substr(0, comma), ys = text.substr(comma + 1);
+  char* end_x = nullptr;
+  char* end_y = nullptr;
+  const double x = std::strtod(xs.c_str(), &end_x);
+  const double y = std::strtod(ys.c_str(), &end_y);
+  if (xs.empty() || ys.empty() || *end_x != '\0' || *end_y != '\0' || !std::isfinite(x) ||
+      !std::isfinite(y)) {
+    return Error{"'" + text + "': expected X,Y in metres"};
+  }
+  return Vec2(x, y);
+}
+
+Result<std::vector<Vec2>> ParseRoute(const std::string& text) {
+  std::vector<Vec2> route;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find(';', start), text.size());
+    const std::string point = text.substr(start, end - start);
+    if (!point.empty()) {
+      Result<Vec2> p = ParsePoint(point);
+      if (!p) return Error{"route: " + p.error().message};
+      route.push_back(p.value());
+    }
+    start = end + 1;
+  }
+  return route;
+}
+
+Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string& source,
+                                      const AgentOverrides& overrides,
+                                      std::vector<std::string>* warnings) {
+  config::AgentConfig proto;
+  Result<config::TextLocations> parsed = config::ParseTextProto(text, source, proto);
+  if (!parsed) return parsed.error();
+  const config::TextLocations& where = parsed.value();
+
+  std::string errors;
+  auto error = [&](const FieldPath& path, const std::string& message) {
+    if (!errors.empty()) errors += '\n';
+    errors += where.Prefix(path) + message;
+  };
+
+  AgentOptions out;
+  AgentSettings& s = out.settings;
+  s.id = overrides.id.value_or(proto.id());
+  s.vehicle = {proto.max_speed_mps(), proto.gain_l(), proto.safety_radius_m(),
+               proto.avoidance_radius_m()};
+  s.law = config::MergeLaw({&proto.law()});
+  if (proto.has_arrival_tolerance_m()) s.arrival_tolerance_m = proto.arrival_tolerance_m();
+  if (proto.has_track_staleness_s()) s.staleness_timeout_s = proto.track_staleness_s();
+  if (proto.has_uncertainty_kappa()) s.uncertainty_kappa = proto.uncertainty_kappa();
+  if (proto.has_combine_parallel_obstacles())
+    s.combine_parallel_obstacles = proto.combine_parallel_obstacles();
+  if (proto.has_combine_velocity_tolerance_mps()) {
+    s.combine_velocity_tolerance_mps = proto.combine_velocity_tolerance_mps();
+  }
+  if (proto.has_require_surveillance()) s.require_surveillance = proto.require_surveillance();
+  if (proto.has_failsafe_radius_growth_mps())
+    s.failsafe_radius_growth_mps = proto.failsafe_radius_growth_mps();
+  if (proto.has_failsafe_max_track_age_s())
+    s.failsafe_max_track_age_s = proto.failsafe_max_track_age_s();
+  if (proto.has_avoidance_enabled()) s.avoidance_enabled = proto.avoidance_enabled();
+  out.initial = {ToVec2(proto.position()), ToVec2(proto.velocity())};
+  for (const auto& w : proto.route()) out.route.push_back(ToVec2(w));
+  if (proto.has_control_rate_hz()) out.control_rate_hz = proto.control_rate_hz();
+  out.state_rate_hz = proto.has_state_rate_hz() ? proto.state_rate_hz() : out.control_rate_hz;
+  out.domain_id = proto.has_domain_id() ? proto.domain_id() : 0;
+  out.backend = config::AgentConfig::Backend_Name(proto.backend());
+
+  if (overrides.start) {
+    Result<Vec2> start = ParsePoint(*overrides.start);
+    if (!start) return Error{"--start " + start.error().message};
+    out.initial.position = start.value();
+  }
+  if (overrides.route) {
+    Result<std::vector<Vec2>> route = ParseRoute(*overrides.route);
+    if (!route) return Error{"--route " + route.error().message};
+    out.route = route.value();
+  }
+
+  if (s.id.empty()) error({{"id"}}, "id: missing (set it in the file or with --id)");
+  auto positive = [&](const char* field, double value) {
+    if (!(value > 0.0))
+      error({{field}}, std::string(field) + " = " + Num(value) + ": missing or not > 0");
+  };
+  positive("max_speed_mps", s.vehicle.max_speed_mps);
+  positive("gain_l", s.vehicle.gain_l);
+  positive("safety_radius_m", s.vehicle.safety_radius_m);
+  positive("avoidance_radius_m", s.vehicle.avoidance_radius_m);
+  positive("arrival_tolerance_m", s.arrival_tolerance_m);
+  positive("control_rate_hz", out.control_rate_hz);
+  positive("state_rate_hz", out.state_rate_hz);
+  positive("track_staleness_s", s.staleness_timeout_s);
+  positive("failsafe_max_track_age_s", s.failsafe_max_track_age_s);
+  if (!(s.uncertainty_kappa >= 0.0))
+    error({{"uncertainty_kappa"}},
+          "uncertainty_kappa = " + Num(s.uncertainty_kappa) + ": must be >= 0");
+  if (!(s.failsafe_radius_growth_mps >= 0.0)) {
+    error({{"failsafe_radius_growth_mps"}},
+          "failsafe_radius_growth_mps = " + Num(s.failsafe_radius_growth_mps) + ": must be >= 0");
+  }
+  if (!(s.combine_velocity_tolerance_mps >= 0.0)) {
+    error({{"combine_velocity_tolerance_mps"}},
+          "combine_velocity_tolerance_mps = " + Num(s.combine_velocity_tolerance_mps) +
+              ": must be >= 0");
+  }
+  if (errors.empty()) {
+    const avoidance::Validation law = avoidance::Validate(s.law, s.vehicle);
+    for (const auto& issue : law.errors) error(config::IssueFieldPath(issue, {}), issue.message);
+    if (warnings != nullptr) {
+      for (const auto& issue : law.warnings) {
+        warnings->push_back(where.Prefix(config::IssueFieldPath(issue, {})) + issue.message);
+      }
+    }
+    if (out.initial.velocity.norm() > s.vehicle.max_speed_mps) {
+      error({{"velocity"}}, "velocity: initial speed " + Num(out.initial.velocity.norm()) +
+                                " m/s exceeds max_speed_mps = " + Num(s.vehicle.max_speed_mps));
+    }
+  }
+  if (!errors.empty()) return Error{errors};
+  return out;
+}
+
+Result<AgentOptions> LoadAgentConfig(const std::string& path, const AgentOverrides& overrides,
+                                     std::vector<std::string>* warnings) {
+  Result<std::string> text = config::ReadTextFile(path);
+  if (!text) return text.error();
+  return ParseAgentConfig(text.value(), path, overrides, warnings);
+}
+
+}  // namespace wellclear::agent

@@ -1,0 +1,50 @@
+#pragma once
+
+// wellclear-agent's configuration file (idl/proto/wellclear/agent.proto) and
+// command-line overrides, validated with file, line and field.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent_core.hpp"
+
+#include "wellclear/core/result.hpp"
+
+namespace wellclear::agent {
+
+struct AgentOptions {
+  AgentSettings settings;
+  avoidance::Kinematics initial;
+  std::vector<Vec2> route;
+  double control_rate_hz = 20.0;
+  double state_rate_hz = 20.0;
+  std::uint32_t domain_id = 0;
+  std::string backend = "SIMULATED";
+};
+
+/// What the command line may override.
+struct AgentOverrides {
+  std::optional<std::string> id;
+  std::optional<std::string> start;  ///< "X,Y" in metres
+  std::optional<std::string> route;  ///< "X,Y;X,Y;..." in metres
+};
+
+/// Parses "X,Y" (metres) or says what is wrong with it.
+Result<Vec2> ParsePoint(const std::string& text);
+/// Parses "X,Y;X,Y;..." (an empty string is an empty route).
+Result<std::vector<Vec2>> ParseRoute(const std::string& text);
+
+/// Loads and validates the file, applies the overrides. Every problem is
+/// reported at once, one "FILE:LINE: FIELD: message" per line; warnings
+/// (e.g. the ε warning of DESIGN.md §4) go to `warnings`.
+Result<AgentOptions> LoadAgentConfig(const std::string& path, const AgentOverrides& overrides,
+                                     std::vector<std::string>* warnings = nullptr);
+
+/// The same for text in memory (tests).
+Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string& source,
+                                      const AgentOverrides& overrides,
+                                      std::vector<std::string>* warnings = nullptr);
+
+}  // namespace wellclear::agent

@@ -1,0 +1,187 @@
+#include "vehicle_agent_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "backend.hpp"
+
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+#include "wellclear/bus/status.hpp"
+#include "wellclear/bus/waitset.hpp"
+#include "wellclear/bus/writer.hpp"
+
+namespace wellclear::agent {
+namespace {
+
+const char* ModeName(VehicleMode mode) {
+  switch (mode) {
+    case VehicleMode::kIdle:
+      return "IDLE";
+    case VehicleMode::kEnRoute:
+      return "EN_ROUTE";
+    case VehicleMode::kAvoiding:
+      return "AVOIDING";
+    case VehicleMode::kArrived:
+      return "ARRIVED";
+    case VehicleMode::kFailsafe:
+      return "FAILSAFE";
+  }
+  return "?";
+}
+
+// Takes everything waiting on `reader` (in batches) and hands each message
+// to `handle`; a take error is logged, not fatal.
+template <typename T, typename F>
+void Drain(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
+  for (int batch = 0; batch < 64; ++batch) {
+    Result<std::vector<T>> taken = reader.Take();
+    if (!taken) {
+      log.warn("{}", taken.error().message);
+      return;
+    }
+    for (const T& message : taken.value()) handle(message);
+    if (taken.value().size() < bus::Reader<T>::kMaxBatch) return;
+  }
+}
+
+std::chrono::nanoseconds Period(double rate_hz) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / rate_hz)));
+}
+
+}  // namespace
+
+VehicleAgentApp::VehicleAgentApp(AgentOptions options, std::shared_ptr<spdlog::logger> logger)
+    : options_(std::move(options)), log_(std::move(logger)) {}
+
+int VehicleAgentApp::Run() {
+  const AgentSettings& settings = options_.settings;
+  bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
+  const bus::ReaderOptions reader_options{log_};
+  bus::Reader<Track> tracks(participant, bus::TopicTraits<Track>::ReaderQos(), reader_options);
+  bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
+                                     reader_options);
+  bus::Reader<Mission> missions(participant, bus::TopicTraits<Mission>::ReaderQos(),
+                                reader_options);
+  bus::Reader<ServiceStatus> statuses(participant, bus::TopicTraits<ServiceStatus>::ReaderQos(),
+                                      reader_options);
+  bus::Writer<VehicleState> state_writer(participant);
+  bus::StatusPublisher status(participant, settings.id, "agent");
+  status.Watch(tracks);
+  status.Watch(vehicles);
+  status.Watch(missions);
+  status.Watch(state_writer);
+  bus::WaitSet waitset(participant);
+  bus::ShutdownSignals signals(waitset);
+
+  AgentCore core(settings);
+  core.SetRoute(options_.route);
+  StampNs now = WallClockNowNs();
+  SimulatedBackend backend(options_.initial, settings.vehicle.gain_l, now);
+  log_->info(
+      "vehicle {}: backend {}, start ({:.1f}, {:.1f}) m, route of {} waypoint(s), control {} Hz, "
+      "state {} Hz, v_m {} m/s, l {} 1/s, r_s {} m, r_a {} m{}",
+      settings.id, backend.name(), options_.initial.position.x(), options_.initial.position.y(),
+      options_.route.size(), options_.control_rate_hz, options_.state_rate_hz,
+      settings.vehicle.max_speed_mps, settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
+      settings.vehicle.avoidance_radius_m, settings.avoidance_enabled ? "" : ", AVOIDANCE OFF");
+
+  const auto control_period = Period(options_.control_rate_hz);
+  const auto state_period = Period(options_.state_rate_hz);
+  const auto status_period = std::chrono::milliseconds(250);  // heartbeat well inside 1 s
+  std::int64_t next_tick = MonotonicNowNs();
+  std::int64_t next_state = next_tick;
+  std::int64_t next_status = next_tick;
+  VehicleMode last_mode = VehicleMode::kIdle;
+  bool first = true;
+  VehicleState state;
+
+  auto make_state = [&](const avoidance::Kinematics& own, const TickResult& r, StampNs stamp) {
+    VehicleState s;
+    s.vehicle_id = settings.id;
+    s.stamp_ns = stamp;
+    s.position = own.position;
+    s.velocity = own.velocity;
+    s.command = r.command;
+    s.max_speed_mps = settings.vehicle.max_speed_mps;
+    s.gain_l = settings.vehicle.gain_l;
+    s.safety_radius_m = settings.vehicle.safety_radius_m;
+    s.avoidance_radius_m = settings.vehicle.avoidance_radius_m;
+    s.mode = r.mode;
+    s.waypoint_index = r.waypoint_index;
+    s.nearest_obstacle_id = r.nearest_obstacle_id;
+    s.nearest_clearance_m = r.nearest_clearance_m;
+    return s;
+  };
+
+  while (!bus::ShutdownSignals::requested()) {
+    const std::int64_t wait_ns = next_tick - MonotonicNowNs();
+    if (wait_ns > 0) {
+      const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
+      if (!woke) log_->warn("{}", woke.error().message);
+      if (waitset.triggered()) break;
+    }
+    now = WallClockNowNs();
+    Drain(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
+    Drain(statuses, *log_, [&](const ServiceStatus& s) {
+      if (s.kind == kTrackerKind && s.state != ServiceState::kStopping)
+        core.OnTrackerHeartbeat(now);
+    });
+    Drain(vehicles, *log_, [&](const VehicleState& v) { core.OnVehicleState(v, now); });
+    Drain(tracks, *log_, [&](const Track& t) { core.OnTrack(t, now); });
+
+    const avoidance::Kinematics own = backend.Read(now);
+    const TickResult result = core.Tick(own, now);
+    backend.Command(result.command, now);
+    for (const AgentEvent& e : result.events) {
+      switch (e.kind) {
+        case AgentEvent::Kind::kFailsafeEntered:
+          log_->warn("FAILSAFE: {}; holding position, avoiding the last known obstacles", e.detail);
+          break;
+        case AgentEvent::Kind::kFlyingWithoutTracker:
+          log_->warn("{}", e.detail);
+          break;
+        case AgentEvent::Kind::kMissionApplied:
+          log_->info("mission applied: {}", e.detail);
+          break;
+        default:
+          log_->info("{}", e.detail);
+      }
+    }
+    if (first || result.mode != last_mode) {
+      log_->info("mode {}", ModeName(result.mode));
+      last_mode = result.mode;
+      first = false;
+    }
+
+    const std::int64_t mono = MonotonicNowNs();
+    state = make_state(own, result, now);
+    if (mono >= next_state) {
+      if (auto w = state_writer.Write(state); !w) log_->warn("{}", w.error().message);
+      next_state += state_period.count();
+      if (next_state < mono) next_state = mono + state_period.count();
+    }
+    if (mono >= next_status) {
+      status.SetState(ServiceState::kRunning, ModeName(result.mode));
+      status.SetCounter("obstacles_active", result.active_obstacles);
+      status.SetCounter("waypoint_index", result.waypoint_index);
+      if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
+      next_status = mono + status_period.count();
+    }
+    next_tick += control_period.count();
+    if (next_tick < mono - control_period.count()) next_tick = mono;  // overran: do not burst
+  }
+
+  log_->info("shutting down: last state, then dispose");
+  state.stamp_ns = WallClockNowNs();
+  if (auto w = state_writer.Write(state); !w) log_->warn("{}", w.error().message);
+  if (auto d = state_writer.Dispose(state); !d) log_->warn("{}", d.error().message);
+  status.SetState(ServiceState::kStopping);
+  (void)status.Publish();
+  return 0;
+}
+
+}  // namespace wellclear::agent

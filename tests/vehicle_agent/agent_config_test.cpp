@@ -1,0 +1,94 @@
+// wellclear-agent configuration: defaults, overrides, and errors with file,
+// line and field.
+#include "agent_config.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace wellclear::agent {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr const char* kGood = R"(id: "uav1"
+position { x: 1 y: 2 }
+route { x: 100 y: 0 }
+max_speed_mps: 6
+gain_l: 5
+safety_radius_m: 5
+avoidance_radius_m: 7.5
+)";
+
+std::string ErrorOf(const std::string& text, const AgentOverrides& o = {}) {
+  const Result<AgentOptions> r = ParseAgentConfig(text, "a.textproto", o);
+  EXPECT_FALSE(r.ok());
+  return r.ok() ? "" : r.error().message;
+}
+
+TEST(AgentConfig, DefaultsOfTheIssue) {
+  const Result<AgentOptions> r = ParseAgentConfig(kGood, "a.textproto", {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const AgentOptions& o = r.value();
+  EXPECT_EQ(o.settings.id, "uav1");
+  EXPECT_DOUBLE_EQ(o.control_rate_hz, 20.0);
+  EXPECT_DOUBLE_EQ(o.state_rate_hz, 20.0);
+  EXPECT_DOUBLE_EQ(o.settings.staleness_timeout_s, 1.0);
+  EXPECT_DOUBLE_EQ(o.settings.uncertainty_kappa, 0.0);
+  EXPECT_TRUE(o.settings.combine_parallel_obstacles);
+  EXPECT_TRUE(o.settings.avoidance_enabled);
+  EXPECT_FALSE(o.settings.require_surveillance);
+  EXPECT_EQ(o.backend, "SIMULATED");
+  EXPECT_DOUBLE_EQ(o.settings.law.epsilon, 1e-4);
+  EXPECT_EQ(o.initial.position, Vec2(1.0, 2.0));
+  EXPECT_EQ(o.route, std::vector<Vec2>{Vec2(100.0, 0.0)});
+}
+
+TEST(AgentConfig, CommandLineOverridesIdStartAndRoute) {
+  AgentOverrides o;
+  o.id = "uav7";
+  o.start = "-5.5,3";
+  o.route = "10,0;10,10; 0,10";
+  const Result<AgentOptions> r = ParseAgentConfig(kGood, "a.textproto", o);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r.value().settings.id, "uav7");
+  EXPECT_EQ(r.value().initial.position, Vec2(-5.5, 3.0));
+  EXPECT_EQ(r.value().route, (std::vector<Vec2>{Vec2(10, 0), Vec2(10, 10), Vec2(0, 10)}));
+  o.route = "";
+  EXPECT_TRUE(ParseAgentConfig(kGood, "a.textproto", o).value().route.empty());
+}
+
+TEST(AgentConfig, BadOverridesAreClearErrors) {
+  AgentOverrides o;
+  o.start = "3";
+  EXPECT_EQ(ErrorOf(kGood, o), "--start '3': expected X,Y in metres");
+  o = {};
+  o.route = "1,2;x,4";
+  EXPECT_EQ(ErrorOf(kGood, o), "--route route: 'x,4': expected X,Y in metres");
+}
+
+TEST(AgentConfig, ErrorsNameFileLineAndField) {
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "speed: 3\n"),
+              HasSubstr("a.textproto:8:6: Message type \"wellclear.config.AgentConfig\" has no "
+                        "field named \"speed\""));
+  std::string no_l = kGood;
+  no_l.replace(no_l.find("gain_l: 5"), 9, "gain_l: 0");
+  EXPECT_THAT(ErrorOf(no_l), HasSubstr("a.textproto:5: gain_l: gain_l = 0: missing or not > 0"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "law {\n  gamma: 0.5\n}\n"),
+              HasSubstr("a.textproto:9: law.gamma: gamma = 0.5: must be > 1"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "control_rate_hz: -1\n"),
+              HasSubstr("a.textproto:8: control_rate_hz: control_rate_hz = -1"));
+  std::string no_id = kGood;
+  no_id.erase(0, no_id.find('\n') + 1);
+  EXPECT_THAT(ErrorOf(no_id), HasSubstr("id: missing (set it in the file or with --id)"));
+}
+
+TEST(AgentConfig, TheShippedDefaultConfigLoads) {
+  std::vector<std::string> warnings;
+  const Result<AgentOptions> r = LoadAgentConfig(
+      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/agent.textproto", {}, &warnings);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r.value().settings.id, "uav1");
+}
+
+}  // namespace
+}  // namespace wellclear::agent

@@ -1,0 +1,284 @@
+// AgentCore: mode transitions, waypoint sequencing, which tracks are
+// obstacles and how they are propagated, FAILSAFE entry and exit.
+#include "agent_core.hpp"
+
+#include <algorithm>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "backend.hpp"
+
+namespace wellclear::agent {
+namespace {
+
+constexpr StampNs kT0 = 1'800'000'000'000'000'000;  // an epoch time, ns
+constexpr StampNs kTick = 50'000'000;               // 20 Hz
+
+AgentSettings Settings() {
+  AgentSettings s;
+  s.id = "uav1";
+  s.vehicle = {6.0, 5.0, 5.0, 7.5};
+  return s;
+}
+
+Track MakeTrack(std::string id, Vec2 p, Vec2 v, StampNs stamp, double radius = 10.0) {
+  Track t;
+  t.track_id = std::move(id);
+  t.stamp_ns = stamp;
+  t.position = p;
+  t.velocity = v;
+  t.radius_m = radius;
+  t.status = TrackStatus::kConfirmed;
+  return t;
+}
+
+VehicleState MakeVehicle(std::string id, Vec2 p, Vec2 v, StampNs stamp) {
+  VehicleState s;
+  s.vehicle_id = std::move(id);
+  s.stamp_ns = stamp;
+  s.position = p;
+  s.velocity = v;
+  s.gain_l = 5.0;
+  s.safety_radius_m = 5.0;
+  s.max_speed_mps = 6.0;
+  return s;
+}
+
+bool HasEvent(const TickResult& r, AgentEvent::Kind kind) {
+  return std::any_of(r.events.begin(), r.events.end(),
+                     [&](const AgentEvent& e) { return e.kind == kind; });
+}
+
+const avoidance::Kinematics kAtOrigin{Vec2::Zero(), Vec2::Zero()};
+
+TEST(AgentCore, WithoutARouteItIsIdleAndHolds) {
+  AgentCore core(Settings());
+  const TickResult r = core.Tick(kAtOrigin, kT0);
+  EXPECT_EQ(r.mode, VehicleMode::kIdle);
+  EXPECT_EQ(r.command, Vec2::Zero());
+}
+
+TEST(AgentCore, FliesTheRouteWaypointByWaypointAndArrives) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(20.0, 0.0), Vec2(20.0, 20.0)});
+  SimulatedBackend vehicle(kAtOrigin, 5.0, kT0);
+  std::vector<std::uint32_t> indices;
+  bool passed = false, arrived = false;
+  TickResult r;
+  for (StampNs t = kT0; t < kT0 + 20 * kNsPerSecond; t += kTick) {
+    r = core.Tick(vehicle.Read(t), t);
+    vehicle.Command(r.command, t);
+    passed = passed || HasEvent(r, AgentEvent::Kind::kWaypointPassed);
+    arrived = arrived || HasEvent(r, AgentEvent::Kind::kArrived);
+    if (indices.empty() || indices.back() != r.waypoint_index) indices.push_back(r.waypoint_index);
+  }
+  EXPECT_EQ(indices, (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_TRUE(passed);
+  EXPECT_TRUE(arrived);
+  EXPECT_EQ(r.mode, VehicleMode::kArrived);
+  EXPECT_LT((vehicle.Read(kT0 + 20 * kNsPerSecond).position - Vec2(20.0, 20.0)).norm(), 1.0);
+}
+
+TEST(AgentCore, AMissionReplacesTheRouteOnceperRevision) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  Mission m;
+  m.vehicle_id = "uav1";
+  m.waypoints = {Vec2(0.0, 50.0), Vec2(0.0, 80.0)};
+  m.revision = 3;
+  EXPECT_TRUE(core.OnMission(m));
+  EXPECT_EQ(core.route(), m.waypoints);
+  EXPECT_FALSE(core.OnMission(m));  // the same revision again (transient local)
+  Mission other = m;
+  other.vehicle_id = "uav2";
+  other.revision = 4;
+  EXPECT_FALSE(core.OnMission(other));  // not ours
+  const TickResult r = core.Tick(kAtOrigin, kT0);
+  EXPECT_TRUE(HasEvent(r, AgentEvent::Kind::kMissionApplied));
+  EXPECT_GT(r.command.y(), 5.9);  // heading north, to the new route
+  EXPECT_EQ(core.mission_revision(), 3u);
+}
+
+TEST(AgentCore, MissionSpeedLimitCapsTheCommand) {
+  AgentCore core(Settings());
+  Mission m;
+  m.vehicle_id = "uav1";
+  m.waypoints = {Vec2(100.0, 0.0)};
+  m.speed_limit_mps = 2.0;
+  m.revision = 1;
+  core.OnMission(m);
+  EXPECT_NEAR(core.Tick(kAtOrigin, kT0).command.norm(), 2.0, 1e-12);
+}
+
+TEST(AgentCore, TracksArePropagatedFromTheirStampToNow) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  // Measured 0.4 s ago at (50, 0) moving (−5, 0): now at (48, 0).
+  core.OnTrack(MakeTrack("t1", Vec2(50.0, 0.0), Vec2(-5.0, 0.0), kT0 - 400'000'000), kT0);
+  core.Tick(kAtOrigin, kT0);
+  ASSERT_EQ(core.obstacles_in_use().size(), 1u);
+  const ObstacleInUse& o = core.obstacles_in_use()[0];
+  EXPECT_NEAR((o.position - Vec2(48.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((o.filtered_position - Vec2(47.0, 0.0)).norm(), 0.0, 1e-9);  // ξ_k = p_k + v_k/l
+}
+
+TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  Track deleted = MakeTrack("gone", Vec2(30.0, 0.0), Vec2::Zero(), kT0);
+  deleted.status = TrackStatus::kDeleted;
+  core.OnTrack(deleted, kT0);
+  core.OnTrack(MakeTrack("old", Vec2(30.0, 5.0), Vec2::Zero(), kT0 - 3 * kNsPerSecond),
+               kT0 - 2 * kNsPerSecond);  // heard 2 s ago > 1 s staleness
+  Track peer = MakeTrack("t-peer", Vec2(40.0, 0.0), Vec2::Zero(), kT0);
+  peer.external_id = "uav2";
+  core.OnTrack(peer, kT0);
+  Track self = MakeTrack("t-self", Vec2(0.0, 0.0), Vec2::Zero(), kT0);
+  self.external_id = "uav1";
+  core.OnTrack(self, kT0);
+  core.OnTrack(MakeTrack("bird", Vec2(60.0, 0.0), Vec2::Zero(), kT0), kT0);
+  core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), kT0), kT0);
+  core.OnVehicleState(MakeVehicle("uav1", Vec2(0.0, 0.0), Vec2::Zero(), kT0), kT0);  // own echo
+  core.Tick(kAtOrigin, kT0);
+  std::vector<std::string> ids;
+  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
+  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("bird", "uav2"));
+}
+
+TEST(AgentCore, VehiclesAreObstaclesAtTheirFilteredPositionWithTheirSafetyRadius) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  VehicleState other = MakeVehicle("uav2", Vec2(10.0, 0.0), Vec2(0.0, 5.0), kT0 - 200'000'000);
+  other.gain_l = 2.0;
+  other.safety_radius_m = 7.0;
+  core.OnVehicleState(other, kT0);
+  core.Tick(kAtOrigin, kT0);
+  ASSERT_EQ(core.obstacles_in_use().size(), 1u);
+  const ObstacleInUse& o = core.obstacles_in_use()[0];
+  EXPECT_TRUE(o.is_vehicle);
+  EXPECT_DOUBLE_EQ(o.radius_m, 7.0);
+  // p propagated 0.2 s: (10, 1); ξ_j = p_j + v_j/l_j = (10, 1 + 2.5).
+  EXPECT_NEAR((o.filtered_position - Vec2(10.0, 3.5)).norm(), 0.0, 1e-9);
+}
+
+TEST(AgentCore, UncertaintyInflatesTheRadiusByKappaSigma) {
+  AgentSettings s = Settings();
+  s.uncertainty_kappa = 2.0;
+  AgentCore core(s);
+  core.SetRoute({Vec2(100.0, 0.0)});
+  Track t = MakeTrack("t", Vec2(50.0, 0.0), Vec2::Zero(), kT0, 3.0);
+  t.position_covariance << 9.0, 0.0, 0.0, 4.0;  // σ_max = 3 m
+  core.OnTrack(t, kT0);
+  core.Tick(kAtOrigin, kT0);
+  EXPECT_DOUBLE_EQ(core.obstacles_in_use()[0].radius_m, 3.0 + 2.0 * 3.0);
+  Mat2 rotated;
+  rotated << 5.0, 2.0, 2.0, 2.0;  // eigenvalues 6 and 1
+  EXPECT_NEAR(LargestEigenvalue(rotated), 6.0, 1e-12);
+}
+
+TEST(AgentCore, AvoidsAnObstacleOnItsWayAndSaysSo) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  core.OnTrack(MakeTrack("rock", Vec2(12.0, 0.5), Vec2::Zero(), kT0), kT0);
+  const TickResult r = core.Tick(kAtOrigin, kT0);
+  EXPECT_EQ(r.mode, VehicleMode::kAvoiding);
+  EXPECT_EQ(r.active_obstacles, 1);
+  EXPECT_EQ(r.nearest_obstacle_id, "rock");
+  EXPECT_NEAR(r.nearest_clearance_m, std::hypot(12.0, 0.5) - 10.0, 1e-9);
+}
+
+TEST(AgentCore, AvoidanceOffIgnoresObstacles) {
+  AgentSettings s = Settings();
+  s.avoidance_enabled = false;
+  AgentCore core(s);
+  core.SetRoute({Vec2(100.0, 0.0)});
+  core.OnTrack(MakeTrack("rock", Vec2(12.0, 0.5), Vec2::Zero(), kT0), kT0);
+  const TickResult r = core.Tick(kAtOrigin, kT0);
+  EXPECT_EQ(r.mode, VehicleMode::kEnRoute);
+  EXPECT_NEAR((r.command - Vec2(6.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(r.nearest_obstacle_id, "rock");  // still reported
+}
+
+TEST(AgentCore, ParallelTracksAreCombined) {
+  // Two geese 20 m apart flying together, r = 10 m each: for the law one
+  // obstacle of radius 20 centred between them. From ξ = (0, 2) the combined
+  // ξ_c = (0, 30 − 8/5) is 26.4 m away, inside r_a + 20 = 27.5; each goose
+  // alone is 28.2 m away, outside r_a + 10 = 17.5.
+  auto run = [](bool combine) {
+    AgentSettings s = Settings();
+    s.combine_parallel_obstacles = combine;
+    AgentCore core(s);
+    core.SetRoute({Vec2(0.0, 100.0)});
+    core.OnTrack(MakeTrack("g1", Vec2(-10.0, 30.0), Vec2(0.0, -8.0), kT0, 10.0), kT0);
+    core.OnTrack(MakeTrack("g2", Vec2(10.0, 30.0), Vec2(0.0, -8.0), kT0, 10.0), kT0);
+    return core.Tick({Vec2(0.0, 2.0), Vec2::Zero()}, kT0);
+  };
+  EXPECT_EQ(run(true).active_obstacles, 1);
+  EXPECT_EQ(run(false).active_obstacles, 0);
+  EXPECT_EQ(run(true).nearest_obstacle_id.substr(0, 1), "g");  // a real track, not the group
+}
+
+// FAILSAFE: a tracker heartbeat seen and then missing longer than the
+// staleness timeout.
+TEST(AgentCore, FailsafeWhenTheTrackerHeartbeatStopsAndBackWhenItReturns) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  core.OnTrackerHeartbeat(kT0);
+  core.OnTrack(MakeTrack("bird", Vec2(50.0, 30.0), Vec2(0.0, -1.0), kT0, 2.0), kT0);
+  EXPECT_EQ(core.Tick(kAtOrigin, kT0 + 900'000'000).mode, VehicleMode::kEnRoute);
+  const TickResult lost = core.Tick(kAtOrigin, kT0 + 1'050'000'000);
+  EXPECT_EQ(lost.mode, VehicleMode::kFailsafe);
+  EXPECT_TRUE(HasEvent(lost, AgentEvent::Kind::kFailsafeEntered));
+  // It holds where it was and keeps the last known obstacle, propagated,
+  // its radius grown with its age (1 m/s by default).
+  EXPECT_NEAR(lost.command.norm(), 0.0, 1e-9);
+  const TickResult later = core.Tick(kAtOrigin, kT0 + 5 * kNsPerSecond);
+  EXPECT_EQ(later.mode, VehicleMode::kFailsafe);
+  ASSERT_EQ(core.obstacles_in_use().size(), 1u);
+  EXPECT_NEAR(core.obstacles_in_use()[0].radius_m, 2.0 + 5.0, 1e-9);
+  EXPECT_NEAR((core.obstacles_in_use()[0].position - Vec2(50.0, 25.0)).norm(), 0.0, 1e-9);
+  // Heartbeat back: route resumed.
+  core.OnTrackerHeartbeat(kT0 + 6 * kNsPerSecond);
+  const TickResult back = core.Tick(kAtOrigin, kT0 + 6 * kNsPerSecond + kTick);
+  EXPECT_EQ(back.mode, VehicleMode::kEnRoute);
+  EXPECT_TRUE(HasEvent(back, AgentEvent::Kind::kFailsafeCleared));
+  EXPECT_GT(back.command.x(), 5.9);
+}
+
+TEST(AgentCore, NeverSeeingATrackerIsNotAFaultButIsSaidOnce) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  int said = 0;
+  for (StampNs t = kT0; t < kT0 + 5 * kNsPerSecond; t += kTick) {
+    const TickResult r = core.Tick(kAtOrigin, t);
+    EXPECT_EQ(r.mode, VehicleMode::kEnRoute);
+    said += HasEvent(r, AgentEvent::Kind::kFlyingWithoutTracker) ? 1 : 0;
+  }
+  EXPECT_EQ(said, 1);
+}
+
+TEST(AgentCore, RequireSurveillanceWaitsIdleUntilATrackerIsHeard) {
+  AgentSettings s = Settings();
+  s.require_surveillance = true;
+  AgentCore core(s);
+  core.SetRoute({Vec2(100.0, 0.0)});
+  EXPECT_EQ(core.Tick(kAtOrigin, kT0).mode, VehicleMode::kIdle);
+  EXPECT_EQ(core.Tick(kAtOrigin, kT0 + 3 * kNsPerSecond).mode, VehicleMode::kIdle);
+  core.OnTrackerHeartbeat(kT0 + 3 * kNsPerSecond);
+  EXPECT_EQ(core.Tick(kAtOrigin, kT0 + 3 * kNsPerSecond + kTick).mode, VehicleMode::kEnRoute);
+}
+
+TEST(SimulatedBackend, HoldsTheCommandAndIntegratesExactly) {
+  SimulatedBackend b({Vec2::Zero(), Vec2::Zero()}, 5.0, kT0);
+  b.Command(Vec2(6.0, 0.0), kT0);
+  const avoidance::Kinematics after = b.Read(kT0 + 2 * kNsPerSecond);
+  const avoidance::Kinematics expected =
+      avoidance::StepExact({Vec2::Zero(), Vec2::Zero()}, Vec2(6.0, 0.0), 5.0, 2.0);
+  EXPECT_NEAR((after.position - expected.position).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((after.velocity - expected.velocity).norm(), 0.0, 1e-9);
+  // Time running backwards changes nothing.
+  EXPECT_EQ(b.Read(kT0).position, after.position);
+}
+
+}  // namespace
+}  // namespace wellclear::agent
