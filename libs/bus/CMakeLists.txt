@@ -11,7 +11,8 @@ idlc_generate(TARGET wellclear_idl_generated FILES "${PROJECT_SOURCE_DIR}/idl/we
 add_library(wellclear_idl STATIC)
 add_library(wellclear::idl ALIAS wellclear_idl)
 target_link_libraries(wellclear_idl PRIVATE wellclear_idl_generated PUBLIC CycloneDDS::ddsc)
-target_include_directories(wellclear_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+# SYSTEM: warnings and clang-tidy findings in generated code are not ours.
+target_include_directories(wellclear_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
 add_library(wellclear_bus
   src/error.cpp src/participant.cpp src/qos.cpp src/validation.cpp src/waitset.cpp

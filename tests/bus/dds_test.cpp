@@ -79,7 +79,7 @@ TEST(Participant, MovingTransfersOwnership) {
   Participant a(TestDomain());
   const dds_entity_t handle = a.handle();
   Participant b(std::move(a));
-  EXPECT_EQ(a.handle(), 0);  // NOLINT(bugprone-use-after-move): moved-from state is specified
+  EXPECT_EQ(a.handle(), 0);  // NOLINT(bugprone-use-after-move,clang-analyzer-cplusplus.Move)
   EXPECT_EQ(b.handle(), handle);
   Participant c(TestDomain());
   const dds_entity_t other = c.handle();

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,20 +19,10 @@
 #include "wellclear/bus/waitset.hpp"
 #include "wellclear/core/time.hpp"
 
-int main(int argc, char** argv) {
-  namespace bus = wellclear::bus;
-  CLI::App app{"Discovery test participant: reports when it matched --expect status endpoints."};
-  std::int64_t domain = 0;
-  std::string id = "peer";
-  std::uint32_t expect = 2;
-  double max_run_s = 60.0;
-  app.add_option("--domain", domain, "DDS domain id")->required();
-  app.add_option("--id", id, "service id to publish")->required();
-  app.add_option("--expect", expect, "status writers and readers to match, itself included")
-      ->required();
-  app.add_option("--max-run", max_run_s, "exit after this many seconds")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+namespace {
 
+int Run(std::int64_t domain, const std::string& id, std::uint32_t expect, double max_run_s) {
+  namespace bus = wellclear::bus;
   const std::int64_t start_ns = wellclear::MonotonicNowNs();
   const bus::Participant participant(static_cast<dds_domainid_t>(domain));
   bus::Reader<wellclear::ServiceStatus> reader(participant);
@@ -74,4 +65,26 @@ int main(int argc, char** argv) {
   status.SetState(wellclear::ServiceState::kStopping);
   (void)status.Publish();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    CLI::App app{"Discovery test participant: reports when it matched --expect status endpoints."};
+    std::int64_t domain = 0;
+    std::string id = "peer";
+    std::uint32_t expect = 2;
+    double max_run_s = 60.0;
+    app.add_option("--domain", domain, "DDS domain id")->required();
+    app.add_option("--id", id, "service id to publish")->required();
+    app.add_option("--expect", expect, "status writers and readers to match, itself included")
+        ->required();
+    app.add_option("--max-run", max_run_s, "exit after this many seconds")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    return Run(domain, id, expect, max_run_s);
+  } catch (const std::exception& e) {
+    std::cerr << "bus_peer: " << e.what() << '\n';
+    return 1;
+  }
 }

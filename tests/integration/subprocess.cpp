@@ -50,6 +50,7 @@ Subprocess::Subprocess(std::vector<std::string> argv) {
     throw std::runtime_error("pipe: " + std::string(std::strerror(errno)));
   }
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   const pid_t parent = getpid();

@@ -102,10 +102,11 @@ TEST(TransientLocal, AMissionPublishedBeforeItsReaderStartsIsReceived) {
 TEST(Validation, ARejectedSampleNeverReachesEcho) {
   Subprocess echo(Tool({"echo", "vehicle_state", "--count", "1", "--timeout", "30"}));
   // Given a NaN position published for 1.5 s while echo listens
-  const Completed bad = RunToCompletion(
-      Tool({"pub", "vehicle_state", "--allow-invalid", "--rate", "20", "--count", "30", "--json",
-            R"({"vehicle_id": "bad", "position": {"x": "nan", "y": 0}})"}),
-      20s);
+  const Completed bad =
+      RunToCompletion(Tool({"pub", "vehicle_state", "--allow-invalid", "--wait-match", "10",
+                            "--rate", "20", "--count", "30", "--json",
+                            R"({"vehicle_id": "bad", "position": {"x": "nan", "y": 0}})"}),
+                      20s);
   ASSERT_EQ(bad.exit_code, 0) << bad.err;
   // Then echo rejected it (and logged why on stderr) and printed nothing
   EXPECT_TRUE(echo.WaitForStderr("rejected a sample (non_finite): position.x = nan", 5s))
@@ -152,7 +153,7 @@ TEST(List, CountsTheWritersAndReadersOfEachTopic) {
                        R"({"track_id": "t-1", "radius_m": 10})"}));
   ASSERT_TRUE(echo.ReadLine(15s).has_value()) << echo.err();  // they discovered each other
   // When list runs
-  const Completed list = RunToCompletion(Tool({"list", "--wait", "1.5"}), 15s);
+  const Completed list = RunToCompletion(Tool({"list", "--wait", "3"}), 15s);
   ASSERT_EQ(list.exit_code, 0) << list.err;
   // Then it shows every topic, and exactly those two endpoints
   EXPECT_EQ(Counts(list.out, "wellclear/track"), std::make_pair(1, 1)) << list.out;

@@ -1,5 +1,7 @@
 #include "wellclear/bus/json.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -133,9 +135,8 @@ void OnlyKnownKeys(const json& j, const std::string& path,
     bool known = false;
     for (std::string_view name : allowed) known = known || name == item.key();
     if (!known) {
-      std::string list;
-      for (std::string_view name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
-      throw FieldError(path + ": unknown field '" + item.key() + "' (fields: " + list + ")");
+      throw FieldError(fmt::format("{}: unknown field '{}' (fields: {})", path, item.key(),
+                                   fmt::join(allowed, ", ")));
     }
   }
 }
