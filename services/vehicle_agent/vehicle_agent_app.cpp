@@ -8,6 +8,7 @@
 
 #include "backend.hpp"
 
+#include "wellclear/bus/fields.hpp"
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/status.hpp"
@@ -16,22 +17,6 @@
 
 namespace wellclear::agent {
 namespace {
-
-const char* ModeName(VehicleMode mode) {
-  switch (mode) {
-    case VehicleMode::kIdle:
-      return "IDLE";
-    case VehicleMode::kEnRoute:
-      return "EN_ROUTE";
-    case VehicleMode::kAvoiding:
-      return "AVOIDING";
-    case VehicleMode::kArrived:
-      return "ARRIVED";
-    case VehicleMode::kFailsafe:
-      return "FAILSAFE";
-  }
-  return "?";
-}
 
 // Takes everything waiting on `reader` (in batches) and hands each message
 // to `handle`; a take error is logged, not fatal.
@@ -152,7 +137,7 @@ int VehicleAgentApp::Run() {
       }
     }
     if (first || result.mode != last_mode) {
-      log_->info("mode {}", ModeName(result.mode));
+      log_->info("mode {}", bus::EnumName(result.mode));
       last_mode = result.mode;
       first = false;
     }
@@ -165,7 +150,7 @@ int VehicleAgentApp::Run() {
       if (next_state < mono) next_state = mono + state_period.count();
     }
     if (mono >= next_status) {
-      status.SetState(ServiceState::kRunning, ModeName(result.mode));
+      status.SetState(ServiceState::kRunning, std::string(bus::EnumName(result.mode)));
       status.SetCounter("obstacles_active", result.active_obstacles);
       status.SetCounter("waypoint_index", result.waypoint_index);
       if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);

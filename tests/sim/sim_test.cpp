@@ -258,6 +258,11 @@ TEST(CheckScenario, ReportsEachProblemWithItsField) {
   EXPECT_THAT(errors, ::testing::Contains(HasSubstr("obstacles[0].radius_m")));
   EXPECT_THAT(errors, ::testing::Contains(HasSubstr("obstacles[0].chase.speed_mps")));
   EXPECT_THAT(errors, ::testing::Contains(HasSubstr("'nobody': no such vehicle")));
+  s.obstacles[0].transponder_id = "4ca2z1";
+  s.obstacles[0].callsign = "eik123";
+  const auto more = Messages(CheckScenario(s), Finding::Severity::kError);
+  EXPECT_THAT(more, ::testing::Contains(HasSubstr("obstacles[0].transponder_id")));
+  EXPECT_THAT(more, ::testing::Contains(HasSubstr("obstacles[0].callsign")));
 }
 
 TEST(CheckScenario, WaypointNearAStaticObstacleIsAnErrorStartInConflictAWarning) {

@@ -46,6 +46,9 @@ sim::Scenario ToDomain(const Scenario& in) {
     s.id = o.id();
     s.radius_m = o.radius_m();
     s.kind = o.kind();
+    s.transponder_id = o.transponder_id();
+    s.callsign = o.callsign();
+    if (o.has_altitude_m()) s.altitude_m = o.altitude_m();
     switch (o.motion_case()) {
       case ObstacleSpec::kPath:
         s.motion = sim::MotionKind::kPath;

@@ -1,6 +1,7 @@
 #include "wellclear/sim/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -157,6 +158,21 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
     if (!(o.radius_m > 0.0)) {
       error({{"obstacles", k}, {"radius_m"}},
             who + "radius_m = " + Num(o.radius_m) + ": missing or not > 0");
+    }
+    if (!o.transponder_id.empty() &&
+        (o.transponder_id.size() != 6 ||
+         !std::all_of(o.transponder_id.begin(), o.transponder_id.end(),
+                      [](unsigned char c) { return std::isxdigit(c) != 0; }))) {
+      error({{"obstacles", k}, {"transponder_id"}},
+            who + "transponder_id '" + o.transponder_id +
+                "': must be 6 hex digits (an ICAO address)");
+    }
+    if (o.callsign.size() > 8 ||
+        !std::all_of(o.callsign.begin(), o.callsign.end(), [](unsigned char c) {
+          return std::isupper(c) != 0 || std::isdigit(c) != 0 || c == ' ';
+        })) {
+      error({{"obstacles", k}, {"callsign"}},
+            who + "callsign '" + o.callsign + "': at most 8 characters of A-Z, 0-9 and space");
     }
     if (o.motion == MotionKind::kPath && !o.path.empty() && !(o.speed_mps > 0.0)) {
       error({{"obstacles", k}, {"path"}, {"speed_mps"}},

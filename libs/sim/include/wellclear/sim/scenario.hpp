@@ -3,6 +3,7 @@
 // A scenario as the simulator runs it: plain domain types, no Protobuf
 // (libs/config turns a scenario file into this).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct ObstacleSpec {
   double speed_mps = 0.0;         ///< path and chase motion
   bool loop = false;              ///< path motion: start over at path[0]
   std::string target_vehicle_id;  ///< chase motion
+  std::string transponder_id;     ///< ICAO address when transponder-equipped; empty = none
+  std::string callsign;
+  std::optional<double> altitude_m;
 };
 
 struct Scenario {
