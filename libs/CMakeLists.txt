@@ -3,5 +3,6 @@
 add_subdirectory(core)
 add_subdirectory(avoidance)
 add_subdirectory(sim)
+add_subdirectory(tracking)
 add_subdirectory(config)
 add_subdirectory(bus)

@@ -1,0 +1,69 @@
+#pragma once
+
+// The tracker's inputs and outputs: plain structs with the field names of
+// DESIGN.md §3 (Plot, Track) in SI units in the local east/north plane
+// (DESIGN.md §2). libs/bus converts them to and from the IDL samples; the
+// enums have the same order as the IDL enums so the conversion is a cast.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "wellclear/core/time.hpp"
+#include "wellclear/core/vec2.hpp"
+
+namespace wellclear::tracking {
+
+/// Where a track (or a plot) comes from.
+enum class TrackSource : std::int32_t { kRadar, kAdsb, kRemoteId, kFused, kSimulated };
+inline constexpr int kTrackSourceCount = 5;
+
+/// Track life cycle: TENTATIVE until M of N scans hit it, CONFIRMED, COASTING
+/// while it misses, DELETED (reported once, then dropped).
+enum class TrackStatus : std::int32_t { kTentative, kConfirmed, kCoasting, kDeleted };
+
+const char* TrackSourceName(TrackSource source);  ///< "RADAR", "ADSB", ...
+const char* TrackStatusName(TrackStatus status);  ///< "TENTATIVE", ...
+
+/// One detection of one sensor (topic wellclear/plot), at its measurement
+/// time. A plot with an `external_id` is an identified report (ADS-B, Mode S,
+/// Remote ID): it updates the track carrying that identity directly.
+struct Plot {
+  std::string sensor_id;
+  StampNs stamp_ns = 0;                      ///< measurement time
+  TrackSource source = TrackSource::kRadar;  ///< what kind of sensor made it
+  Vec2 position = Vec2::Zero();              ///< m
+  Mat2 covariance = Mat2::Identity();        ///< m², measurement noise R
+  std::string external_id;                   ///< e.g. ICAO hex; empty = unidentified
+  std::string callsign;                      ///< empty = unknown
+  std::optional<double> altitude_m;          ///< not used by the 2D filter, carried over
+  std::optional<double> radius_m;            ///< size reported by the sensor, if any
+};
+
+/// The tracker's estimate of one object (topic wellclear/track).
+struct Track {
+  std::string track_id;
+  StampNs stamp_ns = 0;  ///< the time the state refers to
+  TrackSource source = TrackSource::kRadar;
+  std::string external_id;       ///< ICAO hex, Remote ID, or vehicle_id when FUSED; empty = unknown
+  std::string callsign;          ///< empty = unknown
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+  Mat2 position_covariance = Mat2::Zero();  ///< m²
+  /// Covariance of the whole state (x, y, vx, vy): m², m²/s, m²/s².
+  Eigen::Matrix4d state_covariance = Eigen::Matrix4d::Zero();
+  double radius_m = 0.0;             ///< r_k the agents avoid
+  std::optional<double> altitude_m;  ///< last reported altitude
+  TrackStatus status = TrackStatus::kTentative;
+  double quality = 0.0;  ///< 0..1: fraction of the last N scans that updated the track
+};
+
+/// A cooperative vehicle's report of itself (from wellclear/vehicle_state).
+struct VehicleReport {
+  std::string vehicle_id;
+  StampNs stamp_ns = 0;
+  Vec2 position = Vec2::Zero();  ///< m
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+};
+
+}  // namespace wellclear::tracking
