@@ -13,3 +13,6 @@ add_executable(agent_bench agent_bench.cpp)
 target_link_libraries(agent_bench PRIVATE wellclear_agent_app benchmark::benchmark)
 target_compile_definitions(agent_bench PRIVATE
   WELLCLEAR_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
+
+add_executable(tracking_bench tracking_bench.cpp)
+target_link_libraries(tracking_bench PRIVATE wellclear::tracking wellclear::sim benchmark::benchmark)
