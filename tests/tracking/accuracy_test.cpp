@@ -59,6 +59,7 @@ Plot ToPlot(const sim::RadarPlot& r) {
   p.position = r.position;
   p.covariance = r.covariance;
   p.external_id = r.external_id;
+  p.callsign = r.callsign;
   p.source = r.external_id.empty() ? TrackSource::kRadar : TrackSource::kAdsb;
   p.altitude_m = r.altitude_m;
   return p;
@@ -117,7 +118,7 @@ RunResult RunCrossing(std::uint64_t seed) {
     std::vector<sim::RadarTarget> targets;
     for (std::size_t i = 0; i < specs.size(); ++i) {
       result.all_covered = result.all_covered && radar.Covers(truth[i].position);
-      targets.push_back({specs[i].id, truth[i].position, "", {}});
+      targets.push_back({specs[i].id, truth[i].position, "", "", {}});
     }
     result.closest_approach_m =
         std::min(result.closest_approach_m, (truth[0].position - truth[1].position).norm());

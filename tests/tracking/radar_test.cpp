@@ -32,7 +32,7 @@ std::vector<RadarTarget> Targets() {
   std::vector<RadarTarget> targets;
   targets.reserve(10);
   for (int i = 0; i < 10; ++i) {
-    targets.push_back({"o" + std::to_string(i), Vec2(150.0 * i - 500.0, 80.0 * i), "", {}});
+    targets.push_back({"o" + std::to_string(i), Vec2(150.0 * i - 500.0, 80.0 * i), "", "", {}});
   }
   return targets;
 }
@@ -80,8 +80,9 @@ TEST(Radar, TargetsOutsideTheRangeAreNeverSeen) {
   p.detection_probability = 1.0;
   p.false_plots_per_scan = 0.0;
   RadarModel radar(p, 3);
-  const std::vector<RadarTarget> targets = {{"in", p.site_position + Vec2(2999.0, 0.0), "", {}},
-                                            {"out", p.site_position + Vec2(0.0, 3001.0), "", {}}};
+  const std::vector<RadarTarget> targets = {
+      {"in", p.site_position + Vec2(2999.0, 0.0), "", "", {}},
+      {"out", p.site_position + Vec2(0.0, 3001.0), "", "", {}}};
   for (int k = 0; k < 20; ++k) {
     const RadarScan scan = radar.Scan(radar.ScanStampNs(kT0, k), targets);
     ASSERT_EQ(scan.plots.size(), 1U);
@@ -167,19 +168,20 @@ TEST(Radar, DetectionFalsePlotAndNoiseStatisticsMatchTheModel) {
   EXPECT_NEAR(lag_product_sum / nl, 0.0, 4.0 * 4.0 / std::sqrt(nl));
 }
 
-// Transponder targets also give identified reports (external_id, altitude,
-// own σ); targets without one never do.
+// Transponder targets also give identified reports (external_id, callsign,
+// altitude, own σ); targets without one never do.
 TEST(Radar, TransponderTargetsAlsoGiveIdentifiedReports) {
   RadarParams p = Radar();
   p.false_plots_per_scan = 0.0;
   p.detection_probability = 0.0;  // primary radar blind: only the replies
   p.transponder_sigma_m = 10.0;
   RadarModel radar(p, 5);
-  const std::vector<RadarTarget> targets = {{"plane", Vec2(0.0, 0.0), "3c6444", 1200.0},
-                                            {"bird", Vec2(50.0, 0.0), "", {}}};
+  const std::vector<RadarTarget> targets = {{"plane", Vec2(0.0, 0.0), "3c6444", "DLH4AB", 1200.0},
+                                            {"bird", Vec2(50.0, 0.0), "", "", {}}};
   const RadarScan scan = radar.Scan(kT0, targets);
   ASSERT_EQ(scan.plots.size(), 1U);
   EXPECT_EQ(scan.plots[0].external_id, "3c6444");
+  EXPECT_EQ(scan.plots[0].callsign, "DLH4AB");
   EXPECT_EQ(scan.plots[0].altitude_m, std::optional<double>(1200.0));
   EXPECT_EQ(scan.plots[0].covariance, 100.0 * Mat2::Identity());
   EXPECT_EQ(scan.plots[0].object_id, "plane");

@@ -130,6 +130,7 @@ RadarScan RadarModel::Scan(StampNs stamp_ns, std::span<const RadarTarget> target
     if (replied) {
       RadarPlot p = plot(target.position + sigma_t * noise_t, sigma_t);
       p.external_id = target.transponder_id;
+      p.callsign = target.callsign;
       p.altitude_m = target.altitude_m;
       p.object_id = target.object_id;
       scan.plots.push_back(std::move(p));

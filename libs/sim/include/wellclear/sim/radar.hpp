@@ -8,8 +8,9 @@
 //   (independently each scan) and gives a plot z = p + w, w ~ N(0, σ² I),
 //   covariance σ² I, stamped t (the measurement time, DESIGN.md §2);
 // - a target with a transponder (a non-empty transponder_id) also gives an
-//   identified report — a plot with external_id, as Mode S / ADS-B would —
-//   with probability transponder_probability and noise σ_t;
+//   identified report — a plot with external_id (and the target's callsign
+//   and altitude), as Mode S / ADS-B would — with probability
+//   transponder_probability and noise σ_t;
 // - false plots: their number is Poisson with mean false_plots_per_scan,
 //   each uniform over the coverage disc (radius range_m around the site);
 // - the scan is delivered latency_s after t (delivery_stamp_ns); plots keep
@@ -57,6 +58,7 @@ struct RadarTarget {
   std::string object_id;
   Vec2 position = Vec2::Zero();  ///< m, at the scan time
   std::string transponder_id;    ///< e.g. ICAO hex; empty = no transponder
+  std::string callsign;          ///< sent with the identified reports
   std::optional<double> altitude_m;
 };
 
@@ -66,6 +68,7 @@ struct RadarPlot {
   Vec2 position = Vec2::Zero();
   Mat2 covariance = Mat2::Zero();    ///< σ² I
   std::string external_id;           ///< identified report: the transponder id
+  std::string callsign;              ///< identified reports carry the target's
   std::optional<double> altitude_m;  ///< identified reports carry the target's
   /// Truth label for tests and ground-truth displays, never published: the
   /// object_id of the target, empty for a false plot.
