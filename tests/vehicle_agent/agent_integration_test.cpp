@@ -326,9 +326,11 @@ TEST(AgentIntegration, FailsafeWhenTheTrackerHeartbeatStopsThenRecovers) {
   const double detected_s = Seconds(bus.latest("uav1")->stamp_ns - stopped_after);
   std::cout << "FAILSAFE " << detected_s
             << " s after the last heartbeat (timeout 1 s, period 0.05 s)\n";
-  // Staleness timeout + one control period, plus 50 ms for delivery and
-  // scheduling on a loaded two-core machine.
-  EXPECT_LE(detected_s, 1.0 + 0.05 + 0.05);
+  // Staleness timeout + one control period, seen from outside: plus up to
+  // 150 ms for delivery and scheduling when the two cores are busy (measured
+  // 1.08 s idle, 1.175 s during a parallel build). The tick-exact rule is
+  // checked without a clock in agent_test (FAILSAFE at 1.05 s, not at 0.9 s).
+  EXPECT_LE(detected_s, 1.0 + 0.05 + 0.15);
   EXPECT_GE(detected_s, 1.0);
   EXPECT_TRUE(agent->WaitForStderr("FAILSAFE", 2s));
 
