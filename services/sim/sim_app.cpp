@@ -77,8 +77,8 @@ void AppendCsvRows(const sim::Scenario& scenario, const sim::Snapshot& snapshot,
     std::snprintf(row, sizeof row, "%.4f,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%s,%d,%s\n",
                   snapshot.time_s, scenario.vehicles[i].id.c_str(), v.position.x(), v.position.y(),
                   v.velocity.x(), v.velocity.y(), v.filtered_position.x(), v.filtered_position.y(),
-                  v.command.x(), v.command.y(), sim::ModeName(v.mode), v.waypoint_index,
-                  nearest ? Num(*nearest).c_str() : "");
+                  v.command.x(), v.command.y(), std::string(VehicleModeName(v.mode)).c_str(),
+                  v.waypoint_index, nearest ? Num(*nearest).c_str() : "");
     csv += row;
   }
 }

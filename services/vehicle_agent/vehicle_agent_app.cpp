@@ -8,7 +8,6 @@
 
 #include "backend.hpp"
 
-#include "wellclear/bus/fields.hpp"
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/status.hpp"
@@ -137,7 +136,7 @@ int VehicleAgentApp::Run() {
       }
     }
     if (first || result.mode != last_mode) {
-      log_->info("mode {}", bus::EnumName(result.mode));
+      log_->info("mode {}", VehicleModeName(result.mode));
       last_mode = result.mode;
       first = false;
     }
@@ -150,7 +149,7 @@ int VehicleAgentApp::Run() {
       if (next_state < mono) next_state = mono + state_period.count();
     }
     if (mono >= next_status) {
-      status.SetState(ServiceState::kRunning, std::string(bus::EnumName(result.mode)));
+      status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result.mode)));
       status.SetCounter("obstacles_active", result.active_obstacles);
       status.SetCounter("waypoint_index", result.waypoint_index);
       if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);

@@ -125,7 +125,7 @@ TEST(Simulator, PassesWaypointsInOrderAndHoldsTheLast) {
     previous = v.waypoint_index;
   }
   EXPECT_EQ(samples.back().vehicles[0].waypoint_index, 2);
-  EXPECT_EQ(samples.back().vehicles[0].mode, SimMode::kArrived);
+  EXPECT_EQ(samples.back().vehicles[0].mode, VehicleMode::kArrived);
   // It turned the corners: its path passed near (50, 0) and (50, 50).
   double near_first = 1e9, near_second = 1e9;
   for (const Snapshot& snap : samples) {

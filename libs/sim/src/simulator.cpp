@@ -9,18 +9,6 @@
 
 namespace wellclear::sim {
 
-const char* ModeName(SimMode mode) {
-  switch (mode) {
-    case SimMode::kEnRoute:
-      return "EN_ROUTE";
-    case SimMode::kAvoiding:
-      return "AVOIDING";
-    case SimMode::kArrived:
-      return "ARRIVED";
-  }
-  return "UNKNOWN";
-}
-
 Simulator::Simulator(Scenario scenario) : scenario_(std::move(scenario)) {
   for (const Finding& f : CheckScenario(scenario_)) {
     if (f.severity == Finding::Severity::kError) {
@@ -137,11 +125,11 @@ void Simulator::ComputeCommands() {
     s.command = command_.command;
     const bool at_last = wp_index + 1 == static_cast<int>(spec.waypoints.size());
     if (command_.active_count > 0) {
-      s.mode = SimMode::kAvoiding;
+      s.mode = VehicleMode::kAvoiding;
     } else if (at_last && (s.position - waypoint).norm() <= spec.arrival_tolerance_m) {
-      s.mode = SimMode::kArrived;
+      s.mode = VehicleMode::kArrived;
     } else {
-      s.mode = SimMode::kEnRoute;
+      s.mode = VehicleMode::kEnRoute;
     }
   }
 }

@@ -177,36 +177,31 @@ concept NamedEnum = requires {
 template <>
 struct EnumNames<VehicleMode> {
   static constexpr std::string_view kType = "VehicleMode";
-  static constexpr std::array<std::string_view, 5> kNames = {"IDLE", "EN_ROUTE", "AVOIDING",
-                                                             "ARRIVED", "FAILSAFE"};
+  static constexpr const auto& kNames = kVehicleModeNames;
 };
 
 template <>
 struct EnumNames<TrackSource> {
   static constexpr std::string_view kType = "TrackSource";
-  static constexpr std::array<std::string_view, 5> kNames = {"RADAR", "ADSB", "REMOTE_ID", "FUSED",
-                                                             "SIMULATED"};
+  static constexpr const auto& kNames = kTrackSourceNames;
 };
 
 template <>
 struct EnumNames<TrackStatus> {
   static constexpr std::string_view kType = "TrackStatus";
-  static constexpr std::array<std::string_view, 4> kNames = {"TENTATIVE", "CONFIRMED", "COASTING",
-                                                             "DELETED"};
+  static constexpr const auto& kNames = kTrackStatusNames;
 };
 
 template <>
 struct EnumNames<AlertLevel> {
   static constexpr std::string_view kType = "AlertLevel";
-  static constexpr std::array<std::string_view, 5> kNames = {"CLEAR", "ADVISORY", "WARNING",
-                                                             "CONFLICT", "COLLISION"};
+  static constexpr const auto& kNames = kAlertLevelNames;
 };
 
 template <>
 struct EnumNames<ServiceState> {
   static constexpr std::string_view kType = "ServiceState";
-  static constexpr std::array<std::string_view, 4> kNames = {"STARTING", "RUNNING", "DEGRADED",
-                                                             "STOPPING"};
+  static constexpr const auto& kNames = kServiceStateNames;
 };
 
 // The domain enumerators have the values of the IDL ones, and the name

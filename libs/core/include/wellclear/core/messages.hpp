@@ -6,8 +6,11 @@
 /// to and from the IDL samples and validates what it receives; everything
 /// else in the project sees only these types.
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "wellclear/core/time.hpp"
@@ -29,6 +32,25 @@ enum class AlertLevel : std::int32_t { kClear, kAdvisory, kWarning, kConflict, k
 
 /// Coarse health of a service.
 enum class ServiceState : std::int32_t { kStarting, kRunning, kDegraded, kStopping };
+
+/// The IDL names of the enumerators, in enumerator order (one table each;
+/// libs/bus checks them against the generated IDL enums).
+inline constexpr std::array<std::string_view, 5> kVehicleModeNames = {
+    "IDLE", "EN_ROUTE", "AVOIDING", "ARRIVED", "FAILSAFE"};
+inline constexpr std::array<std::string_view, 5> kTrackSourceNames = {"RADAR", "ADSB", "REMOTE_ID",
+                                                                      "FUSED", "SIMULATED"};
+inline constexpr std::array<std::string_view, 4> kTrackStatusNames = {"TENTATIVE", "CONFIRMED",
+                                                                      "COASTING", "DELETED"};
+inline constexpr std::array<std::string_view, 5> kAlertLevelNames = {"CLEAR", "ADVISORY", "WARNING",
+                                                                     "CONFLICT", "COLLISION"};
+inline constexpr std::array<std::string_view, 4> kServiceStateNames = {"STARTING", "RUNNING",
+                                                                       "DEGRADED", "STOPPING"};
+
+/// "EN_ROUTE" for VehicleMode::kEnRoute; "?" for a value outside the enum.
+inline std::string_view VehicleModeName(VehicleMode mode) {
+  const auto i = static_cast<std::size_t>(mode);
+  return i < kVehicleModeNames.size() ? kVehicleModeNames[i] : std::string_view("?");
+}
 
 /// State of one vehicle (topic wellclear/vehicle_state).
 struct VehicleState {

@@ -12,14 +12,11 @@
 #include "wellclear/avoidance/combine.hpp"
 #include "wellclear/avoidance/law.hpp"
 #include "wellclear/avoidance/vehicle_model.hpp"
+#include "wellclear/core/messages.hpp"
 #include "wellclear/sim/obstacle_motion.hpp"
 #include "wellclear/sim/scenario.hpp"
 
 namespace wellclear::sim {
-
-/// Flight mode of a simulated vehicle (a subset of the agent's modes).
-enum class SimMode { kEnRoute, kAvoiding, kArrived };
-const char* ModeName(SimMode mode);  ///< "EN_ROUTE", "AVOIDING", "ARRIVED"
 
 struct VehicleSample {
   Vec2 position = Vec2::Zero();
@@ -27,8 +24,8 @@ struct VehicleSample {
   Vec2 filtered_position = Vec2::Zero();  ///< ξ = p + v/l
   Vec2 command = Vec2::Zero();            ///< v_c held over the period that starts here
   int waypoint_index = 0;
-  SimMode mode = SimMode::kEnRoute;
-  double waypoint_distance_m = 0.0;  ///< ‖ξ − p_wp‖, current waypoint
+  VehicleMode mode = VehicleMode::kEnRoute;  ///< EN_ROUTE, AVOIDING or ARRIVED
+  double waypoint_distance_m = 0.0;          ///< ‖ξ − p_wp‖, current waypoint
   /// min over real obstacles of ‖ξ − ξ_k‖ − r_k (ξ_k with this vehicle's l);
   /// empty with no obstacles.
   std::optional<double> obstacle_clearance_m;
