@@ -9,6 +9,7 @@
 #include "svg_plots.hpp"
 
 #include "wellclear/config/scenario_file.hpp"
+#include "wellclear/core/format.hpp"
 
 namespace wellclear::sim_app {
 namespace {
@@ -28,13 +29,7 @@ bool WriteFile(const std::string& path, const std::string& content, std::ostream
   return true;
 }
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string OptionalNum(const std::optional<double>& v) { return v ? Num(*v) : "-"; }
+std::string OptionalNum(const std::optional<double>& v) { return v ? FormatNumber(*v) : "-"; }
 
 }  // namespace
 
@@ -78,7 +73,7 @@ void AppendCsvRows(const sim::Scenario& scenario, const sim::Snapshot& snapshot,
                   snapshot.time_s, scenario.vehicles[i].id.c_str(), v.position.x(), v.position.y(),
                   v.velocity.x(), v.velocity.y(), v.filtered_position.x(), v.filtered_position.y(),
                   v.command.x(), v.command.y(), std::string(VehicleModeName(v.mode)).c_str(),
-                  v.waypoint_index, nearest ? Num(*nearest).c_str() : "");
+                  v.waypoint_index, nearest ? FormatNumber(*nearest).c_str() : "");
     csv += row;
   }
 }
@@ -110,7 +105,7 @@ int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostrea
         if (fraction >= 0.25 * next_quarter) {
           if (elapsed > 2.0 && next_quarter < 4) {
             log << "wellclear-sim: " << static_cast<int>(100 * fraction) << "% of "
-                << scenario.duration_s << " s simulated (" << Num(elapsed) << " s)\n";
+                << scenario.duration_s << " s simulated (" << FormatNumber(elapsed) << " s)\n";
           }
           ++next_quarter;
         }
@@ -128,17 +123,18 @@ int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostrea
     written &= WriteFile(*options.distance_svg_path, DistanceSvg(scenario, samples), log);
   }
 
-  out << scenario.name << ": " << Num(summary.duration_s) << " s, " << scenario.vehicles.size()
-      << " vehicle(s), " << scenario.obstacles.size() << " obstacle(s), conflicts "
-      << summary.conflicts << ", last conflict end " << OptionalNum(summary.last_conflict_end_s)
-      << " s\n";
+  out << scenario.name << ": " << FormatNumber(summary.duration_s) << " s, "
+      << scenario.vehicles.size() << " vehicle(s), " << scenario.obstacles.size()
+      << " obstacle(s), conflicts " << summary.conflicts << ", last conflict end "
+      << OptionalNum(summary.last_conflict_end_s) << " s\n";
   for (const sim::VehicleSummary& v : summary.vehicles) {
     out << "  " << v.id
         << (v.arrived ? " arrived at " + OptionalNum(v.arrival_time_s) + " s" : " did not arrive")
-        << ", final distance " << Num(v.final_waypoint_distance_m) << " m, min clearance "
+        << ", final distance " << FormatNumber(v.final_waypoint_distance_m) << " m, min clearance "
         << OptionalNum(v.min_obstacle_clearance_m) << " m (true "
         << OptionalNum(v.min_obstacle_clearance_true_m) << " m), min separation "
-        << OptionalNum(v.min_vehicle_separation_m) << " m, path " << Num(v.path_length_m) << " m\n";
+        << OptionalNum(v.min_vehicle_separation_m) << " m, path " << FormatNumber(v.path_length_m)
+        << " m\n";
   }
   return written ? 0 : 1;
 }

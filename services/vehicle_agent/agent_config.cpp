@@ -2,20 +2,14 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 #include "wellclear/agent.pb.h"
 #include "wellclear/config/law_params.hpp"
 #include "wellclear/config/text_proto.hpp"
+#include "wellclear/core/format.hpp"
 
 namespace wellclear::agent {
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // The proto package is wellclear.config: spell the domain Vec2 in full.
 ::wellclear::Vec2 ToVec2(const config::Vec2& v) { return {v.x(), v.y()}; }
@@ -108,7 +102,7 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
   if (s.id.empty()) error({{"id"}}, "id: missing (set it in the file or with --id)");
   auto positive = [&](const char* field, double value) {
     if (!(value > 0.0))
-      error({{field}}, std::string(field) + " = " + Num(value) + ": missing or not > 0");
+      error({{field}}, std::string(field) + " = " + FormatNumber(value) + ": missing or not > 0");
   };
   positive("max_speed_mps", s.vehicle.max_speed_mps);
   positive("gain_l", s.vehicle.gain_l);
@@ -121,14 +115,15 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
   positive("failsafe_max_track_age_s", s.failsafe_max_track_age_s);
   if (!(s.uncertainty_kappa >= 0.0))
     error({{"uncertainty_kappa"}},
-          "uncertainty_kappa = " + Num(s.uncertainty_kappa) + ": must be >= 0");
+          "uncertainty_kappa = " + FormatNumber(s.uncertainty_kappa) + ": must be >= 0");
   if (!(s.failsafe_radius_growth_mps >= 0.0)) {
     error({{"failsafe_radius_growth_mps"}},
-          "failsafe_radius_growth_mps = " + Num(s.failsafe_radius_growth_mps) + ": must be >= 0");
+          "failsafe_radius_growth_mps = " + FormatNumber(s.failsafe_radius_growth_mps) +
+              ": must be >= 0");
   }
   if (!(s.combine_velocity_tolerance_mps >= 0.0)) {
     error({{"combine_velocity_tolerance_mps"}},
-          "combine_velocity_tolerance_mps = " + Num(s.combine_velocity_tolerance_mps) +
+          "combine_velocity_tolerance_mps = " + FormatNumber(s.combine_velocity_tolerance_mps) +
               ": must be >= 0");
   }
   if (errors.empty()) {
@@ -140,8 +135,9 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
       }
     }
     if (out.initial.velocity.norm() > s.vehicle.max_speed_mps) {
-      error({{"velocity"}}, "velocity: initial speed " + Num(out.initial.velocity.norm()) +
-                                " m/s exceeds max_speed_mps = " + Num(s.vehicle.max_speed_mps));
+      error({{"velocity"}},
+            "velocity: initial speed " + FormatNumber(out.initial.velocity.norm()) +
+                " m/s exceeds max_speed_mps = " + FormatNumber(s.vehicle.max_speed_mps));
     }
   }
   if (!errors.empty()) return Error{errors};

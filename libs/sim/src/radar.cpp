@@ -2,28 +2,22 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "wellclear/core/format.hpp"
+
 namespace wellclear::sim {
-namespace {
-
-std::string Num(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<Finding> CheckRadarParams(const RadarParams& p) {
   std::vector<Finding> out;
   auto require = [&](bool ok, const char* field, double value, const char* why) {
     if (!ok) {
-      out.push_back({Finding::Severity::kError,
-                     {{field, -1}},
-                     "radar '" + p.sensor_id + "': " + field + " = " + Num(value) + ": " + why});
+      out.push_back(
+          {Finding::Severity::kError,
+           {{field, -1}},
+           "radar '" + p.sensor_id + "': " + field + " = " + FormatNumber(value) + ": " + why});
     }
   };
   require(p.site_position.allFinite(), "site_position", p.site_position.norm(), "must be finite");

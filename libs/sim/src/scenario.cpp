@@ -5,18 +5,12 @@
 #include <cmath>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "wellclear/avoidance/functions.hpp"
+#include "wellclear/core/format.hpp"
 
 namespace wellclear::sim {
 namespace {
-
-std::string Num(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 bool IsStatic(const ObstacleSpec& o) {
   switch (o.motion) {
@@ -63,21 +57,22 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
   };
 
   if (!(s.duration_s > 0.0)) {
-    error({{"duration_s"}}, "duration_s = " + Num(s.duration_s) + ": missing or not > 0");
+    error({{"duration_s"}}, "duration_s = " + FormatNumber(s.duration_s) + ": missing or not > 0");
   }
   if (!(s.control_period_s > 0.0)) {
     error({{"control_period_s"}},
-          "control_period_s = " + Num(s.control_period_s) + ": must be > 0");
+          "control_period_s = " + FormatNumber(s.control_period_s) + ": must be > 0");
   } else if (s.duration_s > 0.0 && s.control_period_s > s.duration_s) {
-    error({{"control_period_s"}}, "control_period_s = " + Num(s.control_period_s) +
-                                      ": longer than duration_s = " + Num(s.duration_s));
+    error({{"control_period_s"}}, "control_period_s = " + FormatNumber(s.control_period_s) +
+                                      ": longer than duration_s = " + FormatNumber(s.duration_s));
   }
   if (!(s.output_period_s > 0.0)) {
-    error({{"output_period_s"}}, "output_period_s = " + Num(s.output_period_s) + ": must be > 0");
+    error({{"output_period_s"}},
+          "output_period_s = " + FormatNumber(s.output_period_s) + ": must be > 0");
   }
   if (!(s.combine_velocity_tolerance_mps >= 0.0)) {
     error({{"combine_velocity_tolerance_mps"}},
-          "combine_velocity_tolerance_mps = " + Num(s.combine_velocity_tolerance_mps) +
+          "combine_velocity_tolerance_mps = " + FormatNumber(s.combine_velocity_tolerance_mps) +
               ": must be >= 0");
   }
 
@@ -107,7 +102,7 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
     auto positive = [&](const char* field, double value) {
       if (!(value > 0.0)) {
         error({{"vehicles", i}, {field}},
-              who + field + " = " + Num(value) + ": missing or not > 0");
+              who + field + " = " + FormatNumber(value) + ": missing or not > 0");
         basics = false;
       }
     };
@@ -137,8 +132,9 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
     }
     if (v.velocity.norm() > v.params.max_speed_mps) {
       warning({{"vehicles", i}, {"velocity"}},
-              who + "initial speed " + Num(v.velocity.norm()) + " m/s exceeds max_speed_mps = " +
-                  Num(v.params.max_speed_mps) + " (Proposition 1 assumes it does not)");
+              who + "initial speed " + FormatNumber(v.velocity.norm()) +
+                  " m/s exceeds max_speed_mps = " + FormatNumber(v.params.max_speed_mps) +
+                  " (Proposition 1 assumes it does not)");
     }
   }
 
@@ -157,7 +153,7 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
       error({{"obstacles", k}, {"id"}}, "id '" + o.id + "': used twice");
     if (!(o.radius_m > 0.0)) {
       error({{"obstacles", k}, {"radius_m"}},
-            who + "radius_m = " + Num(o.radius_m) + ": missing or not > 0");
+            who + "radius_m = " + FormatNumber(o.radius_m) + ": missing or not > 0");
     }
     if (!o.transponder_id.empty() &&
         (o.transponder_id.size() != 6 ||
@@ -176,12 +172,12 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
     }
     if (o.motion == MotionKind::kPath && !o.path.empty() && !(o.speed_mps > 0.0)) {
       error({{"obstacles", k}, {"path"}, {"speed_mps"}},
-            who + "path.speed_mps = " + Num(o.speed_mps) + ": missing or not > 0");
+            who + "path.speed_mps = " + FormatNumber(o.speed_mps) + ": missing or not > 0");
     }
     if (o.motion == MotionKind::kChase) {
       if (!(o.speed_mps > 0.0)) {
         error({{"obstacles", k}, {"chase"}, {"speed_mps"}},
-              who + "chase.speed_mps = " + Num(o.speed_mps) + ": missing or not > 0");
+              who + "chase.speed_mps = " + FormatNumber(o.speed_mps) + ": missing or not > 0");
       }
       const bool found =
           std::any_of(s.vehicles.begin(), s.vehicles.end(),
@@ -209,9 +205,9 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
           const double need = v.params.avoidance_radius_m + o.radius_m;
           if (d < need) {
             error({{"vehicles", i}, {"waypoints", static_cast<int>(w)}},
-                  "vehicle '" + v.id + "': waypoint " + std::to_string(w) + " is " + Num(d) +
-                      " m from static obstacle '" + o.id +
-                      "', closer than r_a + r_o = " + Num(need) + " m (Assumption 3)");
+                  "vehicle '" + v.id + "': waypoint " + std::to_string(w) + " is " +
+                      FormatNumber(d) + " m from static obstacle '" + o.id +
+                      "', closer than r_a + r_o = " + FormatNumber(need) + " m (Assumption 3)");
           }
         }
       }
@@ -219,8 +215,9 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
       const double clearance = (xi - xi_o).norm() - o.radius_m;
       if (clearance <= v.params.safety_radius_m) {
         warning({{"vehicles", i}}, "vehicle '" + v.id + "' starts in conflict with obstacle '" +
-                                       o.id + "': filtered clearance " + Num(clearance) +
-                                       " m <= r_s = " + Num(v.params.safety_radius_m) + " m");
+                                       o.id + "': filtered clearance " + FormatNumber(clearance) +
+                                       " m <= r_s = " + FormatNumber(v.params.safety_radius_m) +
+                                       " m");
       }
     }
     for (std::size_t vj = vi + 1; vj < s.vehicles.size(); ++vj) {
@@ -230,8 +227,8 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
       if (d <= v.params.safety_radius_m + u.params.safety_radius_m) {
         warning({{"vehicles", i}},
                 "vehicle '" + v.id + "' starts in conflict with vehicle '" + u.id +
-                    "': filtered separation " + Num(d) + " m <= r_s,i + r_s,j = " +
-                    Num(v.params.safety_radius_m + u.params.safety_radius_m) + " m");
+                    "': filtered separation " + FormatNumber(d) + " m <= r_s,i + r_s,j = " +
+                    FormatNumber(v.params.safety_radius_m + u.params.safety_radius_m) + " m");
       }
     }
   }
