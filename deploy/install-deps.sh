@@ -13,6 +13,7 @@ build_packages=(
   libprotobuf-dev protobuf-compiler
   libcli11-dev nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools libspdlog-dev
+  libgeographiclib-dev
 )
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(avoidance)
 add_subdirectory(sim)
+add_subdirectory(geo)
 add_subdirectory(tracking)
 add_subdirectory(config)
 add_subdirectory(bus)
