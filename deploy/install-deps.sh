@@ -18,6 +18,7 @@ build_packages=(
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   valgrind
+  clang libclang-rt-14-dev
 )
 
 mode=all

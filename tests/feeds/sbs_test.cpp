@@ -2,7 +2,6 @@
 #include "wellclear/feeds/sbs.hpp"
 
 #include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
 
@@ -41,7 +40,7 @@ TEST(Sbs, Msg1CarriesTheCallsign) {
   const SbsMessage m = Parsed(Msg(1, "EIN123  ,,,,,,,,,,,0"));
   EXPECT_EQ(m.transmission_type, 1);
   EXPECT_EQ(m.icao, "4CA2D6");
-  EXPECT_EQ(m.callsign, "EIN123");  // trailing blanks removed
+  EXPECT_EQ(m.callsign, "EIN123");        // trailing blanks removed
   EXPECT_FALSE(m.on_ground.has_value());  // MSG 1 carries no flags
   EXPECT_FALSE(m.altitude_ft.has_value());
 }
@@ -100,10 +99,10 @@ TEST(Sbs, EachValidationRuleRefusesItsCase) {
   const std::string good = Msg(3, ",37000,,,51.45678,-0.98765,,,0,0,0,0");
   EXPECT_EQ(Refused(""), SbsReject::kEmpty);
   EXPECT_EQ(Refused("\r\n"), SbsReject::kEmpty);
-  EXPECT_EQ(Refused("MSG,3,1,1"), SbsReject::kLength);                        // truncated
-  EXPECT_EQ(Refused(good + std::string(200, ' ')), SbsReject::kLength);      // > 200 bytes
+  EXPECT_EQ(Refused("MSG,3,1,1"), SbsReject::kLength);                          // truncated
+  EXPECT_EQ(Refused(good + std::string(200, ' ')), SbsReject::kLength);         // > 200 bytes
   EXPECT_EQ(Refused(good.substr(0, good.rfind(','))), SbsReject::kFieldCount);  // 21 fields
-  EXPECT_EQ(Refused(good + ",0"), SbsReject::kFieldCount);                  // 23 fields
+  EXPECT_EQ(Refused(good + ",0"), SbsReject::kFieldCount);                      // 23 fields
   std::string sel = good;
   sel.replace(0, 3, "SEL");
   EXPECT_EQ(Refused(sel), SbsReject::kNotMsg);
