@@ -20,6 +20,7 @@ add_subdirectory(config)
 add_subdirectory(bus)
 add_subdirectory(integration)
 add_subdirectory(vehicle_agent)
+add_subdirectory(surveillance)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

@@ -1,5 +1,6 @@
 # Protobuf messages of configuration and scenario files (text format).
-add_library(wellclear_proto STATIC wellclear/scenario.proto wellclear/agent.proto)
+add_library(wellclear_proto STATIC wellclear/scenario.proto wellclear/agent.proto
+  wellclear/traffic.proto wellclear/tracker.proto)
 add_library(wellclear::proto ALIAS wellclear_proto)
 protobuf_generate(TARGET wellclear_proto
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}

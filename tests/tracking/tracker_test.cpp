@@ -365,12 +365,5 @@ TEST(Config, EveryViolatedConstraintIsNamed) {
   EXPECT_TRUE(CheckTrackerConfig(TrackerConfig{}).empty());
 }
 
-TEST(Names, StatusAndSourceNamesAreTheIdlOnes) {
-  EXPECT_STREQ(TrackStatusName(TrackStatus::kCoasting), "COASTING");
-  EXPECT_STREQ(TrackStatusName(TrackStatus::kDeleted), "DELETED");
-  EXPECT_STREQ(TrackSourceName(TrackSource::kFused), "FUSED");
-  EXPECT_STREQ(TrackSourceName(TrackSource::kRemoteId), "REMOTE_ID");
-}
-
 }  // namespace
 }  // namespace wellclear::tracking

@@ -2,28 +2,25 @@
 
 // The tracker's inputs and outputs: plain structs with the field names of
 // DESIGN.md §3 (Plot, Track) in SI units in the local east/north plane
-// (DESIGN.md §2). libs/bus converts them to and from the IDL samples; the
-// enums have the same order as the IDL enums so the conversion is a cast.
+// (DESIGN.md §2). They carry more than the bus messages (Plot, Track of
+// wellclear/core/messages.hpp); the services convert between the two.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "wellclear/core/messages.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/core/vec2.hpp"
 
 namespace wellclear::tracking {
 
-/// Where a track (or a plot) comes from.
-enum class TrackSource : std::int32_t { kRadar, kAdsb, kRemoteId, kFused, kSimulated };
-inline constexpr int kTrackSourceCount = 5;
-
-/// Track life cycle: TENTATIVE until M of N scans hit it, CONFIRMED, COASTING
-/// while it misses, DELETED (reported once, then dropped).
-enum class TrackStatus : std::int32_t { kTentative, kConfirmed, kCoasting, kDeleted };
-
-const char* TrackSourceName(TrackSource source);  ///< "RADAR", "ADSB", ...
-const char* TrackStatusName(TrackStatus status);  ///< "TENTATIVE", ...
+/// Where a track (or a plot) comes from, and the track life cycle:
+/// TENTATIVE until M of N scans hit it, CONFIRMED, COASTING while it misses,
+/// DELETED (reported once, then dropped). The domain enums of
+/// wellclear/core/messages.hpp (names: kTrackSourceNames, kTrackStatusNames).
+using ::wellclear::TrackSource;
+using ::wellclear::TrackStatus;
 
 /// One detection of one sensor (topic wellclear/plot), at its measurement
 /// time. A plot with an `external_id` is an identified report (ADS-B, Mode S,

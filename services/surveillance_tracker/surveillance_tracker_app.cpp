@@ -1,0 +1,192 @@
+#include "surveillance_tracker_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "wellclear/bus/fields.hpp"
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+#include "wellclear/bus/status.hpp"
+#include "wellclear/bus/waitset.hpp"
+#include "wellclear/bus/writer.hpp"
+#include "wellclear/tracking/tracker.hpp"
+
+namespace wellclear::surveillance {
+namespace {
+
+template <typename T, typename F>
+void Drain(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
+  for (int batch = 0; batch < 64; ++batch) {
+    Result<std::vector<T>> taken = reader.Take();
+    if (!taken) {
+      log.warn("{}", taken.error().message);
+      return;
+    }
+    for (T& message : taken.value()) handle(std::move(message));
+    if (taken.value().size() < bus::Reader<T>::kMaxBatch) return;
+  }
+}
+
+}  // namespace
+
+tracking::Plot FromBusPlot(const Plot& plot) {
+  tracking::Plot out;
+  out.sensor_id = plot.sensor_id;
+  out.stamp_ns = plot.stamp_ns;
+  out.source = plot.external_id.empty() ? TrackSource::kRadar : TrackSource::kAdsb;
+  out.position = plot.position;
+  out.covariance = plot.covariance;
+  out.external_id = plot.external_id;
+  if (plot.has_altitude) out.altitude_m = plot.altitude_m;
+  return out;
+}
+
+Track ToBusTrack(const tracking::Track& track) {
+  Track out;
+  out.track_id = track.track_id;
+  out.stamp_ns = track.stamp_ns;
+  out.source = track.source;
+  out.external_id = track.external_id;
+  out.callsign = track.callsign;
+  out.position = track.position;
+  out.velocity = track.velocity;
+  out.position_covariance = track.position_covariance;
+  out.radius_m = track.radius_m;
+  out.altitude_m = track.altitude_m.value_or(0.0);
+  out.status = track.status;
+  out.quality = track.quality;
+  return out;
+}
+
+SurveillanceTrackerApp::SurveillanceTrackerApp(TrackerOptions options,
+                                               std::shared_ptr<spdlog::logger> logger)
+    : options_(std::move(options)), log_(std::move(logger)) {}
+
+int SurveillanceTrackerApp::Run() {
+  bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
+  const bus::ReaderOptions reader_options{log_};
+  bus::Reader<Plot> plots(participant, bus::TopicTraits<Plot>::ReaderQos(), reader_options);
+  bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
+                                     reader_options);
+  bus::Writer<Track> track_writer(participant);
+  bus::StatusPublisher status(participant, options_.service_id, kTrackerKind);
+  status.Watch(plots);
+  status.Watch(vehicles);
+  status.Watch(track_writer);
+  bus::WaitSet waitset(participant);
+  bus::ShutdownSignals signals(waitset);
+
+  tracking::Tracker tracker(options_.tracker);
+  const tracking::TrackerConfig& c = options_.tracker;
+  log_->info("tracker {}: {} Hz, q {} m²/s³, gate {}, confirm {} of {}, coast {} s{}",
+             options_.service_id, options_.publish_rate_hz, c.process_noise_q, c.gate,
+             c.confirm_hits, c.confirm_window, c.coast_time_s,
+             options_.publish_tentative ? ", tentative tracks published" : "");
+
+  const auto period = static_cast<std::int64_t>(std::llround(1e9 / options_.publish_rate_hz));
+  const std::int64_t status_period = 250'000'000;  // 4 Hz
+  std::int64_t next_cycle = MonotonicNowNs();
+  std::int64_t next_status = next_cycle;
+  std::vector<tracking::Plot> batch;
+  std::map<std::string, VehicleState> latest;  // per vehicle
+  std::vector<tracking::VehicleReport> reports;
+  std::set<std::string> published;  // live tracks on the bus
+  std::int64_t plots_rejected_logged = 0, tracks_published = 0;
+
+  while (!bus::ShutdownSignals::requested()) {
+    const std::int64_t wait_ns = next_cycle - MonotonicNowNs();
+    if (wait_ns > 0) {
+      const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
+      if (!woke) log_->warn("{}", woke.error().message);
+      if (waitset.triggered()) break;
+    }
+    const StampNs now = WallClockNowNs();
+    batch.clear();
+    Drain(plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
+    Drain(vehicles, *log_, [&](VehicleState&& v) {
+      auto it = latest.find(v.vehicle_id);
+      if (it == latest.end() || v.stamp_ns >= it->second.stamp_ns)
+        latest[v.vehicle_id] = std::move(v);
+    });
+    std::stable_sort(
+        batch.begin(), batch.end(),
+        [](const tracking::Plot& a, const tracking::Plot& b) { return a.stamp_ns < b.stamp_ns; });
+    const std::vector<Error> rejected = tracker.Update(batch, now);
+    for (const Error& e : rejected) {
+      // The first few, then one in a hundred: a misordered feed repeats.
+      if (plots_rejected_logged < 10 || plots_rejected_logged % 100 == 0)
+        log_->warn("plot rejected: {}", e.message);
+      ++plots_rejected_logged;
+    }
+
+    reports.clear();
+    std::erase_if(latest, [&](const auto& kv) {
+      return NsToSeconds(now - kv.second.stamp_ns) > options_.vehicle_report_max_age_s;
+    });
+    for (const auto& [id, v] : latest) {
+      reports.push_back({id, v.stamp_ns, v.position, v.velocity});
+    }
+    if (const int fused = tracker.FuseCooperative(reports); fused > 0)
+      log_->debug("{} track(s) fused with a cooperative vehicle", fused);
+
+    for (const tracking::Track& t : tracker.Tracks()) {
+      const bool on_bus = published.count(t.track_id) != 0;
+      if (t.status == TrackStatus::kTentative && !options_.publish_tentative) continue;
+      if (t.status == TrackStatus::kDeleted && !on_bus) continue;  // never shown
+      const Track out = ToBusTrack(t);
+      if (auto w = track_writer.Write(out); !w) log_->warn("{}", w.error().message);
+      ++tracks_published;
+      if (t.status == TrackStatus::kDeleted) {
+        if (auto d = track_writer.Dispose(out); !d) log_->warn("{}", d.error().message);
+        published.erase(t.track_id);
+      } else if (!on_bus) {
+        published.insert(t.track_id);
+        log_->debug("track {} published ({}, {})", t.track_id, bus::EnumName(t.source),
+                    bus::EnumName(t.status));
+      }
+    }
+
+    const std::int64_t mono = MonotonicNowNs();
+    if (mono >= next_status) {
+      const tracking::TrackerCounters& n = tracker.counters();
+      status.SetState(ServiceState::kRunning);
+      status.SetCounter("scans", n.scans);
+      status.SetCounter("plots_in", n.plots_in);
+      status.SetCounter("plots_used", n.plots_used);
+      status.SetCounter("plots_initiated", n.plots_initiated);
+      status.SetCounter("plots_ambiguous", n.plots_ambiguous);
+      status.SetCounter("plots_excluded", n.plots_excluded);
+      status.SetCounter("plots_rejected", n.plots_rejected);
+      status.SetCounter("tracks_initiated", n.tracks_initiated);
+      status.SetCounter("tracks_confirmed", n.tracks_confirmed);
+      status.SetCounter("tracks_deleted", n.tracks_deleted);
+      status.SetCounter("vehicles_fused", n.vehicles_fused);
+      status.SetCounter("tracks_live", static_cast<std::int64_t>(tracker.Tracks().size()));
+      status.SetCounter("tracks_on_bus", static_cast<std::int64_t>(published.size()));
+      status.SetCounter("vehicles_reporting", static_cast<std::int64_t>(reports.size()));
+      if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
+      next_status = mono + status_period;
+    }
+    next_cycle += period;
+    if (next_cycle < mono - period) next_cycle = mono;  // overran: do not burst
+  }
+
+  log_->info("shutting down: dispose {} track(s) ({} track samples published)", published.size(),
+             tracks_published);
+  for (const std::string& id : published) {
+    Track t;
+    t.track_id = id;
+    if (auto d = track_writer.Dispose(t); !d) log_->warn("{}", d.error().message);
+  }
+  status.SetState(ServiceState::kStopping);
+  (void)status.Publish();
+  return 0;
+}
+
+}  // namespace wellclear::surveillance

@@ -1,0 +1,42 @@
+#pragma once
+
+// wellclear-tracker: plots and vehicle states in, tracks out. At the publish
+// rate (monotonic clock) it runs one tracker scan on the plots taken since
+// the last cycle, fuses the cooperative vehicles' self-reports, publishes
+// every track (a DELETED one once, then disposed) and, at 4 Hz, its
+// ServiceStatus of kind "tracker" — the agents' surveillance heartbeat.
+
+#include <spdlog/logger.h>
+
+#include <memory>
+
+#include "tracker_config.hpp"
+
+#include "wellclear/core/messages.hpp"
+#include "wellclear/tracking/types.hpp"
+
+namespace wellclear::surveillance {
+
+/// ServiceStatus.kind of this service (agent::kTrackerKind).
+inline constexpr const char* kTrackerKind = "tracker";
+
+/// Bus Plot → tracker plot: ADSB when it carries an external_id, else RADAR;
+/// no radius (the tracker's defaults by source apply).
+tracking::Plot FromBusPlot(const Plot& plot);
+/// Tracker track → bus Track.
+Track ToBusTrack(const tracking::Track& track);
+
+class SurveillanceTrackerApp {
+ public:
+  SurveillanceTrackerApp(TrackerOptions options, std::shared_ptr<spdlog::logger> logger);
+
+  /// Runs until SIGINT or SIGTERM; then disposes its tracks and returns 0.
+  /// Throws bus::DdsError when DDS cannot start.
+  int Run();
+
+ private:
+  TrackerOptions options_;
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+}  // namespace wellclear::surveillance

@@ -1,0 +1,30 @@
+#pragma once
+
+// wellclear-tracker's configuration file (idl/proto/wellclear/tracker.proto),
+// validated with file, line and field.
+
+#include <cstdint>
+#include <string>
+
+#include "wellclear/core/result.hpp"
+#include "wellclear/tracking/tracker.hpp"
+
+namespace wellclear::surveillance {
+
+struct TrackerOptions {
+  std::string service_id = "tracker";
+  double publish_rate_hz = 10.0;
+  tracking::TrackerConfig tracker;
+  double vehicle_report_max_age_s = 2.0;  ///< older vehicle states are not fused
+  bool publish_tentative = false;
+  std::uint32_t domain_id = 0;
+};
+
+/// Loads and validates the file; every problem at once, one
+/// "FILE:LINE: FIELD: message" per line.
+Result<TrackerOptions> LoadTrackerConfig(const std::string& path);
+
+/// The same for text in memory; `source` names it in messages.
+Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::string& source);
+
+}  // namespace wellclear::surveillance

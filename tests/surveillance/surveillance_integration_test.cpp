@@ -1,0 +1,247 @@
+// The surveillance chain as real processes on the loopback configuration
+// (issue 6): wellclear-traffic runs the paper's converging scenario with a
+// σ = 2 m radar that also sees the vehicle, wellclear-tracker turns the plots
+// into tracks, one wellclear-agent flies uav1 through the encounter on those
+// tracks only. This test observes truth and vehicle states over DDS;
+// `wellclear-topic echo track` (a real process) shows the tracks.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../bus/loopback_env.hpp"
+#include "../integration/subprocess.hpp"
+
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+
+namespace wellclear::integration {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
+
+class TempDir {
+ public:
+  TempDir()
+      : path_(fs::temp_directory_path() / ("wellclear_surv_it_" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  [[nodiscard]] fs::path File(const std::string& name, const std::string& text) const {
+    const fs::path file = path_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
+
+// The agent of the paper's converging scenario. It waits (IDLE) until it
+// hears the tracker, so that it starts with the obstacle as in the paper.
+constexpr const char* kAgentConfig = R"(id: "uav1"
+position { x: -30 y: 0 }
+route { x: 30 y: 0 }
+max_speed_mps: 6
+gain_l: 5
+safety_radius_m: 5
+avoidance_radius_m: 7.5
+require_surveillance: true
+)";
+
+std::string TrafficConfig() {
+  return std::string("scenario: \"") + WELLCLEAR_SOURCE_DIR +
+         "/deploy/scenarios/paper_converging.textproto\"\n"
+         "seed: 6\n"
+         "radars { sensor_id: \"radar1\" site { x: 0 y: 0 } range_m: 2000 update_period_s: 0.1\n"
+         "  position_sigma_m: 2 detection_probability: 0.9 false_plots_per_scan: 3\n"
+         "  latency_s: 0.05 }\n";
+}
+
+class Observer {
+ public:
+  Observer()
+      : participant_(bus::testing::TestDomain()),
+        states_(participant_),
+        truths_(participant_),
+        statuses_(participant_) {}
+
+  void Poll() {
+    Drain(states_, [&](VehicleState& s) { states[s.vehicle_id].push_back(s); });
+    Drain(truths_, [&](TruthState& t) { truths[t.object_id].push_back(t); });
+    Drain(statuses_, [&](ServiceStatus& s) { last_status[s.kind] = s; });
+  }
+  bool RunUntil(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      Poll();
+      if (done()) return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
+  [[nodiscard]] bool InMode(const std::string& id, VehicleMode mode) const {
+    const auto it = states.find(id);
+    return it != states.end() && !it->second.empty() && it->second.back().mode == mode;
+  }
+
+  std::map<std::string, std::vector<VehicleState>> states;
+  std::map<std::string, std::vector<TruthState>> truths;
+  std::map<std::string, ServiceStatus> last_status;  // by kind
+
+ private:
+  template <typename T, typename F>
+  static void Drain(bus::Reader<T>& reader, F&& f) {
+    while (true) {
+      Result<std::vector<T>> taken = reader.Take();
+      if (!taken || taken.value().empty()) return;
+      for (T& m : taken.value()) f(m);
+    }
+  }
+  bus::Participant participant_;
+  bus::Reader<VehicleState> states_;
+  bus::Reader<TruthState> truths_;
+  bus::Reader<ServiceStatus> statuses_;
+};
+
+std::int64_t Counter(const ServiceStatus& s, const std::string& name) {
+  for (const StatusCounter& c : s.counters) {
+    if (c.name == name) return c.value;
+  }
+  return -1;
+}
+
+// The vehicle's position at `t`, interpolated between its states (nothing
+// outside them).
+std::optional<Vec2> PositionAt(const std::vector<VehicleState>& states, StampNs t) {
+  const auto after =
+      std::lower_bound(states.begin(), states.end(), t,
+                       [](const VehicleState& s, StampNs x) { return s.stamp_ns < x; });
+  if (after == states.begin() || after == states.end()) return std::nullopt;
+  const VehicleState& a = *(after - 1);
+  const VehicleState& b = *after;
+  const double f =
+      NsToSeconds(t - a.stamp_ns) / std::max(1e-9, NsToSeconds(b.stamp_ns - a.stamp_ns));
+  return Vec2(a.position + (b.position - a.position) * f);
+}
+
+TEST(SurveillanceIntegration, AgentFliesTheConvergingEncounterOnRadarTracks) {
+  TempDir dir;
+  Observer bus;
+  Subprocess echo({WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "echo", "track", "--count", "150",
+                   "--timeout", "40"});
+  auto agent = std::make_unique<Subprocess>(std::vector<std::string>{
+      WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto", kAgentConfig).string(),
+      "--domain", Domain()});
+  ASSERT_TRUE(bus.RunUntil(20s, [&] { return bus.InMode("uav1", VehicleMode::kIdle); }))
+      << Logs(*agent);
+  const StampNs t0 = WallClockNowNs();
+  Subprocess traffic({WELLCLEAR_TRAFFIC_EXE, "--config",
+                      dir.File("traffic.textproto", TrafficConfig()).string(), "--domain",
+                      Domain()});
+  Subprocess tracker({WELLCLEAR_TRACKER_EXE, "--config",
+                      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/tracker.textproto",
+                      "--domain", Domain()});
+  auto all_logs = [&] { return Logs(*agent) + Logs(traffic) + Logs(tracker) + Logs(echo); };
+
+  const bool arrived = bus.RunUntil(45s, [&] { return bus.InMode("uav1", VehicleMode::kArrived); });
+  ASSERT_TRUE(arrived) << all_logs();
+
+  // True clearance: each truth sample of the obstacle against the vehicle's
+  // position at that time.
+  const std::vector<VehicleState>& own = bus.states["uav1"];
+  const std::vector<TruthState>& truth = bus.truths["obstacle1"];
+  ASSERT_GT(truth.size(), 50U) << all_logs();
+  double min_clearance = 1e9, when_s = 0.0;
+  int compared = 0;
+  for (const TruthState& t : truth) {
+    const auto p = PositionAt(own, t.stamp_ns);
+    if (!p) continue;
+    ++compared;
+    const double clearance = (*p - t.position).norm() - t.radius_m;
+    if (clearance < min_clearance) {
+      min_clearance = clearance;
+      when_s = NsToSeconds(t.stamp_ns - t0);
+    }
+  }
+  bool avoided = false;
+  for (const VehicleState& s : own) avoided = avoided || s.mode == VehicleMode::kAvoiding;
+  std::cout << "converging on radar tracks: min true clearance " << min_clearance << " m at "
+            << when_s << " s (" << compared << " truth samples), arrived after "
+            << NsToSeconds(own.back().stamp_ns - t0) << " s\n";
+  RecordProperty("min_true_clearance_m", std::to_string(min_clearance));
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(min_clearance, 5.0 - 1.0);  // r_s − 1 m
+  EXPECT_TRUE(avoided) << "the encounter did not happen";
+
+  // What wellclear-topic printed: the obstacle CONFIRMED, uav1's own track FUSED.
+  std::optional<double> confirmed_s, fused_s;
+  std::string line;
+  int lines = 0;
+  while (auto l = echo.ReadLine(10s)) {
+    ++lines;
+    const nlohmann::json j = nlohmann::json::parse(*l, nullptr, false);
+    if (j.is_discarded()) continue;
+    const double at_s = NsToSeconds(j.value("stamp_ns", std::int64_t{0}) - t0);
+    if (j.value("status", "") == "CONFIRMED" && j.value("external_id", "").empty() &&
+        j.value("source", "") == "RADAR" && !confirmed_s) {
+      confirmed_s = at_s;
+    }
+    if (j.value("source", "") == "FUSED" && j.value("external_id", "") == "uav1" && !fused_s) {
+      fused_s = at_s;
+    }
+    if (confirmed_s && fused_s) break;
+  }
+  ASSERT_TRUE(confirmed_s) << lines << " line(s)\n" << all_logs();
+  ASSERT_TRUE(fused_s) << lines << " line(s)\n" << all_logs();
+  std::cout << "obstacle track CONFIRMED at " << *confirmed_s << " s, uav1's track FUSED at "
+            << *fused_s << " s after the traffic started\n";
+  EXPECT_LT(*confirmed_s, 5.0);
+  EXPECT_LT(*fused_s, 5.0);
+
+  // Both services report their counters.
+  ASSERT_TRUE(bus.last_status.count("tracker") && bus.last_status.count("traffic"));
+  EXPECT_GE(Counter(bus.last_status["tracker"], "tracks_confirmed"), 2);
+  EXPECT_GT(Counter(bus.last_status["tracker"], "plots_used"), 100);
+  EXPECT_GE(Counter(bus.last_status["tracker"], "vehicles_fused"), 1);
+  EXPECT_GT(Counter(bus.last_status["traffic"], "plots"), 100);
+
+  for (Subprocess* p : {agent.get(), &traffic, &tracker}) p->Signal(SIGTERM);
+  EXPECT_EQ(agent->Wait(10s), 0) << Logs(*agent);
+  EXPECT_EQ(traffic.Wait(10s), 0) << Logs(traffic);
+  EXPECT_EQ(tracker.Wait(10s), 0) << Logs(tracker);
+}
+
+TEST(SurveillanceIntegration, BadConfigsExitNonZeroWithOneMessage) {
+  TempDir dir;
+  const fs::path traffic = dir.File(
+      "bad_traffic.textproto", TrafficConfig() + "radars { sensor_id: \"r2\"\n  range_m: 0 }\n");
+  const Completed t = RunToCompletion({WELLCLEAR_TRAFFIC_EXE, "--config", traffic.string()}, 10s);
+  EXPECT_EQ(t.exit_code, 1);
+  EXPECT_NE(t.err.find("bad_traffic.textproto:7: radars[1].range_m: "), std::string::npos) << t.err;
+  const fs::path tracker =
+      dir.File("bad_tracker.textproto", "publish_rate_hz: 10\nconfirm_hits: 9\n");
+  const Completed k = RunToCompletion({WELLCLEAR_TRACKER_EXE, "--config", tracker.string()}, 10s);
+  EXPECT_EQ(k.exit_code, 1);
+  EXPECT_NE(k.err.find("bad_tracker.textproto:2: confirm_hits: "), std::string::npos) << k.err;
+}
+
+}  // namespace
+}  // namespace wellclear::integration
