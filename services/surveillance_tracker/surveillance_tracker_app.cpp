@@ -20,17 +20,12 @@
 namespace wellclear::surveillance {
 namespace {
 
+// Everything waiting on `reader` to `handle`; a take error is logged, not
+// fatal (the next tick tries again).
 template <typename T, typename F>
-void Drain(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
-  for (int batch = 0; batch < 64; ++batch) {
-    Result<std::vector<T>> taken = reader.Take();
-    if (!taken) {
-      log.warn("{}", taken.error().message);
-      return;
-    }
-    for (T& message : taken.value()) handle(std::move(message));
-    if (taken.value().size() < bus::Reader<T>::kMaxBatch) return;
-  }
+void TakeAll(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
+  if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
+    log.warn("{}", taken.error().message);
 }
 
 }  // namespace
@@ -108,8 +103,8 @@ int SurveillanceTrackerApp::Run() {
     }
     const StampNs now = WallClockNowNs();
     batch.clear();
-    Drain(plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
-    Drain(vehicles, *log_, [&](VehicleState&& v) {
+    TakeAll(plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
+    TakeAll(vehicles, *log_, [&](VehicleState&& v) {
       auto it = latest.find(v.vehicle_id);
       if (it == latest.end() || v.stamp_ns >= it->second.stamp_ns)
         latest[v.vehicle_id] = std::move(v);

@@ -17,19 +17,12 @@
 namespace wellclear::agent {
 namespace {
 
-// Takes everything waiting on `reader` (in batches) and hands each message
-// to `handle`; a take error is logged, not fatal.
+// Everything waiting on `reader` to `handle`; a take error is logged, not
+// fatal (the next tick tries again).
 template <typename T, typename F>
-void Drain(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
-  for (int batch = 0; batch < 64; ++batch) {
-    Result<std::vector<T>> taken = reader.Take();
-    if (!taken) {
-      log.warn("{}", taken.error().message);
-      return;
-    }
-    for (const T& message : taken.value()) handle(message);
-    if (taken.value().size() < bus::Reader<T>::kMaxBatch) return;
-  }
+void TakeAll(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
+  if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
+    log.warn("{}", taken.error().message);
 }
 
 std::chrono::nanoseconds Period(double rate_hz) {
@@ -109,13 +102,13 @@ int VehicleAgentApp::Run() {
       if (waitset.triggered()) break;
     }
     now = WallClockNowNs();
-    Drain(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
-    Drain(statuses, *log_, [&](const ServiceStatus& s) {
+    TakeAll(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
+    TakeAll(statuses, *log_, [&](const ServiceStatus& s) {
       if (s.kind == kTrackerKind && s.state != ServiceState::kStopping)
         core.OnTrackerHeartbeat(now);
     });
-    Drain(vehicles, *log_, [&](const VehicleState& v) { core.OnVehicleState(v, now); });
-    Drain(tracks, *log_, [&](const Track& t) { core.OnTrack(t, now); });
+    TakeAll(vehicles, *log_, [&](const VehicleState& v) { core.OnVehicleState(v, now); });
+    TakeAll(tracks, *log_, [&](const Track& t) { core.OnTrack(t, now); });
 
     const avoidance::Kinematics own = backend.Read(now);
     const TickResult result = core.Tick(own, now);

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <gtest/gtest.h>
 #include <limits>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -188,6 +189,30 @@ TEST(WriteTake, ALateReaderGetsTheTransientLocalMission) {
   const auto got = TakeAtLeast(reader, 1, 2000ms);
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0], m);
+}
+
+TEST(WriteTake, TakeAllDrainsMoreThanOneBatch) {
+  // Tracks: keyed and reliable, so all 150 instances wait in the reader
+  // (plots are keep-last-64 on one instance).
+  const Participant p(TestDomain());
+  Writer<Track> writer(p);
+  Reader<Track> reader(p);
+  ASSERT_TRUE(reader.WaitForWriters(1, 2000ms));
+  constexpr std::size_t kCount = 150;  // more than two batches of kMaxBatch = 64
+  for (std::size_t i = 0; i < kCount; ++i) {
+    Track track;
+    track.track_id = "T" + std::to_string(i);
+    track.stamp_ns = 1'000'000'000LL;
+    track.radius_m = 1.0;
+    ASSERT_TRUE(writer.Write(track).ok());
+  }
+  ASSERT_TRUE(writer.WaitForAcks(2s).ok());
+  std::set<std::string> ids;
+  const Result<std::size_t> n = reader.TakeAll([&](Track&& t) { ids.insert(t.track_id); });
+  ASSERT_TRUE(n.ok()) << n.error().message;
+  EXPECT_EQ(n.value(), kCount);
+  EXPECT_EQ(ids.size(), kCount);
+  EXPECT_EQ(reader.TakeAll([](Track&&) {}).value(), 0u);  // nothing left
 }
 
 TEST(Validation, ReaderReturnsOnlyValidSamplesAndCountsTheRest) {

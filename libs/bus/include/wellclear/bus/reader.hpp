@@ -76,6 +76,23 @@ class Reader {
     return accepted;
   }
 
+  /// Takes everything waiting, batch by batch (at most `max_batches` of
+  /// kMaxBatch, so a flood cannot hold a control loop), handing each valid
+  /// message to `handle(T&&)`. Returns how many were handled, or the take
+  /// error (messages handled before it stay handled).
+  template <typename F>
+  Result<std::size_t> TakeAll(F&& handle, int max_batches = 64) {
+    std::size_t handled = 0;
+    for (int batch = 0; batch < max_batches; ++batch) {
+      Result<std::vector<T>> taken = Take();
+      if (!taken) return taken.error();
+      for (T& message : taken.value()) handle(std::move(message));
+      handled += taken.value().size();
+      if (taken.value().size() < kMaxBatch) break;
+    }
+    return handled;
+  }
+
   /// Writers currently matched (remote and local).
   [[nodiscard]] std::uint32_t matched_writers() const {
     dds_subscription_matched_status_t status{};
