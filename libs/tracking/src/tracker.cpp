@@ -3,24 +3,18 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include "wellclear/core/format.hpp"
 #include "wellclear/tracking/assignment.hpp"
 
 namespace wellclear::tracking {
 namespace {
 
-std::string Num(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 void Require(std::vector<ConfigIssue>& issues, bool ok, const std::string& field, double value,
              const char* why) {
-  if (!ok) issues.push_back({field, field + " = " + Num(value) + ": " + why});
+  if (!ok) issues.push_back({field, field + " = " + FormatNumber(value) + ": " + why});
 }
 
 // Why a plot cannot be used, or empty.
@@ -31,14 +25,15 @@ std::string PlotProblem(const Plot& plot) {
   if (!R.allFinite()) return "covariance is not finite";
   const double scale = std::max(std::abs(R(0, 1)), std::abs(R(1, 0)));
   if (std::abs(R(0, 1) - R(1, 0)) > 1e-9 * std::max(scale, 1.0)) {
-    return "covariance is not symmetric (" + Num(R(0, 1)) + " vs " + Num(R(1, 0)) + ")";
+    return "covariance is not symmetric (" + FormatNumber(R(0, 1)) + " vs " +
+           FormatNumber(R(1, 0)) + ")";
   }
   if (!(R(0, 0) > 0.0) || !(R(0, 0) * R(1, 1) - R(0, 1) * R(1, 0) > 0.0)) {
-    return "covariance [" + Num(R(0, 0)) + " " + Num(R(0, 1)) + "; " + Num(R(1, 0)) + " " +
-           Num(R(1, 1)) + "] is not positive definite";
+    return "covariance [" + FormatNumber(R(0, 0)) + " " + FormatNumber(R(0, 1)) + "; " +
+           FormatNumber(R(1, 0)) + " " + FormatNumber(R(1, 1)) + "] is not positive definite";
   }
   if (plot.radius_m && !(std::isfinite(*plot.radius_m) && *plot.radius_m >= 0.0)) {
-    return "radius_m = " + Num(*plot.radius_m) + " is not a finite value >= 0";
+    return "radius_m = " + FormatNumber(*plot.radius_m) + " is not a finite value >= 0";
   }
   return {};
 }
