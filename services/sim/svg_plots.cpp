@@ -138,7 +138,8 @@ class Canvas {
     double last_x = 0.0, last_y = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double x = X(points[i].x()), y = Y(points[i].y());
-      const bool keep = i == 0 || i + 1 == points.size() || std::hypot(x - last_x, y - last_y) >= 0.5;
+      const bool keep =
+          i == 0 || i + 1 == points.size() || std::hypot(x - last_x, y - last_y) >= 0.5;
       if (!keep) continue;
       out_ << Fmt(x) << "," << Fmt(y) << " ";
       last_x = x;

@@ -7,6 +7,7 @@
 #include "wellclear/feeds/aircraft_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  (void)wellclear::feeds::ParseAircraftJson(std::string_view(reinterpret_cast<const char*>(data), size));
+  (void)wellclear::feeds::ParseAircraftJson(
+      std::string_view(reinterpret_cast<const char*>(data), size));
   return 0;
 }

@@ -178,7 +178,8 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
           (coordinate(obstacles[i].position.x()) << 32) | coordinate(obstacles[i].position.y()), i};
     }
     // Order within a cell does not matter: labels follow member indices.
-    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+    std::sort(sorted.begin(), sorted.end(),
+              [](const auto& a, const auto& b) { return a.key < b.key; });
     // Pairs within a cell, then with the four neighbours "after" it — (c, r+1),
     // (c+1, r−1), (c+1, r), (c+1, r+1) — so each pair of cells is seen once.
     // Cells are visited in key order, so the neighbour keys only grow and each
