@@ -22,6 +22,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CycloneDDS 0.10 REQUIRED)
+# cpp-httplib ships a pkg-config file only (Debian libcpp-httplib-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_subdirectory(idl/proto)
 add_subdirectory(libs)

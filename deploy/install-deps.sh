@@ -8,17 +8,21 @@
 set -euo pipefail
 
 build_packages=(
-  cmake g++ make
+  cmake g++ make pkgconf
   libeigen3-dev
   libprotobuf-dev protobuf-compiler
   libcli11-dev nlohmann-json3-dev
   cyclonedds-dev cyclonedds-tools libspdlog-dev
   libgeographiclib-dev
+  libcpp-httplib-dev libssl-dev
 )
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   valgrind
   clang libclang-rt-14-dev
+  chromium
+  docker.io docker-compose debootstrap
+  openssl iproute2
 )
 
 mode=all
