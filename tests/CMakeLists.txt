@@ -21,6 +21,7 @@ add_subdirectory(bus)
 add_subdirectory(integration)
 add_subdirectory(vehicle_agent)
 add_subdirectory(surveillance)
+add_subdirectory(record)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

@@ -2,6 +2,7 @@
 add_library(wellclear_proto STATIC wellclear/scenario.proto wellclear/agent.proto
   wellclear/traffic.proto wellclear/tracker.proto)
 add_library(wellclear::proto ALIAS wellclear_proto)
+target_sources(wellclear_proto PRIVATE wellclear/record.proto)  # recordings, libs/record
 protobuf_generate(TARGET wellclear_proto
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

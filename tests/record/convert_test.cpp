@@ -1,0 +1,132 @@
+// Domain messages to the Protobuf messages of record.proto and back.
+#include "wellclear/record/convert.hpp"
+
+#include <cstddef>
+#include <gtest/gtest.h>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "sample_messages.hpp"
+
+namespace wellclear::record {
+namespace {
+
+using namespace testing;
+
+template <typename T>
+T RoundTrip(const T& message) {
+  const auto proto = ToProto(message);
+  // Through the bytes too: what a file holds.
+  std::decay_t<decltype(proto)> parsed;
+  EXPECT_TRUE(parsed.ParseFromString(proto.SerializeAsString()));
+  Result<T> back = FromProto(parsed);
+  EXPECT_TRUE(back.ok()) << back.error().message;
+  return std::move(back).value();
+}
+
+// Every field of every sample message differs from its default, so equality
+// after the round trip means each field was carried.
+TEST(Convert, VehicleStateRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(SampleVehicleState()), SampleVehicleState());
+}
+TEST(Convert, MissionRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(SampleMission()), SampleMission());
+}
+TEST(Convert, PlotRoundTripsEveryField) { EXPECT_EQ(RoundTrip(SamplePlot()), SamplePlot()); }
+TEST(Convert, TrackRoundTripsEveryField) { EXPECT_EQ(RoundTrip(SampleTrack()), SampleTrack()); }
+TEST(Convert, ConflictAlertRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(SampleConflictAlert()), SampleConflictAlert());
+}
+TEST(Convert, TruthStateRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(SampleTruthState()), SampleTruthState());
+}
+TEST(Convert, ServiceStatusRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(SampleServiceStatus()), SampleServiceStatus());
+}
+
+TEST(Convert, SampleMessagesSetEveryFieldOffItsDefault) {
+  // Guards the round-trip tests above: a default-valued field would pass
+  // them even if the conversion dropped it.
+  const auto count_set = [](const google::protobuf::Message& m) {
+    std::vector<const google::protobuf::FieldDescriptor*> set;
+    m.GetReflection()->ListFields(m, &set);  // proto3: only fields not at their default
+    return std::make_pair(set.size(), static_cast<std::size_t>(m.GetDescriptor()->field_count()));
+  };
+  for (const auto& [set, total] :
+       {count_set(ToProto(SampleVehicleState())), count_set(ToProto(SampleMission())),
+        count_set(ToProto(SamplePlot())), count_set(ToProto(SampleTrack())),
+        count_set(ToProto(SampleConflictAlert())), count_set(ToProto(SampleTruthState())),
+        count_set(ToProto(SampleServiceStatus()))}) {
+    EXPECT_EQ(set, total);
+  }
+}
+
+TEST(Convert, EntriesRoundTripWithTopicAndReceiveTime) {
+  for (const RecordedEntry& entry : SampleEntries()) {
+    Result<RecordedEntry> back = FromProto(ToProto(entry));
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back.value(), entry) << entry.topic;
+  }
+}
+
+TEST(Convert, HeaderRoundTripsWithAndWithoutOrigin) {
+  RecordingHeader header{1, GeodeticOrigin{53.35, -6.26, 85.5}, "host h, wellclear-record", 42};
+  EXPECT_EQ(FromProto(ToProto(header)), header);
+  header.origin.reset();
+  EXPECT_FALSE(ToProto(header).has_origin());
+  EXPECT_EQ(FromProto(ToProto(header)), header);
+}
+
+TEST(Convert, EnumeratorsHaveTheIdlLiterals) {
+  for (std::size_t i = 0; i < kVehicleModeNames.size(); ++i) {
+    EXPECT_EQ(pb::VehicleMode_Name(static_cast<int>(i)), kVehicleModeNames[i]);
+  }
+  for (std::size_t i = 0; i < kTrackSourceNames.size(); ++i) {
+    EXPECT_EQ(pb::TrackSource_Name(static_cast<int>(i)), kTrackSourceNames[i]);
+  }
+  for (std::size_t i = 0; i < kTrackStatusNames.size(); ++i) {
+    EXPECT_EQ(pb::TrackStatus_Name(static_cast<int>(i)), kTrackStatusNames[i]);
+  }
+  for (std::size_t i = 0; i < kAlertLevelNames.size(); ++i) {
+    EXPECT_EQ(pb::AlertLevel_Name(static_cast<int>(i)), kAlertLevelNames[i]);
+  }
+  for (std::size_t i = 0; i < kServiceStateNames.size(); ++i) {
+    EXPECT_EQ(pb::ServiceState_Name(static_cast<int>(i)), kServiceStateNames[i]);
+  }
+  EXPECT_EQ(pb::VehicleMode_descriptor()->value_count(),
+            static_cast<int>(kVehicleModeNames.size()));
+  EXPECT_EQ(pb::TrackSource_descriptor()->value_count(),
+            static_cast<int>(kTrackSourceNames.size()));
+  EXPECT_EQ(pb::TrackStatus_descriptor()->value_count(),
+            static_cast<int>(kTrackStatusNames.size()));
+  EXPECT_EQ(pb::AlertLevel_descriptor()->value_count(), static_cast<int>(kAlertLevelNames.size()));
+  EXPECT_EQ(pb::ServiceState_descriptor()->value_count(),
+            static_cast<int>(kServiceStateNames.size()));
+}
+
+TEST(Convert, UnknownEnumeratorIsAnErrorNamingTheField) {
+  pb::Track track = ToProto(SampleTrack());
+  track.set_status(static_cast<pb::TrackStatus>(9));
+  const Result<Track> back = FromProto(track);
+  ASSERT_FALSE(back.ok());
+  EXPECT_EQ(back.error().message, "track.status: unknown enumerator 9");
+
+  pb::Entry entry = ToProto(SampleEntries()[0]);
+  entry.mutable_vehicle_state()->set_mode(static_cast<pb::VehicleMode>(-1));
+  const Result<RecordedEntry> bad = FromProto(entry);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message, "vehicle_state.mode: unknown enumerator -1");
+}
+
+TEST(Convert, EntryWithoutSampleIsAnError) {
+  pb::Entry entry;
+  entry.set_topic("wellclear/track");
+  const Result<RecordedEntry> back = FromProto(entry);
+  ASSERT_FALSE(back.ok());
+  EXPECT_EQ(back.error().message, "entry on 'wellclear/track' holds no sample");
+}
+
+}  // namespace
+}  // namespace wellclear::record
