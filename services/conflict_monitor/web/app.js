@@ -1,0 +1,734 @@
+// wellclear dashboard: live snapshots of wellclear-monitor (/api/stream,
+// Server-Sent Events; /api/snapshot polled once a second when EventSource
+// fails) drawn as a map in local metres, an alert table, the vehicle and
+// service lists and a chart of the minimum clearance. Plain JS, no
+// dependencies, relative URLs only, so it works offline from the binary.
+'use strict';
+
+const LEVELS = ['CLEAR', 'ADVISORY', 'WARNING', 'CONFLICT', 'COLLISION'];
+const CHART_WINDOW_MS = 5 * 60 * 1000;
+const STALE_AFTER_MS = 2000;
+const POLL_PERIOD_MS = 1000;
+
+const css = getComputedStyle(document.documentElement);
+const colour = (name) => css.getPropertyValue(name).trim();
+const LEVEL_COLOUR = Object.fromEntries(LEVELS.map((l) => [l, colour('--level-' + l)]));
+const INK = {
+  vehicle: colour('--vehicle'),
+  track: colour('--track'),
+  truth: colour('--truth'),
+  route: colour('--route'),
+  grid: colour('--grid'),
+  axis: colour('--grid-axis'),
+  muted: colour('--muted'),
+  text: colour('--ink'),
+};
+
+const $ = (id) => document.getElementById(id);
+const levelRank = (level) => Math.max(0, LEVELS.indexOf(level));
+
+// ---------------------------------------------------------------- state
+
+const state = {
+  snapshot: null,
+  separation: [],  // {t_ms, clearance_m}, oldest first, CHART_WINDOW_MS long
+  lastEventMs: 0,  // performance.now() of the last snapshot
+  transport: 'stream',
+  streamOk: false,  // the EventSource is open
+};
+
+// ---------------------------------------------------------------- text helpers
+
+function escapeHtml(text) {
+  return String(text).replace(/[&<>"']/g, (c) => ({
+    '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;',
+  })[c]);
+}
+
+function isNumber(x) { return typeof x === 'number' && Number.isFinite(x); }
+
+function metres(x, digits = 1) { return isNumber(x) ? x.toFixed(digits) + ' m' : '—'; }
+
+function duration(seconds) {
+  if (!isNumber(seconds) || seconds < 0) return '—';
+  if (seconds < 60) return seconds.toFixed(1) + ' s';
+  const m = Math.floor(seconds / 60);
+  const s = Math.floor(seconds - 60 * m);
+  return m + ' min ' + String(s).padStart(2, '0') + ' s';
+}
+
+function clockText(stampNs) {
+  if (!isNumber(stampNs)) return '—';
+  const d = new Date(stampNs / 1e6);
+  return d.toISOString().replace('T', ' ').slice(0, 21) + ' UTC';
+}
+
+function closestApproach(alert) {
+  const t = alert.time_to_cpa_s;
+  const d = alert.distance_at_cpa_m;
+  if (!isNumber(t) || !isNumber(d)) return '—';
+  if (t <= 0) return 'now · ' + metres(d);
+  return 'in ' + t.toFixed(1) + ' s · ' + metres(d);
+}
+
+// ---------------------------------------------------------------- connection
+
+function setConnection(status, detail) {
+  const el = $('connection');
+  el.dataset.state = status;
+  $('connection-label').textContent = status;
+  el.title = detail || '';
+}
+
+function onSnapshot(snapshot) {
+  state.snapshot = snapshot;
+  state.lastEventMs = performance.now();
+  recordSeparation(snapshot);
+  updateConnection();
+  renderPanels(snapshot);
+  map.onData(snapshot);
+  chart.draw();
+}
+
+function updateConnection() {
+  const age = performance.now() - state.lastEventMs;
+  const via = state.transport === 'stream' ? 'Server-Sent Events' : 'polling /api/snapshot';
+  if (state.lastEventMs === 0) {
+    setConnection(state.streamOk ? 'connecting' : 'reconnecting', via);
+  } else if (age <= STALE_AFTER_MS) {
+    setConnection('live', via + ', last event ' + Math.round(age) + ' ms ago');
+  } else if (state.transport === 'stream' && !state.streamOk) {
+    setConnection('reconnecting', via + ', no event for ' + (age / 1000).toFixed(0) + ' s');
+  } else {
+    setConnection('stale', via + ', no event for ' + (age / 1000).toFixed(0) + ' s');
+  }
+}
+
+function parseAndShow(text) {
+  let snapshot;
+  try {
+    snapshot = JSON.parse(text);
+  } catch (e) {
+    console.warn('dashboard: not JSON:', e);
+    return;
+  }
+  onSnapshot(snapshot);
+}
+
+// EventSource reconnects by itself after a dropped connection; it gives up
+// (readyState CLOSED) only when the server answers with something other than
+// an event stream. Then, or when it never delivered anything after a few
+// attempts, poll /api/snapshot instead. `?transport=poll` polls from the
+// start: headless browsers on virtual time (--virtual-time-budget) never
+// advance it while a stream is open, and some proxies buffer streams.
+function connect() {
+  const forcePoll = new URLSearchParams(location.search).get('transport') === 'poll';
+  if (forcePoll || typeof EventSource === 'undefined') { startPolling(); return; }
+  const source = new EventSource('api/stream');
+  let failures = 0;
+  let received = false;
+  source.onopen = () => { state.streamOk = true; updateConnection(); };
+  source.onmessage = (event) => {
+    received = true;
+    failures = 0;
+    state.streamOk = true;
+    parseAndShow(event.data);
+  };
+  source.onerror = () => {
+    state.streamOk = false;
+    failures += 1;
+    updateConnection();
+    if (source.readyState === EventSource.CLOSED || (!received && failures >= 3)) {
+      source.close();
+      startPolling();
+    }
+  };
+}
+
+function startPolling() {
+  state.transport = 'poll';
+  const poll = () => {
+    fetch('api/snapshot', { cache: 'no-store' })
+      .then((r) => (r.ok ? r.text() : Promise.reject(new Error('HTTP ' + r.status))))
+      .then(parseAndShow)
+      .catch((e) => console.warn('dashboard: poll failed:', e))
+      .finally(() => setTimeout(poll, POLL_PERIOD_MS));
+  };
+  poll();
+}
+
+// ---------------------------------------------------------------- panels
+
+// The worst active level of each object id.
+function worstLevels(snapshot) {
+  const worst = new Map();
+  for (const a of snapshot.alerts || []) {
+    for (const id of [a.first_id, a.second_id]) {
+      if (levelRank(a.level) > levelRank(worst.get(id) || 'CLEAR')) worst.set(id, a.level);
+    }
+  }
+  return worst;
+}
+
+function renderPanels(snapshot) {
+  const stamp = snapshot.stamp_ns;
+  const vehicles = snapshot.vehicles || [];
+  const alerts = snapshot.alerts || [];
+  const worst = worstLevels(snapshot);
+
+  $('clock').textContent = clockText(stamp);
+  const byLevel = LEVELS.slice(1).map((l) => [l, alerts.filter((a) => a.level === l).length]);
+  $('counts').innerHTML =
+    '<span><b>' + vehicles.length + '</b> vehicles</span>' +
+    '<span><b>' + (snapshot.tracks || []).length + '</b> tracks</span>' +
+    byLevel.filter(([, n]) => n > 0)
+      .map(([l, n]) => '<span><span class="swatch level-' + l + '"></span><b>' + n + '</b> ' +
+           l.toLowerCase() + '</span>')
+      .join('');
+
+  renderAlerts(stamp, alerts, snapshot.recent || []);
+  renderVehicles(vehicles, worst);
+  renderPeers(snapshot.peers || []);
+
+  const sep = snapshot.separation || {};
+  $('separation-now').innerHTML = isNumber(sep.min_clearance_m)
+    ? 'now: clearance <span style="color:' +
+      (sep.min_clearance_m <= 0 ? LEVEL_COLOUR.CONFLICT : INK.text) + '">' +
+      metres(sep.min_clearance_m, 2) + '</span> · distance ' + metres(sep.min_distance_m, 2)
+    : 'no pair evaluated';
+}
+
+function alertRow(alert, level, seconds, kind) {
+  return '<tr class="alert ' + kind + '" data-pair="' +
+    escapeHtml(alert.first_id + '|' + alert.second_id) + '" data-level="' + escapeHtml(level) +
+    '" data-state="' + kind + '" style="--row-colour:' + (LEVEL_COLOUR[level] || '') + '">' +
+    '<td>' + escapeHtml(alert.first_id) + ' – ' + escapeHtml(alert.second_id) + '</td>' +
+    '<td><span class="badge level-' + escapeHtml(level) + '">' + escapeHtml(level) + '</span></td>' +
+    '<td>' + duration(seconds) + '</td>' +
+    '<td>' + (kind === 'active' ? closestApproach(alert) : '') + '</td>' +
+    '<td>' + metres(alert.min_distance_m) + '</td></tr>';
+}
+
+function renderAlerts(stampNs, alerts, recent) {
+  $('alerts-active').innerHTML = alerts.length
+    ? alerts.map((a) => alertRow(a, a.level, (stampNs - a.begin_ns) / 1e9, 'active')).join('')
+    : '<tr class="empty"><td colspan="5">no active alert</td></tr>';
+  $('alerts-recent').innerHTML = recent.length
+    ? recent.slice(0, 12)
+      .map((a) => alertRow(a, a.worst_level || a.level, (a.end_ns - a.begin_ns) / 1e9, 'recent'))
+      .join('')
+    : '<tr class="empty"><td colspan="5">none yet</td></tr>';
+}
+
+function renderVehicles(vehicles, worst) {
+  $('vehicle-count').textContent = vehicles.length ? '(' + vehicles.length + ')' : '';
+  const sorted = vehicles.slice().sort((a, b) => (a.vehicle_id < b.vehicle_id ? -1 : 1));
+  $('vehicles').innerHTML = sorted.length ? sorted.map((v) => {
+    const level = worst.get(v.vehicle_id) || 'CLEAR';
+    const speed = Math.hypot(v.velocity.x, v.velocity.y);
+    const clearance = v.nearest_obstacle_id
+      ? 'clear ' + metres(v.nearest_clearance_m) + ' of ' + escapeHtml(v.nearest_obstacle_id)
+      : 'nothing near';
+    return '<li data-vehicle-id="' + escapeHtml(v.vehicle_id) + '" data-level="' + level + '"' +
+      (v.alive === false ? ' class="lost" title="no state within its deadline"' : '') + '>' +
+      '<span class="dot level-' + level + '" title="' + level + '"></span>' +
+      '<span><span class="id">' + escapeHtml(v.vehicle_id) + '</span> <span class="mode ' +
+      escapeHtml(v.mode) + '">' + escapeHtml(v.mode) + '</span></span>' +
+      '<span>' + speed.toFixed(1) + ' m/s</span>' +
+      '<span class="clearance">' + clearance + '</span></li>';
+  }).join('') : '<li class="none">no vehicle yet</li>';
+}
+
+function renderPeers(peers) {
+  const sorted = peers.slice().sort((a, b) => (a.service_id < b.service_id ? -1 : 1));
+  $('peers').innerHTML = sorted.length ? sorted.map((p) =>
+    '<li class="' + (p.alive ? '' : 'dead') + '" data-service-id="' + escapeHtml(p.service_id) + '">' +
+    '<span class="dot ' + (p.alive ? 'alive' : 'dead-dot') + '"></span>' +
+    '<span>' + escapeHtml(p.service_id) + '</span><span class="kind">' + escapeHtml(p.kind) + '</span>' +
+    '<span class="state">' + escapeHtml(p.state) + (p.alive ? '' : ' · lost') + '</span></li>').join('')
+    : '<li class="none">no service heard yet</li>';
+}
+
+$('vehicles').addEventListener('click', (event) => {
+  const item = event.target.closest('[data-vehicle-id]');
+  if (item) map.centreOn(item.dataset.vehicleId);
+});
+
+// ---------------------------------------------------------------- canvas helpers
+
+// Sizes a canvas to its CSS box at the device pixel ratio; returns the 2D
+// context scaled to CSS pixels and the box size.
+function fitCanvas(canvas) {
+  const ratio = window.devicePixelRatio || 1;
+  const w = canvas.clientWidth;
+  const h = canvas.clientHeight;
+  if (canvas.width !== Math.round(w * ratio) || canvas.height !== Math.round(h * ratio)) {
+    canvas.width = Math.round(w * ratio);
+    canvas.height = Math.round(h * ratio);
+  }
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  return { ctx, w, h };
+}
+
+// The 1-2-5 step nearest above `raw`.
+function niceStep(raw) {
+  const p = Math.pow(10, Math.floor(Math.log10(raw)));
+  for (const m of [1, 2, 5, 10]) if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+function stepLabel(value, step) {
+  const digits = step < 1 ? Math.ceil(-Math.log10(step)) : 0;
+  return value.toFixed(digits);
+}
+
+// ---------------------------------------------------------------- map
+
+const map = (() => {
+  const canvas = $('map');
+  // World (x east, y north, metres) to screen: s = centre + (p - view) * scale, y flipped.
+  const view = { x: 0, y: 0, scale: 2 };  // metres at the canvas centre, px per metre
+  let autoFit = true;
+  let size = { w: 1, h: 1 };
+  let drawPending = false;
+
+  const toScreen = (x, y) => [size.w / 2 + (x - view.x) * view.scale,
+                              size.h / 2 - (y - view.y) * view.scale];
+  const toWorld = (sx, sy) => [view.x + (sx - size.w / 2) / view.scale,
+                               view.y - (sy - size.h / 2) / view.scale];
+
+  function bounds(snapshot) {
+    const b = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
+    const add = (p, r = 0) => {
+      if (!p || !isNumber(p.x) || !isNumber(p.y)) return;
+      b.x0 = Math.min(b.x0, p.x - r); b.x1 = Math.max(b.x1, p.x + r);
+      b.y0 = Math.min(b.y0, p.y - r); b.y1 = Math.max(b.y1, p.y + r);
+    };
+    for (const v of snapshot.vehicles || []) add(v.position, v.avoidance_radius_m || 0);
+    for (const m of snapshot.missions || []) for (const w of m.waypoints || []) add(w, 2);
+    for (const t of snapshot.tracks || []) add(t.position, t.radius_m || 0);
+    for (const t of snapshot.truth || []) add(t.position, t.radius_m || 0);
+    return b;
+  }
+
+  function fit() {
+    const b = state.snapshot ? bounds(state.snapshot) : { x0: Infinity };
+    size = { w: canvas.clientWidth || 1, h: canvas.clientHeight || 1 };
+    if (!isFinite(b.x0)) { view.x = 0; view.y = 0; view.scale = Math.min(size.w, size.h) / 200; return; }
+    const wm = Math.max(b.x1 - b.x0, 20);
+    const hm = Math.max(b.y1 - b.y0, 20);
+    view.x = (b.x0 + b.x1) / 2;
+    view.y = (b.y0 + b.y1) / 2;
+    // Room for the legend at the bottom and the button at the top.
+    view.scale = Math.min((size.w - 60) / wm, (size.h - 130) / hm);
+    view.y -= 25 / view.scale;
+  }
+
+  function requestDraw() {
+    if (drawPending) return;
+    drawPending = true;
+    requestAnimationFrame(() => { drawPending = false; draw(); });
+  }
+
+  function positionsById(snapshot) {
+    const at = new Map();
+    for (const t of snapshot.truth || []) at.set(t.object_id, t.position);
+    for (const t of snapshot.tracks || []) at.set(t.track_id, t.position);
+    for (const v of snapshot.vehicles || []) at.set(v.vehicle_id, v.position);
+    return at;
+  }
+
+  function circle(ctx, x, y, r) {
+    ctx.beginPath();
+    ctx.arc(x, y, Math.max(r, 0.5), 0, 2 * Math.PI);
+  }
+
+  function drawGrid(ctx) {
+    const step = niceStep(90 / view.scale);
+    const [x0, y1] = toWorld(0, 0);
+    const [x1, y0] = toWorld(size.w, size.h);
+    ctx.lineWidth = 1;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillStyle = INK.muted;
+    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
+      const [sx] = toScreen(x, 0);
+      ctx.strokeStyle = Math.abs(x) < step / 2 ? INK.axis : INK.grid;
+      ctx.beginPath(); ctx.moveTo(Math.round(sx) + 0.5, 0); ctx.lineTo(Math.round(sx) + 0.5, size.h); ctx.stroke();
+      ctx.textAlign = 'left'; ctx.textBaseline = 'top';
+      ctx.fillText(stepLabel(x, step), sx + 3, 4);
+    }
+    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
+      const [, sy] = toScreen(0, y);
+      ctx.strokeStyle = Math.abs(y) < step / 2 ? INK.axis : INK.grid;
+      ctx.beginPath(); ctx.moveTo(0, Math.round(sy) + 0.5); ctx.lineTo(size.w, Math.round(sy) + 0.5); ctx.stroke();
+      if (sy < 32) continue;  // under the x labels
+      ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
+      ctx.fillText(stepLabel(y, step), 4, sy - 2);
+    }
+    ctx.textAlign = 'right'; ctx.textBaseline = 'top';
+    ctx.fillText('x east, y north (m)', size.w - 8, 56);
+  }
+
+  function drawScaleBar(ctx) {
+    const metresLong = niceStep(120 / view.scale);
+    const px = metresLong * view.scale;
+    const x = size.w - 20 - px;
+    const y = size.h - 34;
+    ctx.strokeStyle = INK.text;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(x, y - 5); ctx.lineTo(x, y); ctx.lineTo(x + px, y); ctx.lineTo(x + px, y - 5);
+    ctx.stroke();
+    ctx.fillStyle = INK.text;
+    ctx.font = '600 11px system-ui, sans-serif';
+    ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
+    ctx.fillText(stepLabel(metresLong, metresLong) + ' m', x + px / 2, y - 4);
+  }
+
+  function drawRoutes(ctx, snapshot) {
+    const next = new Map((snapshot.vehicles || []).map((v) => [v.vehicle_id, v]));
+    for (const m of snapshot.missions || []) {
+      const points = (m.waypoints || []).map((w) => toScreen(w.x, w.y));
+      if (!points.length) continue;
+      const v = next.get(m.vehicle_id);
+      ctx.strokeStyle = INK.route;
+      ctx.globalAlpha = 0.55;
+      ctx.lineWidth = 1.5;
+      ctx.setLineDash([6, 5]);
+      ctx.beginPath();
+      if (v) ctx.moveTo(...toScreen(v.position.x, v.position.y));
+      const from = v ? Math.min(v.waypoint_index, points.length) : 0;
+      for (let i = from; i < points.length; ++i) {
+        if (i === from && !v) ctx.moveTo(...points[i]); else ctx.lineTo(...points[i]);
+      }
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.globalAlpha = 1;
+      points.forEach(([sx, sy], i) => {
+        const isNext = v && i === v.waypoint_index && v.mode !== 'ARRIVED';
+        const passed = v && i < v.waypoint_index;
+        ctx.fillStyle = passed ? '#fff' : INK.route;
+        ctx.strokeStyle = INK.route;
+        ctx.lineWidth = 1.5;
+        const r = isNext ? 5 : 3.5;
+        ctx.beginPath(); ctx.rect(sx - r, sy - r, 2 * r, 2 * r);
+        ctx.fill(); ctx.stroke();
+        if (isNext) {
+          ctx.beginPath(); ctx.arc(sx, sy, 10, 0, 2 * Math.PI); ctx.stroke();
+          ctx.font = '11px system-ui, sans-serif';
+          ctx.fillStyle = INK.route;
+          ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
+          ctx.fillText(m.vehicle_id + ' wp ' + i, sx + 13, sy);
+        }
+      });
+    }
+  }
+
+  function drawTruth(ctx, snapshot) {
+    ctx.strokeStyle = INK.truth;
+    ctx.fillStyle = INK.truth;
+    ctx.globalAlpha = 0.6;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([2, 3]);
+    for (const t of snapshot.truth || []) {
+      const [sx, sy] = toScreen(t.position.x, t.position.y);
+      circle(ctx, sx, sy, t.radius_m * view.scale); ctx.stroke();
+      circle(ctx, sx, sy, 2); ctx.fill();
+    }
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
+  }
+
+  function label(ctx, lines, sx, sy, colourOf) {
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'top';
+    lines.forEach((text, i) => {
+      ctx.font = i === 0 ? '600 12px system-ui, sans-serif' : '11px system-ui, sans-serif';
+      ctx.lineWidth = 3;
+      ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+      ctx.strokeText(text, sx, sy + 14 * i);
+      ctx.fillStyle = colourOf(i);
+      ctx.fillText(text, sx, sy + 14 * i);
+    });
+  }
+
+  function drawTracks(ctx, snapshot, worst) {
+    for (const t of snapshot.tracks || []) {
+      const [sx, sy] = toScreen(t.position.x, t.position.y);
+      const level = worst.get(t.track_id) || 'CLEAR';
+      ctx.strokeStyle = INK.track;
+      ctx.fillStyle = INK.track;
+      ctx.globalAlpha = t.status === 'COASTING' ? 0.5 : 1;
+      ctx.lineWidth = 1.5;
+      circle(ctx, sx, sy, t.radius_m * view.scale);
+      ctx.globalAlpha *= 0.08; ctx.fill(); ctx.globalAlpha = t.status === 'COASTING' ? 0.5 : 1;
+      if (level !== 'CLEAR') { ctx.strokeStyle = LEVEL_COLOUR[level]; ctx.lineWidth = 2.5; }
+      ctx.stroke();
+      // Velocity: where it will be in 2 s.
+      ctx.strokeStyle = INK.track; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(sx, sy);
+      ctx.lineTo(sx + 2 * t.velocity.x * view.scale, sy - 2 * t.velocity.y * view.scale); ctx.stroke();
+      ctx.beginPath();
+      ctx.moveTo(sx, sy - 5); ctx.lineTo(sx + 5, sy); ctx.lineTo(sx, sy + 5); ctx.lineTo(sx - 5, sy);
+      ctx.closePath(); ctx.fill();
+      const name = t.callsign ? t.callsign + ' (' + t.track_id + ')' : t.track_id;
+      const r = t.radius_m * view.scale;
+      label(ctx, [name, t.source + (t.status === 'CONFIRMED' ? '' : ' · ' + t.status)],
+            sx + Math.max(8, r * 0.72), sy + Math.max(6, r * 0.72), (i) => (i ? INK.muted : INK.track));
+      ctx.globalAlpha = 1;
+    }
+  }
+
+  function drawVehicles(ctx, snapshot, worst) {
+    for (const v of snapshot.vehicles || []) {
+      const [sx, sy] = toScreen(v.position.x, v.position.y);
+      const level = worst.get(v.vehicle_id) || 'CLEAR';
+      ctx.globalAlpha = v.alive === false ? 0.4 : 1;
+      // Avoidance area: dashed, faint.
+      ctx.strokeStyle = INK.vehicle;
+      ctx.lineWidth = 1;
+      ctx.setLineDash([4, 4]);
+      ctx.globalAlpha *= 0.45;
+      circle(ctx, sx, sy, v.avoidance_radius_m * view.scale); ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.globalAlpha = v.alive === false ? 0.4 : 1;
+      // Safety area in the colour of the vehicle's worst level.
+      ctx.strokeStyle = LEVEL_COLOUR[level];
+      ctx.fillStyle = LEVEL_COLOUR[level];
+      ctx.lineWidth = level === 'CLEAR' ? 1.5 : 2.5;
+      circle(ctx, sx, sy, v.safety_radius_m * view.scale);
+      ctx.stroke();
+      ctx.globalAlpha *= level === 'CLEAR' ? 0.06 : 0.18; ctx.fill();
+      ctx.globalAlpha = v.alive === false ? 0.4 : 1;
+      // Heading: the velocity direction (the command's when hovering).
+      const speed = Math.hypot(v.velocity.x, v.velocity.y);
+      const heading = speed > 0.05 ? Math.atan2(v.velocity.y, v.velocity.x)
+        : Math.atan2(v.command.y, v.command.x);
+      ctx.save();
+      ctx.translate(sx, sy);
+      ctx.rotate(-heading);
+      ctx.fillStyle = INK.vehicle;
+      ctx.beginPath();
+      ctx.moveTo(11, 0); ctx.lineTo(-7, 7); ctx.lineTo(-3, 0); ctx.lineTo(-7, -7);
+      ctx.closePath(); ctx.fill();
+      ctx.restore();
+      if (speed > 0.05) {
+        ctx.strokeStyle = INK.vehicle; ctx.lineWidth = 1.5;
+        ctx.beginPath(); ctx.moveTo(sx, sy);
+        ctx.lineTo(sx + v.velocity.x * view.scale, sy - v.velocity.y * view.scale); ctx.stroke();
+      }
+      const r = v.safety_radius_m * view.scale;
+      label(ctx, [v.vehicle_id, v.mode + ' · ' + speed.toFixed(1) + ' m/s'],
+            sx + Math.max(10, r * 0.72), sy + Math.max(8, r * 0.72),
+            (i) => (i ? (v.mode === 'AVOIDING' ? LEVEL_COLOUR.ADVISORY : INK.muted) : INK.vehicle));
+      ctx.globalAlpha = 1;
+    }
+  }
+
+  function drawAlertLines(ctx, snapshot) {
+    const at = positionsById(snapshot);
+    const alerts = (snapshot.alerts || []).slice().sort((a, b) => levelRank(a.level) - levelRank(b.level));
+    for (const a of alerts) {
+      const p = at.get(a.first_id);
+      const q = at.get(a.second_id);
+      if (!p || !q) continue;
+      const [x0, y0] = toScreen(p.x, p.y);
+      const [x1, y1] = toScreen(q.x, q.y);
+      ctx.strokeStyle = LEVEL_COLOUR[a.level] || LEVEL_COLOUR.CLEAR;
+      ctx.lineWidth = levelRank(a.level) >= 3 ? 4 : 3;
+      ctx.lineCap = 'round';
+      ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
+      ctx.lineCap = 'butt';
+      const text = a.level + ' ' + metres(a.distance_m);
+      ctx.font = '700 11px system-ui, sans-serif';
+      const w = ctx.measureText(text).width + 8;
+      const mx = (x0 + x1) / 2;
+      const my = (y0 + y1) / 2;
+      ctx.fillStyle = LEVEL_COLOUR[a.level];
+      ctx.fillRect(mx - w / 2, my - 8, w, 16);
+      ctx.fillStyle = a.level === 'WARNING' ? INK.text : '#fff';
+      ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+      ctx.fillText(text, mx, my);
+    }
+  }
+
+  function draw() {
+    const fitted = fitCanvas(canvas);
+    size = { w: fitted.w, h: fitted.h };
+    const ctx = fitted.ctx;
+    if (autoFit) fit();
+    ctx.clearRect(0, 0, size.w, size.h);
+    drawGrid(ctx);
+    const snapshot = state.snapshot;
+    if (snapshot) {
+      const worst = worstLevels(snapshot);
+      drawRoutes(ctx, snapshot);
+      drawTruth(ctx, snapshot);
+      drawTracks(ctx, snapshot, worst);
+      drawAlertLines(ctx, snapshot);
+      drawVehicles(ctx, snapshot, worst);
+    } else {
+      ctx.fillStyle = INK.muted;
+      ctx.font = '14px system-ui, sans-serif';
+      ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+      ctx.fillText('waiting for the monitor…', size.w / 2, size.h / 2);
+    }
+    drawScaleBar(ctx);
+  }
+
+  // Pan by dragging, zoom with the wheel around the cursor.
+  let drag = null;
+  canvas.addEventListener('pointerdown', (e) => {
+    drag = { x: e.clientX, y: e.clientY };
+    canvas.setPointerCapture(e.pointerId);
+    canvas.classList.add('dragging');
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    const rect = canvas.getBoundingClientRect();
+    const [wx, wy] = toWorld(e.clientX - rect.left, e.clientY - rect.top);
+    $('cursor').textContent = 'x ' + wx.toFixed(1) + ' m, y ' + wy.toFixed(1) + ' m';
+    if (!drag) return;
+    autoFit = false;
+    view.x -= (e.clientX - drag.x) / view.scale;
+    view.y += (e.clientY - drag.y) / view.scale;
+    drag = { x: e.clientX, y: e.clientY };
+    requestDraw();
+  });
+  const endDrag = () => { drag = null; canvas.classList.remove('dragging'); };
+  canvas.addEventListener('pointerup', endDrag);
+  canvas.addEventListener('pointercancel', endDrag);
+  canvas.addEventListener('pointerleave', () => { $('cursor').textContent = ''; });
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    autoFit = false;
+    const rect = canvas.getBoundingClientRect();
+    const sx = e.clientX - rect.left;
+    const sy = e.clientY - rect.top;
+    const [wx, wy] = toWorld(sx, sy);
+    const factor = Math.exp(-e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015));
+    view.scale = Math.min(Math.max(view.scale * factor, 1e-3), 1e3);
+    // Keep the point under the cursor where it was.
+    view.x = wx - (sx - size.w / 2) / view.scale;
+    view.y = wy + (sy - size.h / 2) / view.scale;
+    requestDraw();
+  }, { passive: false });
+  $('fit-all').addEventListener('click', () => { autoFit = true; requestDraw(); });
+
+  return {
+    onData: requestDraw,
+    redraw: requestDraw,
+    centreOn(id) {
+      const p = state.snapshot && positionsById(state.snapshot).get(id);
+      if (!p) return;
+      autoFit = false;
+      view.x = p.x;
+      view.y = p.y;
+      requestDraw();
+    },
+  };
+})();
+
+// ---------------------------------------------------------------- separation chart
+
+function recordSeparation(snapshot) {
+  const sep = snapshot.separation || {};
+  const t = isNumber(snapshot.stamp_ns) ? snapshot.stamp_ns / 1e6 : Date.now();
+  const series = state.separation;
+  // A monitor restarted with an older clock (a replay): start over.
+  if (series.length && t < series[series.length - 1].t_ms) series.length = 0;
+  series.push({ t_ms: t, clearance_m: isNumber(sep.min_clearance_m) ? sep.min_clearance_m : null });
+  const from = t - CHART_WINDOW_MS;
+  let drop = 0;
+  while (drop < series.length && series[drop].t_ms < from) ++drop;
+  if (drop) series.splice(0, drop);
+}
+
+const chart = (() => {
+  const canvas = $('chart');
+  const pad = { left: 46, right: 12, top: 8, bottom: 20 };
+
+  function draw() {
+    const { ctx, w, h } = fitCanvas(canvas);
+    ctx.clearRect(0, 0, w, h);
+    const series = state.separation;
+    const now = series.length ? series[series.length - 1].t_ms : Date.now();
+    const values = series.map((p) => p.clearance_m).filter(isNumber);
+    let lo = Math.min(0, ...values);
+    let hi = Math.max(10, ...values);
+    const margin = (hi - lo) * 0.08;
+    lo -= lo < 0 ? margin : 0;
+    hi += margin;
+    const pw = w - pad.left - pad.right;
+    const ph = h - pad.top - pad.bottom;
+    const xOf = (t) => pad.left + pw * (1 - (now - t) / CHART_WINDOW_MS);
+    const yOf = (v) => pad.top + ph * (hi - v) / (hi - lo);
+
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.lineWidth = 1;
+    // Horizontal grid and labels.
+    const step = niceStep((hi - lo) / 4);
+    ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
+    for (let v = Math.ceil(lo / step) * step; v <= hi; v += step) {
+      const y = Math.round(yOf(v)) + 0.5;
+      ctx.strokeStyle = INK.grid;
+      ctx.beginPath(); ctx.moveTo(pad.left, y); ctx.lineTo(w - pad.right, y); ctx.stroke();
+      ctx.fillStyle = INK.muted;
+      ctx.fillText(stepLabel(v, step) + ' m', pad.left - 5, y);
+    }
+    // Time axis: one tick a minute, "now" at the right.
+    ctx.textAlign = 'center'; ctx.textBaseline = 'top';
+    for (let m = 0; m <= 5; ++m) {
+      const x = Math.round(xOf(now - m * 60000)) + 0.5;
+      ctx.strokeStyle = INK.grid;
+      ctx.beginPath(); ctx.moveTo(x, pad.top); ctx.lineTo(x, h - pad.bottom); ctx.stroke();
+      ctx.fillStyle = INK.muted;
+      ctx.fillText(m === 0 ? 'now' : '−' + m + ' min', Math.min(x, w - pad.right - 12), h - pad.bottom + 4);
+    }
+    // Below zero the safety areas overlap: the region of a conflict.
+    const y0 = yOf(0);
+    ctx.fillStyle = LEVEL_COLOUR.CONFLICT;
+    ctx.globalAlpha = 0.07;
+    ctx.fillRect(pad.left, y0, pw, h - pad.bottom - y0);
+    ctx.globalAlpha = 1;
+    ctx.strokeStyle = LEVEL_COLOUR.CONFLICT;
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([5, 4]);
+    ctx.beginPath(); ctx.moveTo(pad.left, y0); ctx.lineTo(w - pad.right, y0); ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = LEVEL_COLOUR.CONFLICT;
+    ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
+    ctx.fillText('0 (safety areas touch)', pad.left + 4, y0 - 2);
+
+    // The series; gaps where no pair was evaluated.
+    ctx.save();
+    ctx.beginPath(); ctx.rect(pad.left, pad.top, pw, ph); ctx.clip();
+    ctx.strokeStyle = INK.vehicle;
+    ctx.lineWidth = 1.75;
+    ctx.beginPath();
+    let open = false;
+    for (const p of series) {
+      if (!isNumber(p.clearance_m)) { open = false; continue; }
+      const x = xOf(p.t_ms);
+      const y = yOf(p.clearance_m);
+      if (open) ctx.lineTo(x, y); else ctx.moveTo(x, y);
+      open = true;
+    }
+    ctx.stroke();
+    ctx.restore();
+    if (!values.length) {
+      ctx.fillStyle = INK.muted;
+      ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+      ctx.fillText('no separation yet', pad.left + pw / 2, pad.top + ph / 2);
+    }
+  }
+  return { draw };
+})();
+
+// ---------------------------------------------------------------- start
+
+window.addEventListener('resize', () => { map.redraw(); chart.draw(); });
+setInterval(updateConnection, 250);
+map.redraw();
+chart.draw();
+connect();
