@@ -1,0 +1,77 @@
+#pragma once
+
+// The geometry of one pair of objects seen by the conflict monitor: true
+// and filtered distance (the paper's ξ = p + v/l, eq. 5), closest point of
+// approach under constant velocity, and the alert level those give.
+//
+// Levels (a pair is at the highest whose condition holds), with r_o the
+// other object's radius (r_k for a track, r_s,j for another vehicle):
+//   ADVISORY   ‖ξ − ξ_o‖ ≤ r_a + r_o         the avoidance law is acting
+//   WARNING    t_cpa ≤ look-ahead and d_cpa ≤ r_s + r_o   predicted conflict
+//   CONFLICT   ‖ξ − ξ_o‖ ≤ r_s + r_o         the paper's conflict
+//   COLLISION  ‖p − p_o‖ ≤ body + body_o     the bodies touch
+// For two vehicles the physical radii of both are used for COLLISION (the
+// other vehicle's r_s is the area it keeps clear, not its body), and
+// ADVISORY holds when it holds from either vehicle's side (the larger of
+// r_a,i + r_s,j and r_a,j + r_s,i); the other thresholds are symmetric.
+
+#include <cstddef>
+#include <string>
+
+#include "wellclear/core/messages.hpp"
+#include "wellclear/core/vec2.hpp"
+
+namespace wellclear::monitor {
+
+/// One vehicle or track, propagated to the evaluation instant.
+struct Object {
+  std::string id;
+  bool vehicle = false;
+  Vec2 position = Vec2::Zero();     ///< m, at the evaluation instant
+  Vec2 velocity = Vec2::Zero();     ///< m/s
+  double gain_l = 0.0;              ///< 1/s, l (vehicles only)
+  double avoidance_radius_m = 0.0;  ///< r_a (vehicles only)
+  /// r_o: what a vehicle keeps clear of around this object — r_s for a
+  /// vehicle (also its own safety radius), r_k for a track.
+  double radius_m = 0.0;
+  double body_radius_m = 0.0;  ///< m, physical radius (COLLISION)
+};
+
+/// Closest point of approach of two objects moving at constant velocity.
+struct ClosestApproach {
+  double time_s = 0.0;      ///< t_cpa ≥ 0; 0 when diverging or |Δv| ≈ 0
+  double distance_m = 0.0;  ///< distance at t_cpa
+};
+
+/// t_cpa = max(0, −Δp·Δv / |Δv|²) and |Δp + Δv t_cpa|, for the relative
+/// position Δp and velocity Δv of one object from the other.
+ClosestApproach ComputeClosestApproach(const Vec2& relative_position,
+                                       const Vec2& relative_velocity);
+
+/// Everything the monitor knows about one pair at one instant.
+struct PairAssessment {
+  std::size_t first = 0;   ///< index of the vehicle (the first of a vehicle pair)
+  std::size_t second = 0;  ///< index of the other object
+  double distance_m = 0.0;
+  double filtered_distance_m = 0.0;  ///< ‖ξ − ξ_o‖ (eq. 5)
+  ClosestApproach cpa;
+  double advisory_threshold_m = 0.0;      ///< r_a + r_o (the larger side for two vehicles)
+  double safety_threshold_m = 0.0;        ///< r_s + r_o
+  double collision_threshold_m = 0.0;     ///< body + body_o
+  AlertLevel level = AlertLevel::kClear;  ///< without hysteresis margin
+};
+
+/// Assesses vehicle `objects[first]` against `objects[second]` (a vehicle
+/// or a track). ξ of a track uses the vehicle's l, ξ of another vehicle its
+/// own l_j (DESIGN.md §4).
+PairAssessment AssessPair(const Object& vehicle, const Object& other, std::size_t first,
+                          std::size_t second, double look_ahead_s);
+
+/// Whether the condition of `level` holds with every distance threshold
+/// grown by `margin_m` (kClear always holds).
+bool LevelHolds(const PairAssessment& pair, AlertLevel level, double margin_m, double look_ahead_s);
+
+/// The highest level whose condition holds with `margin_m`.
+AlertLevel LevelWithin(const PairAssessment& pair, double margin_m, double look_ahead_s);
+
+}  // namespace wellclear::monitor

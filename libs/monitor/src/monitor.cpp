@@ -1,0 +1,285 @@
+#include "wellclear/monitor/monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+#include "wellclear/core/format.hpp"
+
+namespace wellclear::monitor {
+namespace {
+
+constexpr std::array<AlertLevel, 4> kAlertingLevels = {
+    AlertLevel::kAdvisory, AlertLevel::kWarning, AlertLevel::kConflict, AlertLevel::kCollision};
+
+std::size_t Index(AlertLevel level) { return static_cast<std::size_t>(level); }
+
+Vec2 Propagate(const Vec2& position, const Vec2& velocity, StampNs stamp_ns, StampNs now) {
+  return position + velocity * NsToSeconds(now - stamp_ns);
+}
+
+}  // namespace
+
+std::vector<ConfigIssue> CheckMonitorConfig(const MonitorConfig& c) {
+  std::vector<ConfigIssue> issues;
+  auto need = [&](bool ok, const char* field, double value, const char* what) {
+    if (!ok || !std::isfinite(value))
+      issues.push_back({field, std::string(field) + " = " + FormatNumber(value) + ": " + what});
+  };
+  need(c.vehicle_radius_m >= 0.0, "vehicle_radius_m", c.vehicle_radius_m, "must be ≥ 0");
+  need(c.look_ahead_s > 0.0, "look_ahead_s", c.look_ahead_s, "must be > 0");
+  need(c.hysteresis_margin_m >= 0.0, "hysteresis_margin_m", c.hysteresis_margin_m, "must be ≥ 0");
+  need(c.hysteresis_hold_s >= 0.0, "hysteresis_hold_s", c.hysteresis_hold_s, "must be ≥ 0");
+  need(c.staleness_s > 0.0, "staleness_s", c.staleness_s, "must be > 0");
+  return issues;
+}
+
+Monitor::Monitor(MonitorConfig config) : config_(config) {
+  const std::vector<ConfigIssue> issues = CheckMonitorConfig(config_);
+  if (!issues.empty()) throw std::invalid_argument(issues.front().message);
+}
+
+void Monitor::OnVehicleState(const VehicleState& state) {
+  auto [it, inserted] = vehicles_.try_emplace(state.vehicle_id);
+  if (!inserted && state.stamp_ns < it->second.state.stamp_ns) return;
+  it->second.state = state;
+  it->second.alive = true;
+}
+
+void Monitor::OnTrack(const Track& track) {
+  if (track.status == TrackStatus::kDeleted) {
+    tracks_.erase(track.track_id);
+    return;
+  }
+  auto [it, inserted] = tracks_.try_emplace(track.track_id, track);
+  if (!inserted && track.stamp_ns >= it->second.stamp_ns) it->second = track;
+}
+
+void Monitor::OnTruth(const TruthState& truth) {
+  auto [it, inserted] = truths_.try_emplace(truth.object_id, truth);
+  if (!inserted && truth.stamp_ns >= it->second.stamp_ns) it->second = truth;
+}
+
+bool Monitor::IsCooperative(const Track& track) const {
+  if (track.external_id.empty()) return false;
+  const auto it = vehicles_.find(track.external_id);
+  return it != vehicles_.end() && it->second.alive;
+}
+
+std::vector<Track> Monitor::Tracks() const {
+  std::vector<Track> out;
+  for (const auto& [id, t] : tracks_) {
+    if (!IsCooperative(t)) out.push_back(t);
+  }
+  return out;
+}
+
+void Monitor::ExpireStale(StampNs now) {
+  const auto stale = [&](StampNs stamp) { return NsToSeconds(now - stamp) > config_.staleness_s; };
+  for (auto& [id, v] : vehicles_) {
+    if (stale(v.state.stamp_ns)) v.alive = false;
+  }
+  std::erase_if(tracks_, [&](const auto& kv) { return stale(kv.second.stamp_ns); });
+  std::erase_if(truths_, [&](const auto& kv) { return stale(kv.second.stamp_ns); });
+}
+
+std::vector<Object> Monitor::PropagatedObjects(StampNs now) const {
+  std::vector<Object> objects;
+  objects.reserve(vehicles_.size() + tracks_.size());
+  for (const auto& [id, v] : vehicles_) {
+    if (!v.alive) continue;
+    const VehicleState& s = v.state;
+    Object o;
+    o.id = id;
+    o.vehicle = true;
+    o.position = Propagate(s.position, s.velocity, s.stamp_ns, now);
+    o.velocity = s.velocity;
+    o.gain_l = s.gain_l;
+    o.avoidance_radius_m = s.avoidance_radius_m;
+    o.radius_m = s.safety_radius_m;
+    o.body_radius_m = config_.vehicle_radius_m;
+    objects.push_back(std::move(o));
+  }
+  for (const auto& [id, t] : tracks_) {
+    if (IsCooperative(t)) continue;
+    Object o;
+    o.id = id;
+    o.position = Propagate(t.position, t.velocity, t.stamp_ns, now);
+    o.velocity = t.velocity;
+    o.radius_m = t.radius_m;
+    o.body_radius_m = t.radius_m;
+    objects.push_back(std::move(o));
+  }
+  return objects;
+}
+
+bool Monitor::Advance(const PairKey& key, PairState& state, const PairAssessment& a, StampNs now,
+                      std::vector<AlertEvent>& events) const {
+  const double hold_s = config_.hysteresis_hold_s;
+  for (AlertLevel level : kAlertingLevels) {
+    std::optional<StampNs>& out = state.out_since[Index(level)];
+    if (LevelHolds(a, level, config_.hysteresis_margin_m, config_.look_ahead_s)) {
+      out.reset();
+    } else if (!out) {
+      out = now;
+    }
+  }
+  // The highest level at or below the current one that is still held (its
+  // condition with margin holds, or has failed for less than the hold).
+  AlertLevel held = AlertLevel::kClear;
+  for (auto i = static_cast<int>(Index(state.level)); i > 0; --i) {
+    const std::optional<StampNs>& out = state.out_since[static_cast<std::size_t>(i)];
+    if (!out || NsToSeconds(now - *out) < hold_s) {
+      held = static_cast<AlertLevel>(i);
+      break;
+    }
+  }
+  const AlertLevel next = std::max(a.level, held);
+
+  Encounter& e = state.encounter;
+  const AlertLevel before = state.level;
+  if (before == AlertLevel::kClear) {
+    e.alert.first_id = key.first;
+    e.alert.second_id = key.second;
+    e.begin_ns = now;
+    e.min_distance_m = a.distance_m;
+  }
+  e.alert.level = next;
+  e.alert.distance_m = a.distance_m;
+  e.alert.filtered_distance_m = a.filtered_distance_m;
+  e.alert.time_to_cpa_s = a.cpa.time_s;
+  e.alert.distance_at_cpa_m = a.cpa.distance_m;
+  e.alert.stamp_ns = now;
+  if (next != before) e.alert.since_ns = now;
+  e.worst_level = std::max(e.worst_level, next);
+  e.min_distance_m = std::min(e.min_distance_m, a.distance_m);
+  state.level = next;
+
+  if (next == before) return true;
+  if (before == AlertLevel::kClear) {
+    events.push_back({AlertEventKind::kBegin, e});
+  } else if (next == AlertLevel::kClear) {
+    e.end_ns = now;
+    events.push_back({AlertEventKind::kEnd, e});
+    return false;
+  } else {
+    events.push_back({AlertEventKind::kUpdate, e});
+  }
+  return true;
+}
+
+CycleReport Monitor::Evaluate(StampNs now) {
+  ExpireStale(now);
+  const std::vector<Object> objects = PropagatedObjects(now);
+  const PairSearchResult found = FindPairs(objects, config_.look_ahead_s, config_.search);
+
+  CycleReport report;
+  report.stamp_ns = now;
+  report.pairs_checked = found.pairs_checked;
+  report.reach_m = found.reach_m;
+  report.min_distance_m = found.min_distance_m;
+  report.min_clearance_m = found.min_clearance_m;
+
+  auto key_of = [&](const PairAssessment& a) {
+    const std::string& x = objects[a.first].id;
+    const std::string& y = objects[a.second].id;
+    return x < y ? PairKey{x, y} : PairKey{y, x};
+  };
+  std::map<PairKey, PairAssessment> assessed;
+  for (const PairAssessment& a : found.alerting) assessed.emplace(key_of(a), a);
+
+  // Pairs in an encounter that the search did not return (CLEAR now, maybe
+  // out of reach) are assessed directly: their hysteresis needs the numbers.
+  std::unordered_map<std::string_view, std::size_t> index;
+  for (const auto& [key, state] : pairs_) {
+    if (assessed.count(key) != 0) continue;
+    if (index.empty()) {
+      for (std::size_t i = 0; i < objects.size(); ++i) index.emplace(objects[i].id, i);
+    }
+    const auto a = index.find(key.first);
+    const auto b = index.find(key.second);
+    if (a == index.end() || b == index.end()) continue;  // gone: ends below
+    const bool a_is_vehicle = objects[a->second].vehicle;
+    const std::size_t v = a_is_vehicle ? a->second : b->second;
+    const std::size_t o = a_is_vehicle ? b->second : a->second;
+    assessed.emplace(key, AssessPair(objects[v], objects[o], v, o, config_.look_ahead_s));
+  }
+
+  for (auto it = pairs_.begin(); it != pairs_.end();) {
+    if (assessed.count(it->first) == 0) {
+      // One of the objects is gone or stale: the encounter ends now.
+      Encounter e = it->second.encounter;
+      e.alert.level = AlertLevel::kClear;
+      e.alert.since_ns = now;
+      e.alert.stamp_ns = now;
+      e.end_ns = now;
+      report.events.push_back({AlertEventKind::kEnd, e});
+      it = pairs_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (const auto& [key, a] : assessed) {
+    auto it = pairs_.find(key);
+    if (it == pairs_.end()) {
+      if (a.level == AlertLevel::kClear) continue;
+      it = pairs_.emplace(key, PairState{}).first;
+    }
+    if (!Advance(key, it->second, a, now, report.events)) pairs_.erase(it);
+  }
+  EvaluateTruth(objects, now);
+  return report;
+}
+
+void Monitor::EvaluateTruth(const std::vector<Object>& objects, StampNs now) {
+  truth_summary_.min_clearance_m.reset();
+  for (auto& [id, v] : vehicles_) v.true_clearance_m.reset();
+  if (truths_.empty()) {
+    truth_losses_.clear();
+    return;
+  }
+  std::set<PairKey> losses;
+  for (const Object& v : objects) {
+    if (!v.vehicle) continue;
+    VehicleEntry& entry = vehicles_.at(v.id);
+    for (const auto& [id, t] : truths_) {
+      if (id == v.id) continue;
+      const double distance =
+          (Propagate(t.position, t.velocity, t.stamp_ns, now) - v.position).norm();
+      const double clearance = distance - v.body_radius_m - t.radius_m;
+      if (!entry.true_clearance_m || clearance < *entry.true_clearance_m)
+        entry.true_clearance_m = clearance;
+      if (distance < v.radius_m + t.radius_m) {
+        PairKey key{v.id, id};
+        if (truth_losses_.count(key) == 0) ++truth_summary_.losses_of_separation;
+        losses.insert(std::move(key));
+      }
+    }
+    if (!entry.true_clearance_m) continue;
+    if (!entry.min_true_clearance_m || *entry.true_clearance_m < *entry.min_true_clearance_m)
+      entry.min_true_clearance_m = entry.true_clearance_m;
+    if (!truth_summary_.min_clearance_m ||
+        *entry.true_clearance_m < *truth_summary_.min_clearance_m)
+      truth_summary_.min_clearance_m = entry.true_clearance_m;
+  }
+  truth_losses_ = std::move(losses);
+  if (truth_summary_.min_clearance_m &&
+      (!truth_summary_.min_clearance_run_m ||
+       *truth_summary_.min_clearance_m < *truth_summary_.min_clearance_run_m)) {
+    truth_summary_.min_clearance_run_m = truth_summary_.min_clearance_m;
+  }
+}
+
+std::vector<Encounter> Monitor::ActiveEncounters() const {
+  std::vector<Encounter> out;
+  out.reserve(pairs_.size());
+  for (const auto& [key, state] : pairs_) out.push_back(state.encounter);
+  std::stable_sort(out.begin(), out.end(), [](const Encounter& a, const Encounter& b) {
+    return std::make_tuple(b.alert.level, a.begin_ns) < std::make_tuple(a.alert.level, b.begin_ns);
+  });
+  return out;
+}
+
+}  // namespace wellclear::monitor

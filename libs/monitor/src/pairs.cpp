@@ -1,0 +1,137 @@
+#include "wellclear/monitor/pairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+
+namespace wellclear::monitor {
+namespace {
+
+// Checks one candidate pair against the reach and records it.
+class Collector {
+ public:
+  Collector(std::span<const Object> objects, double reach_m, double look_ahead_s,
+            PairSearchResult& out)
+      : objects_(objects), reach2_(reach_m * reach_m), look_ahead_s_(look_ahead_s), out_(out) {}
+
+  void Check(std::size_t vehicle, std::size_t other) {
+    const Object& a = objects_[vehicle];
+    const Object& b = objects_[other];
+    if ((b.position - a.position).squaredNorm() > reach2_) return;
+    const PairAssessment p = AssessPair(a, b, vehicle, other, look_ahead_s_);
+    ++out_.pairs_checked;
+    const double clearance = p.distance_m - p.collision_threshold_m;
+    if (!out_.min_distance_m || p.distance_m < *out_.min_distance_m)
+      out_.min_distance_m = p.distance_m;
+    if (!out_.min_clearance_m || clearance < *out_.min_clearance_m)
+      out_.min_clearance_m = clearance;
+    if (p.level != AlertLevel::kClear) out_.alerting.push_back(p);
+  }
+
+ private:
+  std::span<const Object> objects_;
+  double reach2_;
+  double look_ahead_s_;
+  PairSearchResult& out_;
+};
+
+// Whether (vehicle, other) is a pair to evaluate, counted once.
+bool IsPair(std::span<const Object> objects, std::size_t vehicle, std::size_t other) {
+  return objects[vehicle].vehicle && (!objects[other].vehicle || vehicle < other);
+}
+
+using CellKey = std::uint64_t;
+
+CellKey Key(std::int64_t ix, std::int64_t iy) {
+  return (static_cast<std::uint64_t>(ix) << 32) ^ (static_cast<std::uint64_t>(iy) & 0xffffffffU);
+}
+
+void SearchBruteForce(std::span<const Object> objects, Collector& collect) {
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (!objects[i].vehicle) continue;
+    for (std::size_t j = 0; j < objects.size(); ++j) {
+      if (j != i && IsPair(objects, i, j)) collect.Check(i, j);
+    }
+  }
+}
+
+void SearchGrid(std::span<const Object> objects, double reach_m, Collector& collect) {
+  // A hair larger than R: a pair at exactly R must not fall two cells apart.
+  const double cell = reach_m * (1.0 + 1e-9) + 1e-9;
+  std::vector<std::int64_t> ix(objects.size()), iy(objects.size());
+  std::vector<std::pair<CellKey, std::size_t>> keyed(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    ix[i] = static_cast<std::int64_t>(std::floor(objects[i].position.x() / cell));
+    iy[i] = static_cast<std::int64_t>(std::floor(objects[i].position.y() / cell));
+    keyed[i] = {Key(ix[i], iy[i]), i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  // Cell → [begin, end) in `keyed`.
+  std::unordered_map<CellKey, std::pair<std::size_t, std::size_t>> cells;
+  cells.reserve(objects.size());
+  for (std::size_t b = 0; b < keyed.size();) {
+    std::size_t e = b;
+    while (e < keyed.size() && keyed[e].first == keyed[b].first) ++e;
+    cells.emplace(keyed[b].first, std::make_pair(b, e));
+    b = e;
+  }
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (!objects[i].vehicle) continue;
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find(Key(ix[i] + dx, iy[i] + dy));
+        if (it == cells.end()) continue;
+        for (std::size_t k = it->second.first; k < it->second.second; ++k) {
+          const std::size_t j = keyed[k].second;
+          if (j != i && IsPair(objects, i, j)) collect.Check(i, j);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+double PairReach(std::span<const Object> objects, double look_ahead_s) {
+  double max_body = 0.0, max_radius = 0.0, max_avoidance = 0.0, max_speed = 0.0;
+  double min_gain = std::numeric_limits<double>::infinity();
+  bool any_vehicle = false;
+  for (const Object& o : objects) {
+    max_body = std::max(max_body, o.body_radius_m);
+    max_radius = std::max(max_radius, o.radius_m);
+    max_speed = std::max(max_speed, o.velocity.norm());
+    if (o.vehicle) {
+      any_vehicle = true;
+      max_avoidance = std::max(max_avoidance, o.avoidance_radius_m);
+      min_gain = std::min(min_gain, o.gain_l);
+    }
+  }
+  if (!any_vehicle) return 0.0;
+  // max_radius covers r_s of every vehicle too (a vehicle's r_o is its r_s).
+  const double filtered_slack = min_gain > 0.0 ? 2.0 * max_speed / min_gain : 0.0;
+  return std::max({2.0 * max_body,
+                   std::max(max_avoidance, max_radius) + max_radius + filtered_slack,
+                   2.0 * max_radius + look_ahead_s * 2.0 * max_speed});
+}
+
+PairSearchResult FindPairs(std::span<const Object> objects, double look_ahead_s,
+                           PairSearch search) {
+  PairSearchResult out;
+  out.reach_m = PairReach(objects, look_ahead_s);
+  Collector collect(objects, out.reach_m, look_ahead_s, out);
+  if (search == PairSearch::kBruteForce || !(out.reach_m > 0.0)) {
+    SearchBruteForce(objects, collect);
+  } else {
+    SearchGrid(objects, out.reach_m, collect);
+  }
+  std::sort(out.alerting.begin(), out.alerting.end(),
+            [](const PairAssessment& a, const PairAssessment& b) {
+              return std::tie(a.first, a.second) < std::tie(b.first, b.second);
+            });
+  return out;
+}
+
+}  // namespace wellclear::monitor
