@@ -31,7 +31,7 @@ const levelRank = (level) => Math.max(0, LEVELS.indexOf(level));
 
 const state = {
   snapshot: null,
-  separation: [],  // {t_ms, clearance_m}, oldest first, CHART_WINDOW_MS long
+  separation: [],  // {t_ms, clearance_m, true_m}, oldest first, CHART_WINDOW_MS long
   lastEventMs: 0,  // performance.now() of the last snapshot
   transport: 'stream',
   streamOk: false,  // the EventSource is open
@@ -192,9 +192,13 @@ function renderPanels(snapshot) {
 
   const sep = snapshot.separation || {};
   $('separation-now').innerHTML = isNumber(sep.min_clearance_m)
-    ? 'now: clearance <span style="color:' +
-      (sep.min_clearance_m <= 0 ? LEVEL_COLOUR.CONFLICT : INK.text) + '">' +
-      metres(sep.min_clearance_m, 2) + '</span> · distance ' + metres(sep.min_distance_m, 2)
+    ? 'now <span style="color:' +
+      (sep.min_clearance_m <= 0 ? LEVEL_COLOUR.COLLISION : INK.text) + '">' +
+      metres(sep.min_clearance_m, 2) + '</span>' +
+      (isNumber(sep.true_min_clearance_m)
+        ? ' · <span style="color:' + INK.truth + '">true ' + metres(sep.true_min_clearance_m, 2) +
+          '</span>'
+        : '')
     : 'no pair evaluated';
 }
 
@@ -526,9 +530,12 @@ const map = (() => {
     }
   }
 
+  // The lines between the pairs of active alerts, the most severe on top;
+  // returns their labels, drawn after the vehicles so that they stay readable.
   function drawAlertLines(ctx, snapshot) {
     const at = positionsById(snapshot);
     const alerts = (snapshot.alerts || []).slice().sort((a, b) => levelRank(a.level) - levelRank(b.level));
+    const labels = [];
     for (const a of alerts) {
       const p = at.get(a.first_id);
       const q = at.get(a.second_id);
@@ -540,16 +547,21 @@ const map = (() => {
       ctx.lineCap = 'round';
       ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
       ctx.lineCap = 'butt';
-      const text = a.level + ' ' + metres(a.distance_m);
-      ctx.font = '700 11px system-ui, sans-serif';
-      const w = ctx.measureText(text).width + 8;
-      const mx = (x0 + x1) / 2;
-      const my = (y0 + y1) / 2;
-      ctx.fillStyle = LEVEL_COLOUR[a.level];
-      ctx.fillRect(mx - w / 2, my - 8, w, 16);
-      ctx.fillStyle = a.level === 'WARNING' ? INK.text : '#fff';
-      ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
-      ctx.fillText(text, mx, my);
+      labels.push({ level: a.level, text: a.level + ' ' + metres(a.distance_m),
+                    x: (x0 + x1) / 2, y: (y0 + y1) / 2 });
+    }
+    return labels;
+  }
+
+  function drawAlertLabels(ctx, labels) {
+    ctx.font = '700 11px system-ui, sans-serif';
+    ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+    for (const l of labels) {
+      const w = ctx.measureText(l.text).width + 8;
+      ctx.fillStyle = LEVEL_COLOUR[l.level];
+      ctx.fillRect(l.x - w / 2, l.y - 8, w, 16);
+      ctx.fillStyle = l.level === 'WARNING' ? INK.text : '#fff';
+      ctx.fillText(l.text, l.x, l.y);
     }
   }
 
@@ -566,8 +578,9 @@ const map = (() => {
       drawRoutes(ctx, snapshot);
       drawTruth(ctx, snapshot);
       drawTracks(ctx, snapshot, worst);
-      drawAlertLines(ctx, snapshot);
+      const labels = drawAlertLines(ctx, snapshot);
       drawVehicles(ctx, snapshot, worst);
+      drawAlertLabels(ctx, labels);
     } else {
       ctx.fillStyle = INK.muted;
       ctx.font = '14px system-ui, sans-serif';
@@ -637,7 +650,12 @@ function recordSeparation(snapshot) {
   const series = state.separation;
   // A monitor restarted with an older clock (a replay): start over.
   if (series.length && t < series[series.length - 1].t_ms) series.length = 0;
-  series.push({ t_ms: t, clearance_m: isNumber(sep.min_clearance_m) ? sep.min_clearance_m : null });
+  series.push({
+    t_ms: t,
+    clearance_m: isNumber(sep.min_clearance_m) ? sep.min_clearance_m : null,
+    // Against the ground truth, when a simulation publishes it.
+    true_m: isNumber(sep.true_min_clearance_m) ? sep.true_min_clearance_m : null,
+  });
   const from = t - CHART_WINDOW_MS;
   let drop = 0;
   while (drop < series.length && series[drop].t_ms < from) ++drop;
@@ -653,7 +671,7 @@ const chart = (() => {
     ctx.clearRect(0, 0, w, h);
     const series = state.separation;
     const now = series.length ? series[series.length - 1].t_ms : Date.now();
-    const values = series.map((p) => p.clearance_m).filter(isNumber);
+    const values = series.flatMap((p) => [p.clearance_m, p.true_m]).filter(isNumber);
     let lo = Math.min(0, ...values);
     let hi = Math.max(10, ...values);
     const margin = (hi - lo) * 0.08;
@@ -685,36 +703,42 @@ const chart = (() => {
       ctx.fillStyle = INK.muted;
       ctx.fillText(m === 0 ? 'now' : '−' + m + ' min', Math.min(x, w - pad.right - 12), h - pad.bottom + 4);
     }
-    // Below zero the safety areas overlap: the region of a conflict.
+    // Below zero the bodies overlap: a collision.
     const y0 = yOf(0);
-    ctx.fillStyle = LEVEL_COLOUR.CONFLICT;
+    ctx.fillStyle = LEVEL_COLOUR.COLLISION;
     ctx.globalAlpha = 0.07;
     ctx.fillRect(pad.left, y0, pw, h - pad.bottom - y0);
     ctx.globalAlpha = 1;
-    ctx.strokeStyle = LEVEL_COLOUR.CONFLICT;
+    ctx.strokeStyle = LEVEL_COLOUR.COLLISION;
     ctx.lineWidth = 1.5;
     ctx.setLineDash([5, 4]);
     ctx.beginPath(); ctx.moveTo(pad.left, y0); ctx.lineTo(w - pad.right, y0); ctx.stroke();
     ctx.setLineDash([]);
-    ctx.fillStyle = LEVEL_COLOUR.CONFLICT;
+    ctx.fillStyle = LEVEL_COLOUR.COLLISION;
     ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
-    ctx.fillText('0 (safety areas touch)', pad.left + 4, y0 - 2);
+    ctx.fillText('0: the bodies touch', pad.left + 4, y0 - 2);
 
     // The series; gaps where no pair was evaluated.
     ctx.save();
     ctx.beginPath(); ctx.rect(pad.left, pad.top, pw, ph); ctx.clip();
-    ctx.strokeStyle = INK.vehicle;
-    ctx.lineWidth = 1.75;
-    ctx.beginPath();
-    let open = false;
-    for (const p of series) {
-      if (!isNumber(p.clearance_m)) { open = false; continue; }
-      const x = xOf(p.t_ms);
-      const y = yOf(p.clearance_m);
-      if (open) ctx.lineTo(x, y); else ctx.moveTo(x, y);
-      open = true;
-    }
-    ctx.stroke();
+    const line = (key, ink, dash) => {
+      ctx.strokeStyle = ink;
+      ctx.lineWidth = 1.75;
+      ctx.setLineDash(dash);
+      ctx.beginPath();
+      let open = false;
+      for (const p of series) {
+        if (!isNumber(p[key])) { open = false; continue; }
+        const x = xOf(p.t_ms);
+        const y = yOf(p[key]);
+        if (open) ctx.lineTo(x, y); else ctx.moveTo(x, y);
+        open = true;
+      }
+      ctx.stroke();
+      ctx.setLineDash([]);
+    };
+    line('true_m', INK.truth, [4, 3]);
+    line('clearance_m', INK.vehicle, []);
     ctx.restore();
     if (!values.length) {
       ctx.fillStyle = INK.muted;
