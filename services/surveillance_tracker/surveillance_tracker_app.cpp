@@ -6,8 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
+
+#include "feed_sources.hpp"
 
 #include "wellclear/bus/fields.hpp"
 #include "wellclear/bus/participant.hpp"
@@ -15,6 +18,7 @@
 #include "wellclear/bus/status.hpp"
 #include "wellclear/bus/waitset.hpp"
 #include "wellclear/bus/writer.hpp"
+#include "wellclear/core/format.hpp"
 #include "wellclear/tracking/tracker.hpp"
 
 namespace wellclear::surveillance {
@@ -26,6 +30,24 @@ template <typename T, typename F>
 void TakeAll(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
   if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
     log.warn("{}", taken.error().message);
+}
+
+// A feed's counters as feed.<name>.<counter>.
+void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
+  const std::string prefix = "feed." + f.name + ".";
+  status.SetCounter(prefix + "connected", f.state == FeedState::kConnected ? 1 : 0);
+  status.SetCounter(prefix + "connects", f.connects);
+  status.SetCounter(prefix + "lines", f.sbs.lines);
+  status.SetCounter(prefix + "reports", f.sbs.reports);
+  status.SetCounter(prefix + "plots", f.plots);
+  status.SetCounter(prefix + "outside_layer", f.outside_layer);
+  status.SetCounter(prefix + "refused",
+                    f.sbs.rejected_total() + f.refused_whole + f.aircraft_refused);
+  for (int r = 0; r < feeds::kSbsRejectCount; ++r) {
+    if (const std::int64_t n = f.sbs.rejected[static_cast<std::size_t>(r)]; n > 0)
+      status.SetCounter(
+          prefix + "refused." + feeds::SbsRejectName(static_cast<feeds::SbsReject>(r)), n);
+  }
 }
 
 }  // namespace
@@ -66,12 +88,14 @@ SurveillanceTrackerApp::SurveillanceTrackerApp(TrackerOptions options,
 int SurveillanceTrackerApp::Run() {
   bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
   const bus::ReaderOptions reader_options{log_};
-  bus::Reader<Plot> plots(participant, bus::TopicTraits<Plot>::ReaderQos(), reader_options);
+  std::optional<bus::Reader<Plot>> plots;
+  if (options_.dds_plots)
+    plots.emplace(participant, bus::TopicTraits<Plot>::ReaderQos(), reader_options);
   bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
                                      reader_options);
   bus::Writer<Track> track_writer(participant);
   bus::StatusPublisher status(participant, options_.service_id, kTrackerKind);
-  status.Watch(plots);
+  if (plots) status.Watch(*plots);
   status.Watch(vehicles);
   status.Watch(track_writer);
   bus::WaitSet waitset(participant);
@@ -83,6 +107,19 @@ int SurveillanceTrackerApp::Run() {
              options_.service_id, options_.publish_rate_hz, c.process_noise_q, c.gate,
              c.confirm_hits, c.confirm_window, c.coast_time_s,
              options_.publish_tentative ? ", tentative tracks published" : "");
+
+  std::optional<FeedSources> feeds;
+  if (!options_.feeds.empty()) {
+    const FeedOptions& f = options_.feeds;
+    log_->info(
+        "feeds: {} SBS-1, {} aircraft.json, {} capture; origin {}, {}, {} m; altitude layer {}",
+        f.sbs.size(), f.json.size(), f.capture.size(), f.origin.latitude_deg,
+        f.origin.longitude_deg, f.origin.height_m,
+        f.altitude_layer ? FormatNumber(f.altitude_layer->altitude_m) + " ± " +
+                               FormatNumber(f.altitude_layer->band_m) + " m"
+                         : std::string("off"));
+    feeds.emplace(f, log_);
+  }
 
   const auto period = static_cast<std::int64_t>(std::llround(1e9 / options_.publish_rate_hz));
   const std::int64_t status_period = 250'000'000;  // 4 Hz
@@ -103,7 +140,10 @@ int SurveillanceTrackerApp::Run() {
     }
     const StampNs now = WallClockNowNs();
     batch.clear();
-    TakeAll(plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
+    if (plots) TakeAll(*plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
+    if (feeds) {
+      for (tracking::Plot& p : feeds->TakePlots()) batch.push_back(std::move(p));
+    }
     TakeAll(vehicles, *log_, [&](VehicleState&& v) {
       auto it = latest.find(v.vehicle_id);
       if (it == latest.end() || v.stamp_ns >= it->second.stamp_ns)
@@ -114,10 +154,8 @@ int SurveillanceTrackerApp::Run() {
         [](const tracking::Plot& a, const tracking::Plot& b) { return a.stamp_ns < b.stamp_ns; });
     const std::vector<Error> rejected = tracker.Update(batch, now);
     for (const Error& e : rejected) {
-      // The first few, then one in a hundred: a misordered feed repeats.
-      if (plots_rejected_logged < 10 || plots_rejected_logged % 100 == 0)
-        log_->warn("plot rejected: {}", e.message);
-      ++plots_rejected_logged;
+      // A misordered feed repeats itself.
+      if (ShouldLog(++plots_rejected_logged)) log_->warn("plot rejected: {}", e.message);
     }
 
     reports.clear();
@@ -150,7 +188,18 @@ int SurveillanceTrackerApp::Run() {
     const std::int64_t mono = MonotonicNowNs();
     if (mono >= next_status) {
       const tracking::TrackerCounters& n = tracker.counters();
-      status.SetState(ServiceState::kRunning);
+      std::string unhealthy;
+      if (feeds) {
+        for (const FeedStatus& f : feeds->Status()) {
+          PublishFeedCounters(f, status);
+          if (!f.healthy()) {
+            unhealthy += (unhealthy.empty() ? "feed " : "; feed ") + f.name + " " +
+                         FeedStateName(f.state) + (f.detail.empty() ? "" : ": " + f.detail);
+          }
+        }
+      }
+      status.SetState(unhealthy.empty() ? ServiceState::kRunning : ServiceState::kDegraded,
+                      unhealthy);
       status.SetCounter("scans", n.scans);
       status.SetCounter("plots_in", n.plots_in);
       status.SetCounter("plots_used", n.plots_used);

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "feed_sources.hpp"
+
 #include "wellclear/core/result.hpp"
 #include "wellclear/tracking/tracker.hpp"
 
@@ -18,6 +20,8 @@ struct TrackerOptions {
   double vehicle_report_max_age_s = 2.0;  ///< older vehicle states are not fused
   bool publish_tentative = false;
   std::uint32_t domain_id = 0;
+  FeedOptions feeds;      ///< SBS-1, aircraft.json and capture feeds
+  bool dds_plots = true;  ///< take wellclear/plot as well
 };
 
 /// Loads and validates the file; every problem at once, one

@@ -1,7 +1,7 @@
-add_library(wellclear_traffic_app traffic_config.cpp traffic_sim_app.cpp)
+add_library(wellclear_traffic_app traffic_config.cpp sbs_emitter.cpp traffic_sim_app.cpp)
 target_include_directories(wellclear_traffic_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wellclear_traffic_app
-  PUBLIC wellclear::sim wellclear::core wellclear::bus spdlog::spdlog
+  PUBLIC wellclear::sim wellclear::feeds wellclear::geo wellclear::core wellclear::bus spdlog::spdlog
   PRIVATE wellclear::config wellclear::proto)
 
 add_executable(wellclear-traffic main.cpp)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "wellclear/config/origin.hpp"
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/core/format.hpp"
@@ -70,6 +71,29 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
       error(field, f.message);
     }
     out.radars.push_back(std::move(radar));
+  }
+
+  if (proto.has_sbs_server()) {
+    const config::SbsServerConfig& c = proto.sbs_server();
+    SbsServerOptions server;
+    if (c.has_host()) server.host = c.host();
+    if (c.has_port()) {
+      if (c.port() > 65535)
+        error({{"sbs_server"}, {"port"}},
+              "port = " + std::to_string(c.port()) + ": must be 0 to 65535");
+      server.port = static_cast<std::uint16_t>(c.port());
+    }
+    if (server.host.empty()) error({{"sbs_server"}, {"host"}}, "host: must not be empty");
+    if (!proto.has_origin()) {
+      error({{"origin"}},
+            "origin: missing (the SBS-1 server needs the local frame's geodetic origin)");
+    }
+    out.sbs_server = server;
+  }
+  if (proto.has_origin()) {
+    for (const config::OriginIssue& issue : config::CheckOrigin(proto.origin()))
+      error({{"origin"}, {issue.field}}, issue.message);
+    out.origin = config::ToGeodetic(proto.origin());
   }
 
   namespace fs = std::filesystem;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "wellclear/core/result.hpp"
+#include "wellclear/geo/local_frame.hpp"
 #include "wellclear/sim/radar.hpp"
 #include "wellclear/sim/scenario.hpp"
 
@@ -17,6 +18,12 @@ namespace wellclear::traffic {
 struct RadarOptions {
   sim::RadarParams params;
   bool sees_vehicles = true;  ///< also detect the vehicles of vehicle_state
+};
+
+/// The SBS-1 server (traffic.proto SbsServerConfig).
+struct SbsServerOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 30003;  ///< 0: any free port
 };
 
 struct TrafficOptions {
@@ -28,6 +35,8 @@ struct TrafficOptions {
   double truth_rate_hz = 10.0;
   double motion_step_s = 0.02;
   std::uint32_t domain_id = 0;
+  geo::Geodetic origin;                        ///< meaningful with sbs_server
+  std::optional<SbsServerOptions> sbs_server;  ///< unset: no SBS-1 server
 };
 
 struct TrafficOverrides {

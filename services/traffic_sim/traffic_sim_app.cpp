@@ -7,13 +7,17 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <utility>
+
+#include "sbs_emitter.hpp"
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/status.hpp"
 #include "wellclear/bus/waitset.hpp"
 #include "wellclear/bus/writer.hpp"
+#include "wellclear/feeds/tcp.hpp"
 #include "wellclear/sim/obstacle_motion.hpp"
 
 namespace wellclear::traffic {
@@ -21,8 +25,6 @@ namespace {
 
 // Vehicles not heard from for this long are no longer seen by the radars.
 constexpr double kVehicleTimeoutS = 2.0;
-
-std::int64_t SecondsToNs(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
 struct Obstacle {
   const sim::ObstacleSpec* spec = nullptr;
@@ -90,23 +92,36 @@ int TrafficSimApp::Run() {
       options_.scenario_path, obstacles.size(), options_.scenario.vehicles.size(), radars.size(),
       options_.seed, options_.truth_rate_hz);
 
+  // The SBS-1 server: transponder-equipped obstacles as dump1090 serves them.
+  std::optional<feeds::TcpLineServer> sbs_server;
+  std::optional<SbsEmitter> sbs;
+  std::int64_t sbs_bytes = 0;
+  if (options_.sbs_server) {
+    Result<feeds::TcpLineServer> listening =
+        feeds::TcpLineServer::Listen(options_.sbs_server->host, options_.sbs_server->port);
+    if (!listening) {
+      log_->error("SBS-1 server: cannot listen on {}", listening.error().message);
+      return 1;
+    }
+    sbs_server.emplace(std::move(listening).value());
+    sbs.emplace(options_.origin, options_.seed);
+    const auto equipped = std::count_if(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {
+      return !o.spec->transponder_id.empty();
+    });
+    log_->info("SBS-1 server on {}:{}: {} transponder-equipped obstacle(s)",
+               options_.sbs_server->host, sbs_server->port(), equipped);
+  }
+
   std::map<std::string, VehicleState> live;  // latest state per vehicle
   auto vehicle_at = [&](const VehicleState& v, StampNs t) {
     return Vec2(v.position + v.velocity * NsToSeconds(t - v.stamp_ns));
   };
   auto drain_vehicles = [&](StampNs now) {
-    for (int batch = 0; batch < 64; ++batch) {
-      Result<std::vector<VehicleState>> taken = vehicles.Take();
-      if (!taken) {
-        log_->warn("{}", taken.error().message);
-        break;
-      }
-      for (VehicleState& v : taken.value()) {
-        auto it = live.find(v.vehicle_id);
-        if (it == live.end() || v.stamp_ns >= it->second.stamp_ns) live[v.vehicle_id] = v;
-      }
-      if (taken.value().size() < bus::Reader<VehicleState>::kMaxBatch) break;
-    }
+    const Result<std::size_t> taken = vehicles.TakeAll([&](VehicleState&& v) {
+      auto it = live.find(v.vehicle_id);
+      if (it == live.end() || v.stamp_ns >= it->second.stamp_ns) live[v.vehicle_id] = std::move(v);
+    });
+    if (!taken) log_->warn("{}", taken.error().message);
     std::erase_if(live, [&](const auto& kv) {
       return NsToSeconds(now - kv.second.stamp_ns) > kVehicleTimeoutS;
     });
@@ -143,6 +158,7 @@ int TrafficSimApp::Run() {
     StampNs wake = std::min(next_truth, next_status);
     for (const Radar& r : radars) wake = std::min(wake, r.model.ScanStampNs(t0, r.next_scan));
     if (!pending.empty()) wake = std::min(wake, pending.front().delivery_stamp_ns);
+    if (sbs && sbs->NextDueNs() != 0) wake = std::min(wake, sbs->NextDueNs());
     const std::int64_t wait_ns = wake - now_ns();
     if (wait_ns > 0) {
       const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
@@ -207,8 +223,27 @@ int TrafficSimApp::Run() {
       pending.pop_front();
     }
 
+    if (sbs_server) {
+      if (const int joined = sbs_server->Accept(); joined > 0)
+        log_->info("SBS-1 server: {} client(s) connected", sbs_server->clients());
+      std::vector<SbsTarget> targets;
+      for (const Obstacle& o : obstacles) {
+        if (o.spec->transponder_id.empty()) continue;
+        targets.push_back({o.spec->transponder_id, o.spec->callsign, o.PositionAt(motion_ns, now),
+                           o.state.velocity, o.spec->altitude_m});
+      }
+      if (const std::string lines = sbs->Due(now, targets); !lines.empty()) {
+        sbs_server->Broadcast(lines);
+        sbs_bytes += static_cast<std::int64_t>(lines.size());
+      }
+    }
+
     if (now >= next_status) {
       status.SetState(ServiceState::kRunning);
+      if (sbs_server) {
+        status.SetCounter("sbs.clients", static_cast<std::int64_t>(sbs_server->clients()));
+        status.SetCounter("sbs.bytes", sbs_bytes);
+      }
       status.SetCounter("obstacles", static_cast<std::int64_t>(obstacles.size()));
       status.SetCounter("vehicles_seen", static_cast<std::int64_t>(live.size()));
       status.SetCounter("scans", scans);

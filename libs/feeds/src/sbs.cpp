@@ -5,7 +5,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <utility>
 
 #include "wellclear/core/format.hpp"
 
@@ -276,6 +279,99 @@ std::optional<AircraftReport> SbsAggregator::Add(const SbsMessage& m, StampNs re
 
 void SbsAggregator::Expire(StampNs older_than_ns) {
   std::erase_if(aircraft_, [&](const auto& item) { return item.second.heard_ns < older_than_ns; });
+}
+
+std::string FormatSbsLine(const SbsMessage& m, StampNs generated_ns) {
+  const Carries none{};
+  const Carries& c = m.transmission_type >= 1 && m.transmission_type <= 8
+                         ? kCarries[static_cast<std::size_t>(m.transmission_type)]
+                         : none;
+  // Date and time fields: "2026/12/15" and "00:01:02.123", UTC.
+  const std::time_t seconds = static_cast<std::time_t>(generated_ns / 1'000'000'000);
+  const auto millis = static_cast<int>((generated_ns / 1'000'000) % 1000);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char date[40], time[40];
+  std::snprintf(date, sizeof date, "%04d/%02d/%02d", utc.tm_year + 1900, utc.tm_mon + 1,
+                utc.tm_mday);
+  std::snprintf(time, sizeof time, "%02d:%02d:%02d.%03d", utc.tm_hour, utc.tm_min, utc.tm_sec,
+                millis);
+
+  auto number = [](bool carried, const std::optional<double>& v, const char* format) {
+    if (!carried || !v) return std::string();
+    char text[32];
+    std::snprintf(text, sizeof text, format, *v);
+    return std::string(text);
+  };
+  auto flag = [](bool carried, const std::optional<bool>& v) {
+    if (!carried || !v) return std::string();
+    return std::string(*v ? "-1" : "0");
+  };
+  std::string squawk;
+  if (c.squawk && m.squawk) {
+    char text[8];
+    std::snprintf(text, sizeof text, "%04d", *m.squawk % 10000);
+    squawk = text;
+  }
+  const bool position = c.position && m.latitude_deg && m.longitude_deg;
+  const std::array<std::string, kFields> f = {
+      "MSG",
+      std::to_string(m.transmission_type),
+      "1",
+      "1",
+      m.icao,
+      "1",
+      date,
+      time,
+      date,
+      time,
+      c.callsign && m.callsign ? *m.callsign : std::string(),
+      number(c.altitude, m.altitude_ft, "%.0f"),
+      number(c.velocity, m.ground_speed_kt, "%.1f"),
+      number(c.velocity, m.track_deg, "%.1f"),
+      position ? number(true, m.latitude_deg, "%.6f") : std::string(),
+      position ? number(true, m.longitude_deg, "%.6f") : std::string(),
+      number(c.vertical_rate, m.vertical_rate_fpm, "%.0f"),
+      squawk,
+      flag(c.alert, m.alert),
+      flag(c.emergency, m.emergency),
+      flag(c.spi, m.spi),
+      flag(c.ground, m.on_ground)};
+  std::string line;
+  for (std::size_t i = 0; i < kFields; ++i) {
+    if (i > 0) line += ',';
+    line += f[i];
+  }
+  return line;
+}
+
+std::int64_t SbsCounters::rejected_total() const {
+  std::int64_t total = 0;
+  for (const std::int64_t n : rejected) total += n;
+  return total;
+}
+
+SbsDecoder::SbsDecoder(OnReport on_report, OnReject on_reject)
+    : on_report_(std::move(on_report)), on_reject_(std::move(on_reject)) {}
+
+void SbsDecoder::Feed(std::string_view bytes, StampNs received_ns) {
+  splitter_.Feed(bytes, [&](std::string_view line) { FeedLine(line, received_ns); });
+}
+
+void SbsDecoder::FeedLine(std::string_view line, StampNs received_ns) {
+  ++counters_.lines;
+  auto parsed = ParseSbsLine(line);
+  if (const auto* error = std::get_if<SbsError>(&parsed)) {
+    std::int64_t& n = counters_.rejected[static_cast<std::size_t>(error->reason)];
+    ++n;
+    if (on_reject_) on_reject_(*error, n);
+    return;
+  }
+  ++counters_.messages;
+  if (auto report = aircraft_.Add(std::get<SbsMessage>(parsed), received_ns)) {
+    ++counters_.reports;
+    if (on_report_) on_report_(*report);
+  }
 }
 
 }  // namespace wellclear::feeds

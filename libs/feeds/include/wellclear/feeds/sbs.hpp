@@ -21,6 +21,7 @@
 // 6-hex-digit address, callsign [A-Z0-9 ], altitude −5000…100000 ft,
 // latitude/longitude in range, 0,0 meaning "no position".
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -43,7 +44,7 @@ struct SbsMessage {
   std::optional<double> latitude_deg;  ///< set together with longitude_deg
   std::optional<double> longitude_deg;
   std::optional<double> vertical_rate_fpm;
-  std::optional<int> squawk;
+  std::optional<int> squawk;  ///< the four octal digits read as a decimal number: 7700 is "7700"
   std::optional<bool> alert, emergency, spi, on_ground;
 };
 
@@ -71,6 +72,13 @@ struct SbsError {
 
 /// Parses one line (without or with its '\r'/'\n').
 std::variant<SbsMessage, SbsError> ParseSbsLine(std::string_view line);
+
+/// The line for `message`, generated and logged at `generated_ns`, with
+/// only the fields its transmission type carries (no line end). The formats
+/// dump1090 uses: altitude and vertical rate whole numbers, speed and track
+/// to 0.1, latitude and longitude to 1e-6 degrees (≈ 0.1 m). ParseSbsLine of
+/// the result gives `message` back, to those precisions.
+std::string FormatSbsLine(const SbsMessage& message, StampNs generated_ns);
 
 /// Cuts a TCP byte stream into lines (LF or CRLF). A line longer than
 /// `max_line` bytes is not buffered past that: it is reported once, as its
@@ -118,6 +126,44 @@ class SbsAggregator {
     StampNs heard_ns = 0;
   };
   std::unordered_map<std::string, Entry> aircraft_;
+};
+
+/// What a feed's decoder has seen, per reason for the refused lines.
+struct SbsCounters {
+  std::int64_t lines = 0;                                ///< every line, refused or not
+  std::int64_t messages = 0;                             ///< lines that parsed
+  std::int64_t reports = 0;                              ///< positions reported (AircraftReport)
+  std::array<std::int64_t, kSbsRejectCount> rejected{};  ///< by SbsReject
+  [[nodiscard]] std::int64_t rejected_total() const;
+};
+
+/// One SBS-1 stream: lines → messages → per-aircraft reports. A bad line is
+/// counted by reason and handed to `on_reject` with that reason's count so
+/// far (for rate-limited logging); the stream goes on.
+class SbsDecoder {
+ public:
+  using OnReport = std::function<void(const AircraftReport&)>;
+  using OnReject = std::function<void(const SbsError&, std::int64_t reason_count)>;
+  SbsDecoder(OnReport on_report, OnReject on_reject);
+
+  /// Bytes of a stream (any split), all received at `received_ns`.
+  void Feed(std::string_view bytes, StampNs received_ns);
+  /// One whole line received at `received_ns`.
+  void FeedLine(std::string_view line, StampNs received_ns);
+  /// A new connection: a partial line of the old one is dropped.
+  void Restart() { splitter_ = LineSplitter(); }
+  /// Forgets aircraft not heard from since `older_than_ns`.
+  void Expire(StampNs older_than_ns) { aircraft_.Expire(older_than_ns); }
+
+  [[nodiscard]] const SbsCounters& counters() const { return counters_; }
+  [[nodiscard]] std::size_t aircraft() const { return aircraft_.size(); }
+
+ private:
+  OnReport on_report_;
+  OnReject on_reject_;
+  LineSplitter splitter_;
+  SbsAggregator aircraft_;
+  SbsCounters counters_;
 };
 
 }  // namespace wellclear::feeds

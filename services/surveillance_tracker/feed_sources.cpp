@@ -1,0 +1,334 @@
+#include "feed_sources.hpp"
+
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <stop_token>
+#include <thread>
+#include <utility>
+
+#include "wellclear/config/text_proto.hpp"
+#include "wellclear/core/format.hpp"
+#include "wellclear/core/time.hpp"
+#include "wellclear/feeds/aircraft_json.hpp"
+#include "wellclear/feeds/backoff.hpp"
+#include "wellclear/feeds/capture.hpp"
+#include "wellclear/feeds/tcp.hpp"
+#include "wellclear/geo/units.hpp"
+
+namespace wellclear::surveillance {
+namespace {
+
+using std::chrono::milliseconds;
+
+constexpr milliseconds kConnectTimeout{2000};
+constexpr milliseconds kReceivePoll{200};
+constexpr StampNs kForgetAircraftNs = 60'000'000'000;  // not heard for 60 s
+
+// Sleeps `seconds`, or less when a stop is requested; false when stopped.
+bool SleepFor(const std::stop_token& stop, double seconds) {
+  std::mutex mutex;
+  std::condition_variable_any cv;
+  std::unique_lock lock(mutex);
+  cv.wait_for(lock, stop, std::chrono::duration<double>(seconds), [] { return false; });
+  return !stop.stop_requested();
+}
+
+}  // namespace
+
+const char* FeedStateName(FeedState state) {
+  switch (state) {
+    case FeedState::kConnecting:
+      return "CONNECTING";
+    case FeedState::kConnected:
+      return "CONNECTED";
+    case FeedState::kDisconnected:
+      return "DISCONNECTED";
+    case FeedState::kFinished:
+      return "FINISHED";
+    case FeedState::kFailed:
+      return "FAILED";
+  }
+  return "UNKNOWN";
+}
+
+ReportToPlot::ReportToPlot(const FeedOptions& options)
+    : frame_(options.origin), layer_(options.altitude_layer), sigma_m_(options.position_sigma_m) {}
+
+std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftReport& report,
+                                                       const std::string& sensor_id) const {
+  std::optional<double> altitude_m;
+  if (report.altitude_ft)
+    altitude_m = geo::FeetToMetres(*report.altitude_ft) - frame_.origin().height_m;
+  if (layer_ && altitude_m && std::abs(*altitude_m - layer_->altitude_m) > layer_->band_m)
+    return std::nullopt;
+  const geo::LocalPoint local =
+      frame_.ToLocal({report.latitude_deg, report.longitude_deg,
+                      frame_.origin().height_m + altitude_m.value_or(0.0)});
+  tracking::Plot plot;
+  plot.sensor_id = sensor_id;
+  plot.stamp_ns = report.position_ns;
+  plot.source = TrackSource::kAdsb;
+  plot.position = local.horizontal();
+  plot.covariance = Mat2::Identity() * (sigma_m_ * sigma_m_);
+  plot.external_id = report.icao;
+  plot.callsign = report.callsign;
+  plot.altitude_m = altitude_m;
+  return plot;
+}
+
+// State shared by the feed threads and the tracker's cycle.
+struct FeedSourcesState {
+  FeedSourcesState(const FeedOptions& options, std::shared_ptr<spdlog::logger> logger)
+      : convert(options), log(std::move(logger)) {}
+
+  // A feed thread's view of its own entry.
+  class Feed {
+   public:
+    Feed(FeedSourcesState& shared, std::size_t index) : shared_(shared), index_(index) {}
+    void SetState(FeedState state, std::string detail = {}) {
+      std::lock_guard lock(shared_.mutex);
+      FeedStatus& s = shared_.status[index_];
+      s.state = state;
+      s.detail = std::move(detail);
+      if (state == FeedState::kConnected) ++s.connects;
+    }
+    template <typename F>
+    void Update(F&& change) {
+      std::lock_guard lock(shared_.mutex);
+      change(shared_.status[index_]);
+    }
+    // The report as a plot for the tracker (or counted outside the layer).
+    void Report(const feeds::AircraftReport& report) {
+      std::optional<tracking::Plot> plot = shared_.convert(report, name());
+      std::lock_guard lock(shared_.mutex);
+      FeedStatus& s = shared_.status[index_];
+      if (!plot) {
+        ++s.outside_layer;
+        return;
+      }
+      ++s.plots;
+      shared_.plots.push_back(std::move(*plot));
+    }
+    // A decoder whose reports and refusals go to this feed.
+    feeds::SbsDecoder Decoder() {
+      return feeds::SbsDecoder([this](const feeds::AircraftReport& r) { Report(r); },
+                               [this](const feeds::SbsError& e, std::int64_t n) {
+                                 if (ShouldLog(n)) {
+                                   log().warn("{}: line refused ({} #{}): {}", name(),
+                                              feeds::SbsRejectName(e.reason), n, e.message);
+                                 }
+                               });
+    }
+    void Counters(const feeds::SbsCounters& counters) {
+      Update([&](FeedStatus& s) { s.sbs = counters; });
+    }
+    [[nodiscard]] const std::string& name() const { return shared_.names[index_]; }
+    spdlog::logger& log() { return *shared_.log; }
+
+   private:
+    FeedSourcesState& shared_;
+    std::size_t index_;
+  };
+
+  Feed Add(const std::string& name) {
+    names.push_back(name);
+    status.push_back({});
+    status.back().name = name;
+    return {*this, names.size() - 1};
+  }
+
+  const ReportToPlot convert;
+  std::shared_ptr<spdlog::logger> log;
+  std::vector<std::string> names;  // fixed before the threads start
+  mutable std::mutex mutex;        // guards status and plots
+  std::vector<FeedStatus> status;
+  std::vector<tracking::Plot> plots;
+  std::vector<std::jthread> threads;  // last member: joined first
+};
+
+namespace {
+
+using Feed = FeedSourcesState::Feed;
+
+void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
+  feeds::Backoff backoff(o.reconnect_initial_s, o.reconnect_max_s);
+  feeds::SbsDecoder decoder = feed.Decoder();
+  std::int64_t failures = 0;
+  std::string bytes;
+  while (!stop.stop_requested()) {
+    feed.SetState(FeedState::kConnecting);
+    Result<feeds::TcpConnection> connection =
+        feeds::TcpConnection::Connect(o.host, o.port, kConnectTimeout);
+    if (connection) {
+      feed.SetState(FeedState::kConnected);
+      feed.log().info("{}: connected to {}:{}", feed.name(), o.host, o.port);
+      failures = 0;
+      decoder.Restart();
+      const std::int64_t lines_before = decoder.counters().lines;
+      std::string lost;
+      while (!stop.stop_requested()) {
+        bytes.clear();
+        Result<std::size_t> got = connection.value().Receive(bytes, kReceivePoll);
+        if (!got) {
+          lost = got.error().message;
+          break;
+        }
+        if (got.value() == 0) continue;
+        const StampNs now = WallClockNowNs();
+        decoder.Feed(bytes, now);
+        decoder.Expire(now - kForgetAircraftNs);
+        feed.Counters(decoder.counters());
+      }
+      if (stop.stop_requested()) break;
+      // A connection that carried lines was a good one: retry soon again.
+      if (decoder.counters().lines > lines_before) backoff.Reset();
+      connection = Error{lost};
+      feed.log().warn("{}: connection lost: {}", feed.name(), lost);
+    }
+    const double wait_s = backoff.Next();
+    ++failures;
+    const std::string detail =
+        connection.error().message + "; retry in " + FormatNumber(wait_s) + " s";
+    feed.SetState(FeedState::kDisconnected, detail);
+    if (ShouldLog(failures)) feed.log().warn("{}: {}", feed.name(), detail);
+    if (!SleepFor(stop, wait_s)) break;
+  }
+}
+
+// "http://host:port/path" → {"http://host:port", "/path"}.
+std::pair<std::string, std::string> SplitUrl(const std::string& url) {
+  const std::size_t scheme = url.find("://");
+  const std::size_t path = url.find('/', scheme == std::string::npos ? 0 : scheme + 3);
+  if (path == std::string::npos) return {url, "/"};
+  return {url.substr(0, path), url.substr(path)};
+}
+
+void RunJson(const std::stop_token& stop, Feed feed, const JsonFeedOptions& o) {
+  const auto [base, path] = SplitUrl(o.url);
+  httplib::Client client(base);
+  client.set_connection_timeout(kConnectTimeout);
+  client.set_read_timeout(kConnectTimeout);
+  std::map<std::string, StampNs> last_position;  // per ICAO: skip repeated positions
+  std::int64_t failures = 0, refused = 0;
+  while (!stop.stop_requested()) {
+    const httplib::Result response = client.Get(path);
+    std::string problem;
+    if (!response) {
+      problem = o.url + ": " + httplib::to_string(response.error());
+    } else if (response->status != 200) {
+      problem = o.url + ": HTTP status " + std::to_string(response->status);
+    } else if (Result<feeds::AircraftJson> doc = feeds::ParseAircraftJson(response->body); !doc) {
+      feed.Update([](FeedStatus& s) { ++s.refused_whole; });
+      if (ShouldLog(++refused))
+        feed.log().warn("{}: document refused: {}", feed.name(), doc.error().message);
+      feed.SetState(FeedState::kConnected, "last document refused: " + doc.error().message);
+    } else {
+      feed.SetState(FeedState::kConnected);
+      failures = 0;
+      for (const feeds::SbsError& e : doc.value().refused) {
+        feed.Update([](FeedStatus& s) { ++s.aircraft_refused; });
+        if (ShouldLog(++refused))
+          feed.log().warn("{}: aircraft refused: {}", feed.name(), e.message);
+      }
+      for (const feeds::AircraftReport& r : doc.value().reports) {
+        StampNs& last = last_position[r.icao];
+        if (r.position_ns <= last) continue;
+        last = r.position_ns;
+        feed.Report(r);
+      }
+      std::erase_if(last_position, [&](const auto& kv) {
+        return kv.second < doc.value().now_ns - kForgetAircraftNs;
+      });
+    }
+    if (!problem.empty()) {
+      feed.SetState(FeedState::kDisconnected, problem);
+      if (ShouldLog(++failures)) feed.log().warn("{}: {}", feed.name(), problem);
+    }
+    if (!SleepFor(stop, o.period_s)) break;
+  }
+}
+
+void RunCapture(const std::stop_token& stop, Feed feed, const CaptureFeedOptions& o) {
+  Result<std::string> text = config::ReadTextFile(o.file);
+  if (!text) {
+    feed.SetState(FeedState::kFailed, text.error().message);
+    feed.log().error("{}: {}", feed.name(), text.error().message);
+    return;
+  }
+  std::vector<feeds::CaptureLine> lines;
+  std::string_view rest = text.value();
+  for (std::size_t number = 1; !rest.empty(); ++number) {
+    const std::size_t end = rest.find('\n');
+    const std::string_view line = rest.substr(0, end);
+    rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
+    Result<std::optional<feeds::CaptureLine>> parsed = feeds::ParseCaptureLine(line);
+    if (!parsed) {
+      feed.Update([](FeedStatus& s) { ++s.refused_whole; });
+      feed.log().warn("{}:{}: {}", o.file, number, parsed.error().message);
+    } else if (parsed.value()) {
+      lines.push_back(*parsed.value());
+    }
+  }
+  feeds::SbsDecoder decoder = feed.Decoder();
+  feed.SetState(FeedState::kConnected, "playing " + std::to_string(lines.size()) + " lines at " +
+                                           FormatNumber(o.speed) + "x");
+  do {
+    if (lines.empty()) break;
+    const StampNs start = MonotonicNowNs();
+    for (const feeds::CaptureLine& line : lines) {
+      const StampNs due =
+          feeds::CaptureDueNs(line.receive_ns, lines.front().receive_ns, start, o.speed);
+      if (const StampNs wait = due - MonotonicNowNs();
+          wait > 0 && !SleepFor(stop, NsToSeconds(wait)))
+        return;
+      decoder.FeedLine(line.sbs, WallClockNowNs());
+      feed.Counters(decoder.counters());
+    }
+  } while (o.loop && !stop.stop_requested());
+  feed.SetState(FeedState::kFinished, "played " + std::to_string(lines.size()) + " lines");
+  feed.log().info("{}: capture finished", feed.name());
+}
+
+}  // namespace
+
+FeedSources::FeedSources(const FeedOptions& options, std::shared_ptr<spdlog::logger> logger)
+    : shared_(std::make_shared<FeedSourcesState>(options, std::move(logger))) {
+  // Entries first (the threads index them), then the threads.
+  std::vector<Feed> feeds;
+  for (const auto& o : options.sbs) feeds.push_back(shared_->Add(o.name));
+  for (const auto& o : options.json) feeds.push_back(shared_->Add(o.name));
+  for (const auto& o : options.capture) feeds.push_back(shared_->Add(o.name));
+  std::size_t i = 0;
+  for (const auto& o : options.sbs)
+    shared_->threads.emplace_back(
+        [f = feeds[i++], o](const std::stop_token& s) { RunSbs(s, f, o); });
+  for (const auto& o : options.json)
+    shared_->threads.emplace_back(
+        [f = feeds[i++], o](const std::stop_token& s) { RunJson(s, f, o); });
+  for (const auto& o : options.capture) {
+    shared_->threads.emplace_back(
+        [f = feeds[i++], o](const std::stop_token& s) { RunCapture(s, f, o); });
+  }
+}
+
+FeedSources::~FeedSources() {
+  for (std::jthread& t : shared_->threads) t.request_stop();
+  shared_->threads.clear();  // joins
+}
+
+std::vector<tracking::Plot> FeedSources::TakePlots() {
+  std::lock_guard lock(shared_->mutex);
+  return std::exchange(shared_->plots, {});
+}
+
+std::vector<FeedStatus> FeedSources::Status() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->status;
+}
+
+}  // namespace wellclear::surveillance
