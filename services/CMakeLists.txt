@@ -1,4 +1,5 @@
 add_subdirectory(sim)
+add_subdirectory(conflict_monitor)
 add_subdirectory(surveillance_tracker)
 add_subdirectory(topic_tool)
 add_subdirectory(traffic_sim)

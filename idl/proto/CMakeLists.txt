@@ -3,6 +3,7 @@ add_library(wellclear_proto STATIC wellclear/scenario.proto wellclear/agent.prot
   wellclear/traffic.proto wellclear/tracker.proto)
 add_library(wellclear::proto ALIAS wellclear_proto)
 target_sources(wellclear_proto PRIVATE wellclear/record.proto)  # recordings, libs/record
+target_sources(wellclear_proto PRIVATE wellclear/monitor.proto)  # wellclear-monitor
 protobuf_generate(TARGET wellclear_proto
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

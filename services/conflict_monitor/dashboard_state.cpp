@@ -1,0 +1,69 @@
+#include "dashboard_state.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace wellclear::conflict_monitor {
+
+DashboardState::DashboardState(std::size_t event_history) : event_history_(event_history) {}
+
+void DashboardState::Publish(StampNs stamp_ns, std::string snapshot_json,
+                             std::vector<StoredEvent> events, const MonitorMetrics& metrics) {
+  const std::lock_guard lock(mutex_);
+  stamp_ns_ = stamp_ns;
+  snapshot_ = std::move(snapshot_json);
+  for (StoredEvent& e : events) events_.push_back(std::move(e));
+  while (events_.size() > event_history_) events_.pop_front();
+  metrics_ = metrics;
+}
+
+std::string DashboardState::Snapshot() const {
+  const std::lock_guard lock(mutex_);
+  return snapshot_;
+}
+
+std::string DashboardState::AlertsSince(StampNs since) const {
+  const std::lock_guard lock(mutex_);
+  // Events are in time order: skip to the first one after `since`.
+  const auto first =
+      std::upper_bound(events_.begin(), events_.end(), since,
+                       [](StampNs t, const StoredEvent& e) { return t < e.stamp_ns; });
+  std::string out = "{\"stamp_ns\":" + std::to_string(stamp_ns_) + ",\"events\":[";
+  for (auto it = first; it != events_.end(); ++it) {
+    if (it != first) out += ',';
+    out += it->json;
+  }
+  out += "]}";
+  return out;
+}
+
+std::string DashboardState::MetricsText() const {
+  MonitorMetrics copy;
+  {
+    const std::lock_guard lock(mutex_);
+    copy = metrics_;
+    copy.http_bad_requests = bad_requests_;
+  }
+  return RenderMetrics(copy);
+}
+
+void DashboardState::CountBadRequest() {
+  const std::lock_guard lock(mutex_);
+  ++bad_requests_;
+}
+
+bool DashboardState::SleepUntil(std::chrono::steady_clock::time_point deadline) const {
+  std::unique_lock lock(mutex_);
+  wake_.wait_until(lock, deadline, [&] { return stopped_; });
+  return !stopped_;
+}
+
+void DashboardState::Stop() {
+  {
+    const std::lock_guard lock(mutex_);
+    stopped_ = true;
+  }
+  wake_.notify_all();
+}
+
+}  // namespace wellclear::conflict_monitor

@@ -1,0 +1,72 @@
+#include "monitor_config.hpp"
+
+#include <cmath>
+
+#include "wellclear/config/text_proto.hpp"
+#include "wellclear/core/format.hpp"
+#include "wellclear/monitor.pb.h"
+
+namespace wellclear::conflict_monitor {
+
+Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::string& source) {
+  config::MonitorConfigFile proto;
+  Result<config::TextLocations> parsed = config::ParseTextProto(text, source, proto);
+  if (!parsed) return parsed.error();
+  const config::TextLocations& where = parsed.value();
+
+  std::string errors;
+  auto error = [&](const FieldPath& field, const std::string& message) {
+    if (!errors.empty()) errors += '\n';
+    errors += where.Prefix(field) + message;
+  };
+  auto positive = [&](const char* field, double value) {
+    if (!(value > 0.0 && std::isfinite(value)))
+      error({{field}}, std::string(field) + " = " + FormatNumber(value) + ": must be > 0");
+  };
+
+  MonitorOptions out;
+  monitor::MonitorConfig& m = out.monitor;
+  if (proto.has_service_id()) out.service_id = proto.service_id();
+  if (proto.has_cycle_rate_hz()) out.cycle_rate_hz = proto.cycle_rate_hz();
+  if (proto.has_vehicle_radius_m()) m.vehicle_radius_m = proto.vehicle_radius_m();
+  if (proto.has_look_ahead_s()) m.look_ahead_s = proto.look_ahead_s();
+  if (proto.has_hysteresis_margin_m()) m.hysteresis_margin_m = proto.hysteresis_margin_m();
+  if (proto.has_hysteresis_hold_s()) m.hysteresis_hold_s = proto.hysteresis_hold_s();
+  if (proto.has_staleness_s()) m.staleness_s = proto.staleness_s();
+  if (proto.has_http()) {
+    if (proto.http().has_host()) out.http_host = proto.http().host();
+    if (proto.http().has_port()) out.http_port = proto.http().port();
+  }
+  if (proto.has_stream_rate_hz()) out.stream_rate_hz = proto.stream_rate_hz();
+  if (proto.has_recent_encounters()) out.recent_encounters = proto.recent_encounters();
+  if (proto.has_event_history()) out.event_history = proto.event_history();
+  if (proto.has_alert_refresh_s()) out.alert_refresh_s = proto.alert_refresh_s();
+  if (proto.has_peer_timeout_s()) out.peer_timeout_s = proto.peer_timeout_s();
+  if (proto.has_domain_id()) out.domain_id = proto.domain_id();
+
+  if (out.service_id.empty()) error({{"service_id"}}, "service_id: must not be empty");
+  positive("cycle_rate_hz", out.cycle_rate_hz);
+  positive("stream_rate_hz", out.stream_rate_hz);
+  positive("alert_refresh_s", out.alert_refresh_s);
+  positive("peer_timeout_s", out.peer_timeout_s);
+  if (out.http_host.empty()) error({{"http"}, {"host"}}, "http.host: must not be empty");
+  if (out.http_port > 65535) {
+    error({{"http"}, {"port"}},
+          "http.port = " + std::to_string(out.http_port) + ": must be at most 65535");
+  }
+  if (out.recent_encounters == 0) error({{"recent_encounters"}}, "recent_encounters: must be ≥ 1");
+  if (out.event_history == 0) error({{"event_history"}}, "event_history: must be ≥ 1");
+  for (const monitor::ConfigIssue& issue : monitor::CheckMonitorConfig(m)) {
+    error({{issue.field}}, issue.message);
+  }
+  if (!errors.empty()) return Error{errors};
+  return out;
+}
+
+Result<MonitorOptions> LoadMonitorConfig(const std::string& path) {
+  Result<std::string> text = config::ReadTextFile(path);
+  if (!text) return text.error();
+  return ParseMonitorConfig(text.value(), path);
+}
+
+}  // namespace wellclear::conflict_monitor

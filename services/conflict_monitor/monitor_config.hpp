@@ -1,0 +1,35 @@
+#pragma once
+
+// wellclear-monitor's configuration file (idl/proto/wellclear/monitor.proto),
+// validated with file, line and field.
+
+#include <cstdint>
+#include <string>
+
+#include "wellclear/core/result.hpp"
+#include "wellclear/monitor/monitor.hpp"
+
+namespace wellclear::conflict_monitor {
+
+struct MonitorOptions {
+  std::string service_id = "monitor";
+  double cycle_rate_hz = 20.0;
+  monitor::MonitorConfig monitor;
+  std::string http_host = "127.0.0.1";
+  std::uint32_t http_port = 8080;  ///< 0 = any free port
+  double stream_rate_hz = 5.0;
+  std::uint32_t recent_encounters = 50;
+  std::uint32_t event_history = 10000;
+  double alert_refresh_s = 1.0;
+  double peer_timeout_s = 2.0;
+  std::uint32_t domain_id = 0;
+};
+
+/// Loads and validates the file; every problem at once, one
+/// "FILE:LINE: FIELD: message" per line.
+Result<MonitorOptions> LoadMonitorConfig(const std::string& path);
+
+/// The same for text in memory; `source` names it in messages.
+Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::string& source);
+
+}  // namespace wellclear::conflict_monitor
