@@ -30,3 +30,14 @@ target_compile_definitions(discovery_integration_test PRIVATE
 add_dependencies(discovery_integration_test wellclear-topic bus_peer)
 set_tests_properties(discovery_integration_test PROPERTIES
   ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=45" TIMEOUT 120)
+
+# Hosts that are really separate (issue 9): traffic + tracker, an agent and
+# observers in three network namespaces on one bridge, DDS over
+# deploy/cyclonedds/netns.xml; the agent's link goes down for 5 s. Needs root;
+# the script creates and removes every namespace, bridge and veth it uses.
+add_test(NAME netns_integration_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh
+    --agent $<TARGET_FILE:wellclear-agent> --traffic $<TARGET_FILE:wellclear-traffic>
+    --tracker $<TARGET_FILE:wellclear-tracker> --topic $<TARGET_FILE:wellclear-topic>
+    --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(netns_integration_test PROPERTIES LABELS netns TIMEOUT 120)

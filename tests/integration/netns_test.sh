@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# Hosts that are really separate (issue 9): three network namespaces on one
+# bridge, DDS discovering across them with deploy/cyclonedds/netns.xml.
+#
+#   host "trk" 10.77.0.1   wellclear-traffic + wellclear-tracker
+#   host "agt" 10.77.0.2   wellclear-agent uav1 (waits for the tracker)
+#   host "mon" 10.77.0.3   observers: wellclear-topic echo vehicle_state, track
+#
+# Then the agent's link goes down for 5 s: the agent must enter FAILSAFE
+# (the tracker's heartbeat goes stale after track_staleness_s), and after the
+# link returns it must leave FAILSAFE and arrive, seen from the third host.
+#
+# The bridge lives in a fourth namespace ("sw", the switch) and every veth is
+# created there, so nothing is added to the host's own namespace (no host
+# interface, route or firewall rule is involved). Needs root. Everything is
+# removed on exit, also on failure; namespaces left by a killed run are
+# removed by the next one.
+#
+#   netns_test.sh --agent EXE --traffic EXE --tracker EXE --topic EXE
+#                 [--source-dir DIR]
+set -euo pipefail
+
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
+agent_exe="" traffic_exe="" tracker_exe="" topic_exe=""
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --agent) agent_exe=$2; shift 2 ;;
+    --traffic) traffic_exe=$2; shift 2 ;;
+    --tracker) tracker_exe=$2; shift 2 ;;
+    --topic) topic_exe=$2; shift 2 ;;
+    --source-dir) source_dir=$2; shift 2 ;;
+    -h | --help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "netns_test: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+for exe in "$agent_exe" "$traffic_exe" "$tracker_exe" "$topic_exe"; do
+  [[ -x $exe ]] || { echo "netns_test: not an executable: '$exe' (see --help)" >&2; exit 2; }
+done
+[[ $(id -u) -eq 0 ]] || { echo "netns_test: needs root (ip netns)" >&2; exit 1; }
+command -v ip >/dev/null || { echo "netns_test: needs iproute2 (deploy/install-deps.sh)" >&2; exit 1; }
+
+readonly link_down_s=5
+readonly prefix=wcnt
+tag="$prefix$$"
+ns_sw="$tag-sw"
+declare -A ns=([trk]="$tag-trk" [agt]="$tag-agt" [mon]="$tag-mon")
+declare -A address=([trk]=10.77.0.1 [agt]=10.77.0.2 [mon]=10.77.0.3)
+work=$(mktemp -d /tmp/wellclear-netns.XXXXXX)
+pids=()
+declare -A pid_of=()
+
+log() { echo "netns_test: $*"; }
+
+cleanup() {
+  local rc=$?
+  trap - EXIT
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for _ in $(seq 50); do
+    local alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [[ $alive -eq 0 ]] && break
+    sleep 0.1
+  done
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  # Deleting a namespace deletes the veth ends and the bridge inside it.
+  for n in "${ns[@]}" "$ns_sw"; do ip netns delete "$n" 2>/dev/null || true; done
+  if [[ $rc -ne 0 ]]; then
+    for f in "$work"/*.log; do
+      [[ -e $f ]] || continue
+      echo "---- last lines of $(basename "$f")"
+      tail -n 25 "$f"
+    done
+  fi
+  rm -rf "$work"
+  exit "$rc"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+fail() { echo "netns_test: FAIL: $*" >&2; exit 1; }
+
+# Waits until FILE has a line matching the extended regex, at most S seconds.
+wait_for_line() {
+  local file=$1 regex=$2 seconds=$3 what=$4
+  local deadline=$((SECONDS + seconds))
+  until grep -q -E "$regex" "$file" 2>/dev/null; do
+    [[ $SECONDS -lt $deadline ]] || fail "no $what within ${seconds} s ($(basename "$file"))"
+    sleep 0.2
+  done
+}
+
+# Namespaces of a run that was killed before its cleanup (its pid is gone).
+for stale in $(ip netns list | awk '{print $1}' | grep -E "^$prefix[0-9]+-" || true); do
+  pid=${stale#"$prefix"}
+  pid=${pid%%-*}
+  kill -0 "$pid" 2>/dev/null || ip netns delete "$stale" 2>/dev/null || true
+done
+
+# ---- the network: a bridge in the switch namespace, one veth per host
+ip netns add "$ns_sw"
+ip -n "$ns_sw" link add br0 type bridge
+ip -n "$ns_sw" link set br0 up
+for host in trk agt mon; do
+  ip netns add "${ns[$host]}"
+  ip -n "$ns_sw" link add "v-$host" type veth peer name eth0 netns "${ns[$host]}"
+  ip -n "$ns_sw" link set "v-$host" master br0 up
+  ip -n "${ns[$host]}" addr add "${address[$host]}/24" dev eth0
+  ip -n "${ns[$host]}" link set eth0 up
+  ip -n "${ns[$host]}" link set lo up
+done
+log "namespaces ${ns[*]} on $ns_sw/br0 (${address[*]})"
+
+# Starts a program in a host's namespace with the netns DDS configuration;
+# stdout to WORK/NAME.out, stderr to WORK/NAME.log.
+start() {
+  local host=$1 name=$2
+  shift 2
+  ip netns exec "${ns[$host]}" env CYCLONEDDS_URI="file://$source_dir/deploy/cyclonedds/netns.xml" \
+    "$@" >"$work/$name.out" 2>"$work/$name.log" &
+  pids+=($!)
+  pid_of[$name]=$!
+}
+
+# The shipped agent configuration, except that it waits for the tracker: the
+# first EN_ROUTE proves the tracker's heartbeat crossed the bridge.
+sed 's/^require_surveillance: false/require_surveillance: true/' \
+  "$source_dir/deploy/configs/agent.textproto" >"$work/agent.textproto"
+grep -q '^require_surveillance: true' "$work/agent.textproto" ||
+  fail "deploy/configs/agent.textproto has no 'require_surveillance: false' line to turn on"
+
+configs=$source_dir/deploy/configs
+start mon states "$topic_exe" --log-level warn echo vehicle_state
+start mon tracks "$topic_exe" --log-level warn echo track
+start trk tracker "$tracker_exe" --config "$configs/tracker.textproto"
+start agt agent "$agent_exe" --config "$work/agent.textproto" --id uav1 --start -30,0 --route 30,0
+start trk traffic "$traffic_exe" --config "$configs/traffic.textproto"
+
+# ---- discovery across the three hosts
+wait_for_line "$work/agent.log" 'mode EN_ROUTE' 20 "EN_ROUTE (the tracker's heartbeat at the agent)"
+wait_for_line "$work/states.out" '"vehicle_id":"uav1".*"mode":"EN_ROUTE"' 10 \
+  "uav1 EN_ROUTE at the monitor host"
+wait_for_line "$work/tracks.out" '"external_id":"uav1"' 10 \
+  "fused track of uav1 at the monitor host (agent -> tracker -> monitor)"
+log "discovered across the bridge: tracker -> agent, agent -> tracker, both -> monitor host"
+grep -q 'mode ARRIVED' "$work/agent.log" && fail "uav1 arrived before the link went down"
+
+# ---- the agent's link goes down for 5 s
+sleep 1
+ip -n "$ns_sw" link set v-agt down
+log "agent link down"
+wait_for_line "$work/agent.log" 'mode FAILSAFE' 4 "FAILSAFE while the agent's link is down"
+states_before=$(wc -l <"$work/states.out")
+sleep "$link_down_s"
+states_during=$(wc -l <"$work/states.out")
+ip -n "$ns_sw" link set v-agt up
+log "agent link up after $link_down_s s"
+# Best-effort vehicle_state at 10 Hz: at most what was in flight when the
+# link went down reaches the monitor host while it is down.
+[[ $((states_during - states_before)) -le 2 ]] ||
+  fail "$((states_during - states_before)) states reached the monitor host while the agent's link was down"
+
+# ---- recovery: heartbeat back, on its way again, arrived, seen from "mon"
+wait_for_line "$work/agent.log" 'tracker heartbeat back' 15 "the tracker's heartbeat back at the agent"
+wait_for_line "$work/agent.log" 'mode ARRIVED' 40 "uav1 ARRIVED after the link returned"
+wait_for_line "$work/states.out" '"vehicle_id":"uav1".*"mode":"ARRIVED"' 10 \
+  "uav1 ARRIVED at the monitor host"
+# The flight modes in order (AVOIDING is part of EN_ROUTE here).
+modes=$(grep -o -E 'mode [A-Z_]+' "$work/agent.log" | awk '$2 != "AVOIDING" {print $2}' | uniq | paste -sd' ')
+[[ $modes =~ EN_ROUTE\ FAILSAFE\ EN_ROUTE\ ARRIVED$ ]] || fail "agent modes in order: $modes"
+for name in tracker traffic agent; do
+  kill -0 "${pid_of[$name]}" 2>/dev/null || fail "$name exited early"
+done
+log "agent modes: $modes; PASS"
