@@ -22,6 +22,7 @@ add_subdirectory(bus)
 add_subdirectory(integration)
 add_subdirectory(vehicle_agent)
 add_subdirectory(surveillance)
+add_subdirectory(browser)
 add_subdirectory(docker)
 add_subdirectory(record)
 

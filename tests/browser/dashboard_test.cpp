@@ -1,0 +1,269 @@
+// The dashboard in a real browser: a small demo (two wellclear-agents with
+// avoidance switched off, flying to hover points 5.7 m apart — a forced
+// conflict that lasts — a radar track from wellclear-topic, the missions
+// published as the operator would) and wellclear-monitor on the loopback
+// configuration, then Debian's headless Chromium opens the dashboard and the
+// test asserts on the DOM it rendered: every vehicle present, the CONFLICT
+// row of the pair while the conflict is on, the connection live. A
+// screenshot lands in the build folder (dashboard.png).
+//
+// Chromium runs on virtual time (--virtual-time-budget), which does not
+// advance while a fetch is pending — an open event stream would hold it
+// for ever — so the page is opened with ?transport=poll, the fallback it
+// uses when EventSource fails. Every process runs on this binary's own
+// domain (WELLCLEAR_TEST_DOMAIN).
+#include <httplib.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../bus/loopback_env.hpp"
+#include "../integration/subprocess.hpp"
+
+namespace wellclear::integration {
+namespace {
+
+using namespace std::chrono_literals;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
+
+std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
+
+// Agent configs and Chromium's profile, removed at the end.
+class TempDir {
+ public:
+  TempDir()
+      : path_(fs::temp_directory_path() / ("wellclear_browser_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+/// The chromium executable on PATH, or nothing.
+std::optional<fs::path> FindChromium() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path candidate = fs::path(dir) / "chromium";
+    if (!dir.empty() && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return std::nullopt;
+}
+
+/// An agent that waits (IDLE) for its mission, avoidance switched off.
+std::unique_ptr<Subprocess> StartAgent(const TempDir& dir, const std::string& id, double x,
+                                       double y) {
+  const fs::path file = dir.path() / (id + ".textproto");
+  std::ofstream(file) << "id: \"" << id << "\"\nposition { x: " << x << " y: " << y << " }\n"
+                      << "max_speed_mps: 6\ngain_l: 5\nsafety_radius_m: 5\n"
+                      << "avoidance_radius_m: 7.5\navoidance_enabled: false\n";
+  return std::make_unique<Subprocess>(std::vector<std::string>{
+      WELLCLEAR_AGENT_EXE, "--config", file.string(), "--domain", Domain()});
+}
+
+/// `wellclear-topic pub` of one sample, kept until SIGTERM.
+std::unique_ptr<Subprocess> Publish(const std::string& topic, const std::string& sample,
+                                    const std::string& rate_hz, const std::string& count) {
+  return std::make_unique<Subprocess>(
+      std::vector<std::string>{WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", topic, "--json",
+                               sample, "--rate", rate_hz, "--count", count, "--linger", "-1"});
+}
+
+/// The port of "dashboard: http://127.0.0.1:PORT/" in the monitor's log.
+std::optional<int> DashboardPort(Subprocess& monitor) {
+  if (!monitor.WaitForStderr("dashboard: http://127.0.0.1:", 20s)) return std::nullopt;
+  std::smatch m;
+  const std::string& err = monitor.err();
+  if (!std::regex_search(err, m, std::regex(R"(dashboard: http://127\.0\.0\.1:(\d+)/)"))) {
+    return std::nullopt;
+  }
+  return std::stoi(m[1].str());
+}
+
+/// Whether `alerts` (the snapshot's) holds the pair uav1–uav2 at `level`.
+bool HasPairAt(const json& alerts, const std::string& level) {
+  for (const json& a : alerts) {
+    const std::string first = a.value("first_id", "");
+    const std::string second = a.value("second_id", "");
+    const bool pair =
+        (first == "uav1" && second == "uav2") || (first == "uav2" && second == "uav1");
+    if (pair && a.value("level", "") == level) return true;
+  }
+  return false;
+}
+
+/// GET /api/snapshot; a null json when it failed.
+json Snapshot(httplib::Client& http) {
+  const httplib::Result r = http.Get("/api/snapshot");
+  if (!r || r->status != 200) return nullptr;
+  return json::parse(r->body, nullptr, /*allow_exceptions=*/false);
+}
+
+/// Chromium, headless, on a fresh profile, bounded by `timeout` (coreutils
+/// timeout signals its whole process group, so no renderer outlives it).
+Completed RunChromium(const fs::path& chromium, const TempDir& dir, const std::string& profile,
+                      std::vector<std::string> action, const std::string& url) {
+  const fs::path user_data = dir.path() / profile;
+  fs::create_directories(user_data);
+  std::vector<std::string> argv = {"/usr/bin/env",
+                                   "HOME=" + dir.path().string(),
+                                   "/usr/bin/timeout",
+                                   "--kill-after=5",
+                                   "60",
+                                   chromium.string(),
+                                   "--headless",
+                                   "--no-sandbox",
+                                   "--disable-gpu",
+                                   "--no-first-run",
+                                   "--disable-background-networking",
+                                   "--disable-component-update",
+                                   "--disable-sync",
+                                   "--user-data-dir=" + user_data.string(),
+                                   "--window-size=1400,900",
+                                   "--virtual-time-budget=3000"};
+  argv.insert(argv.end(), action.begin(), action.end());
+  argv.push_back(url);
+  return RunToCompletion(argv, 75s);
+}
+
+/// The start tag of every element with attribute `name`, e.g. data-vehicle-id.
+std::vector<std::string> TagsWith(const std::string& dom, const std::string& name) {
+  std::vector<std::string> tags;
+  const std::regex tag("<[a-z]+ [^>]*" + name + "=\"[^\"]*\"[^>]*>");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tag); it != std::sregex_iterator();
+       ++it) {
+    tags.push_back(it->str());
+  }
+  return tags;
+}
+
+bool AnyTagHas(const std::vector<std::string>& tags, const std::vector<std::string>& attributes) {
+  for (const std::string& t : tags) {
+    bool all = true;
+    for (const std::string& a : attributes) all = all && t.find(a) != std::string::npos;
+    if (all) return true;
+  }
+  return false;
+}
+
+TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) {
+  const std::optional<fs::path> chromium = FindChromium();
+  ASSERT_TRUE(chromium.has_value())
+      << "chromium is not on PATH: the browser test needs Debian's chromium package "
+         "(deploy/install-deps.sh installs it)";
+
+  TempDir dir;
+  const fs::path monitor_config = dir.path() / "monitor.textproto";
+  std::ofstream(monitor_config) << "service_id: \"monitor\"\n";  // the defaults otherwise
+  Subprocess monitor({WELLCLEAR_MONITOR_EXE, "--config", monitor_config.string(), "--domain",
+                      Domain(), "--http-port", "0"});
+  const std::optional<int> port = DashboardPort(monitor);
+  ASSERT_TRUE(port.has_value()) << "no dashboard line in the monitor's log\n" << Logs(monitor);
+
+  // Perpendicular routes that end 5.7 m apart: inside r_s + r_s = 10 m
+  // (CONFLICT), clear of the bodies (COLLISION at 1 m); with avoidance off
+  // they fly there and hover, so the conflict lasts.
+  auto uav1 = StartAgent(dir, "uav1", -30.0, 0.0);
+  auto uav2 = StartAgent(dir, "uav2", 0.0, -30.0);
+  auto mission1 = Publish(
+      "mission", R"({"vehicle_id":"uav1","waypoints":[{"x":-4,"y":0}],"revision":1})", "1", "1");
+  auto mission2 = Publish(
+      "mission", R"({"vehicle_id":"uav2","waypoints":[{"x":0,"y":4}],"revision":1})", "1", "1");
+  auto track = Publish("track",
+                       R"({"track_id":"radar-7","source":"RADAR","callsign":"BALLOON",)"
+                       R"("position":{"x":22,"y":24},"radius_m":6,"status":"CONFIRMED",)"
+                       R"("quality":0.9})",
+                       "10", "0");
+  auto logs = [&] {
+    return Logs(monitor) + Logs(*uav1) + Logs(*uav2) + Logs(*mission1) + Logs(*mission2) +
+           Logs(*track);
+  };
+
+  // The monitor reports the conflict (the agents take about 5 s to get there).
+  httplib::Client http("127.0.0.1", *port);
+  http.set_connection_timeout(2s);
+  http.set_read_timeout(5s);
+  json snapshot;
+  const auto deadline = std::chrono::steady_clock::now() + 40s;
+  bool conflict = false;
+  while (!conflict && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(100ms);
+    snapshot = Snapshot(http);
+    conflict =
+        snapshot.is_object() && HasPairAt(snapshot.value("alerts", json::array()), "CONFLICT");
+  }
+  ASSERT_TRUE(conflict) << "no CONFLICT of uav1-uav2 from /api/snapshot within 40 s; last: "
+                        << snapshot.dump() << "\n"
+                        << logs();
+
+  const std::string url = "http://127.0.0.1:" + std::to_string(*port) + "/?transport=poll";
+  const Completed dom = RunChromium(*chromium, dir, "profile-dom", {"--dump-dom"}, url);
+  ASSERT_EQ(dom.exit_code, 0) << "chromium --dump-dom failed; stderr:\n" << dom.err;
+  const bool still_on = HasPairAt(Snapshot(http).value("alerts", json::array()), "CONFLICT");
+
+  const std::vector<std::string> vehicles = TagsWith(dom.out, "data-vehicle-id");
+  const std::vector<std::string> rows = TagsWith(dom.out, "data-pair");
+  for (const std::string id : {"uav1", "uav2"}) {
+    EXPECT_TRUE(AnyTagHas(vehicles, {"data-vehicle-id=\"" + id + "\""}))
+        << id << " missing from the vehicle list; chromium stderr:\n"
+        << dom.err << "\nDOM:\n"
+        << dom.out;
+  }
+  const bool row =
+      AnyTagHas(rows,
+                {"data-pair=\"uav1|uav2\"", "data-level=\"CONFLICT\"", "data-state=\"active\""}) ||
+      AnyTagHas(rows,
+                {"data-pair=\"uav2|uav1\"", "data-level=\"CONFLICT\"", "data-state=\"active\""});
+  EXPECT_TRUE(still_on) << "the conflict ended while chromium ran\n" << logs();
+  EXPECT_TRUE(row) << "no active CONFLICT row for uav1|uav2; chromium stderr:\n"
+                   << dom.err << "\nDOM:\n"
+                   << dom.out;
+  EXPECT_NE(dom.out.find(R"(id="connection" data-state="live")"), std::string::npos)
+      << "the connection indicator is not live; DOM:\n"
+      << dom.out;
+
+  // The screenshot, for people to look at (and for the README).
+  const fs::path png = fs::path(WELLCLEAR_BROWSER_OUTPUT_DIR) / "dashboard.png";
+  fs::remove(png);
+  const Completed shot =
+      RunChromium(*chromium, dir, "profile-shot", {"--screenshot=" + png.string()}, url);
+  ASSERT_EQ(shot.exit_code, 0) << "chromium --screenshot failed; stderr:\n" << shot.err;
+  std::ifstream image(png, std::ios::binary);
+  std::string signature(8, '\0');
+  image.read(signature.data(), 8);
+  EXPECT_EQ(signature, std::string("\x89PNG\r\n\x1a\n", 8)) << png << " is not a PNG";
+  EXPECT_GT(fs::file_size(png), 20'000u) << png << " is suspiciously small";
+  std::cout << "dashboard screenshot: " << png.string() << "\n";
+
+  for (Subprocess* p : {uav1.get(), uav2.get(), mission1.get(), mission2.get(), track.get()}) {
+    p->Signal(SIGTERM);
+  }
+  monitor.Signal(SIGTERM);
+  EXPECT_EQ(monitor.Wait(10s), 0) << Logs(monitor);
+  for (Subprocess* p : {uav1.get(), uav2.get()}) EXPECT_EQ(p->Wait(10s), 0) << Logs(*p);
+}
+
+}  // namespace
+}  // namespace wellclear::integration
