@@ -28,7 +28,7 @@ class TempDir {
   TempDir& operator=(const TempDir&) = delete;
 
   /// Writes `text` to a file of the folder and returns its path.
-  [[nodiscard]] std::filesystem::path File(const std::string& name, const std::string& text) const {
+  std::filesystem::path File(const std::string& name, const std::string& text) const {
     const std::filesystem::path file = path_ / name;
     std::ofstream(file) << text;
     return file;

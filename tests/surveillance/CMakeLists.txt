@@ -18,3 +18,15 @@ add_dependencies(surveillance_integration_test
 set_tests_properties(surveillance_integration_test PROPERTIES
   ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml;WELLCLEAR_TEST_DOMAIN=47"
   TIMEOUT 180)
+
+# SBS-1 over TCP, captures, aircraft.json over HTTP into a real tracker (issue 7).
+wellclear_add_test(feeds_integration_test SOURCES feeds_integration_test.cpp
+  LIBRARIES wellclear_integration_support wellclear::feeds wellclear::geo PkgConfig::HTTPLIB
+  LABELS integration)
+target_compile_definitions(feeds_integration_test PRIVATE
+  WELLCLEAR_TRAFFIC_EXE="$<TARGET_FILE:wellclear-traffic>"
+  WELLCLEAR_TRACKER_EXE="$<TARGET_FILE:wellclear-tracker>")
+add_dependencies(feeds_integration_test wellclear-traffic wellclear-tracker)
+set_tests_properties(feeds_integration_test PROPERTIES
+  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml;WELLCLEAR_TEST_DOMAIN=48"
+  TIMEOUT 240)

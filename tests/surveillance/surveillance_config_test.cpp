@@ -2,11 +2,18 @@
 // shipped ones load; errors name file, line and field) and the tracker's
 // conversions between bus and tracking types.
 #include <gtest/gtest.h>
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 
+#include "sbs_emitter.hpp"
 #include "surveillance_tracker_app.hpp"
 #include "tracker_config.hpp"
 #include "traffic_config.hpp"
+
+#include "wellclear/feeds/sbs.hpp"
+#include "wellclear/geo/units.hpp"
 
 namespace wellclear {
 namespace {
@@ -61,6 +68,135 @@ TEST(TrackerConfig, ErrorsNameFileLineAndField) {
   EXPECT_NE(m.find("t.txt:1: publish_rate_hz: "), std::string::npos) << m;
   EXPECT_NE(m.find("t.txt:3: confirm_hits: "), std::string::npos) << m;
   EXPECT_NE(m.find("t.txt:4: radar_radius_m: "), std::string::npos) << m;
+}
+
+TEST(TrackerConfig, ShippedSbsFileReadsTheReceiverOnPort30003) {
+  auto loaded = surveillance::LoadTrackerConfig(kSource + "/deploy/configs/tracker_sbs.textproto");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const surveillance::FeedOptions& f = loaded.value().feeds;
+  ASSERT_EQ(f.sbs.size(), 1U);
+  EXPECT_EQ(f.sbs[0].host, "127.0.0.1");
+  EXPECT_EQ(f.sbs[0].port, 30003);
+  EXPECT_EQ(f.sbs[0].name, "receiver");
+  EXPECT_DOUBLE_EQ(f.sbs[0].reconnect_max_s, 10.0);
+  EXPECT_DOUBLE_EQ(f.origin.latitude_deg, 48.3538);
+  ASSERT_TRUE(f.altitude_layer.has_value());
+  EXPECT_DOUBLE_EQ(f.altitude_layer->band_m, 300.0);
+  EXPECT_TRUE(loaded.value().dds_plots);
+}
+
+TEST(TrackerConfig, FeedErrorsNameFileLineAndField) {
+  const std::string text =
+      "sbs { host: \"\" port: 70000 }\n"                      // line 1
+      "sbs { host: \"a\" port: 1 reconnect_initial_s: 0 }\n"  // line 2
+      "json { url: \"ftp://x\" period_s: -1 }\n"              // line 3
+      "capture { file: \"missing.capture\" speed: 0 }\n"      // line 4
+      "sbs { host: \"a\" port: 1 }\n"                         // line 5: same name as line 2
+      "altitude_layer { band_m: 0 }\n";                       // line 6
+  auto loaded = surveillance::ParseTrackerConfig(text, "/tmp/t.textproto");
+  ASSERT_FALSE(loaded.ok());
+  const std::string& m = loaded.error().message;
+  for (const char* expected :
+       {"/tmp/t.textproto:1: sbs[0].host: host: missing",
+        "/tmp/t.textproto:1: sbs[0].port: port = 70000: must be 1 to 65535",
+        "/tmp/t.textproto:2: sbs[1].reconnect_initial_s: reconnect_initial_s = 0: must be > 0",
+        "/tmp/t.textproto:3: json[0].url: url 'ftp://x': must start with http:// or https://",
+        "/tmp/t.textproto:3: json[0].period_s: period_s = -1: must be > 0",
+        "/tmp/t.textproto:4: capture[0].file: file '/tmp/missing.capture': no such file",
+        "/tmp/t.textproto:4: capture[0].speed: speed = 0: must be > 0",
+        "sbs[2].name: name 'sbs-a:1': two feeds with one name",
+        "/tmp/t.textproto:6: altitude_layer.band_m: band_m = 0: must be > 0", "origin: missing"}) {
+    EXPECT_NE(m.find(expected), std::string::npos) << "missing: " << expected << "\nin:\n" << m;
+  }
+}
+
+TEST(TrackerConfig, OriginMustBeOnTheEarth) {
+  auto loaded = surveillance::ParseTrackerConfig(
+      "origin { latitude_deg: 91 longitude_deg: -181 }\nsbs { host: \"h\" port: 30003 }\n", "t");
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(
+      loaded.error().message.find("origin.latitude_deg: latitude_deg = 91: must be -90 to 90"),
+      std::string::npos)
+      << loaded.error().message;
+  EXPECT_NE(loaded.error().message.find("origin.longitude_deg"), std::string::npos);
+}
+
+TEST(ReportToPlot, AnAdsbReportIsAnIdentifiedPlotInTheLocalFrameInsideTheLayer) {
+  surveillance::FeedOptions options;
+  options.origin = {48.3538, 11.7861, 453.0};
+  options.position_sigma_m = 10.0;
+  options.altitude_layer = surveillance::AltitudeLayer{120.0, 300.0};
+  const surveillance::ReportToPlot convert(options);
+  const geo::LocalFrame frame(options.origin);
+  const geo::Geodetic at = frame.ToGeodetic({250.0, -400.0, 100.0});
+
+  feeds::AircraftReport r;
+  r.icao = "3C6DD4";
+  r.callsign = "DLH7AB";
+  r.latitude_deg = at.latitude_deg;
+  r.longitude_deg = at.longitude_deg;
+  r.position_ns = 123;
+  r.altitude_ft = (453.0 + 100.0) / geo::kMetresPerFoot;
+  const auto plot = convert(r, "receiver");
+  ASSERT_TRUE(plot.has_value());
+  EXPECT_EQ(plot->sensor_id, "receiver");
+  EXPECT_EQ(plot->stamp_ns, 123);
+  EXPECT_EQ(plot->source, TrackSource::kAdsb);
+  EXPECT_EQ(plot->external_id, "3C6DD4");
+  EXPECT_EQ(plot->callsign, "DLH7AB");
+  EXPECT_NEAR(plot->position.x(), 250.0, 1e-4);
+  EXPECT_NEAR(plot->position.y(), -400.0, 1e-4);
+  ASSERT_TRUE(plot->altitude_m.has_value());
+  EXPECT_NEAR(*plot->altitude_m, 100.0, 1e-9);
+  EXPECT_DOUBLE_EQ(plot->covariance(0, 0), 100.0);
+
+  r.altitude_ft = (453.0 + 120.0 + 301.0) / geo::kMetresPerFoot;  // above the layer
+  EXPECT_FALSE(convert(r, "receiver").has_value());
+  r.altitude_ft.reset();  // no altitude: kept
+  EXPECT_TRUE(convert(r, "receiver").has_value());
+}
+
+TEST(SbsEmitter, SendsCallsignEveryFiveSecondsAndPositionsAtOneToTwoHertz) {
+  traffic::SbsEmitter emitter({48.0, 11.0, 500.0}, 7);
+  const std::vector<traffic::SbsTarget> targets = {
+      {"ABC123", "TEST1", Vec2(100.0, 200.0), Vec2(0.0, 40.0), 60.0}};
+  std::map<int, std::vector<StampNs>> sent;  // by MSG type
+  const StampNs t0 = 1'800'000'000'000'000'000;
+  for (StampNs t = t0; t < t0 + SecondsToNs(60.0); t += 10'000'000) {
+    const std::string lines = emitter.Due(t, targets);
+    feeds::LineSplitter split;
+    split.Feed(lines, [&](std::string_view line) {
+      auto parsed = feeds::ParseSbsLine(line);
+      ASSERT_TRUE(std::holds_alternative<feeds::SbsMessage>(parsed)) << line;
+      const auto& m = std::get<feeds::SbsMessage>(parsed);
+      sent[m.transmission_type].push_back(t);
+      if (m.transmission_type == 3) {
+        const geo::LocalPoint p = geo::LocalFrame({48.0, 11.0, 500.0})
+                                      .ToLocal({*m.latitude_deg, *m.longitude_deg, 560.0});
+        EXPECT_NEAR(p.east_m, 100.0, 0.1);
+        EXPECT_NEAR(p.north_m, 200.0, 0.1);
+        EXPECT_NEAR(*m.altitude_ft * geo::kMetresPerFoot, 560.0, 0.2);
+      }
+      if (m.transmission_type == 4) {
+        EXPECT_NEAR(*m.track_deg, 0.0, 0.05);
+        EXPECT_NEAR(*m.ground_speed_kt * geo::kMpsPerKnot, 40.0, 0.03);
+      }
+    });
+  }
+  EXPECT_EQ(sent[1].size(), 12U);  // 0, 5, ..., 55 s
+  for (int type : {3, 4}) {
+    const auto& at = sent[type];
+    ASSERT_GE(at.size(), 60U) << type;
+    ASSERT_LE(at.size(), 121U) << type;
+    std::set<StampNs> gaps;
+    for (std::size_t i = 1; i < at.size(); ++i) {
+      const StampNs gap = at[i] - at[i - 1];
+      EXPECT_GE(gap, 500'000'000 - 10'000'000);
+      EXPECT_LE(gap, 1'000'000'000 + 10'000'000);
+      gaps.insert(gap);
+    }
+    EXPECT_GT(gaps.size(), 10U) << "no jitter";
+  }
 }
 
 TEST(TrackerConversions, PlotSourceFollowsIdentityAndTrackFieldsCarryOver) {
