@@ -32,12 +32,13 @@ set_tests_properties(discovery_integration_test PROPERTIES
   ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=45" TIMEOUT 120)
 
 # Hosts that are really separate (issue 9): traffic + tracker, an agent and
-# observers in three network namespaces on one bridge, DDS over
+# the monitor in three network namespaces on one bridge, DDS over
 # deploy/cyclonedds/netns.xml; the agent's link goes down for 5 s. Needs root;
 # the script creates and removes every namespace, bridge and veth it uses.
 add_test(NAME netns_integration_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh
     --agent $<TARGET_FILE:wellclear-agent> --traffic $<TARGET_FILE:wellclear-traffic>
-    --tracker $<TARGET_FILE:wellclear-tracker> --topic $<TARGET_FILE:wellclear-topic>
+    --tracker $<TARGET_FILE:wellclear-tracker> --monitor $<TARGET_FILE:wellclear-monitor>
+    --topic $<TARGET_FILE:wellclear-topic>
     --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns_integration_test PROPERTIES LABELS netns TIMEOUT 120)

@@ -4,11 +4,14 @@
 #
 #   host "trk" 10.77.0.1   wellclear-traffic + wellclear-tracker
 #   host "agt" 10.77.0.2   wellclear-agent uav1 (waits for the tracker)
-#   host "mon" 10.77.0.3   observers: wellclear-topic echo vehicle_state, track
+#   host "mon" 10.77.0.3   wellclear-monitor (its dashboard on that host's own
+#                          127.0.0.1:8080, read with curl inside the namespace)
+#                          and wellclear-topic echo track
 #
 # Then the agent's link goes down for 5 s: the agent must enter FAILSAFE
 # (the tracker's heartbeat goes stale after track_staleness_s), and after the
-# link returns it must leave FAILSAFE and arrive, seen from the third host.
+# link returns it must leave FAILSAFE and arrive, seen from the third host;
+# while the link is down the monitor must lose the vehicle (alive false).
 #
 # The bridge lives in a fourth namespace ("sw", the switch) and every veth is
 # created there, so nothing is added to the host's own namespace (no host
@@ -16,28 +19,31 @@
 # removed on exit, also on failure; namespaces left by a killed run are
 # removed by the next one.
 #
-#   netns_test.sh --agent EXE --traffic EXE --tracker EXE --topic EXE
-#                 [--source-dir DIR]
+#   netns_test.sh --agent EXE --traffic EXE --tracker EXE --monitor EXE
+#                 --topic EXE [--source-dir DIR]
 set -euo pipefail
 
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
-agent_exe="" traffic_exe="" tracker_exe="" topic_exe=""
+agent_exe="" traffic_exe="" tracker_exe="" monitor_exe="" topic_exe=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --agent) agent_exe=$2; shift 2 ;;
     --traffic) traffic_exe=$2; shift 2 ;;
     --tracker) tracker_exe=$2; shift 2 ;;
+    --monitor) monitor_exe=$2; shift 2 ;;
     --topic) topic_exe=$2; shift 2 ;;
     --source-dir) source_dir=$2; shift 2 ;;
     -h | --help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "netns_test: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-for exe in "$agent_exe" "$traffic_exe" "$tracker_exe" "$topic_exe"; do
+for exe in "$agent_exe" "$traffic_exe" "$tracker_exe" "$monitor_exe" "$topic_exe"; do
   [[ -x $exe ]] || { echo "netns_test: not an executable: '$exe' (see --help)" >&2; exit 2; }
 done
 [[ $(id -u) -eq 0 ]] || { echo "netns_test: needs root (ip netns)" >&2; exit 1; }
-command -v ip >/dev/null || { echo "netns_test: needs iproute2 (deploy/install-deps.sh)" >&2; exit 1; }
+for tool in ip curl jq; do
+  command -v "$tool" >/dev/null || { echo "netns_test: needs $tool" >&2; exit 1; }
+done
 
 readonly link_down_s=5
 readonly prefix=wcnt
@@ -129,8 +135,24 @@ sed 's/^require_surveillance: false/require_surveillance: true/' \
 grep -q '^require_surveillance: true' "$work/agent.textproto" ||
   fail "deploy/configs/agent.textproto has no 'require_surveillance: false' line to turn on"
 
+# The monitor's snapshot, read on the monitor's host.
+snapshot() {
+  ip netns exec "${ns[mon]}" curl -fsS -m 2 http://127.0.0.1:8080/api/snapshot 2>/dev/null
+}
+
+# Waits until the snapshot satisfies a jq condition, at most S seconds.
+wait_for_snapshot() {
+  local condition=$1 seconds=$2 what=$3
+  local deadline=$((SECONDS + seconds))
+  until snapshot | jq -e "$condition" >/dev/null 2>&1; do
+    [[ $SECONDS -lt $deadline ]] || fail "no $what within ${seconds} s (snapshot: $(snapshot | jq -c '.vehicles' 2>&1))"
+    sleep 0.2
+  done
+}
+uav1='.vehicles[] | select(.vehicle_id == "uav1")'
+
 configs=$source_dir/deploy/configs
-start mon states "$topic_exe" --log-level warn echo vehicle_state
+start mon monitor "$monitor_exe" --config "$configs/monitor.textproto"
 start mon tracks "$topic_exe" --log-level warn echo track
 start trk tracker "$tracker_exe" --config "$configs/tracker.textproto"
 start agt agent "$agent_exe" --config "$work/agent.textproto" --id uav1 --start -30,0 --route 30,0
@@ -138,37 +160,43 @@ start trk traffic "$traffic_exe" --config "$configs/traffic.textproto"
 
 # ---- discovery across the three hosts
 wait_for_line "$work/agent.log" 'mode EN_ROUTE' 20 "EN_ROUTE (the tracker's heartbeat at the agent)"
-wait_for_line "$work/states.out" '"vehicle_id":"uav1".*"mode":"EN_ROUTE"' 10 \
-  "uav1 EN_ROUTE at the monitor host"
+wait_for_snapshot "[$uav1 | select(.alive and .mode == \"EN_ROUTE\")] | length == 1" 10 \
+  "uav1 EN_ROUTE at the monitor"
+# (The snapshot leaves a vehicle's own fused track out: read the topic.)
 wait_for_line "$work/tracks.out" '"external_id":"uav1"' 10 \
-  "fused track of uav1 at the monitor host (agent -> tracker -> monitor)"
-log "discovered across the bridge: tracker -> agent, agent -> tracker, both -> monitor host"
+  "fused track of uav1 on the monitor's host (agent -> tracker -> monitor host)"
+wait_for_snapshot '[.peers[] | select(.alive and (.kind == "tracker" or .kind == "traffic"))] | length == 2' 10 \
+  "the tracker's and the traffic's status at the monitor"
+log "discovered across the bridge: tracker -> agent, agent -> tracker, all -> monitor"
 grep -q 'mode ARRIVED' "$work/agent.log" && fail "uav1 arrived before the link went down"
 
 # ---- the agent's link goes down for 5 s
 sleep 1
 ip -n "$ns_sw" link set v-agt down
+down_ms=$(($(date +%s%N) / 1000000))
 log "agent link down"
 wait_for_line "$work/agent.log" 'mode FAILSAFE' 4 "FAILSAFE while the agent's link is down"
-states_before=$(wc -l <"$work/states.out")
-sleep "$link_down_s"
-states_during=$(wc -l <"$work/states.out")
+wait_for_snapshot "[$uav1 | select(.alive | not)] | length == 1" "$link_down_s" \
+  "uav1 lost (alive false) at the monitor while the agent's link is down"
+left_ms=$((link_down_s * 1000 - ($(date +%s%N) / 1000000 - down_ms)))
+[[ $left_ms -le 0 ]] || sleep "$((left_ms / 1000)).$(printf '%03d' $((left_ms % 1000)))"
 ip -n "$ns_sw" link set v-agt up
-log "agent link up after $link_down_s s"
-# Best-effort vehicle_state at 10 Hz: at most what was in flight when the
-# link went down reaches the monitor host while it is down.
-[[ $((states_during - states_before)) -le 2 ]] ||
-  fail "$((states_during - states_before)) states reached the monitor host while the agent's link was down"
+log "agent link up after $(($(date +%s%N) / 1000000 - down_ms)) ms"
 
-# ---- recovery: heartbeat back, on its way again, arrived, seen from "mon"
+# ---- recovery: heartbeat back, on its way again, arrived, seen by the monitor
 wait_for_line "$work/agent.log" 'tracker heartbeat back' 15 "the tracker's heartbeat back at the agent"
 wait_for_line "$work/agent.log" 'mode ARRIVED' 40 "uav1 ARRIVED after the link returned"
-wait_for_line "$work/states.out" '"vehicle_id":"uav1".*"mode":"ARRIVED"' 10 \
-  "uav1 ARRIVED at the monitor host"
+wait_for_snapshot "[$uav1 | select(.alive and .mode == \"ARRIVED\")] | length == 1" 10 \
+  "uav1 ARRIVED and alive at the monitor"
 # The flight modes in order (AVOIDING is part of EN_ROUTE here).
 modes=$(grep -o -E 'mode [A-Z_]+' "$work/agent.log" | awk '$2 != "AVOIDING" {print $2}' | uniq | paste -sd' ')
 [[ $modes =~ EN_ROUTE\ FAILSAFE\ EN_ROUTE\ ARRIVED$ ]] || fail "agent modes in order: $modes"
-for name in tracker traffic agent; do
+alerts=$(ip netns exec "${ns[mon]}" curl -fsS -m 2 'http://127.0.0.1:8080/api/alerts?since=0') ||
+  fail "GET /api/alerts?since=0"
+# Logged, not judged here: whether the encounter stays clear is the compose
+# test's and the demo's business; this test is about the network.
+levels=$(jq -r '[.events[].worst_level] | unique | join(" ")' <<<"$alerts")
+for name in monitor tracker traffic agent; do
   kill -0 "${pid_of[$name]}" 2>/dev/null || fail "$name exited early"
 done
-log "agent modes: $modes; PASS"
+log "agent modes: $modes; alert levels seen: ${levels:-none}; PASS"
