@@ -16,8 +16,14 @@ int main(int argc, char** argv) {
   run->add_option("--trajectory-svg", options.trajectory_svg_path,
                   "write the positions figure here");
   run->add_option("--distance-svg", options.distance_svg_path, "write the distances figure here");
+  std::string list_path;
+  CLI::App* vehicles =
+      app.add_subcommand("vehicles", "Print the vehicle ids of SCENARIO, one per line");
+  vehicles->add_option("SCENARIO", list_path, "scenario file (.textproto)")->required();
   CLI11_PARSE(app, argc, argv);
   try {
+    if (vehicles->parsed())
+      return wellclear::sim_app::ListVehiclesCommand(list_path, std::cout, std::cerr);
     return wellclear::sim_app::RunScenarioCommand(options, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "wellclear-sim: " << e.what() << "\n";

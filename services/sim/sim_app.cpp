@@ -78,6 +78,16 @@ void AppendCsvRows(const sim::Scenario& scenario, const sim::Snapshot& snapshot,
   }
 }
 
+int ListVehiclesCommand(const std::string& scenario_path, std::ostream& out, std::ostream& log) {
+  Result<config::LoadedScenario> loaded = config::LoadScenarioFile(scenario_path);
+  if (!loaded) {
+    log << loaded.error().message << "\n";
+    return 1;
+  }
+  for (const sim::VehicleSpec& v : loaded.value().scenario.vehicles) out << v.id << "\n";
+  return 0;
+}
+
 int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostream& log) {
   Result<config::LoadedScenario> loaded = config::LoadScenarioFile(options.scenario_path);
   if (!loaded) {

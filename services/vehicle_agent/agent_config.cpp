@@ -1,10 +1,12 @@
 #include "agent_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 #include "wellclear/agent.pb.h"
 #include "wellclear/config/law_params.hpp"
+#include "wellclear/config/scenario_file.hpp"
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/core/format.hpp"
 
@@ -88,6 +90,24 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
   out.domain_id = proto.has_domain_id() ? proto.domain_id() : 0;
   out.backend = config::AgentConfig::Backend_Name(proto.backend());
 
+  if (overrides.scenario) {
+    Result<config::LoadedScenario> loaded = config::LoadScenarioFile(*overrides.scenario);
+    if (!loaded) return Error{"--scenario: " + loaded.error().message};
+    const std::vector<sim::VehicleSpec>& vehicles = loaded.value().scenario.vehicles;
+    const auto spec = std::find_if(vehicles.begin(), vehicles.end(),
+                                   [&](const sim::VehicleSpec& v) { return v.id == s.id; });
+    if (spec == vehicles.end()) {
+      std::string ids;
+      for (const sim::VehicleSpec& v : vehicles) ids += (ids.empty() ? "" : ", ") + v.id;
+      return Error{"--scenario " + *overrides.scenario + ": no vehicle '" + s.id +
+                   "' (vehicles: " + (ids.empty() ? "none" : ids) + ")"};
+    }
+    s.vehicle = spec->params;
+    s.law = spec->law;
+    s.arrival_tolerance_m = spec->arrival_tolerance_m;
+    out.initial = {spec->position, spec->velocity};
+    out.route = spec->waypoints;
+  }
   if (overrides.start) {
     Result<Vec2> start = ParsePoint(*overrides.start);
     if (!start) return Error{"--start " + start.error().message};

@@ -27,6 +27,10 @@ struct AgentOptions {
 /// What the command line may override.
 struct AgentOverrides {
   std::optional<std::string> id;
+  /// A scenario file whose vehicle `id` gives start, velocity, route, v_m,
+  /// l, r_s, r_a, the law's gains and the arrival tolerance (--start and
+  /// --route still override it).
+  std::optional<std::string> scenario;
   std::optional<std::string> start;  ///< "X,Y" in metres
   std::optional<std::string> route;  ///< "X,Y;X,Y;..." in metres
 };

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   wellclear::agent::AgentOverrides overrides;
   app.add_option("--config", config_path, "agent configuration (Protobuf text)")->required();
   app.add_option("--id", overrides.id, "vehicle id (overrides the file)");
+  app.add_option("--scenario", overrides.scenario,
+                 "take start, route and vehicle parameters of --id from this scenario file");
   app.add_option("--start", overrides.start, "initial position X,Y in metres (overrides the file)");
   app.add_option("--route", overrides.route,
                  "waypoints X,Y;X,Y;... in metres (overrides the file)");

@@ -95,6 +95,26 @@ TEST_F(SimCli, RunWritesSummaryCsvAndBothFigures) {
   EXPECT_THAT(Slurp(dir_ / "d.svg"), HasSubstr("safety radius r_s = 5 m"));
 }
 
+TEST_F(SimCli, VehiclesListsTheIdsOneAgentEach) {
+  const Outcome o = Shell(sim_ + " vehicles " + scenarios_ + "demo.textproto");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.output, "uav1\nuav2\nuav3\nuav4\nuav5\nuav6\n");
+  EXPECT_EQ(Shell(sim_ + " vehicles /nonexistent.textproto").exit_code, 1);
+}
+
+TEST_F(SimCli, TheDemoScenarioStaysClearAndEveryVehicleArrives) {
+  const Outcome o = Shell(sim_ + " run " + scenarios_ + "demo.textproto --summary-json " +
+                          (dir_ / "demo.json").string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "demo.json"));
+  EXPECT_EQ(summary["conflicts"].get<int>(), 0) << summary.dump(1);
+  for (const auto& v : summary["vehicles"]) {
+    EXPECT_TRUE(v["arrived"].get<bool>()) << v.dump();
+    EXPECT_LT(v["arrival_time_s"].get<double>(), 100.0)
+        << v.dump();  // deploy/demo.sh --duration 120
+  }
+}
+
 TEST_F(SimCli, BadScenarioExitsOneWithFileLineAndField) {
   std::ofstream(dir_ / "bad.textproto")
       << "duration_s: 10\nvehicles {\n  id: \"a\"\n  speed: 3\n}\n";

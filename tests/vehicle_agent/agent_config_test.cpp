@@ -90,5 +90,35 @@ TEST(AgentConfig, TheShippedDefaultConfigLoads) {
   EXPECT_EQ(r.value().settings.id, "uav1");
 }
 
+TEST(AgentConfig, ScenarioGivesTheVehicleOfItsIdAndTheCommandLineStillWins) {
+  const std::string demo = std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/scenarios/demo.textproto";
+  AgentOverrides o;
+  o.id = "uav5";
+  o.scenario = demo;
+  Result<AgentOptions> r = ParseAgentConfig(kGood, "a.textproto", o);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const AgentSettings& s = r.value().settings;
+  EXPECT_EQ(s.id, "uav5");
+  EXPECT_DOUBLE_EQ(s.vehicle.max_speed_mps, 15.0);
+  EXPECT_DOUBLE_EQ(s.vehicle.gain_l, 3.0);
+  EXPECT_DOUBLE_EQ(s.vehicle.safety_radius_m, 8.0);
+  EXPECT_DOUBLE_EQ(s.vehicle.avoidance_radius_m, 20.0);
+  EXPECT_DOUBLE_EQ(s.arrival_tolerance_m, 2.0);
+  EXPECT_EQ(r.value().initial.position, Vec2(-430.0, -430.0));
+  ASSERT_EQ(r.value().route.size(), 1U);
+  EXPECT_EQ(r.value().route[0], Vec2(430.0, 430.0));
+
+  o.start = "1,2";
+  r = ParseAgentConfig(kGood, "a.textproto", o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.value().initial.position, Vec2(1.0, 2.0));
+
+  o.id = "uav9";
+  EXPECT_THAT(ErrorOf(kGood, o),
+              HasSubstr("no vehicle 'uav9' (vehicles: uav1, uav2, uav3, uav4, uav5, uav6)"));
+  o.scenario = "/nonexistent.textproto";
+  EXPECT_THAT(ErrorOf(kGood, o), HasSubstr("--scenario: "));
+}
+
 }  // namespace
 }  // namespace wellclear::agent
