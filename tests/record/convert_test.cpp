@@ -6,6 +6,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "sample_messages.hpp"
@@ -126,6 +127,32 @@ TEST(Convert, EntryWithoutSampleIsAnError) {
   const Result<RecordedEntry> back = FromProto(entry);
   ASSERT_FALSE(back.ok());
   EXPECT_EQ(back.error().message, "entry on 'wellclear/track' holds no sample");
+}
+
+TEST(ShiftStamps, MovesEveryStampOfEverySampleByTheOffset) {
+  constexpr std::int64_t kOffset = 5'000'000'123;
+  for (const RecordedEntry& entry : SampleEntries()) {
+    Sample shifted = entry.sample;
+    ShiftStamps(shifted, kOffset);
+    std::visit(
+        [&](auto& m) {
+          using T = std::decay_t<decltype(m)>;
+          const T& original = std::get<T>(entry.sample);
+          EXPECT_EQ(m.stamp_ns, original.stamp_ns + kOffset) << entry.topic;
+          if constexpr (std::is_same_v<T, ConflictAlert>) {
+            EXPECT_EQ(m.since_ns, original.since_ns + kOffset);
+          }
+          if constexpr (std::is_same_v<T, ServiceStatus>) {
+            EXPECT_EQ(m.start_stamp_ns, original.start_stamp_ns + kOffset);
+          }
+          // Nothing else changes: shifting back gives the original.
+          T back = m;
+          Sample s = back;
+          ShiftStamps(s, -kOffset);
+          EXPECT_EQ(std::get<T>(s), original) << entry.topic;
+        },
+        shifted);
+  }
 }
 
 }  // namespace

@@ -47,4 +47,10 @@ struct RecordingHeader {
   bool operator==(const RecordingHeader&) const = default;
 };
 
+/// Adds `offset_ns` to every time stamp the sample carries (stamp_ns, and
+/// ConflictAlert::since_ns, ServiceStatus::start_stamp_ns): a replay that
+/// restamps shifts recorded samples to the replay's clock so that readers
+/// with staleness checks accept them.
+void ShiftStamps(Sample& sample, std::int64_t offset_ns);
+
 }  // namespace wellclear::record

@@ -1,0 +1,179 @@
+#include "record_app.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "topic_selection.hpp"
+
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+#include "wellclear/bus/status.hpp"
+#include "wellclear/bus/topics.hpp"
+#include "wellclear/bus/waitset.hpp"
+#include "wellclear/core/time.hpp"
+#include "wellclear/record/log_file.hpp"
+
+namespace wellclear::recorder {
+namespace {
+
+using std::chrono::nanoseconds;
+
+/// ServiceStatus.kind of the recorder.
+constexpr const char* kRecorderKind = "recorder";
+
+/// One subscribed topic: its reader, and how many entries it gave.
+class TopicRecorder {
+ public:
+  virtual ~TopicRecorder() = default;
+  /// Appends everything waiting to `file`, stamped `receive_time_ns`.
+  virtual Result<void> Drain(record::LogWriter& file, StampNs receive_time_ns) = 0;
+  [[nodiscard]] virtual dds_entity_t condition() const = 0;
+  [[nodiscard]] virtual std::string_view short_name() const = 0;
+  [[nodiscard]] std::uint64_t entries() const { return entries_; }
+
+ protected:
+  std::uint64_t entries_ = 0;
+};
+
+template <typename T>
+class TopicRecorderOf final : public TopicRecorder {
+ public:
+  /// Records every valid sample except those `ignore` holds true for.
+  TopicRecorderOf(const bus::Participant& participant, bus::StatusPublisher& status,
+                  bus::ReaderOptions reader_options, std::function<bool(const T&)> ignore)
+      : reader_(participant, bus::TopicTraits<T>::ReaderQos(), std::move(reader_options)),
+        ignore_(std::move(ignore)) {
+    status.Watch(reader_);
+  }
+
+  Result<void> Drain(record::LogWriter& file, StampNs receive_time_ns) override {
+    Result<void> written;
+    const Result<std::size_t> taken = reader_.TakeAll([&](T&& message) {
+      if (!written || ignore_(message)) return;  // a failed file drops the rest
+      written = file.Append({bus::TopicTraits<T>::kName, receive_time_ns, std::move(message)});
+      if (written) ++entries_;
+    });
+    if (!taken) return taken.error();
+    return written;
+  }
+  [[nodiscard]] dds_entity_t condition() const override { return reader_.condition(); }
+  [[nodiscard]] std::string_view short_name() const override {
+    return bus::TopicTraits<T>::kShortName;
+  }
+
+ private:
+  bus::Reader<T> reader_;
+  std::function<bool(const T&)> ignore_;
+};
+
+std::string Counts(const std::vector<std::unique_ptr<TopicRecorder>>& topics) {
+  std::string text;
+  for (const auto& t : topics) {
+    text += (text.empty() ? "" : ", ") + std::string(t->short_name()) + " " +
+            std::to_string(t->entries());
+  }
+  return text;
+}
+
+}  // namespace
+
+Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
+  record::RecordingHeader header;
+  header.origin = o.origin;
+  header.description = o.description;
+  header.start_time_ns = WallClockNowNs();
+  Result<record::LogWriter> created = record::LogWriter::Create(o.out, header);
+  if (!created) return created.error();
+  record::LogWriter& file = created.value();
+
+  const bus::Participant participant(o.domain < 0 ? DDS_DOMAIN_DEFAULT
+                                                  : static_cast<dds_domainid_t>(o.domain));
+  const std::string service_id = "recorder-" + std::to_string(::getpid());
+  bus::StatusPublisher status(participant, service_id, kRecorderKind);
+  const TopicSelection selection(o.topics);
+  std::vector<std::unique_ptr<TopicRecorder>> topics;
+  bus::ReaderOptions reader_options;
+  reader_options.logger = spdlog::default_logger();
+  bus::ForEachTopic([&](auto tag) {
+    using T = typename decltype(tag)::type;
+    if (!selection.Contains(bus::TopicTraits<T>::kShortName)) return;
+    // The recorder's own status is not part of what it records.
+    std::function<bool(const T&)> ignore = [](const T&) { return false; };
+    if constexpr (std::is_same_v<T, ServiceStatus>) {
+      ignore = [service_id](const ServiceStatus& s) { return s.service_id == service_id; };
+    }
+    topics.push_back(std::make_unique<TopicRecorderOf<T>>(participant, status, reader_options,
+                                                          std::move(ignore)));
+  });
+  bus::WaitSet waitset(participant);
+  for (const auto& t : topics) waitset.Attach(t->condition());
+  const bus::ShutdownSignals signals(waitset);
+
+  std::string names;
+  for (const auto& t : topics) names += (names.empty() ? "" : ",") + std::string(t->short_name());
+  std::string extra;
+  if (o.duration_s > 0) extra += fmt::format(" for {} s", o.duration_s);
+  if (o.origin) {
+    extra += fmt::format(", origin {},{},{}", o.origin->latitude_deg, o.origin->longitude_deg,
+                         o.origin->height_m);
+  }
+  log.info("recording {} to {}{}", names, o.out, extra);
+  status.SetState(ServiceState::kRunning);
+
+  const std::int64_t start_ns = MonotonicNowNs();
+  const std::int64_t end_ns = o.duration_s > 0 ? start_ns + SecondsToNs(o.duration_s) : INT64_MAX;
+  const std::int64_t flush_ns = SecondsToNs(o.flush_interval_s);
+  const std::int64_t progress_ns = SecondsToNs(o.progress_interval_s);
+  std::int64_t next_flush_ns = start_ns + flush_ns;
+  std::int64_t next_progress_ns = start_ns + progress_ns;
+  std::int64_t next_status_ns = start_ns;
+  for (;;) {
+    const std::int64_t now_ns = MonotonicNowNs();
+    if (now_ns >= end_ns || bus::ShutdownSignals::requested()) break;
+    const std::int64_t wake_ns = std::min({end_ns, next_flush_ns, next_status_ns});
+    if (const Result<int> r =
+            waitset.Wait(nanoseconds(std::max<std::int64_t>(wake_ns - now_ns, 0)));
+        !r) {
+      return r.error();
+    }
+    const StampNs received_ns = WallClockNowNs();
+    for (const auto& t : topics) {
+      if (const Result<void> r = t->Drain(file, received_ns); !r) return r.error();
+    }
+    const std::int64_t after_ns = MonotonicNowNs();
+    if (after_ns >= next_flush_ns) {
+      if (const Result<void> r = file.Flush(); !r) return r.error();
+      next_flush_ns = after_ns + flush_ns;
+    }
+    if (after_ns >= next_progress_ns) {
+      log.info("{} entries ({}), {} bytes", file.entries_written(), Counts(topics),
+               file.bytes_written());
+      next_progress_ns = after_ns + progress_ns;
+    }
+    if (after_ns >= next_status_ns) {
+      status.SetCounter("entries", static_cast<std::int64_t>(file.entries_written()));
+      status.SetCounter("bytes", static_cast<std::int64_t>(file.bytes_written()));
+      if (const Result<void> w = status.Publish(); !w) log.warn("{}", w.error().message);
+      next_status_ns = after_ns + kNsPerSecond;
+    }
+  }
+  if (const Result<void> r = file.Flush(); !r) return r.error();
+  status.SetState(ServiceState::kStopping);
+  (void)status.Publish();
+  log.info("recorded {} entries ({}) in {:.1f} s, {} bytes, to {}", file.entries_written(),
+           Counts(topics), NsToSeconds(MonotonicNowNs() - start_ns), file.bytes_written(), o.out);
+  return {};
+}
+
+}  // namespace wellclear::recorder

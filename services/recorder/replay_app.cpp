@@ -1,0 +1,218 @@
+#include "replay_app.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <variant>
+
+#include "topic_selection.hpp"
+
+#include "wellclear/bus/json.hpp"
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/status.hpp"
+#include "wellclear/bus/topics.hpp"
+#include "wellclear/bus/waitset.hpp"
+#include "wellclear/bus/writer.hpp"
+#include "wellclear/core/time.hpp"
+#include "wellclear/record/log_file.hpp"
+
+namespace wellclear::recorder {
+namespace {
+
+using std::chrono::nanoseconds;
+
+/// ServiceStatus.kind of the replay.
+constexpr const char* kReplayKind = "replay";
+
+/// Reads `file` entry by entry, calling `each(index, entry)` for those of
+/// the selected topics; an entry whose topic name does not match its
+/// sample type is damage. Stops early when `each` returns false. Returns
+/// the reader (for its summary) or the first error.
+template <typename F>
+Result<record::LogReader> ForEachEntry(const std::string& file, const TopicSelection& selection,
+                                       F&& each) {
+  Result<record::LogReader> opened = record::LogReader::Open(file);
+  if (!opened) return opened.error();
+  record::LogReader& reader = opened.value();
+  for (;;) {
+    Result<std::optional<record::RecordedEntry>> next = reader.Next();
+    if (!next) return next.error();
+    if (!next.value()) break;
+    record::RecordedEntry& entry = *next.value();
+    if (entry.topic != TopicName(entry.sample)) {
+      return Error{file + ": entry " + std::to_string(reader.entries_read() - 1) + ": topic '" +
+                   entry.topic + "' holds a " + std::string(ShortName(entry.sample)) + " sample"};
+    }
+    if (selection.Contains(entry.sample) && !each(std::move(entry))) break;
+  }
+  return opened;
+}
+
+void ReportEnd(const std::string& file, const record::LogReader& reader, spdlog::logger& log) {
+  if (reader.truncated()) {
+    log.warn("{}: {} (the recorder stopped in the middle of an entry; the rest is ignored)", file,
+             reader.Summary());
+  } else {
+    log.debug("{}: {}", file, reader.Summary());
+  }
+}
+
+/// One optional writer per topic type, created for the topics a file holds.
+template <typename Tuple>
+struct WritersOf;
+template <typename... T>
+struct WritersOf<std::tuple<T...>> {
+  using type = std::tuple<std::optional<bus::Writer<T>>...>;
+};
+using Writers = WritersOf<bus::TopicTypes>::type;
+
+/// Waits until `writer` (if any) has a reader, at most until `deadline_ns`
+/// (monotonic): readers must discover the writers before the first sample,
+/// or best-effort topics lose it.
+template <typename T>
+void WaitForReader(const std::optional<bus::Writer<T>>& writer, std::int64_t deadline_ns,
+                   spdlog::logger& log) {
+  if (!writer || bus::ShutdownSignals::requested()) return;
+  const std::int64_t left_ns = std::max<std::int64_t>(deadline_ns - MonotonicNowNs(), 0);
+  if (!writer->WaitForReaders(1, nanoseconds(left_ns))) {
+    log.info("no reader of {} yet; replaying anyway", bus::TopicTraits<T>::kName);
+  }
+}
+
+/// Waits until reliable readers of `writer` (if any) acknowledged everything.
+template <typename T>
+void WaitForAcks(const std::optional<bus::Writer<T>>& writer, spdlog::logger& log) {
+  if (!writer || bus::TopicTraits<T>::WriterQos().reliability != bus::Reliability::kReliable) {
+    return;
+  }
+  if (const Result<void> r = writer->WaitForAcks(std::chrono::seconds(2)); !r) {
+    log.warn("{}", r.error().message);
+  }
+}
+
+}  // namespace
+
+Result<void> PrintRecording(const ReplayOptions& o, std::ostream& out, spdlog::logger& log) {
+  const TopicSelection selection(o.topics);
+  const Result<record::LogReader> reader =
+      ForEachEntry(o.file, selection, [&](record::RecordedEntry&& entry) {
+        nlohmann::ordered_json line;
+        line["topic"] = entry.topic;
+        line["receive_time_ns"] = entry.receive_time_ns;
+        line["sample"] = std::visit([](const auto& m) { return bus::ToJson(m); }, entry.sample);
+        out << line.dump() << '\n';
+        return static_cast<bool>(out);
+      });
+  out.flush();
+  if (!reader) return reader.error();
+  ReportEnd(o.file, reader.value(), log);
+  return {};
+}
+
+Result<void> RunReplay(const ReplayOptions& o, spdlog::logger& log) {
+  const TopicSelection selection(o.topics);
+  // First pass: the whole file parses, and which topics it holds.
+  std::map<std::string_view, std::uint64_t> per_topic;
+  std::uint64_t total = 0;
+  StampNs first_ns = 0;
+  StampNs last_ns = 0;
+  const Result<record::LogReader> scanned =
+      ForEachEntry(o.file, selection, [&](record::RecordedEntry&& entry) {
+        if (total++ == 0) first_ns = entry.receive_time_ns;
+        last_ns = entry.receive_time_ns;
+        ++per_topic[ShortName(entry.sample)];
+        return true;
+      });
+  if (!scanned) return scanned.error();
+  ReportEnd(o.file, scanned.value(), log);
+  if (total == 0) {
+    log.warn("{}: nothing to replay on the selected topics", o.file);
+    return {};
+  }
+
+  const bus::Participant participant(o.domain < 0 ? DDS_DOMAIN_DEFAULT
+                                                  : static_cast<dds_domainid_t>(o.domain));
+  bus::StatusPublisher status(participant, "replay-" + std::to_string(::getpid()), kReplayKind);
+  Writers writers;
+  std::string topics;
+  bus::ForEachTopic([&](auto tag) {
+    using T = typename decltype(tag)::type;
+    const auto count = per_topic.find(bus::TopicTraits<T>::kShortName);
+    if (count == per_topic.end()) return;
+    auto& writer = std::get<std::optional<bus::Writer<T>>>(writers);
+    writer.emplace(participant, bus::TopicTraits<T>::WriterQos());
+    status.Watch(*writer);
+    topics += fmt::format("{}{} {}", topics.empty() ? "" : ", ", bus::TopicTraits<T>::kShortName,
+                          count->second);
+  });
+  const bus::WaitSet waitset(participant);
+  const bus::ShutdownSignals signals(waitset);
+  log.info("replaying {} entries ({}) over {:.1f} s of recording at rate {}{}{}", total, topics,
+           NsToSeconds(last_ns - first_ns), o.rate, o.loop ? ", looping" : "",
+           o.restamp ? ", restamped" : "");
+
+  const std::int64_t match_deadline_ns = MonotonicNowNs() + SecondsToNs(o.wait_match_s);
+  std::apply([&](auto&... writer) { (WaitForReader(writer, match_deadline_ns, log), ...); },
+             writers);
+  status.SetState(ServiceState::kRunning);
+  (void)status.Publish();
+
+  std::uint64_t published = 0;
+  std::int64_t next_progress_ns = MonotonicNowNs() + SecondsToNs(o.progress_interval_s);
+  std::int64_t next_status_ns = MonotonicNowNs() + kNsPerSecond;
+  for (int pass = 0; pass == 0 || (o.loop && !bus::ShutdownSignals::requested()); ++pass) {
+    const std::int64_t start_ns = MonotonicNowNs();
+    Result<void> failed;
+    const Result<record::LogReader> replayed =
+        ForEachEntry(o.file, selection, [&](record::RecordedEntry&& entry) {
+          const auto offset_ns = static_cast<std::int64_t>(
+              static_cast<double>(entry.receive_time_ns - first_ns) / o.rate);
+          const std::int64_t due_ns = start_ns + std::max<std::int64_t>(offset_ns, 0);
+          for (std::int64_t now = MonotonicNowNs(); now < due_ns; now = MonotonicNowNs()) {
+            (void)waitset.Wait(nanoseconds(due_ns - now));  // returns early on SIGINT/SIGTERM
+            if (bus::ShutdownSignals::requested()) return false;
+          }
+          if (o.restamp)
+            record::ShiftStamps(entry.sample, WallClockNowNs() - entry.receive_time_ns);
+          std::visit(
+              [&](const auto& m) {
+                using T = std::decay_t<decltype(m)>;
+                failed = std::get<std::optional<bus::Writer<T>>>(writers)->Write(m);
+              },
+              entry.sample);
+          if (!failed) return false;
+          ++published;
+          const std::int64_t now_ns = MonotonicNowNs();
+          if (now_ns >= next_progress_ns) {
+            log.info("pass {}: {} of {} entries", pass + 1,
+                     published - static_cast<std::uint64_t>(pass) * total, total);
+            next_progress_ns = now_ns + SecondsToNs(o.progress_interval_s);
+          }
+          if (now_ns >= next_status_ns) {
+            status.SetCounter("entries", static_cast<std::int64_t>(published));
+            (void)status.Publish();
+            next_status_ns = now_ns + kNsPerSecond;
+          }
+          return true;
+        });
+    if (!replayed) return replayed.error();
+    if (!failed) return failed.error();
+  }
+
+  std::apply([&](auto&... writer) { (WaitForAcks(writer, log), ...); }, writers);
+  status.SetState(ServiceState::kStopping);
+  (void)status.Publish();
+  log.info("published {} entries{}", published,
+           bus::ShutdownSignals::requested() ? " (interrupted)" : "");
+  return {};
+}
+
+}  // namespace wellclear::recorder
