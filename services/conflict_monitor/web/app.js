@@ -218,7 +218,7 @@ function renderAlerts(stampNs, alerts, recent) {
     ? alerts.map((a) => alertRow(a, a.level, (stampNs - a.begin_ns) / 1e9, 'active')).join('')
     : '<tr class="empty"><td colspan="5">no active alert</td></tr>';
   $('alerts-recent').innerHTML = recent.length
-    ? recent.slice(0, 12)
+    ? recent.slice(0, 8)
       .map((a) => alertRow(a, a.worst_level || a.level, (a.end_ns - a.begin_ns) / 1e9, 'recent'))
       .join('')
     : '<tr class="empty"><td colspan="5">none yet</td></tr>';
@@ -275,11 +275,18 @@ function fitCanvas(canvas) {
   return { ctx, w, h };
 }
 
-// The 1-2-5 step nearest above `raw`.
+// The smallest 1-2-5 step at or above `raw`.
 function niceStep(raw) {
   const p = Math.pow(10, Math.floor(Math.log10(raw)));
   for (const m of [1, 2, 5, 10]) if (m * p >= raw) return m * p;
   return 10 * p;
+}
+
+// The largest 1-2-5 step at or below `raw` (the step before 10 is 5, before
+// 5 is 2, before 2 is 1: dividing by 2.5 and rounding up finds each).
+function niceStepBelow(raw) {
+  const step = niceStep(raw);
+  return step > raw ? niceStep(step / 2.5) : step;
 }
 
 function stepLabel(value, step) {
@@ -375,7 +382,7 @@ const map = (() => {
   }
 
   function drawScaleBar(ctx) {
-    const metresLong = niceStep(120 / view.scale);
+    const metresLong = niceStepBelow(150 / view.scale);
     const px = metresLong * view.scale;
     const x = size.w - 20 - px;
     const y = size.h - 34;
@@ -547,8 +554,11 @@ const map = (() => {
       ctx.lineCap = 'round';
       ctx.beginPath(); ctx.moveTo(x0, y0); ctx.lineTo(x1, y1); ctx.stroke();
       ctx.lineCap = 'butt';
-      labels.push({ level: a.level, text: a.level + ' ' + metres(a.distance_m),
-                    x: (x0 + x1) / 2, y: (y0 + y1) / 2 });
+      // In a crowded sky only the conflicts and collisions are labelled.
+      if (alerts.length <= 3 || levelRank(a.level) >= levelRank('CONFLICT')) {
+        labels.push({ level: a.level, text: a.level + ' ' + metres(a.distance_m),
+                      x: (x0 + x1) / 2, y: (y0 + y1) / 2 });
+      }
     }
     return labels;
   }
