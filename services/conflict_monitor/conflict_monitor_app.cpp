@@ -116,7 +116,8 @@ int ConflictMonitorApp::Run() {
   std::map<std::string, PeerEntry> peers;
   std::deque<monitor::Encounter> recent;                                       // newest first
   std::map<std::pair<std::string, std::string>, std::int64_t> published_mono;  // active alerts
-  std::map<std::pair<std::string, std::string>, AlertLevel> worst;
+  // Levels each active encounter has been at, one bit per level.
+  std::map<std::pair<std::string, std::string>, unsigned> levels_seen;
   MonitorMetrics metrics;
 
   auto write_alert = [&](const ConflictAlert& alert) {
@@ -164,15 +165,16 @@ int ConflictMonitorApp::Run() {
       LogEvent(*log_, event);
       write_alert(e.alert);
       stored.push_back({e.alert.stamp_ns, EventJson(event).dump()});
-      AlertLevel& reached = worst[key];
-      if (e.worst_level > reached) {
-        reached = e.worst_level;
-        ++metrics.reached_by_level[static_cast<std::size_t>(reached)];
+      const auto level = static_cast<std::size_t>(e.alert.level);
+      unsigned& seen = levels_seen[key];
+      if ((seen & (1U << level)) == 0 && e.alert.level != AlertLevel::kClear) {
+        seen |= 1U << level;
+        ++metrics.reached_by_level[level];
       }
       if (event.kind == monitor::AlertEventKind::kEnd) {
         dispose_alert(e.alert);
         published_mono.erase(key);
-        worst.erase(key);
+        levels_seen.erase(key);
         recent.push_front(e);
         if (recent.size() > options_.recent_encounters) recent.pop_back();
       } else {

@@ -1,7 +1,5 @@
 #include "http_server.hpp"
 
-#include <httplib.h>
-
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -9,6 +7,10 @@
 
 #include "snapshot.hpp"
 #include "web_assets.hpp"
+
+// Last: httplib.h brings <resolv.h>, whose `_res` macro breaks Eigen's
+// headers when they come after it.
+#include <httplib.h>
 
 namespace wellclear::conflict_monitor {
 namespace {
@@ -42,6 +44,12 @@ HttpServer::HttpServer(DashboardState& state, double stream_rate_hz,
                        std::shared_ptr<spdlog::logger> log)
     : state_(state), server_(std::make_unique<httplib::Server>()), log_(std::move(log)) {
   httplib::Server& s = *server_;
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, which lets a
+  // second monitor bind the same port silently and share its connections.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
   for (const WebAsset& asset : WebAssets()) {
     const std::string path = asset.name == "index.html" ? "/" : "/" + std::string(asset.name);
     auto serve = [asset](const httplib::Request&, httplib::Response& res) {

@@ -84,7 +84,7 @@ std::string RenderMetrics(const MonitorMetrics& m) {
                 std::to_string(m.active_by_level[level]));
   }
   page.Header("alerts_begun_total", "counter",
-              "Encounters that reached each level (counted once per encounter and level).");
+              "Encounters that were at each level (counted once per encounter and level).");
   for (std::size_t level = 1; level < kAlertLevelNames.size(); ++level) {
     page.Sample("alerts_begun_total", Label("level", std::string(kAlertLevelNames[level])),
                 std::to_string(m.reached_by_level[level]));

@@ -41,8 +41,9 @@ struct TopicSamples {
 
 /// Everything /metrics shows, copied out of the service loop.
 struct MonitorMetrics {
-  std::array<std::int64_t, 5> active_by_level{};   ///< encounters now, by current level
-  std::array<std::int64_t, 5> reached_by_level{};  ///< encounters that reached each level
+  std::array<std::int64_t, 5> active_by_level{};  ///< encounters now, by current level
+  std::array<std::int64_t, 5>
+      reached_by_level{};  ///< encounters that were at each level (once each)
   std::uint64_t cycles = 0;
   std::uint64_t pairs_checked = 0;
   /// Cycle time in seconds, 0.1 ms … 100 ms.

@@ -1,0 +1,170 @@
+#pragma once
+
+// Shared by the monitor's integration tests: real wellclear-monitor, agent,
+// traffic and tracker processes on the loopback configuration, the
+// monitor's HTTP API read with cpp-httplib, and DDS observers.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../bus/loopback_env.hpp"
+#include "../integration/subprocess.hpp"
+
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+
+// After Eigen (through the bus headers): httplib.h brings <resolv.h>, whose
+// `_res` macro breaks Eigen's headers when they come later.
+#include <httplib.h>
+
+namespace wellclear::monitor::testing {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+using integration::Subprocess;
+
+inline std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
+
+inline std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
+
+class TempDir {
+ public:
+  TempDir()
+      : path_(fs::temp_directory_path() / ("wellclear_monitor_it_" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] fs::path File(const std::string& name, const std::string& text) const {
+    const fs::path file = path_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+ private:
+  fs::path path_;
+};
+
+/// The agent of the paper's converging scenario; it waits (IDLE) until it
+/// hears the tracker, so it starts the encounter as in the paper.
+inline std::string AgentConfig(bool avoidance) {
+  return std::string(R"(id: "uav1"
+position { x: -30 y: 0 }
+route { x: 30 y: 0 }
+max_speed_mps: 6
+gain_l: 5
+safety_radius_m: 5
+avoidance_radius_m: 7.5
+require_surveillance: true
+)") + (avoidance ? "" : "avoidance_enabled: false\n");
+}
+
+/// The converging scenario under one σ = 2 m radar.
+inline std::string TrafficConfig() {
+  return std::string("scenario: \"") + WELLCLEAR_SOURCE_DIR +
+         "/deploy/scenarios/paper_converging.textproto\"\n"
+         "seed: 6\n"
+         "radars { sensor_id: \"radar1\" site { x: 0 y: 0 } range_m: 2000 update_period_s: 0.1\n"
+         "  position_sigma_m: 2 detection_probability: 0.9 false_plots_per_scan: 3\n"
+         "  latency_s: 0.05 }\n";
+}
+
+inline std::string TrackerConfig() {
+  return std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/tracker.textproto";
+}
+
+/// A running wellclear-monitor on a free port.
+struct MonitorProcess {
+  std::unique_ptr<Subprocess> process;
+  int port = 0;
+};
+
+/// Starts the monitor with the shipped config on this test's domain and an
+/// OS-chosen port, and waits for its "dashboard:" line.
+inline std::optional<MonitorProcess> StartMonitor(std::vector<std::string> extra = {}) {
+  std::vector<std::string> argv = {
+      WELLCLEAR_MONITOR_EXE,
+      "--config",
+      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/monitor.textproto",
+      "--domain",
+      Domain(),
+      "--http-port",
+      "0"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  MonitorProcess m{std::make_unique<Subprocess>(argv), 0};
+  const std::string marker = "dashboard: http://127.0.0.1:";
+  if (!m.process->WaitForStderr(marker, 20s)) return std::nullopt;
+  const std::string& err = m.process->err();
+  m.port = std::stoi(err.substr(err.find(marker) + marker.size()));
+  return m;
+}
+
+/// One HTTP GET on 127.0.0.1.
+struct HttpReply {
+  int status = -1;  ///< -1: no answer
+  std::string body;
+  std::string content_type;
+};
+
+inline HttpReply Get(int port, const std::string& path) {
+  httplib::Client client("127.0.0.1", port);
+  client.set_connection_timeout(2, 0);
+  client.set_read_timeout(5, 0);
+  const httplib::Result r = client.Get(path);
+  if (!r) return {};
+  return {r->status, r->body, r->get_header_value("Content-Type")};
+}
+
+inline nlohmann::json GetJson(int port, const std::string& path) {
+  const HttpReply r = Get(port, path);
+  if (r.status != 200) return nlohmann::json();
+  return nlohmann::json::parse(r.body, nullptr, false);
+}
+
+/// Polls `done` every 20 ms until it holds or `timeout` passes.
+inline bool PollUntil(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (done()) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return done();
+}
+
+/// Vehicle states and tracks as they go over the bus: what the monitor sees.
+class Observer {
+ public:
+  Observer()
+      : participant_(bus::testing::TestDomain()), states_(participant_), tracks_(participant_) {}
+
+  void Poll() {
+    Drain(states_, [&](VehicleState& s) { states[s.vehicle_id].push_back(s); });
+    Drain(tracks_, [&](Track& t) { tracks[t.track_id].push_back(t); });
+  }
+
+  std::map<std::string, std::vector<VehicleState>> states;
+  std::map<std::string, std::vector<Track>> tracks;
+
+ private:
+  template <typename T, typename F>
+  static void Drain(bus::Reader<T>& reader, F&& f) {
+    (void)reader.TakeAll([&](T&& m) { f(m); });
+  }
+  bus::Participant participant_;
+  bus::Reader<VehicleState> states_;
+  bus::Reader<Track> tracks_;
+};
+
+}  // namespace wellclear::monitor::testing
