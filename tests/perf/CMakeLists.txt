@@ -16,3 +16,6 @@ target_compile_definitions(agent_bench PRIVATE
 
 add_executable(tracking_bench tracking_bench.cpp)
 target_link_libraries(tracking_bench PRIVATE wellclear::tracking wellclear::sim benchmark::benchmark)
+
+add_executable(monitor_bench monitor_bench.cpp)
+target_link_libraries(monitor_bench PRIVATE wellclear::monitor benchmark::benchmark)

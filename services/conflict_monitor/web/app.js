@@ -95,10 +95,10 @@ function updateConnection() {
   const via = state.transport === 'stream' ? 'Server-Sent Events' : 'polling /api/snapshot';
   if (state.lastEventMs === 0) {
     setConnection(state.streamOk ? 'connecting' : 'reconnecting', via);
-  } else if (age <= STALE_AFTER_MS) {
-    setConnection('live', via + ', last event ' + Math.round(age) + ' ms ago');
   } else if (state.transport === 'stream' && !state.streamOk) {
     setConnection('reconnecting', via + ', no event for ' + (age / 1000).toFixed(0) + ' s');
+  } else if (age <= STALE_AFTER_MS) {
+    setConnection('live', via + ', last event ' + Math.round(age) + ' ms ago');
   } else {
     setConnection('stale', via + ', no event for ' + (age / 1000).toFixed(0) + ' s');
   }
@@ -331,9 +331,9 @@ const map = (() => {
     const hm = Math.max(b.y1 - b.y0, 20);
     view.x = (b.x0 + b.x1) / 2;
     view.y = (b.y0 + b.y1) / 2;
-    // Room for the legend at the bottom and the button at the top.
-    view.scale = Math.min((size.w - 60) / wm, (size.h - 130) / hm);
-    view.y -= 25 / view.scale;
+    // Room for the labels and the button at the top, the legend at the bottom.
+    view.scale = Math.min((size.w - 60) / wm, (size.h - 170) / hm);
+    view.y -= 20 / view.scale;
   }
 
   function requestDraw() {
@@ -377,8 +377,8 @@ const map = (() => {
       ctx.textAlign = 'left'; ctx.textBaseline = 'bottom';
       ctx.fillText(stepLabel(y, step), 4, sy - 2);
     }
-    ctx.textAlign = 'right'; ctx.textBaseline = 'top';
-    ctx.fillText('x east, y north (m)', size.w - 8, 56);
+    ctx.textAlign = 'right'; ctx.textBaseline = 'bottom';
+    ctx.fillText('x east, y north (m)', size.w - 20, size.h - 56);
   }
 
   function drawScaleBar(ctx) {
