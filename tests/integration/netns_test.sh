@@ -155,7 +155,8 @@ configs=$source_dir/deploy/configs
 start mon monitor "$monitor_exe" --config "$configs/monitor.textproto"
 start mon tracks "$topic_exe" --log-level warn echo track
 start trk tracker "$tracker_exe" --config "$configs/tracker.textproto"
-start agt agent "$agent_exe" --config "$work/agent.textproto" --id uav1 --start -30,0 --route 30,0
+start agt agent "$agent_exe" --config "$work/agent.textproto" --id uav1 --start -30,0 \
+  --route "30,0;30,50"
 start trk traffic "$traffic_exe" --config "$configs/traffic.textproto"
 
 # ---- discovery across the three hosts
@@ -171,20 +172,36 @@ log "discovered across the bridge: tracker -> agent, agent -> tracker, all -> mo
 grep -q 'mode ARRIVED' "$work/agent.log" && fail "uav1 arrived before the link went down"
 
 # ---- the agent's link goes down for 5 s
+now_ms() { echo $(($(date +%s%N) / 1000000)); }
 sleep 1
 ip -n "$ns_sw" link set v-agt down
-down_ms=$(($(date +%s%N) / 1000000))
+down_ms=$(now_ms)
 log "agent link down"
-wait_for_line "$work/agent.log" 'mode FAILSAFE' 4 "FAILSAFE while the agent's link is down"
-wait_for_snapshot "[$uav1 | select(.alive | not)] | length == 1" "$link_down_s" \
-  "uav1 lost (alive false) at the monitor while the agent's link is down"
-left_ms=$((link_down_s * 1000 - ($(date +%s%N) / 1000000 - down_ms)))
+# Until the link returns: when the agent enters FAILSAFE, and when the
+# monitor loses the vehicle (alive false, after its staleness_s).
+failsafe_after_ms="" lost_after_ms=""
+while [[ $(($(now_ms) - down_ms)) -lt $((link_down_s * 1000)) ]]; do
+  if [[ -z $failsafe_after_ms ]] && grep -q 'mode FAILSAFE' "$work/agent.log"; then
+    failsafe_after_ms=$(($(now_ms) - down_ms))
+  fi
+  if [[ -z $lost_after_ms ]] && snapshot | jq -e "[$uav1 | select(.alive | not)] | length == 1" >/dev/null 2>&1; then
+    lost_after_ms=$(($(now_ms) - down_ms))
+  fi
+  [[ -n $failsafe_after_ms && -n $lost_after_ms ]] && break
+  sleep 0.1
+done
+left_ms=$((link_down_s * 1000 - ($(now_ms) - down_ms)))
 [[ $left_ms -le 0 ]] || sleep "$((left_ms / 1000)).$(printf '%03d' $((left_ms % 1000)))"
 ip -n "$ns_sw" link set v-agt up
-log "agent link up after $(($(date +%s%N) / 1000000 - down_ms)) ms"
+up_ms=$(now_ms)
+log "agent link up after $(($(now_ms) - down_ms)) ms; FAILSAFE after ${failsafe_after_ms:-never} ms," \
+  "the monitor lost uav1 after ${lost_after_ms:-never} ms"
+[[ -n $failsafe_after_ms ]] || fail "no FAILSAFE while the agent's link was down"
+[[ -n $lost_after_ms ]] || fail "the monitor still saw uav1 alive while the agent's link was down"
 
 # ---- recovery: heartbeat back, on its way again, arrived, seen by the monitor
 wait_for_line "$work/agent.log" 'tracker heartbeat back' 15 "the tracker's heartbeat back at the agent"
+log "the tracker's heartbeat back at the agent $(($(now_ms) - up_ms)) ms after the link returned"
 wait_for_line "$work/agent.log" 'mode ARRIVED' 40 "uav1 ARRIVED after the link returned"
 wait_for_snapshot "[$uav1 | select(.alive and .mode == \"ARRIVED\")] | length == 1" 10 \
   "uav1 ARRIVED and alive at the monitor"
