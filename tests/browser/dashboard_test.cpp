@@ -121,8 +121,9 @@ json Snapshot(httplib::Client& http) {
   return json::parse(r->body, nullptr, /*allow_exceptions=*/false);
 }
 
-/// Chromium, headless, on a fresh profile, bounded by `timeout` (coreutils
-/// timeout signals its whole process group, so no renderer outlives it).
+/// Chromium, headless, on a fresh profile and HOME, for 3 s of virtual time,
+/// killed after 60 s by coreutils timeout — which signals its whole process
+/// group, so no renderer or zygote outlives it.
 Completed RunChromium(const fs::path& chromium, const TempDir& dir, const std::string& profile,
                       std::vector<std::string> action, const std::string& url) {
   const fs::path user_data = dir.path() / profile;
@@ -159,6 +160,7 @@ std::vector<std::string> TagsWith(const std::string& dom, const std::string& nam
   return tags;
 }
 
+/// Whether one of `tags` carries every one of `attributes` (name="value").
 bool AnyTagHas(const std::vector<std::string>& tags, const std::vector<std::string>& attributes) {
   for (const std::string& t : tags) {
     bool all = true;
