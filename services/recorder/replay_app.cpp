@@ -31,6 +31,8 @@ using std::chrono::nanoseconds;
 
 /// ServiceStatus.kind of the replay.
 constexpr const char* kReplayKind = "replay";
+/// Pause after the writers matched their readers, before the first sample.
+constexpr std::chrono::milliseconds kReaderMatchSettle{300};
 
 /// Reads `file` entry by entry, calling `each(index, entry)` for those of
 /// the selected topics; an entry whose topic name does not match its
@@ -162,6 +164,10 @@ Result<void> RunReplay(const ReplayOptions& o, spdlog::logger& log) {
   const std::int64_t match_deadline_ns = MonotonicNowNs() + SecondsToNs(o.wait_match_s);
   std::apply([&](auto&... writer) { (WaitForReader(writer, match_deadline_ns, log), ...); },
              writers);
+  // A writer matches a reader before the reader has matched the writer, and
+  // until it has, the reader drops what the writer sends (without this pause
+  // record_replay_integration_test lost the first sample in one run of six).
+  if (o.wait_match_s > 0) (void)waitset.Wait(kReaderMatchSettle);
   status.SetState(ServiceState::kRunning);
   (void)status.Publish();
 

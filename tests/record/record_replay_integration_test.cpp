@@ -1,0 +1,278 @@
+// wellclear-record and wellclear-replay as real processes on the loopback
+// configuration, with real publishers (wellclear-agent, wellclear-topic pub,
+// this process) and wellclear-topic echo as the replay's reader:
+//   1. a recorder killed with SIGKILL leaves a file that reads up to its last
+//      whole entry, holding what the agent and the publishers sent;
+//   2. a replay at --rate 2 delivers the same samples (stamps as recorded)
+//      in half the recorded time;
+//   3. the command line: --print dumps JSON lines, bad files and bad flags
+//      are clear errors.
+// Every process runs on this binary's own domain (WELLCLEAR_TEST_DOMAIN).
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../bus/loopback_env.hpp"
+#include "../integration/subprocess.hpp"
+
+#include "wellclear/bus/json.hpp"
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/writer.hpp"
+#include "wellclear/record/log_file.hpp"
+
+namespace wellclear::integration {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
+
+class TempDir {
+ public:
+  TempDir()
+      : path_(fs::temp_directory_path() /
+              ("wellclear_record_it_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  [[nodiscard]] std::string File(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err(); }
+
+std::unique_ptr<Subprocess> StartRecorder(const std::string& file, const std::string& topics) {
+  auto recorder = std::make_unique<Subprocess>(std::vector<std::string>{
+      WELLCLEAR_RECORD_EXE, "--out", file, "--topics", topics, "--domain", Domain()});
+  EXPECT_TRUE(recorder->WaitForStderr("recording ", 10s)) << Logs(*recorder);
+  return recorder;
+}
+
+struct Recording {
+  record::RecordingHeader header;
+  std::vector<record::RecordedEntry> entries;
+  bool truncated = false;
+};
+
+Recording ReadRecording(const std::string& file) {
+  Recording r;
+  Result<record::LogReader> reader = record::LogReader::Open(file);
+  EXPECT_TRUE(reader.ok()) << reader.error().message;
+  if (!reader) return r;
+  r.header = reader.value().header();
+  for (;;) {
+    Result<std::optional<record::RecordedEntry>> next = reader.value().Next();
+    EXPECT_TRUE(next.ok()) << next.error().message;
+    if (!next || !next.value()) break;
+    r.entries.push_back(std::move(*next.value()));
+  }
+  r.truncated = reader.value().truncated();
+  return r;
+}
+
+template <typename T>
+std::vector<T> SamplesOf(const Recording& r) {
+  std::vector<T> out;
+  for (const record::RecordedEntry& e : r.entries) {
+    if (const T* m = std::get_if<T>(&e.sample)) out.push_back(*m);
+  }
+  return out;
+}
+
+constexpr const char* kRockJson =
+    R"({"track_id":"rock","source":"RADAR","position":{"x":50,"y":20},)"
+    R"("radius_m":5,"status":"CONFIRMED","quality":1})";
+
+// 1.
+TEST(RecordReplayIntegration, KilledRecorderLeavesAReadableFileOfWhatWasPublished) {
+  TempDir dir;
+  const std::string file = dir.File("run.wclog");
+  auto recorder = StartRecorder(file, "vehicle_state,mission,track");
+  std::ofstream(dir.File("uav1.textproto"))
+      << "id: \"uav1\"\nposition { x: 0 y: 0 }\nroute { x: 30 y: 0 }\n"
+      << "max_speed_mps: 6\ngain_l: 5\nsafety_radius_m: 5\navoidance_radius_m: 7.5\n";
+  Subprocess agent(
+      {WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto"), "--domain", Domain()});
+  const Completed mission = RunToCompletion(
+      // Transient local: kept a moment for a reader discovered after the write.
+      {WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", "mission", "--linger", "1", "--json",
+       R"({"vehicle_id":"uav9","waypoints":[{"x":1,"y":2},{"x":3,"y":4}],"revision":7})"},
+      20s);
+  ASSERT_EQ(mission.exit_code, 0) << mission.err;
+  // Tracks from this process, once both the agent and the recorder read
+  // them (a reliable, volatile writer sends nothing to readers it has not
+  // matched yet).
+  const bus::Participant participant(bus::testing::TestDomain());
+  bus::Writer<Track> track_writer(participant);
+  ASSERT_TRUE(track_writer.WaitForReaders(2, 10s)) << Logs(agent) << Logs(*recorder);
+  // The writer has matched the readers; give the readers the moment they
+  // need to match the writer too (until then they drop its samples).
+  std::this_thread::sleep_for(500ms);
+  Result<Track> rock = bus::FromJson<Track>(nlohmann::json::parse(kRockJson));
+  ASSERT_TRUE(rock.ok()) << rock.error().message;
+  for (int i = 0; i < 20; ++i) {
+    rock.value().stamp_ns = WallClockNowNs();
+    ASSERT_TRUE(track_writer.Write(rock.value()).ok());
+    std::this_thread::sleep_for(100ms);
+  }
+  ASSERT_TRUE(track_writer.WaitForAcks(5s).ok());
+  std::this_thread::sleep_for(500ms);  // the agent flies on; the recorder flushes
+  recorder->Signal(SIGKILL);
+  ASSERT_EQ(recorder->Wait(5s), 128 + SIGKILL);
+  agent.Signal(SIGTERM);
+  EXPECT_EQ(agent.Wait(10s), 0) << Logs(agent);
+
+  const Recording r = ReadRecording(file);
+  EXPECT_NE(r.header.description.find("wellclear-record --out " + file), std::string::npos)
+      << r.header.description;
+  EXPECT_FALSE(r.header.origin.has_value());
+  ASSERT_FALSE(r.entries.empty());
+  EXPECT_GE(r.entries.front().receive_time_ns, r.header.start_time_ns);
+  for (std::size_t i = 1; i < r.entries.size(); ++i) {
+    EXPECT_GE(r.entries[i].receive_time_ns, r.entries[i - 1].receive_time_ns) << i;
+  }
+
+  const auto states = SamplesOf<VehicleState>(r);
+  // 20 Hz over the ≥ 2.5 s the publications took.
+  EXPECT_GE(states.size(), 40U);
+  for (const VehicleState& s : states) EXPECT_EQ(s.vehicle_id, "uav1");
+  ASSERT_FALSE(states.empty());
+  EXPECT_GT(states.back().position.x(), states.front().position.x());  // it flew
+
+  const auto rocks = SamplesOf<Track>(r);
+  ASSERT_EQ(rocks.size(), 20U);
+  for (std::size_t i = 0; i < rocks.size(); ++i) {
+    const Track& t = rocks[i];
+    if (i > 0) {
+      EXPECT_GT(t.stamp_ns, rocks[i - 1].stamp_ns);
+    }
+    EXPECT_EQ(t.track_id, "rock");
+    EXPECT_EQ(t.position, Vec2(50.0, 20.0));
+    EXPECT_EQ(t.status, TrackStatus::kConfirmed);
+  }
+  const auto missions = SamplesOf<Mission>(r);
+  ASSERT_EQ(missions.size(), 1U);
+  EXPECT_EQ(missions[0].vehicle_id, "uav9");
+  EXPECT_EQ(missions[0].revision, 7U);
+  EXPECT_EQ(missions[0].waypoints, (std::vector<Vec2>{{1.0, 2.0}, {3.0, 4.0}}));
+
+  // The same file through --print: one JSON line per entry, the sample as
+  // wellclear-topic echo prints it.
+  const Completed print = RunToCompletion({WELLCLEAR_REPLAY_EXE, "--print", file}, 20s);
+  ASSERT_EQ(print.exit_code, 0) << print.err;
+  std::istringstream lines(print.out);
+  std::size_t i = 0;
+  for (std::string line; std::getline(lines, line); ++i) {
+    ASSERT_LT(i, r.entries.size());
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(line);
+    const record::RecordedEntry& e = r.entries[i];
+    EXPECT_EQ(j.at("topic"), e.topic);
+    EXPECT_EQ(j.at("receive_time_ns").get<std::int64_t>(), e.receive_time_ns);
+    EXPECT_EQ(j.at("sample").dump(),
+              std::visit([](const auto& m) { return bus::ToJson(m).dump(); }, e.sample));
+  }
+  EXPECT_EQ(i, r.entries.size());
+}
+
+// 2.
+TEST(RecordReplayIntegration, ReplayAtRateTwoDeliversTheSameSamplesInHalfTheTime) {
+  TempDir dir;
+  const std::string file = dir.File("tracks.wclog");
+  {
+    auto recorder = StartRecorder(file, "track");
+    const Completed pub =
+        RunToCompletion({WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", "track", "--rate", "5",
+                         "--count", "15", "--json", kRockJson},
+                        30s);
+    ASSERT_EQ(pub.exit_code, 0) << pub.err;
+    std::this_thread::sleep_for(300ms);
+    recorder->Signal(SIGINT);
+    ASSERT_EQ(recorder->Wait(10s), 0) << Logs(*recorder);
+    EXPECT_NE(recorder->err().find("recorded 15 entries (track 15)"), std::string::npos)
+        << Logs(*recorder);
+  }
+  const Recording r = ReadRecording(file);
+  EXPECT_FALSE(r.truncated);
+  ASSERT_EQ(r.entries.size(), 15U);
+  const double recorded_span_s =
+      NsToSeconds(r.entries.back().receive_time_ns - r.entries.front().receive_time_ns);
+  ASSERT_GT(recorded_span_s, 2.0);  // 14 periods of 200 ms
+
+  Subprocess echo({WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "--log-level", "debug", "echo",
+                   "track", "--count", "15", "--timeout", "30"});
+  ASSERT_TRUE(echo.WaitForStderr("echo: reading", 10s)) << Logs(echo);
+  Subprocess replay(
+      {WELLCLEAR_REPLAY_EXE, file, "--rate", "2", "--domain", Domain(), "--wait-match", "10"});
+  std::vector<std::string> received;
+  std::vector<std::chrono::steady_clock::time_point> arrival;
+  while (received.size() < 15) {
+    const std::optional<std::string> line = echo.ReadLine(20s);
+    if (!line) break;
+    received.push_back(*line);
+    arrival.push_back(std::chrono::steady_clock::now());
+  }
+  ASSERT_EQ(received.size(), 15U) << Logs(echo) << Logs(replay);
+  EXPECT_EQ(replay.Wait(20s), 0) << Logs(replay);
+  for (std::size_t i = 0; i < received.size(); ++i) {
+    // Same ids, values and stamps (kept as recorded), field for field.
+    EXPECT_EQ(received[i], bus::ToJson(std::get<Track>(r.entries[i].sample)).dump()) << i;
+  }
+  const double replayed_span_s =
+      std::chrono::duration<double>(arrival.back() - arrival.front()).count();
+  // Half the recorded spacing; loose bounds for a busy 2-core machine.
+  EXPECT_GT(replayed_span_s, 0.4 * recorded_span_s);
+  EXPECT_LT(replayed_span_s, 0.6 * recorded_span_s);
+  std::cout << "recorded span " << recorded_span_s << " s, replayed at rate 2 in "
+            << replayed_span_s << " s\n";
+}
+
+// 3.
+TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {
+  TempDir dir;
+  const std::string notes = dir.File("notes.txt");
+  std::ofstream(notes) << "not a recording\n";
+  const Completed bad_file = RunToCompletion({WELLCLEAR_REPLAY_EXE, "--print", notes}, 10s);
+  EXPECT_EQ(bad_file.exit_code, 1);
+  EXPECT_NE(bad_file.err.find(notes + ": not a wellclear recording"), std::string::npos)
+      << bad_file.err;
+
+  const Completed excluded =
+      RunToCompletion({WELLCLEAR_REPLAY_EXE, "--print", "--rate", "2", notes}, 10s);
+  EXPECT_EQ(excluded.exit_code, 2);
+  EXPECT_NE(excluded.err.find("wellclear-replay: "), std::string::npos) << excluded.err;
+
+  const Completed bad_topic = RunToCompletion(
+      {WELLCLEAR_RECORD_EXE, "--out", dir.File("x.wclog"), "--topics", "track,planes"}, 10s);
+  EXPECT_EQ(bad_topic.exit_code, 2);
+  EXPECT_NE(bad_topic.err.find("planes"), std::string::npos) << bad_topic.err;
+
+  const Completed bad_origin = RunToCompletion(
+      {WELLCLEAR_RECORD_EXE, "--out", dir.File("x.wclog"), "--origin", "95,0"}, 10s);
+  EXPECT_EQ(bad_origin.exit_code, 2);
+  EXPECT_NE(bad_origin.err.find("--origin"), std::string::npos) << bad_origin.err;
+
+  const Completed unwritable =
+      RunToCompletion({WELLCLEAR_RECORD_EXE, "--out", dir.File("no/such/dir.wclog"), "--duration",
+                       "1", "--domain", Domain()},
+                      10s);
+  EXPECT_EQ(unwritable.exit_code, 1);
+  EXPECT_NE(unwritable.err.find("cannot create"), std::string::npos) << unwritable.err;
+}
+
+}  // namespace
+}  // namespace wellclear::integration
