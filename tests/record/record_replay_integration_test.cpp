@@ -6,10 +6,14 @@
 //   2. a replay at --rate 2 delivers the same samples (stamps as recorded)
 //      in half the recorded time;
 //   3. the command line: --print dumps JSON lines, bad files and bad flags
-//      are clear errors.
+//      are clear errors;
+//   4. a 20 s run with a forced conflict (two agents with avoidance off on
+//      crossing routes, and wellclear-monitor), replayed into a fresh
+//      monitor, gives the same alert sequence (pairs, levels, order).
 // Every process runs on this binary's own domain (WELLCLEAR_TEST_DOMAIN).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -272,6 +276,117 @@ TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {
                       10s);
   EXPECT_EQ(unwritable.exit_code, 1);
   EXPECT_NE(unwritable.err.find("cannot create"), std::string::npos) << unwritable.err;
+}
+
+// 4.
+/// The level changes of the pairs in a stream of ConflictAlert JSON lines,
+/// in order: "uav1/uav2 WARNING" each time a pair's level differs from the
+/// one before (the monitor republishes an unchanged alert every second).
+std::vector<std::string> LevelChanges(const std::vector<std::string>& lines) {
+  std::map<std::string, std::string> level_of;
+  std::vector<std::string> changes;
+  for (const std::string& line : lines) {
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) continue;
+    const std::string pair = j.value("first_id", "") + "/" + j.value("second_id", "");
+    const std::string level = j.value("level", "");
+    if (level_of[pair] == level) continue;
+    level_of[pair] = level;
+    changes.push_back(pair + " " + level);
+  }
+  return changes;
+}
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& i : items) text += (text.empty() ? "" : ", ") + i;
+  return text;
+}
+
+/// Starts wellclear-monitor on this test's domain and a free port, and
+/// waits until it serves.
+std::unique_ptr<Subprocess> StartMonitor() {
+  auto monitor = std::make_unique<Subprocess>(std::vector<std::string>{
+      WELLCLEAR_MONITOR_EXE, "--config",
+      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/monitor.textproto", "--domain", Domain(),
+      "--http-port", "0"});
+  EXPECT_TRUE(monitor->WaitForStderr("dashboard: http://127.0.0.1:", 20s)) << Logs(*monitor);
+  return monitor;
+}
+
+/// `wellclear-topic echo conflict`, started and ready.
+std::unique_ptr<Subprocess> StartConflictEcho() {
+  auto echo = std::make_unique<Subprocess>(std::vector<std::string>{
+      WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "--log-level", "debug", "echo", "conflict"});
+  EXPECT_TRUE(echo->WaitForStderr("echo: reading", 10s)) << Logs(*echo);
+  return echo;
+}
+
+/// Every line `echo` printed, after stopping it.
+std::vector<std::string> StopAndCollect(Subprocess& echo) {
+  std::vector<std::string> lines;
+  while (auto line = echo.ReadLine(100ms)) lines.push_back(*line);
+  echo.Signal(SIGINT);
+  EXPECT_EQ(echo.Wait(10s), 0) << Logs(echo);
+  while (auto line = echo.ReadLine(100ms)) lines.push_back(*line);
+  return lines;
+}
+
+TEST(RecordReplayIntegration, ForcedConflictReplayedIntoAFreshMonitorGivesTheSameAlerts) {
+  TempDir dir;
+  const std::string file = dir.File("conflict.wclog");
+  const auto agent_config = [&](const std::string& id, const std::string& start,
+                                const std::string& end) {
+    const std::string path = dir.File(id + ".textproto");
+    std::ofstream(path) << "id: \"" << id << "\"\nposition " << start << "\nroute " << end
+                        << "\nmax_speed_mps: 6\ngain_l: 5\nsafety_radius_m: 5\n"
+                        << "avoidance_radius_m: 7.5\navoidance_enabled: false\n";
+    return path;
+  };
+  // Crossing at right angles through the origin at the same time.
+  const std::string uav1 = agent_config("uav1", "{ x: -30 y: 0 }", "{ x: 30 y: 0 }");
+  const std::string uav2 = agent_config("uav2", "{ x: 0 y: -30 }", "{ x: 0 y: 30 }");
+
+  std::vector<std::string> original;
+  {
+    auto monitor = StartMonitor();
+    auto recorder = StartRecorder(file, "vehicle_state,mission,track,truth,conflict");
+    auto echo = StartConflictEcho();
+    Subprocess a({WELLCLEAR_AGENT_EXE, "--config", uav1, "--domain", Domain()});
+    Subprocess b({WELLCLEAR_AGENT_EXE, "--config", uav2, "--domain", Domain()});
+    std::this_thread::sleep_for(20s);
+    recorder->Signal(SIGINT);
+    EXPECT_EQ(recorder->Wait(10s), 0) << Logs(*recorder);
+    original = StopAndCollect(*echo);
+    for (Subprocess* p : {&a, &b, monitor.get()}) p->Signal(SIGTERM);
+    for (Subprocess* p : {&a, &b, monitor.get()}) EXPECT_EQ(p->Wait(10s), 0) << Logs(*p);
+  }
+  const std::vector<std::string> original_changes = LevelChanges(original);
+  ASSERT_NE(std::find(original_changes.begin(), original_changes.end(), "uav1/uav2 CONFLICT"),
+            original_changes.end())
+      << Join(original_changes);
+  ASSERT_EQ(original_changes.back(), "uav1/uav2 CLEAR") << Join(original_changes);
+
+  // The recording holds the monitor's alerts too, in the same order.
+  std::vector<std::string> recorded_alerts;
+  for (const ConflictAlert& c : SamplesOf<ConflictAlert>(ReadRecording(file))) {
+    recorded_alerts.push_back(bus::ToJson(c).dump());
+  }
+  EXPECT_EQ(LevelChanges(recorded_alerts), original_changes);
+
+  // Replayed into a fresh monitor, inputs only (not the recorded alerts),
+  // restamped so the monitor takes the states as fresh.
+  auto monitor = StartMonitor();
+  auto echo = StartConflictEcho();
+  Subprocess replay({WELLCLEAR_REPLAY_EXE, file, "--topics", "vehicle_state,mission,track,truth",
+                     "--restamp", "--domain", Domain(), "--wait-match", "10"});
+  EXPECT_EQ(replay.Wait(60s), 0) << Logs(replay);
+  const std::vector<std::string> replayed_changes = LevelChanges(StopAndCollect(*echo));
+  monitor->Signal(SIGTERM);
+  EXPECT_EQ(monitor->Wait(10s), 0) << Logs(*monitor);
+  EXPECT_EQ(replayed_changes, original_changes)
+      << "original: " << Join(original_changes) << "\nreplayed: " << Join(replayed_changes);
+  std::cout << "alert sequence: " << Join(original_changes) << "\n";
 }
 
 }  // namespace
