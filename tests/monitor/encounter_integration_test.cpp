@@ -5,6 +5,7 @@
 // within 200 ms of the moment the states and tracks on the bus say it
 // happened, on wellclear/conflict and on /api/alerts alike. /metrics of the
 // run parses as Prometheus text.
+#include <algorithm>
 #include <csignal>
 #include <gtest/gtest.h>
 #include <iostream>
@@ -102,8 +103,21 @@ TEST(MonitorEncounter, ConvergingGivesAdvisoryThenClearAndNeverConflict) {
   ASSERT_TRUE(encounter.started()) << encounter.Logs() << Logs(*monitor->process);
 
   // The agent arrives; the encounter has ended by then (the obstacle is long
-  // past) or ends within the hysteresis hold.
-  ASSERT_TRUE(PollUntil(45s, [&] { return VehicleInMode(port, "ARRIVED"); }))
+  // past) or ends within the hysteresis hold. Meanwhile the smallest
+  // filtered distance of uav1's active alerts, as the snapshots show it.
+  double min_filtered_m = 1e9;
+  ASSERT_TRUE(PollUntil(45s,
+                        [&] {
+                          const nlohmann::json s = GetJson(port, "/api/snapshot");
+                          if (!s.is_object()) return false;
+                          for (const nlohmann::json& a : s["alerts"]) {
+                            if (InvolvesUav1(a))
+                              min_filtered_m =
+                                  std::min(min_filtered_m, a["filtered_distance_m"].get<double>());
+                          }
+                          const nlohmann::json* v = FindVehicle(s, "uav1");
+                          return v != nullptr && v->value("mode", "") == "ARRIVED";
+                        }))
       << encounter.Logs() << Logs(*monitor->process);
   ASSERT_TRUE(PollUntil(5s, [&] {
     const nlohmann::json s = GetJson(port, "/api/snapshot");
@@ -129,8 +143,16 @@ TEST(MonitorEncounter, ConvergingGivesAdvisoryThenClearAndNeverConflict) {
   }
   std::cout << "converging with avoidance, uav1's events:";
   for (const std::string& s : sequence) std::cout << " [" << s << "]";
-  std::cout << "\n";
-  EXPECT_EQ(levels.count("ADVISORY"), 1U) << Logs(*monitor->process);
+  std::cout << "; smallest filtered distance " << min_filtered_m << " m\n";
+  // Avoidance acted: the ADVISORY condition ‖ξ − ξ_k‖ ≤ r_a + r_k = 17.5 m
+  // held, and never the CONFLICT one (≤ r_s + r_k = 15 m). The level shown
+  // may be WARNING meanwhile (the predicted closest approach), which ranks
+  // above ADVISORY, so the sequence is ADVISORY and/or WARNING, then CLEAR.
+  EXPECT_LE(min_filtered_m, 17.5);
+  EXPECT_GT(min_filtered_m, 15.0);
+  EXPECT_EQ(levels.count("ADVISORY") + levels.count("WARNING"), levels.size() - 1)
+      << "only ADVISORY, WARNING and the final CLEAR\n"
+      << Logs(*monitor->process);
   EXPECT_EQ(levels.count("CONFLICT"), 0U) << Logs(*monitor->process);
   EXPECT_EQ(levels.count("COLLISION"), 0U);
   EXPECT_GE(begins, 1);
@@ -163,7 +185,9 @@ TEST(MonitorEncounter, ConvergingGivesAdvisoryThenClearAndNeverConflict) {
   EXPECT_TRUE(problems.empty()) << ::testing::PrintToString(problems) << "\n" << metrics.body;
   std::map<std::string, double> value = SampleValues(samples);
   EXPECT_GT(value["wellclear_monitor_pairs_checked_total"], 100);
-  EXPECT_GE(value["wellclear_monitor_alerts_begun_total,level=ADVISORY"], 1);
+  EXPECT_GE(value["wellclear_monitor_alerts_begun_total,level=ADVISORY"] +
+                value["wellclear_monitor_alerts_begun_total,level=WARNING"],
+            1);
   EXPECT_EQ(value["wellclear_monitor_alerts_begun_total,level=CONFLICT"], 0);
   EXPECT_GT(value["wellclear_monitor_cycle_seconds_count"], 100);
   for (const char* topic : {"vehicle_state", "track", "truth", "status"}) {
@@ -181,15 +205,13 @@ TEST(MonitorEncounter, ConvergingGivesAdvisoryThenClearAndNeverConflict) {
   EXPECT_NE(log.find("alert begin "), std::string::npos) << log;
   EXPECT_NE(log.find("alert end "), std::string::npos) << log;
 
-  // wellclear/conflict carried the same: ADVISORY for uav1, then CLEAR.
+  // wellclear/conflict carried the same levels for uav1.
   echo.Signal(SIGTERM);
   std::set<std::string> echoed;
   for (const nlohmann::json& a : EchoLines(echo, 5s)) {
     if (InvolvesUav1(a)) echoed.insert(a.value("level", ""));
   }
-  EXPECT_EQ(echoed.count("ADVISORY"), 1U);
-  EXPECT_EQ(echoed.count("CLEAR"), 1U);
-  EXPECT_EQ(echoed.count("CONFLICT"), 0U);
+  EXPECT_EQ(echoed, levels);
 }
 
 // The moment ‖ξ − ξ_k‖ first reaches r_s + r_k, from uav1's states and the

@@ -12,7 +12,6 @@ constexpr double kLookAhead = 10.0;
 
 Object Vehicle(Vec2 p, Vec2 v, double r_s = 5.0, double r_a = 7.5, double l = 5.0) {
   Object o;
-  o.id = "uav";
   o.vehicle = true;
   o.position = p;
   o.velocity = v;
@@ -25,7 +24,6 @@ Object Vehicle(Vec2 p, Vec2 v, double r_s = 5.0, double r_a = 7.5, double l = 5.
 
 Object TrackAt(Vec2 p, Vec2 v, double r_k = 10.0) {
   Object o;
-  o.id = "trk";
   o.position = p;
   o.velocity = v;
   o.radius_m = r_k;

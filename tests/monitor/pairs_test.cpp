@@ -22,7 +22,6 @@ std::vector<Object> RandomObjects(unsigned seed, std::size_t n, double per_km2, 
   std::vector<Object> out(n);
   for (std::size_t i = 0; i < n; ++i) {
     Object& o = out[i];
-    o.id = "o" + std::to_string(i);
     o.vehicle = i % 3 == 0;
     o.position = {pos(rng), pos(rng)};
     const double heading = 2 * M_PI * unit(rng);

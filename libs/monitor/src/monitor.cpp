@@ -85,14 +85,16 @@ void Monitor::ExpireStale(StampNs now) {
   std::erase_if(truths_, [&](const auto& kv) { return stale(kv.second.stamp_ns); });
 }
 
-std::vector<Object> Monitor::PropagatedObjects(StampNs now) const {
+std::vector<Object> Monitor::PropagatedObjects(StampNs now,
+                                               std::vector<const std::string*>& ids) const {
   std::vector<Object> objects;
   objects.reserve(vehicles_.size() + tracks_.size());
+  ids.clear();
+  ids.reserve(vehicles_.size() + tracks_.size());
   for (const auto& [id, v] : vehicles_) {
     if (!v.alive) continue;
     const VehicleState& s = v.state;
     Object o;
-    o.id = id;
     o.vehicle = true;
     o.position = Propagate(s.position, s.velocity, s.stamp_ns, now);
     o.velocity = s.velocity;
@@ -100,17 +102,18 @@ std::vector<Object> Monitor::PropagatedObjects(StampNs now) const {
     o.avoidance_radius_m = s.avoidance_radius_m;
     o.radius_m = s.safety_radius_m;
     o.body_radius_m = config_.vehicle_radius_m;
-    objects.push_back(std::move(o));
+    objects.push_back(o);
+    ids.push_back(&id);
   }
   for (const auto& [id, t] : tracks_) {
     if (IsCooperative(t)) continue;
     Object o;
-    o.id = id;
     o.position = Propagate(t.position, t.velocity, t.stamp_ns, now);
     o.velocity = t.velocity;
     o.radius_m = t.radius_m;
     o.body_radius_m = t.radius_m;
-    objects.push_back(std::move(o));
+    objects.push_back(o);
+    ids.push_back(&id);
   }
   return objects;
 }
@@ -172,7 +175,8 @@ bool Monitor::Advance(const PairKey& key, PairState& state, const PairAssessment
 
 CycleReport Monitor::Evaluate(StampNs now) {
   ExpireStale(now);
-  const std::vector<Object> objects = PropagatedObjects(now);
+  std::vector<const std::string*> ids;
+  const std::vector<Object> objects = PropagatedObjects(now, ids);
   const PairSearchResult found = FindPairs(objects, config_.look_ahead_s, config_.search);
 
   CycleReport report;
@@ -183,8 +187,8 @@ CycleReport Monitor::Evaluate(StampNs now) {
   report.min_clearance_m = found.min_clearance_m;
 
   auto key_of = [&](const PairAssessment& a) {
-    const std::string& x = objects[a.first].id;
-    const std::string& y = objects[a.second].id;
+    const std::string& x = *ids[a.first];
+    const std::string& y = *ids[a.second];
     return x < y ? PairKey{x, y} : PairKey{y, x};
   };
   std::map<PairKey, PairAssessment> assessed;
@@ -196,7 +200,7 @@ CycleReport Monitor::Evaluate(StampNs now) {
   for (const auto& [key, state] : pairs_) {
     if (assessed.count(key) != 0) continue;
     if (index.empty()) {
-      for (std::size_t i = 0; i < objects.size(); ++i) index.emplace(objects[i].id, i);
+      for (std::size_t i = 0; i < objects.size(); ++i) index.emplace(*ids[i], i);
     }
     const auto a = index.find(key.first);
     const auto b = index.find(key.second);
@@ -229,11 +233,12 @@ CycleReport Monitor::Evaluate(StampNs now) {
     }
     if (!Advance(key, it->second, a, now, report.events)) pairs_.erase(it);
   }
-  EvaluateTruth(objects, now);
+  EvaluateTruth(objects, ids, now);
   return report;
 }
 
-void Monitor::EvaluateTruth(const std::vector<Object>& objects, StampNs now) {
+void Monitor::EvaluateTruth(const std::vector<Object>& objects,
+                            const std::vector<const std::string*>& ids, StampNs now) {
   truth_summary_.min_clearance_m.reset();
   for (auto& [id, v] : vehicles_) v.true_clearance_m.reset();
   if (truths_.empty()) {
@@ -241,18 +246,20 @@ void Monitor::EvaluateTruth(const std::vector<Object>& objects, StampNs now) {
     return;
   }
   std::set<PairKey> losses;
-  for (const Object& v : objects) {
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const Object& v = objects[i];
     if (!v.vehicle) continue;
-    VehicleEntry& entry = vehicles_.at(v.id);
+    const std::string& vehicle_id = *ids[i];
+    VehicleEntry& entry = vehicles_.at(vehicle_id);
     for (const auto& [id, t] : truths_) {
-      if (id == v.id) continue;
+      if (id == vehicle_id) continue;
       const double distance =
           (Propagate(t.position, t.velocity, t.stamp_ns, now) - v.position).norm();
       const double clearance = distance - v.body_radius_m - t.radius_m;
       if (!entry.true_clearance_m || clearance < *entry.true_clearance_m)
         entry.true_clearance_m = clearance;
       if (distance < v.radius_m + t.radius_m) {
-        PairKey key{v.id, id};
+        PairKey key{vehicle_id, id};
         if (truth_losses_.count(key) == 0) ++truth_summary_.losses_of_separation;
         losses.insert(std::move(key));
       }

@@ -10,18 +10,16 @@
 namespace wellclear::monitor {
 namespace {
 
-// Checks one candidate pair against the reach and records it.
+// Checks one candidate pair against the reach and records it under the
+// objects' indices in the caller's span.
 class Collector {
  public:
-  Collector(std::span<const Object> objects, double reach_m, double look_ahead_s,
-            PairSearchResult& out)
-      : objects_(objects), reach2_(reach_m * reach_m), look_ahead_s_(look_ahead_s), out_(out) {}
+  Collector(double reach_m, double look_ahead_s, PairSearchResult& out)
+      : reach2_(reach_m * reach_m), look_ahead_s_(look_ahead_s), out_(out) {}
 
-  void Check(std::size_t vehicle, std::size_t other) {
-    const Object& a = objects_[vehicle];
-    const Object& b = objects_[other];
-    if ((b.position - a.position).squaredNorm() > reach2_) return;
-    const PairAssessment p = AssessPair(a, b, vehicle, other, look_ahead_s_);
+  void Check(const Object& vehicle, const Object& other, std::size_t first, std::size_t second) {
+    if ((other.position - vehicle.position).squaredNorm() > reach2_) return;
+    const PairAssessment p = AssessPair(vehicle, other, first, second, look_ahead_s_);
     ++out_.pairs_checked;
     const double clearance = p.distance_m - p.collision_threshold_m;
     if (!out_.min_distance_m || p.distance_m < *out_.min_distance_m)
@@ -32,7 +30,6 @@ class Collector {
   }
 
  private:
-  std::span<const Object> objects_;
   double reach2_;
   double look_ahead_s_;
   PairSearchResult& out_;
@@ -53,7 +50,7 @@ void SearchBruteForce(std::span<const Object> objects, Collector& collect) {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (!objects[i].vehicle) continue;
     for (std::size_t j = 0; j < objects.size(); ++j) {
-      if (j != i && IsPair(objects, i, j)) collect.Check(i, j);
+      if (j != i && IsPair(objects, i, j)) collect.Check(objects[i], objects[j], i, j);
     }
   }
 }
@@ -61,32 +58,57 @@ void SearchBruteForce(std::span<const Object> objects, Collector& collect) {
 void SearchGrid(std::span<const Object> objects, double reach_m, Collector& collect) {
   // A hair larger than R: a pair at exactly R must not fall two cells apart.
   const double cell = reach_m * (1.0 + 1e-9) + 1e-9;
-  std::vector<std::int64_t> ix(objects.size()), iy(objects.size());
+  // The objects copied into cell order, so that the candidates of a cell
+  // are contiguous in memory; `index` maps back to the caller's span.
   std::vector<std::pair<CellKey, std::size_t>> keyed(objects.size());
+  std::vector<std::pair<std::int64_t, std::int64_t>> cell_of(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    ix[i] = static_cast<std::int64_t>(std::floor(objects[i].position.x() / cell));
-    iy[i] = static_cast<std::int64_t>(std::floor(objects[i].position.y() / cell));
-    keyed[i] = {Key(ix[i], iy[i]), i};
+    const Vec2& p = objects[i].position;
+    cell_of[i] = {static_cast<std::int64_t>(std::floor(p.x() / cell)),
+                  static_cast<std::int64_t>(std::floor(p.y() / cell))};
+    keyed[i] = {Key(cell_of[i].first, cell_of[i].second), i};
   }
   std::sort(keyed.begin(), keyed.end());
-  // Cell → [begin, end) in `keyed`.
+  // What the candidate loop reads, compact; the whole object only for a
+  // pair within reach.
+  struct Candidate {
+    Vec2 position;
+    std::size_t index;
+    bool vehicle;
+  };
+  std::vector<Object> sorted(objects.size());
+  std::vector<Candidate> candidates(objects.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    const std::size_t i = keyed[k].second;
+    sorted[k] = objects[i];
+    candidates[k] = {objects[i].position, i, objects[i].vehicle};
+  }
+  const double reach2 = reach_m * reach_m;
+  // Cell → [begin, end) in `sorted`.
   std::unordered_map<CellKey, std::pair<std::size_t, std::size_t>> cells;
-  cells.reserve(objects.size());
+  cells.reserve(keyed.size());
   for (std::size_t b = 0; b < keyed.size();) {
     std::size_t e = b;
     while (e < keyed.size() && keyed[e].first == keyed[b].first) ++e;
     cells.emplace(keyed[b].first, std::make_pair(b, e));
     b = e;
   }
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    if (!objects[i].vehicle) continue;
+  for (std::size_t a = 0; a < sorted.size(); ++a) {
+    if (!sorted[a].vehicle) continue;
+    const std::size_t i = candidates[a].index;
+    const Vec2 p = candidates[a].position;
+    const auto [ix, iy] = cell_of[i];
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find(Key(ix[i] + dx, iy[i] + dy));
+        const auto it = cells.find(Key(ix + dx, iy + dy));
         if (it == cells.end()) continue;
-        for (std::size_t k = it->second.first; k < it->second.second; ++k) {
-          const std::size_t j = keyed[k].second;
-          if (j != i && IsPair(objects, i, j)) collect.Check(i, j);
+        for (std::size_t b = it->second.first; b < it->second.second; ++b) {
+          const Candidate& c = candidates[b];
+          // Each pair once, as brute force orders it: a vehicle pair with
+          // the smaller index first.
+          if (c.index == i || (c.vehicle && c.index < i)) continue;
+          if ((c.position - p).squaredNorm() > reach2) continue;
+          collect.Check(sorted[a], sorted[b], i, c.index);
         }
       }
     }
@@ -121,7 +143,7 @@ PairSearchResult FindPairs(std::span<const Object> objects, double look_ahead_s,
                            PairSearch search) {
   PairSearchResult out;
   out.reach_m = PairReach(objects, look_ahead_s);
-  Collector collect(objects, out.reach_m, look_ahead_s, out);
+  Collector collect(out.reach_m, look_ahead_s, out);
   if (search == PairSearch::kBruteForce || !(out.reach_m > 0.0)) {
     SearchBruteForce(objects, collect);
   } else {

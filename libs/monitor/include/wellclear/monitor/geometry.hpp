@@ -16,16 +16,16 @@
 // r_a,i + r_s,j and r_a,j + r_s,i); the other thresholds are symmetric.
 
 #include <cstddef>
-#include <string>
 
 #include "wellclear/core/messages.hpp"
 #include "wellclear/core/vec2.hpp"
 
 namespace wellclear::monitor {
 
-/// One vehicle or track, propagated to the evaluation instant.
+/// One vehicle or track, propagated to the evaluation instant. Plain data
+/// without its id (callers keep ids by index), so the pair search can copy
+/// objects into cell order cheaply.
 struct Object {
-  std::string id;
   bool vehicle = false;
   Vec2 position = Vec2::Zero();     ///< m, at the evaluation instant
   Vec2 velocity = Vec2::Zero();     ///< m/s

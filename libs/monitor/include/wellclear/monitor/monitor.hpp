@@ -138,11 +138,13 @@ class Monitor {
 
   [[nodiscard]] bool IsCooperative(const Track& track) const;
   void ExpireStale(StampNs now);
-  std::vector<Object> PropagatedObjects(StampNs now) const;
+  /// The live objects at `now`; `ids[i]` is the id of object i.
+  std::vector<Object> PropagatedObjects(StampNs now, std::vector<const std::string*>& ids) const;
   /// Hysteresis and lifecycle of one pair; false when it ended.
   bool Advance(const PairKey& key, PairState& state, const PairAssessment& a, StampNs now,
                std::vector<AlertEvent>& events) const;
-  void EvaluateTruth(const std::vector<Object>& objects, StampNs now);
+  void EvaluateTruth(const std::vector<Object>& objects, const std::vector<const std::string*>& ids,
+                     StampNs now);
 
   MonitorConfig config_;
   std::map<std::string, VehicleEntry> vehicles_;
