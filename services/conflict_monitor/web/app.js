@@ -563,11 +563,16 @@ const map = (() => {
     return labels;
   }
 
+  // The most severe first; a label that would cover one already drawn is left out.
   function drawAlertLabels(ctx, labels) {
     ctx.font = '700 11px system-ui, sans-serif';
     ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
-    for (const l of labels) {
+    const drawn = [];
+    for (const l of labels.slice().sort((a, b) => levelRank(b.level) - levelRank(a.level))) {
       const w = ctx.measureText(l.text).width + 8;
+      const box = { x0: l.x - w / 2, x1: l.x + w / 2, y0: l.y - 8, y1: l.y + 8 };
+      if (drawn.some((d) => d.x0 < box.x1 && box.x0 < d.x1 && d.y0 < box.y1 && box.y0 < d.y1)) continue;
+      drawn.push(box);
       ctx.fillStyle = LEVEL_COLOUR[l.level];
       ctx.fillRect(l.x - w / 2, l.y - 8, w, 16);
       ctx.fillStyle = l.level === 'WARNING' ? INK.text : '#fff';
