@@ -58,7 +58,10 @@ class TempDir {
 };
 
 /// The agent of the paper's converging scenario; it waits (IDLE) until it
-/// hears the tracker, so it starts the encounter as in the paper.
+/// hears the tracker, so it starts the encounter as in the paper. With
+/// avoidance it inflates track radii by 1 σ of their position (κ = 1): on
+/// σ = 2 m radar tracks the paper's 1.3 m margin over r_s is otherwise
+/// within the noise of what the monitor sees.
 inline std::string AgentConfig(bool avoidance) {
   return std::string(R"(id: "uav1"
 position { x: -30 y: 0 }
@@ -68,7 +71,7 @@ gain_l: 5
 safety_radius_m: 5
 avoidance_radius_m: 7.5
 require_surveillance: true
-)") + (avoidance ? "" : "avoidance_enabled: false\n");
+)") + (avoidance ? "uncertainty_kappa: 1\n" : "avoidance_enabled: false\n");
 }
 
 /// The converging scenario under one σ = 2 m radar.
