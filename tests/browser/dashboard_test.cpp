@@ -102,9 +102,10 @@ std::optional<int> DashboardPort(Subprocess& monitor) {
   return std::stoi(m[1].str());
 }
 
-/// Whether `alerts` (the snapshot's) holds the pair uav1–uav2 at `level`.
-bool HasPairAt(const json& alerts, const std::string& level) {
-  for (const json& a : alerts) {
+/// Whether the active alerts of `snapshot` hold the pair uav1–uav2 at `level`.
+bool HasPairAt(const json& snapshot, const std::string& level) {
+  if (!snapshot.is_object() || !snapshot.contains("alerts")) return false;
+  for (const json& a : snapshot.at("alerts")) {
     const std::string first = a.value("first_id", "");
     const std::string second = a.value("second_id", "");
     const bool pair =
@@ -213,8 +214,7 @@ TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) 
   while (!conflict && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(100ms);
     snapshot = Snapshot(http);
-    conflict =
-        snapshot.is_object() && HasPairAt(snapshot.value("alerts", json::array()), "CONFLICT");
+    conflict = HasPairAt(snapshot, "CONFLICT");
   }
   ASSERT_TRUE(conflict) << "no CONFLICT of uav1-uav2 from /api/snapshot within 40 s; last: "
                         << snapshot.dump() << "\n"
@@ -223,7 +223,7 @@ TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) 
   const std::string url = "http://127.0.0.1:" + std::to_string(*port) + "/?transport=poll";
   const Completed dom = RunChromium(*chromium, dir, "profile-dom", {"--dump-dom"}, url);
   ASSERT_EQ(dom.exit_code, 0) << "chromium --dump-dom failed; stderr:\n" << dom.err;
-  const bool still_on = HasPairAt(Snapshot(http).value("alerts", json::array()), "CONFLICT");
+  const bool still_on = HasPairAt(Snapshot(http), "CONFLICT");
 
   const std::vector<std::string> vehicles = TagsWith(dom.out, "data-vehicle-id");
   const std::vector<std::string> rows = TagsWith(dom.out, "data-pair");
