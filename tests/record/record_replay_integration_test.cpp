@@ -339,13 +339,19 @@ TEST(RecordReplayIntegration, ForcedConflictReplayedIntoAFreshMonitorGivesTheSam
                                 const std::string& end) {
     const std::string path = dir.File(id + ".textproto");
     std::ofstream(path) << "id: \"" << id << "\"\nposition " << start << "\nroute " << end
-                        << "\nmax_speed_mps: 6\ngain_l: 5\nsafety_radius_m: 5\n"
+                        << "\nmax_speed_mps: 3\ngain_l: 5\nsafety_radius_m: 5\n"
                         << "avoidance_radius_m: 7.5\navoidance_enabled: false\n";
     return path;
   };
-  // Crossing at right angles through the origin at the same time.
-  const std::string uav1 = agent_config("uav1", "{ x: -30 y: 0 }", "{ x: 30 y: 0 }");
-  const std::string uav2 = agent_config("uav2", "{ x: 0 y: -30 }", "{ x: 0 y: 30 }");
+  // Crossing at right angles through the origin at the same time, at 3 m/s.
+  // On the way out each level ends when its condition fails for the hold
+  // time, so a lower level shows only if its condition failed later than the
+  // higher ones': CONFLICT fails at filtered distance 11 m, WARNING at true
+  // distance 11 m (0.2 s later: ξ leads p), ADVISORY at filtered 13.5 m
+  // (0.4 s after WARNING at 3 m/s, only 0.09 s at 6 m/s, where the two
+  // monitors' 20 Hz cycles may order them differently).
+  const std::string uav1 = agent_config("uav1", "{ x: -24 y: 0 }", "{ x: 24 y: 0 }");
+  const std::string uav2 = agent_config("uav2", "{ x: 0 y: -24 }", "{ x: 0 y: 24 }");
 
   std::vector<std::string> original;
   {
