@@ -86,7 +86,7 @@ function onSnapshot(snapshot) {
   recordSeparation(snapshot);
   updateConnection();
   renderPanels(snapshot);
-  map.onData(snapshot);
+  map.redraw();
   chart.draw();
 }
 
@@ -644,7 +644,6 @@ const map = (() => {
   $('fit-all').addEventListener('click', () => { autoFit = true; requestDraw(); });
 
   return {
-    onData: requestDraw,
     redraw: requestDraw,
     centreOn(id) {
       const p = state.snapshot && positionsById(state.snapshot).get(id);
