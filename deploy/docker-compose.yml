@@ -1,6 +1,7 @@
 # wellclear in containers: traffic (simulated obstacles and radar), tracker,
-# and one container per vehicle agent, DDS over this project's own network
-# with deploy/cyclonedds/compose.xml. Configuration is mounted read-only from
+# the conflict monitor with its dashboard, a recorder, and one container per
+# vehicle agent, DDS over this project's own network with
+# deploy/cyclonedds/compose.xml. Configuration is mounted read-only from
 # deploy/configs, deploy/scenarios and deploy/cyclonedds.
 #
 #   tests/docker/base-image.sh                       # once: debian:bookworm-slim
@@ -42,27 +43,60 @@ services:
       <<: *health
       test: [CMD, wellclear-healthcheck, tracker]
 
-  # The obstacles and the radar start with the vehicles, once the tracker is up.
+  # The dashboard: http://127.0.0.1:8080/ on the host (127.0.0.1 only; set
+  # WELLCLEAR_DASHBOARD_PORT for another host port, to empty for any free one). Inside the container it
+  # listens on 0.0.0.0 (docker/monitor.compose.textproto, in the image) for
+  # Docker to forward to it.
+  monitor:
+    <<: *wellclear
+    command: [monitor, --config, /etc/wellclear/compose/monitor.textproto]
+    ports:
+      - "127.0.0.1:${WELLCLEAR_DASHBOARD_PORT-8080}:8080"
+    healthcheck:
+      <<: *health
+      test: [CMD, wellclear-healthcheck, monitor, --http, "8080"]
+
+  # Every topic into the named volume "recordings" (`down` keeps it, `down -v`
+  # removes it); read it with
+  #   docker-compose -f deploy/docker-compose.yml exec recorder \
+  #     wellclear-replay --print /var/lib/wellclear/recordings/compose.wclog
+  # A restarted recorder starts the file again.
+  recorder:
+    <<: *wellclear
+    command: [record, --out, /var/lib/wellclear/recordings/compose.wclog]
+    volumes:
+      - ./cyclonedds:/etc/wellclear/cyclonedds:ro
+      - recordings:/var/lib/wellclear/recordings
+    healthcheck:
+      <<: *health
+      test: [CMD, wellclear-healthcheck, "recorder-[0-9]+"]
+
+  # The obstacles and the radar start with the vehicles, once the tracker,
+  # the monitor and the recorder are up.
   traffic:
     <<: *wellclear
     command: [traffic, --config, /etc/wellclear/configs/traffic.textproto]
     healthcheck:
       <<: *health
       test: [CMD, wellclear-healthcheck, traffic]
-    depends_on:
+    depends_on: &after_surveillance
       tracker: { condition: service_healthy }
+      monitor: { condition: service_healthy }
+      recorder: { condition: service_healthy }
 
-  # The vehicles of the shipped traffic scenario (paper_converging): uav1
-  # meets its obstacle; uav2 and uav3 fly parallel routes 40 m south and north.
+  # Three vehicles beside the obstacle of the shipped traffic scenario
+  # (paper_converging: radius 10 m, from (0, 30) south at 5 m/s), on
+  # parallel routes that keep at least 30 m from it whatever the start order:
+  # the deployment, not the avoidance margin, is what this file shows (the
+  # paper's encounter over radar tracks is deploy/demo.sh's business).
   agent1:
     <<: *wellclear
     command: [agent, --config, /etc/wellclear/configs/agent.textproto,
-              --id, uav1, --start, "-30,0", --route, "30,0"]
+              --id, uav1, --start, "-30,60", --route, "30,60"]
     healthcheck:
       <<: *health
       test: [CMD, wellclear-healthcheck, uav1]
-    depends_on: &agent_deps
-      tracker: { condition: service_healthy }
+    depends_on: *after_surveillance
 
   agent2:
     <<: *wellclear
@@ -71,16 +105,19 @@ services:
     healthcheck:
       <<: *health
       test: [CMD, wellclear-healthcheck, uav2]
-    depends_on: *agent_deps
+    depends_on: *after_surveillance
 
   agent3:
     <<: *wellclear
     command: [agent, --config, /etc/wellclear/configs/agent.textproto,
-              --id, uav3, --start, "-30,40", --route, "30,40"]
+              --id, uav3, --start, "-30,-100", --route, "30,-100"]
     healthcheck:
       <<: *health
       test: [CMD, wellclear-healthcheck, uav3]
-    depends_on: *agent_deps
+    depends_on: *after_surveillance
 
 networks:
   dds: {}
+
+volumes:
+  recordings: {}

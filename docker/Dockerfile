@@ -40,6 +40,7 @@ RUN useradd --system --uid 10001 --user-group --create-home --home-dir /var/lib/
 COPY deploy/configs /etc/wellclear/configs
 COPY deploy/scenarios /etc/wellclear/scenarios
 COPY deploy/cyclonedds /etc/wellclear/cyclonedds
+COPY docker/monitor.compose.textproto /etc/wellclear/compose/monitor.textproto
 COPY docker/entrypoint.sh /usr/local/bin/wellclear-entrypoint
 COPY docker/healthcheck.sh /usr/local/bin/wellclear-healthcheck
 COPY --from=build /out/ /usr/local/bin/

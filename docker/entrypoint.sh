@@ -17,6 +17,7 @@ traffic   wellclear-traffic  simulated obstacles and radars
 tracker   wellclear-tracker  plots into tracks
 monitor   wellclear-monitor  conflict monitor and dashboard
 record    wellclear-record   records the topics to a file
+replay    wellclear-replay   plays a recording back onto the bus
 topic     wellclear-topic    list, echo and publish topics
 sim       wellclear-sim      the offline simulator
 
@@ -27,8 +28,7 @@ USAGE
 
 service=${1:-help}
 case "$service" in
-  agent | traffic | tracker | monitor | topic | sim) exe=wellclear-$service ;;
-  record) exe=wellclear-record ;;
+  agent | traffic | tracker | monitor | record | replay | topic | sim) exe=wellclear-$service ;;
   help | -h | --help) usage; exit 0 ;;
   *) echo "wellclear-entrypoint: unknown service '$service'" >&2; usage >&2; exit 2 ;;
 esac

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The docker compose deployment end to end (issue 9): builds the image from
 # this tree, starts deploy/docker-compose.yml under a project name of its own,
-# waits (bounded) until every vehicle is ARRIVED, and checks that no vehicle
-# came into conflict and that every container is healthy; then `down -v`.
+# waits (bounded) until the monitor's /api/snapshot shows every vehicle
+# ARRIVED, and checks that no alert of the run reached CONFLICT or COLLISION,
+# that the recording holds every arrival and that every container is
+# healthy; then `down -v`.
 # On failure it prints each container's last log lines. Always cleans up.
 #
 #   tests/docker/compose_test.sh                 build the image, then test it
@@ -21,7 +23,7 @@ build_image=true
 case "${1:-}" in
   --image) [[ $# -eq 2 ]] || { echo "compose_test: --image needs an image" >&2; exit 2; }
            image=$2; build_image=false ;;
-  -h | --help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h | --help) awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; exit 0 ;;
   "") ;;
   *) echo "compose_test: unknown option '$1' (see --help)" >&2; exit 2 ;;
 esac
@@ -44,7 +46,7 @@ else
   compose=(docker-compose)
 fi
 compose+=(-p "$project" -f deploy/docker-compose.yml)
-export WELLCLEAR_IMAGE=$image
+export WELLCLEAR_IMAGE=$image WELLCLEAR_DASHBOARD_PORT=
 
 cleanup() {
   local rc=$?
@@ -73,36 +75,40 @@ fi
 "${compose[@]}" up -d --no-build >"$work/up.log" 2>&1 || { cat "$work/up.log" >&2; fail "compose up"; }
 log "up: $("${compose[@]}" ps --services | paste -sd' ')"
 
-# Every vehicle state from here on, one JSON object per sample, read inside
-# the compose network (DDS stays there).
-"${compose[@]}" exec -T tracker wellclear-topic --log-level off echo vehicle_state \
-  >"$work/states.jsonl" 2>"$work/observer.log" &
-observer=$!
+# The dashboard on a free port of the host's 127.0.0.1 (an empty
+# WELLCLEAR_DASHBOARD_PORT lets Docker choose).
+url="http://$("${compose[@]}" port monitor 8080)"
+log "dashboard at $url"
 
 deadline=$((SECONDS + arrive_timeout_s))
 while :; do
-  # The newest mode of each vehicle, e.g. "uav1=ARRIVED uav2=EN_ROUTE".
-  modes=$(jq -r -s 'map({(.vehicle_id): .mode}) | add // {} | to_entries |
-    map("\(.key)=\(.value)") | join(" ")' "$work/states.jsonl" 2>/dev/null || true)
+  curl -fsS -m 2 "$url/api/snapshot" >"$work/snapshot.json" 2>/dev/null || : >"$work/snapshot.json"
+  # Each vehicle's mode as the monitor sees it, e.g. "uav1=ARRIVED uav2=EN_ROUTE".
+  modes=$(jq -r '[.vehicles[] | "\(.vehicle_id)=\(.mode)"] | join(" ")' "$work/snapshot.json" 2>/dev/null || true)
   arrived=0
   for v in "${vehicles[@]}"; do [[ " $modes " == *" $v=ARRIVED "* ]] && arrived=$((arrived + 1)); done
   [[ $arrived -eq ${#vehicles[@]} ]] && break
-  kill -0 "$observer" 2>/dev/null || { cat "$work/observer.log" >&2; fail "the observer exited"; }
-  [[ $SECONDS -lt $deadline ]] || fail "not every vehicle ARRIVED within ${arrive_timeout_s} s: $modes"
+  [[ $SECONDS -lt $deadline ]] || fail "not every vehicle ARRIVED within ${arrive_timeout_s} s: ${modes:-no snapshot}"
   sleep 1
 done
-kill "$observer" 2>/dev/null || true
-wait "$observer" 2>/dev/null || true
 log "every vehicle ARRIVED: $modes"
+log "monitor: $(jq -c '.separation' "$work/snapshot.json")"
 
-# No conflict: nearest_clearance_m (distance minus both radii) never reached
-# 0 while an obstacle was near, in any sample seen.
-worst=$(jq -r -s 'map(select(.nearest_obstacle_id != "")) | min_by(.nearest_clearance_m) // {} |
-  "\(.vehicle_id // "-") \(.nearest_obstacle_id // "-") \(.nearest_clearance_m // "none")"' "$work/states.jsonl")
-log "smallest clearance seen (vehicle obstacle metres): $worst"
-read -r _ _ clearance <<<"$worst"
-[[ $clearance == none ]] || awk -v c="$clearance" 'BEGIN { exit !(c > 0) }' ||
-  fail "a vehicle came into conflict: $worst"
+# No CONFLICT or COLLISION in any alert of the run (the monitor's history).
+curl -fsS -m 5 "$url/api/alerts?since=0" >"$work/alerts.json" || fail "GET /api/alerts?since=0"
+levels=$(jq -r '[.events[].worst_level] | group_by(.) | map("\(.[0]):\(length)") | join(" ")' "$work/alerts.json")
+log "alert events by worst level: ${levels:-none}"
+bad=$(jq -c '[.events[] | select(.worst_level == "CONFLICT" or .worst_level == "COLLISION")]' "$work/alerts.json")
+[[ $bad == "[]" ]] || fail "CONFLICT or COLLISION alerts: $bad"
+
+# The recorder's file holds every vehicle's states up to its arrival.
+"${compose[@]}" exec -T recorder wellclear-replay --log-level off --print --topics vehicle_state \
+  /var/lib/wellclear/recordings/compose.wclog >"$work/recorded.jsonl" || fail "wellclear-replay --print"
+recorded=$(jq -r -s '[.[].sample | select(.mode == "ARRIVED") | .vehicle_id] | unique | join(" ")' \
+  "$work/recorded.jsonl")
+log "recording: $(wc -l <"$work/recorded.jsonl") vehicle states, ARRIVED: $recorded"
+[[ $recorded == "$(printf '%s\n' "${vehicles[@]}" | sort | paste -sd' ')" ]] ||
+  fail "the recording lacks the arrival of some vehicle: '$recorded'"
 
 for c in $("${compose[@]}" ps -q); do
   health=$(docker inspect -f '{{.Name}} {{.State.Status}} {{if .State.Health}}{{.State.Health.Status}}{{else}}no-healthcheck{{end}} restarts={{.RestartCount}}' "$c")
