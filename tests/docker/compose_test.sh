@@ -27,8 +27,8 @@ case "${1:-}" in
   "") ;;
   *) echo "compose_test: unknown option '$1' (see --help)" >&2; exit 2 ;;
 esac
-project="wellclear-test-$$"
-work=$(mktemp -d /tmp/wellclear-compose.XXXXXX)
+readonly project_prefix=wellclear-test-
+project="$project_prefix$$"
 
 log() { echo "compose_test: $* ($SECONDS s)"; }
 fail() { echo "compose_test: FAIL: $*" >&2; exit 1; }
@@ -45,8 +45,19 @@ if docker compose version >/dev/null 2>&1; then
 else
   compose=(docker-compose)
 fi
-compose+=(-p "$project" -f deploy/docker-compose.yml)
 export WELLCLEAR_IMAGE=$image WELLCLEAR_DASHBOARD_PORT=
+
+# Projects of runs killed before their cleanup (ctest's timeout): their
+# containers would restart forever. Their pid is gone.
+for stale in $(docker ps -a --filter "label=com.docker.compose.project" \
+  --format '{{.Label "com.docker.compose.project"}}' | grep -E "^$project_prefix[0-9]+$" | sort -u); do
+  kill -0 "${stale#"$project_prefix"}" 2>/dev/null && continue
+  log "removing $stale, left by a killed run"
+  "${compose[@]}" -p "$stale" -f deploy/docker-compose.yml down -v --remove-orphans >/dev/null 2>&1 || true
+done
+
+compose+=(-p "$project" -f deploy/docker-compose.yml)
+work=$(mktemp -d /tmp/wellclear-compose.XXXXXX)
 
 cleanup() {
   local rc=$?
@@ -67,8 +78,9 @@ trap 'exit 130' INT TERM
 if $build_image; then
   bash tests/docker/base-image.sh
   log "building $image"
-  docker build -f docker/Dockerfile -t "$image" . >"$work/build.log" 2>&1 ||
-    { tail -n 40 "$work/build.log" >&2; fail "docker build"; }
+  # Bounded below ctest's TIMEOUT so that the cleanup still runs.
+  timeout 1500 docker build -f docker/Dockerfile -t "$image" . >"$work/build.log" 2>&1 ||
+    { tail -n 40 "$work/build.log" >&2; fail "docker build (or longer than 1500 s)"; }
   log "built $image ($(docker image inspect -f '{{.Size}}' "$image" | numfmt --to=iec))"
 fi
 
