@@ -72,9 +72,9 @@ void SearchGrid(std::span<const Object> objects, double reach_m, Collector& coll
   // What the candidate loop reads, compact; the whole object only for a
   // pair within reach.
   struct Candidate {
-    Vec2 position;
-    std::size_t index;
-    bool vehicle;
+    Vec2 position = Vec2::Zero();
+    std::size_t index = 0;
+    bool vehicle = false;
   };
   std::vector<Object> sorted(objects.size());
   std::vector<Candidate> candidates(objects.size());
