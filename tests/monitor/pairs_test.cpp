@@ -85,6 +85,28 @@ TEST_P(GridEqualsBruteForce, OnTwoThousandRandomObjects) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, GridEqualsBruteForce, ::testing::Values(1U, 2U, 3U, 4U, 5U));
 
+TEST(PairSearch, NoLevelHoldsBeyondAPairsOwnReach) {
+  // Every pair of a dense random set, assessed in full: beyond ReachOf the
+  // pair is CLEAR, so the search may skip assessing it.
+  const std::vector<Object> objects = RandomObjects(11, 600, 2000.0, 15.0);
+  int beyond = 0, alerting_within = 0;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (!objects[i].vehicle) continue;
+    for (std::size_t j = 0; j < objects.size(); ++j) {
+      if (j == i) continue;
+      const PairAssessment a = AssessPair(objects[i], objects[j], i, j, kLookAhead);
+      if (a.distance_m > ReachOf(objects[i], objects[j], kLookAhead)) {
+        ++beyond;
+        EXPECT_EQ(a.level, AlertLevel::kClear) << i << " " << j;
+      } else if (a.level != AlertLevel::kClear) {
+        ++alerting_within;
+      }
+    }
+  }
+  EXPECT_GT(beyond, 1000);
+  EXPECT_GT(alerting_within, 100);
+}
+
 TEST(PairSearch, NeverPairsTwoTracks) {
   std::vector<Object> objects = RandomObjects(7, 200, 20000.0, 5.0);
   for (Object& o : objects) o.vehicle = false;

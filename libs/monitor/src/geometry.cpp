@@ -22,6 +22,36 @@ ClosestApproach ComputeClosestApproach(const Vec2& relative_position,
   return {t, (relative_position + relative_velocity * t).norm()};
 }
 
+namespace {
+
+struct Thresholds {
+  double advisory_m;
+  double safety_m;
+  double collision_m;
+};
+
+Thresholds PairThresholds(const Object& vehicle, const Object& other) {
+  Thresholds t{vehicle.avoidance_radius_m + other.radius_m, vehicle.radius_m + other.radius_m,
+               vehicle.body_radius_m + other.body_radius_m};
+  if (other.vehicle) {
+    t.advisory_m = std::max(t.advisory_m, other.avoidance_radius_m + vehicle.radius_m);
+  }
+  return t;
+}
+
+}  // namespace
+
+double ReachOf(const Object& vehicle, const Object& other, double look_ahead_s) {
+  const Thresholds t = PairThresholds(vehicle, other);
+  const double other_l = other.vehicle ? other.gain_l : vehicle.gain_l;
+  const double filtering =
+      vehicle.velocity.norm() / vehicle.gain_l + other.velocity.norm() / other_l;
+  const double closing = look_ahead_s * (other.velocity - vehicle.velocity).norm();
+  const double reach = std::max(
+      {t.collision_m, std::max(t.advisory_m, t.safety_m) + filtering, t.safety_m + closing});
+  return reach * (1.0 + 1e-9) + 1e-9;
+}
+
 PairAssessment AssessPair(const Object& vehicle, const Object& other, std::size_t first,
                           std::size_t second, double look_ahead_s) {
   PairAssessment a;
@@ -34,13 +64,10 @@ PairAssessment AssessPair(const Object& vehicle, const Object& other, std::size_
   const Vec2 xi_other = avoidance::FilteredPosition(other.position, other.velocity, other_l);
   a.filtered_distance_m = (xi_other - xi).norm();
   a.cpa = ComputeClosestApproach(dp, other.velocity - vehicle.velocity);
-  a.advisory_threshold_m = vehicle.avoidance_radius_m + other.radius_m;
-  if (other.vehicle) {
-    a.advisory_threshold_m =
-        std::max(a.advisory_threshold_m, other.avoidance_radius_m + vehicle.radius_m);
-  }
-  a.safety_threshold_m = vehicle.radius_m + other.radius_m;
-  a.collision_threshold_m = vehicle.body_radius_m + other.body_radius_m;
+  const Thresholds t = PairThresholds(vehicle, other);
+  a.advisory_threshold_m = t.advisory_m;
+  a.safety_threshold_m = t.safety_m;
+  a.collision_threshold_m = t.collision_m;
   a.level = LevelWithin(a, 0.0, look_ahead_s);
   return a;
 }

@@ -18,14 +18,17 @@ class Collector {
       : reach2_(reach_m * reach_m), look_ahead_s_(look_ahead_s), out_(out) {}
 
   void Check(const Object& vehicle, const Object& other, std::size_t first, std::size_t second) {
-    if ((other.position - vehicle.position).squaredNorm() > reach2_) return;
-    const PairAssessment p = AssessPair(vehicle, other, first, second, look_ahead_s_);
+    const double distance2 = (other.position - vehicle.position).squaredNorm();
+    if (distance2 > reach2_) return;
     ++out_.pairs_checked;
-    const double clearance = p.distance_m - p.collision_threshold_m;
-    if (!out_.min_distance_m || p.distance_m < *out_.min_distance_m)
-      out_.min_distance_m = p.distance_m;
+    const double distance = std::sqrt(distance2);
+    const double clearance = distance - (vehicle.body_radius_m + other.body_radius_m);
+    if (!out_.min_distance_m || distance < *out_.min_distance_m) out_.min_distance_m = distance;
     if (!out_.min_clearance_m || clearance < *out_.min_clearance_m)
       out_.min_clearance_m = clearance;
+    // Most pairs within the cycle's reach are beyond their own: CLEAR.
+    if (distance > ReachOf(vehicle, other, look_ahead_s_)) return;
+    const PairAssessment p = AssessPair(vehicle, other, first, second, look_ahead_s_);
     if (p.level != AlertLevel::kClear) out_.alerting.push_back(p);
   }
 
@@ -56,8 +59,11 @@ void SearchBruteForce(std::span<const Object> objects, Collector& collect) {
 }
 
 void SearchGrid(std::span<const Object> objects, double reach_m, Collector& collect) {
-  // A hair larger than R: a pair at exactly R must not fall two cells apart.
-  const double cell = reach_m * (1.0 + 1e-9) + 1e-9;
+  // Cells of R/2 (a hair larger: a pair at exactly R must not fall three
+  // cells apart), searched 5×5 around each vehicle: 6.25 R² of candidates
+  // instead of the 9 R² of R-sized cells searched 3×3.
+  constexpr std::int64_t kSpan = 2;
+  const double cell = reach_m * (1.0 + 1e-9) / static_cast<double>(kSpan) + 1e-9;
   // The objects copied into cell order, so that the candidates of a cell
   // are contiguous in memory; `index` maps back to the caller's span.
   std::vector<std::pair<CellKey, std::size_t>> keyed(objects.size());
@@ -98,8 +104,8 @@ void SearchGrid(std::span<const Object> objects, double reach_m, Collector& coll
     const std::size_t i = candidates[a].index;
     const Vec2 p = candidates[a].position;
     const auto [ix, iy] = cell_of[i];
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+    for (std::int64_t dx = -kSpan; dx <= kSpan; ++dx) {
+      for (std::int64_t dy = -kSpan; dy <= kSpan; ++dy) {
         const auto it = cells.find(Key(ix + dx, iy + dy));
         if (it == cells.end()) continue;
         for (std::size_t b = it->second.first; b < it->second.second; ++b) {

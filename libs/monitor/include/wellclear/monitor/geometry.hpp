@@ -67,6 +67,12 @@ struct PairAssessment {
 PairAssessment AssessPair(const Object& vehicle, const Object& other, std::size_t first,
                           std::size_t second, double look_ahead_s);
 
+/// A true distance beyond which no level can hold for this pair: the
+/// largest threshold plus what filtering (|v|/l of both) and the look-ahead
+/// (t ≤ look-ahead at |Δv|) can take off it, with a hair for rounding.
+/// Pairs farther apart are CLEAR without computing the rest.
+double ReachOf(const Object& vehicle, const Object& other, double look_ahead_s);
+
 /// Whether the condition of `level` holds with every distance threshold
 /// grown by `margin_m` (kClear always holds).
 bool LevelHolds(const PairAssessment& pair, AlertLevel level, double margin_m, double look_ahead_s);
