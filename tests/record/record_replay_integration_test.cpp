@@ -292,7 +292,8 @@ std::vector<std::string> LevelChanges(const std::vector<std::string>& lines) {
     const std::string level = j.value("level", "");
     if (level_of[pair] == level) continue;
     level_of[pair] = level;
-    changes.push_back(pair + " " + level);
+    changes.push_back(pair);
+    changes.back() += " " + level;
   }
   return changes;
 }
@@ -337,7 +338,7 @@ TEST(RecordReplayIntegration, ForcedConflictReplayedIntoAFreshMonitorGivesTheSam
   const std::string file = dir.File("conflict.wclog");
   const auto agent_config = [&](const std::string& id, const std::string& start,
                                 const std::string& end) {
-    const std::string path = dir.File(id + ".textproto");
+    std::string path = dir.File(id + ".textproto");
     std::ofstream(path) << "id: \"" << id << "\"\nposition " << start << "\nroute " << end
                         << "\nmax_speed_mps: 3\ngain_l: 5\nsafety_radius_m: 5\n"
                         << "avoidance_radius_m: 7.5\navoidance_enabled: false\n";

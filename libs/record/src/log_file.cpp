@@ -46,7 +46,7 @@ Result<LogWriter> LogWriter::Create(const std::string& path, RecordingHeader hea
 }
 
 Result<void> LogWriter::Append(const RecordedEntry& entry) {
-  if (const Result<void> r = WriteDelimited(Delimited(ToProto(entry))); !r) return r;
+  if (Result<void> r = WriteDelimited(Delimited(ToProto(entry))); !r) return r;
   ++entries_written_;
   return {};
 }
