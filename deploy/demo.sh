@@ -1,0 +1,178 @@
+#!/usr/bin/env bash
+# The wellclear demo on this machine: traffic (simulated obstacles, a radar,
+# an SBS-1 feed), tracker, monitor with the live dashboard, a recorder and
+# one agent per vehicle of the scenario, all on the loopback DDS
+# configuration. Installs what is missing and builds the release preset first.
+#
+#   deploy/demo.sh                      run until Ctrl-C
+#   deploy/demo.sh --duration 120       stop after 120 s; exit 0 if every vehicle
+#                                       arrived and no CONFLICT/COLLISION happened
+#   deploy/demo.sh --scenario FILE      another scenario (default deploy/scenarios/demo.textproto)
+#   deploy/demo.sh --agents N           only the first N vehicles of the scenario
+#   deploy/demo.sh --headless           no browser hints
+#   deploy/demo.sh --http-port P        dashboard port (default 8080)
+#   deploy/demo.sh --domain D           DDS domain (default 0)
+#   deploy/demo.sh --run-dir DIR        logs and recording here (default runs/demo-<time>)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+scenario=deploy/scenarios/demo.textproto
+agents=0 headless=0 duration=0 http_port=8080 domain=0 run_dir=""
+usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+need() { [[ $# -ge 2 && -n $2 ]] || { echo "demo.sh: $1 needs a value (see --help)" >&2; exit 2; }; }
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --scenario) need "$@"; scenario=$2; shift 2 ;;
+    --agents) need "$@"; agents=$2; shift 2 ;;
+    --headless) headless=1; shift ;;
+    --duration) need "$@"; duration=$2; shift 2 ;;
+    --http-port) need "$@"; http_port=$2; shift 2 ;;
+    --domain) need "$@"; domain=$2; shift 2 ;;
+    --run-dir) need "$@"; run_dir=$2; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "demo.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+for n in agents duration http_port domain; do
+  [[ ${!n} =~ ^[0-9]+$ ]] || { echo "demo.sh: --${n//_/-} '${!n}': expected a whole number" >&2; exit 2; }
+done
+[[ -f $scenario ]] || { echo "demo.sh: --scenario '$scenario': no such file" >&2; exit 2; }
+scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+
+# 1. Packages and binaries. cmake --build is the staleness check: it rebuilds
+#    what changed and nothing else.
+bash deploy/install-deps.sh --build
+bin=build/release/bin
+targets=(wellclear-traffic wellclear-tracker wellclear-monitor wellclear-record wellclear-replay wellclear-agent
+         wellclear-topic wellclear-sim)
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+if [[ ! -f build/release/CMakeCache.txt ]]; then
+  echo "demo: configuring the release preset"
+  cmake --preset release "${launcher[@]}" >/dev/null
+fi
+echo "demo: building ${targets[*]} (release; only what changed)"
+# Progress: one line per 10 % of the build, and every error.
+cmake --build --preset release -j "$(nproc)" --target "${targets[@]}" 2>&1 |
+  awk '/error|Error/ { print; next }
+       match($0, /^\[ *[0-9]+%\]/) { p = substr($0, 2, index($0, "%") - 2) + 0
+                                     if (p >= last + 10) { print "demo: build " p "%"; last = p; fflush() } }' ||
+  true
+for t in "${targets[@]}"; do
+  [[ -x $bin/$t ]] || { echo "demo: the build did not produce $bin/$t" >&2; exit 1; }
+done
+
+# 2. The vehicles, the ports, the run folder.
+mapfile -t vehicles < <("$bin/wellclear-sim" vehicles "$scenario")
+[[ ${#vehicles[@]} -gt 0 ]] || { echo "demo: $scenario has no vehicles" >&2; exit 2; }
+if [[ $agents -gt 0 ]]; then
+  [[ $agents -le ${#vehicles[@]} ]] ||
+    { echo "demo: --agents $agents: the scenario has ${#vehicles[@]} vehicles" >&2; exit 2; }
+  vehicles=("${vehicles[@]:0:$agents}")
+fi
+port_busy() { (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
+sbs_port=$(sed -n 's/.*sbs_server.*port: *\([0-9]*\).*/\1/p' deploy/configs/traffic_demo.textproto)
+for p in "$http_port" "$sbs_port"; do
+  if port_busy "$p"; then
+    echo "demo: port $p on 127.0.0.1 is in use (another demo running?); stop it or pick --http-port" >&2
+    exit 1
+  fi
+done
+run_dir=${run_dir:-runs/demo-$(date +%Y%m%d-%H%M%S)}
+mkdir -p "$run_dir"
+run_dir=$(cd "$run_dir" && pwd)
+
+# Every DDS participant of the demo uses the loopback configuration
+# (DESIGN.md §3, network rule).
+export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
+
+# 3. The services. Each child's pid is kept; on exit every one still alive
+#    gets SIGTERM, then SIGKILL after 10 s — no orphans, even when one died.
+pids=() names=()
+start() {  # start NAME CMD...: logs to RUN/NAME.log
+  local name=$1; shift
+  "$@" >"$run_dir/$name.log" 2>&1 &
+  pids+=($!) names+=("$name")
+}
+stopping=0
+stop_all() {
+  [[ $stopping -eq 1 ]] && return
+  stopping=1
+  local alive=()
+  for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive+=("$pid"); done
+  [[ ${#alive[@]} -gt 0 ]] && kill -TERM "${alive[@]}" 2>/dev/null || true
+  for _ in $(seq 100); do
+    local any=0
+    for pid in "${alive[@]}"; do kill -0 "$pid" 2>/dev/null && any=1; done
+    [[ $any -eq 0 ]] && break
+    sleep 0.1
+  done
+  for pid in "${alive[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  wait "${pids[@]}" 2>/dev/null || true
+}
+trap 'stop_all' EXIT
+trap 'echo; echo "demo: stopping"; exit 130' INT TERM
+
+common=(--domain "$domain")
+start traffic "$bin/wellclear-traffic" --config deploy/configs/traffic_demo.textproto \
+  --scenario "$scenario" "${common[@]}"
+start tracker "$bin/wellclear-tracker" --config deploy/configs/tracker_demo.textproto "${common[@]}"
+start monitor "$bin/wellclear-monitor" --config deploy/configs/monitor.textproto \
+  --http-port "$http_port" "${common[@]}"
+start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${common[@]}"
+# Every ConflictAlert sample on the bus, for the verdict and for the record.
+start conflicts "$bin/wellclear-topic" "${common[@]}" echo conflict
+for id in "${vehicles[@]}"; do
+  start "agent-$id" "$bin/wellclear-agent" --config deploy/configs/agent_demo.textproto \
+    --scenario "$scenario" --id "$id" "${common[@]}"
+done
+
+# The monitor's alert lines, as they happen (tail ends with this script).
+touch "$run_dir/monitor.log"
+tail -n +1 -F --pid=$$ "$run_dir/monitor.log" 2>/dev/null |
+  grep --line-buffered -E 'alert (begin|end)' | sed -u 's/^.*\] \[info\] /demo: /' &
+
+echo "demo: ${#vehicles[@]} agents (${vehicles[*]}), scenario $(basename "$scenario"), DDS domain $domain"
+echo "demo: logs and recording in $run_dir"
+echo "demo: dashboard http://127.0.0.1:$http_port/"
+if [[ $headless -eq 0 ]]; then
+  echo "demo: open the dashboard in a browser on this machine; Ctrl-C stops everything"
+fi
+
+# 4. Run: until Ctrl-C, or for --duration seconds. A service that dies ends
+#    the demo with its log.
+started=$SECONDS
+died=""
+while [[ $duration -eq 0 || $((SECONDS - started)) -lt $duration ]]; do
+  for i in "${!pids[@]}"; do
+    if ! kill -0 "${pids[$i]}" 2>/dev/null; then died=${names[$i]}; break 2; fi
+  done
+  sleep 1
+done
+stop_all
+if [[ -n $died ]]; then
+  echo "demo: $died stopped unexpectedly after $((SECONDS - started)) s; its last lines:" >&2
+  tail -n 20 "$run_dir/$died.log" >&2
+  exit 1
+fi
+
+[[ $duration -gt 0 ]] || exit 0
+
+# 5. The verdict (--duration): every vehicle's last mode ARRIVED, and no
+#    ConflictAlert sample on the bus was CONFLICT or COLLISION.
+arrived=0 not_arrived=()
+for id in "${vehicles[@]}"; do
+  last=$(grep -o 'mode [A-Z_]*' "$run_dir/agent-$id.log" | tail -n 1 || true)
+  if [[ $last == "mode ARRIVED" ]]; then arrived=$((arrived + 1)); else not_arrived+=("$id"); fi
+done
+samples() { grep -c "\"level\":\"$1\"" "$run_dir/conflicts.log" || true; }
+conflict=$(samples CONFLICT) collision=$(samples COLLISION)
+# Encounters by worst level, from the monitor's end lines.
+ended() { grep -c "alert end .* worst $1 " "$run_dir/monitor.log" || true; }
+advisory=$(ended ADVISORY) warning=$(ended WARNING)
+verdict=PASS
+[[ $arrived -eq ${#vehicles[@]} && $conflict -eq 0 && $collision -eq 0 ]] || verdict=FAIL
+echo "demo: $verdict after $((SECONDS - started)) s: $arrived/${#vehicles[@]} vehicles arrived${not_arrived:+ (not: ${not_arrived[*]})}," \
+  "encounters ended ADVISORY $advisory, WARNING $warning; CONFLICT samples $conflict, COLLISION samples $collision; logs in $run_dir"
+[[ $verdict == PASS ]]
