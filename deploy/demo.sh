@@ -123,6 +123,14 @@ start monitor "$bin/wellclear-monitor" --config deploy/configs/monitor.textproto
 start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${common[@]}"
 # Every ConflictAlert sample on the bus, for the verdict and for the record.
 start conflicts "$bin/wellclear-topic" "${common[@]}" echo conflict
+# The routes as Missions (transient local): the dashboard draws them, and a
+# monitor started later still gets them. demo.sh is the scenario's operator.
+while IFS= read -r mission; do
+  id=$(sed 's/^{"vehicle_id":"\([^"]*\)".*/\1/' <<<"$mission")
+  [[ " ${vehicles[*]} " == *" $id "* ]] || continue
+  start "mission-$id" "$bin/wellclear-topic" "${common[@]}" pub mission --json "$mission" \
+    --count 1 --linger -1
+done < <("$bin/wellclear-sim" vehicles --missions "$scenario")
 for id in "${vehicles[@]}"; do
   start "agent-$id" "$bin/wellclear-agent" --config deploy/configs/agent_demo.textproto \
     --scenario "$scenario" --id "$id" "${common[@]}"

@@ -20,10 +20,13 @@ int main(int argc, char** argv) {
   CLI::App* vehicles =
       app.add_subcommand("vehicles", "Print the vehicle ids of SCENARIO, one per line");
   vehicles->add_option("SCENARIO", list_path, "scenario file (.textproto)")->required();
+  bool missions = false;
+  vehicles->add_flag("--missions", missions,
+                     "print each vehicle's route as Mission JSON (for wellclear-topic pub)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (vehicles->parsed())
-      return wellclear::sim_app::ListVehiclesCommand(list_path, std::cout, std::cerr);
+      return wellclear::sim_app::ListVehiclesCommand(list_path, missions, std::cout, std::cerr);
     return wellclear::sim_app::RunScenarioCommand(options, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "wellclear-sim: " << e.what() << "\n";

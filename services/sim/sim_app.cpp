@@ -78,13 +78,25 @@ void AppendCsvRows(const sim::Scenario& scenario, const sim::Snapshot& snapshot,
   }
 }
 
-int ListVehiclesCommand(const std::string& scenario_path, std::ostream& out, std::ostream& log) {
+int ListVehiclesCommand(const std::string& scenario_path, bool missions, std::ostream& out,
+                        std::ostream& log) {
   Result<config::LoadedScenario> loaded = config::LoadScenarioFile(scenario_path);
   if (!loaded) {
     log << loaded.error().message << "\n";
     return 1;
   }
-  for (const sim::VehicleSpec& v : loaded.value().scenario.vehicles) out << v.id << "\n";
+  for (const sim::VehicleSpec& v : loaded.value().scenario.vehicles) {
+    if (!missions) {
+      out << v.id << "\n";
+      continue;
+    }
+    nlohmann::ordered_json mission;
+    mission["vehicle_id"] = v.id;
+    mission["waypoints"] = nlohmann::ordered_json::array();
+    for (const Vec2& w : v.waypoints) mission["waypoints"].push_back({{"x", w.x()}, {"y", w.y()}});
+    mission["revision"] = 1;
+    out << mission.dump() << "\n";
+  }
   return 0;
 }
 

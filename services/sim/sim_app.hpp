@@ -26,8 +26,11 @@ struct RunOptions {
 int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostream& log);
 
 /// `wellclear-sim vehicles`: the scenario's vehicle ids, one per line, to
-/// `out` (deploy/demo.sh starts one agent per line). 0, or 1 for a bad file.
-int ListVehiclesCommand(const std::string& scenario_path, std::ostream& out, std::ostream& log);
+/// `out` (deploy/demo.sh starts one agent per line); with `missions`, one
+/// Mission JSON per line instead (the IDL field names, revision 1), for
+/// `wellclear-topic pub mission`. 0, or 1 for a bad file.
+int ListVehiclesCommand(const std::string& scenario_path, bool missions, std::ostream& out,
+                        std::ostream& log);
 
 /// The summary JSON object, with exactly the keys of the issue, in order.
 nlohmann::ordered_json SummaryJson(const sim::Summary& summary);

@@ -100,6 +100,11 @@ TEST_F(SimCli, VehiclesListsTheIdsOneAgentEach) {
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_EQ(o.output, "uav1\nuav2\nuav3\nuav4\nuav5\nuav6\n");
   EXPECT_EQ(Shell(sim_ + " vehicles /nonexistent.textproto").exit_code, 1);
+  const Outcome m =
+      Shell(sim_ + " vehicles --missions " + scenarios_ + "paper_converging.textproto");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_EQ(m.output,
+            "{\"vehicle_id\":\"uav1\",\"waypoints\":[{\"x\":30.0,\"y\":0.0}],\"revision\":1}\n");
 }
 
 TEST_F(SimCli, TheDemoScenarioStaysClearAndEveryVehicleArrives) {
