@@ -32,6 +32,7 @@ Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::st
   if (proto.has_look_ahead_s()) m.look_ahead_s = proto.look_ahead_s();
   if (proto.has_hysteresis_margin_m()) m.hysteresis_margin_m = proto.hysteresis_margin_m();
   if (proto.has_hysteresis_hold_s()) m.hysteresis_hold_s = proto.hysteresis_hold_s();
+  if (proto.has_hysteresis_time_s()) m.hysteresis_time_s = proto.hysteresis_time_s();
   if (proto.has_staleness_s()) m.staleness_s = proto.staleness_s();
   if (proto.has_http()) {
     if (proto.http().has_host()) out.http_host = proto.http().host();

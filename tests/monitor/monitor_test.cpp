@@ -135,6 +135,41 @@ TEST_F(StaticPair, NoFlickerOnADistanceOscillatingAroundAThreshold) {
   EXPECT_EQ(Level(), AlertLevel::kConflict);
 }
 
+TEST(Monitor, NoFlickerWhenTheClosestApproachWaversAroundTheLookAhead) {
+  // A track closing head-on from 100 m at a speed that puts its closest
+  // approach (distance 0) 9.5 s, then 10.5 s ahead, each for 1.5 s (longer
+  // than the hold): WARNING begins once and holds (look-ahead 10 s + 2 s).
+  Monitor monitor{MonitorConfig{}};
+  std::vector<AlertEvent> all;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i * 0.05;
+    const double distance = 100.0;  // held there: only the velocity wavers
+    const double t_cpa = (i / 30) % 2 == 0 ? 9.5 : 10.5;
+    monitor.OnVehicleState(Uav("uav1", {0, 0}, At(t)));
+    monitor.OnTrack(Obstacle("trk-1", {distance, 0}, At(t), {-distance / t_cpa, 0}));
+    const std::vector<AlertEvent> events = monitor.Evaluate(At(t)).events;
+    all.insert(all.end(), events.begin(), events.end());
+  }
+  ASSERT_EQ(all.size(), 1U);
+  EXPECT_EQ(all[0].kind, AlertEventKind::kBegin);
+  EXPECT_EQ(all[0].encounter.alert.level, AlertLevel::kWarning);
+
+  // Without the time margin it flickers: the same run ends and begins again.
+  MonitorConfig no_margin;
+  no_margin.hysteresis_time_s = 0.0;
+  Monitor flicker{no_margin};
+  int begins = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i * 0.05;
+    const double t_cpa = (i / 30) % 2 == 0 ? 9.5 : 10.5;
+    flicker.OnVehicleState(Uav("uav1", {0, 0}, At(t)));
+    flicker.OnTrack(Obstacle("trk-1", {100.0, 0}, At(t), {-100.0 / t_cpa, 0}));
+    for (const AlertEvent& e : flicker.Evaluate(At(t)).events)
+      begins += e.kind == AlertEventKind::kBegin ? 1 : 0;
+  }
+  EXPECT_GE(begins, 2);
+}
+
 TEST_F(StaticPair, WorstLevelAndMinimumDistanceOverTheEncounter) {
   Step(0.0, 17);
   Step(0.1, 10.2);

@@ -32,6 +32,7 @@ std::vector<ConfigIssue> CheckMonitorConfig(const MonitorConfig& c) {
   need(c.look_ahead_s > 0.0, "look_ahead_s", c.look_ahead_s, "must be > 0");
   need(c.hysteresis_margin_m >= 0.0, "hysteresis_margin_m", c.hysteresis_margin_m, "must be ≥ 0");
   need(c.hysteresis_hold_s >= 0.0, "hysteresis_hold_s", c.hysteresis_hold_s, "must be ≥ 0");
+  need(c.hysteresis_time_s >= 0.0, "hysteresis_time_s", c.hysteresis_time_s, "must be ≥ 0");
   need(c.staleness_s > 0.0, "staleness_s", c.staleness_s, "must be > 0");
   return issues;
 }
@@ -123,7 +124,8 @@ bool Monitor::Advance(const PairKey& key, PairState& state, const PairAssessment
   const double hold_s = config_.hysteresis_hold_s;
   for (AlertLevel level : kAlertingLevels) {
     std::optional<StampNs>& out = state.out_since[Index(level)];
-    if (LevelHolds(a, level, config_.hysteresis_margin_m, config_.look_ahead_s)) {
+    if (LevelHolds(a, level, config_.hysteresis_margin_m,
+                   config_.look_ahead_s + config_.hysteresis_time_s)) {
       out.reset();
     } else if (!out) {
       out = now;

@@ -12,7 +12,8 @@
 //    libs/tracking cooperative.hpp) and not an object of its own;
 // 3. hysteresis: a pair's level rises at once to its raw level; it falls
 //    below a level only after that level's condition, with every threshold
-//    grown by the margin, has failed for the hold time;
+//    grown by the margin (and WARNING's look-ahead by the time margin), has
+//    failed for the hold time;
 // 4. lifecycle per pair: BEGIN (first level above CLEAR), UPDATE (level
 //    change), END (back to CLEAR, or one of its objects gone or stale), with
 //    the worst level, the begin time and the smallest true distance;
@@ -41,7 +42,10 @@ struct MonitorConfig {
   double look_ahead_s = 10.0;        ///< WARNING when the closest approach is this close in time
   double hysteresis_margin_m = 1.0;  ///< a level falls once out by this much...
   double hysteresis_hold_s = 1.0;    ///< ...for this long
-  double staleness_s = 2.0;          ///< objects without a sample for this long leave
+  /// WARNING holds while the closest approach is within look_ahead_s + this
+  /// (noisy track velocities move t_cpa back and forth across the look-ahead).
+  double hysteresis_time_s = 2.0;
+  double staleness_s = 2.0;  ///< objects without a sample for this long leave
   PairSearch search = PairSearch::kGrid;
 };
 
