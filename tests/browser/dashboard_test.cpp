@@ -32,34 +32,16 @@
 
 #include "../bus/loopback_env.hpp"
 #include "../integration/subprocess.hpp"
+#include "../integration/temp_dir.hpp"
 
 namespace wellclear::integration {
 namespace {
 
+using bus::testing::Domain;
+
 using namespace std::chrono_literals;
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
-
-std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
-
-// Agent configs and Chromium's profile, removed at the end.
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("wellclear_browser_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 /// The chromium executable on PATH, or nothing.
 std::optional<fs::path> FindChromium() {

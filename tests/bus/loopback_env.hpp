@@ -6,9 +6,14 @@
 
 #include <dds/dds.h>
 
+#include <string>
+
 namespace wellclear::bus::testing {
 
 /// WELLCLEAR_TEST_DOMAIN if set (ctest sets it per test), else 42.
 dds_domainid_t TestDomain();
+
+/// TestDomain() as a command-line argument ("--domain", Domain()).
+inline std::string Domain() { return std::to_string(TestDomain()); }
 
 }  // namespace wellclear::bus::testing

@@ -65,4 +65,7 @@ struct Completed {
 };
 Completed RunToCompletion(std::vector<std::string> argv, std::chrono::milliseconds timeout);
 
+/// "COMMAND stderr:\n..." — what a failing test prints of a child.
+inline std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
+
 }  // namespace wellclear::integration

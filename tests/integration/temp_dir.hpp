@@ -33,6 +33,8 @@ class TempDir {
     std::ofstream(file) << text;
     return file;
   }
+  /// The path of `name` in the folder (nothing is written).
+  [[nodiscard]] std::string Path(const std::string& name) const { return (path_ / name).string(); }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:

@@ -20,6 +20,7 @@
 
 #include "../bus/loopback_env.hpp"
 #include "../integration/subprocess.hpp"
+#include "../integration/temp_dir.hpp"
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
@@ -32,30 +33,10 @@ namespace wellclear::monitor::testing {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
+using bus::testing::Domain;
+using integration::Logs;
 using integration::Subprocess;
-
-inline std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
-
-inline std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
-
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("wellclear_monitor_it_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] fs::path File(const std::string& name, const std::string& text) const {
-    const fs::path file = path_ / name;
-    std::ofstream(file) << text;
-    return file;
-  }
-
- private:
-  fs::path path_;
-};
+using integration::TempDir;
 
 /// The agent of the paper's converging scenario; it waits (IDLE) until it
 /// hears the tracker, so it starts the encounter as in the paper. With

@@ -29,6 +29,7 @@
 
 #include "../bus/loopback_env.hpp"
 #include "../integration/subprocess.hpp"
+#include "../integration/temp_dir.hpp"
 
 #include "wellclear/bus/json.hpp"
 #include "wellclear/bus/participant.hpp"
@@ -38,27 +39,10 @@
 namespace wellclear::integration {
 namespace {
 
+using bus::testing::Domain;
+
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
-
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() /
-              ("wellclear_record_it_" + std::to_string(::getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
-std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err(); }
 
 std::unique_ptr<Subprocess> StartRecorder(const std::string& file, const std::string& topics) {
   auto recorder = std::make_unique<Subprocess>(std::vector<std::string>{
@@ -105,13 +89,13 @@ constexpr const char* kRockJson =
 // 1.
 TEST(RecordReplayIntegration, KilledRecorderLeavesAReadableFileOfWhatWasPublished) {
   TempDir dir;
-  const std::string file = dir.File("run.wclog");
+  const std::string file = dir.Path("run.wclog");
   auto recorder = StartRecorder(file, "vehicle_state,mission,track");
-  std::ofstream(dir.File("uav1.textproto"))
+  std::ofstream(dir.Path("uav1.textproto"))
       << "id: \"uav1\"\nposition { x: 0 y: 0 }\nroute { x: 30 y: 0 }\n"
       << "max_speed_mps: 6\ngain_l: 5\nsafety_radius_m: 5\navoidance_radius_m: 7.5\n";
   Subprocess agent(
-      {WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto"), "--domain", Domain()});
+      {WELLCLEAR_AGENT_EXE, "--config", dir.Path("uav1.textproto"), "--domain", Domain()});
   const Completed mission = RunToCompletion(
       // Transient local: kept a moment for a reader discovered after the write.
       {WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", "mission", "--linger", "1", "--json",
@@ -196,7 +180,7 @@ TEST(RecordReplayIntegration, KilledRecorderLeavesAReadableFileOfWhatWasPublishe
 // 2.
 TEST(RecordReplayIntegration, ReplayAtRateTwoDeliversTheSameSamplesInHalfTheTime) {
   TempDir dir;
-  const std::string file = dir.File("tracks.wclog");
+  const std::string file = dir.Path("tracks.wclog");
   {
     auto recorder = StartRecorder(file, "track");
     const Completed pub =
@@ -248,7 +232,7 @@ TEST(RecordReplayIntegration, ReplayAtRateTwoDeliversTheSameSamplesInHalfTheTime
 // 3.
 TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {
   TempDir dir;
-  const std::string notes = dir.File("notes.txt");
+  const std::string notes = dir.Path("notes.txt");
   std::ofstream(notes) << "not a recording\n";
   const Completed bad_file = RunToCompletion({WELLCLEAR_REPLAY_EXE, "--print", notes}, 10s);
   EXPECT_EQ(bad_file.exit_code, 1);
@@ -261,17 +245,17 @@ TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {
   EXPECT_NE(excluded.err.find("wellclear-replay: "), std::string::npos) << excluded.err;
 
   const Completed bad_topic = RunToCompletion(
-      {WELLCLEAR_RECORD_EXE, "--out", dir.File("x.wclog"), "--topics", "track,planes"}, 10s);
+      {WELLCLEAR_RECORD_EXE, "--out", dir.Path("x.wclog"), "--topics", "track,planes"}, 10s);
   EXPECT_EQ(bad_topic.exit_code, 2);
   EXPECT_NE(bad_topic.err.find("planes"), std::string::npos) << bad_topic.err;
 
   const Completed bad_origin = RunToCompletion(
-      {WELLCLEAR_RECORD_EXE, "--out", dir.File("x.wclog"), "--origin", "95,0"}, 10s);
+      {WELLCLEAR_RECORD_EXE, "--out", dir.Path("x.wclog"), "--origin", "95,0"}, 10s);
   EXPECT_EQ(bad_origin.exit_code, 2);
   EXPECT_NE(bad_origin.err.find("--origin"), std::string::npos) << bad_origin.err;
 
   const Completed unwritable =
-      RunToCompletion({WELLCLEAR_RECORD_EXE, "--out", dir.File("no/such/dir.wclog"), "--duration",
+      RunToCompletion({WELLCLEAR_RECORD_EXE, "--out", dir.Path("no/such/dir.wclog"), "--duration",
                        "1", "--domain", Domain()},
                       10s);
   EXPECT_EQ(unwritable.exit_code, 1);
@@ -335,10 +319,10 @@ std::vector<std::string> StopAndCollect(Subprocess& echo) {
 
 TEST(RecordReplayIntegration, ForcedConflictReplayedIntoAFreshMonitorGivesTheSameAlerts) {
   TempDir dir;
-  const std::string file = dir.File("conflict.wclog");
+  const std::string file = dir.Path("conflict.wclog");
   const auto agent_config = [&](const std::string& id, const std::string& start,
                                 const std::string& end) {
-    std::string path = dir.File(id + ".textproto");
+    std::string path = dir.Path(id + ".textproto");
     std::ofstream(path) << "id: \"" << id << "\"\nposition " << start << "\nroute " << end
                         << "\nmax_speed_mps: 3\ngain_l: 5\nsafety_radius_m: 5\n"
                         << "avoidance_radius_m: 7.5\navoidance_enabled: false\n";

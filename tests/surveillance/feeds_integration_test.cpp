@@ -36,10 +36,9 @@
 namespace wellclear::integration {
 namespace {
 
-using namespace std::chrono_literals;
+using bus::testing::Domain;
 
-std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
-std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
+using namespace std::chrono_literals;
 
 const geo::Geodetic kOrigin{48.3538, 11.7861, 453.0};  // EDDM
 constexpr const char* kOriginText =

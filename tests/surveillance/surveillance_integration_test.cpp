@@ -23,6 +23,7 @@
 
 #include "../bus/loopback_env.hpp"
 #include "../integration/subprocess.hpp"
+#include "../integration/temp_dir.hpp"
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
@@ -30,29 +31,10 @@
 namespace wellclear::integration {
 namespace {
 
+using bus::testing::Domain;
+
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
-
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("wellclear_surv_it_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] fs::path File(const std::string& name, const std::string& text) const {
-    const fs::path file = path_ / name;
-    std::ofstream(file) << text;
-    return file;
-  }
-
- private:
-  fs::path path_;
-};
-
-std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err() + "\n"; }
 
 // The agent of the paper's converging scenario. It waits (IDLE) until it
 // hears the tracker, so that it starts with the obstacle as in the paper.

@@ -26,6 +26,7 @@
 
 #include "../bus/loopback_env.hpp"
 #include "../integration/subprocess.hpp"
+#include "../integration/temp_dir.hpp"
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
@@ -37,10 +38,10 @@
 namespace wellclear::integration {
 namespace {
 
+using bus::testing::Domain;
+
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-std::string Domain() { return std::to_string(bus::testing::TestDomain()); }
 
 struct AgentSpec {
   std::string id;
@@ -48,20 +49,6 @@ struct AgentSpec {
   std::vector<Vec2> route;
   double max_speed_mps = 6.0;
   std::string extra;  // more config lines
-};
-
-// A config file per agent in a temporary folder removed at the end.
-class TempDir {
- public:
-  TempDir()
-      : path_(fs::temp_directory_path() / ("wellclear_agent_it_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
 };
 
 std::unique_ptr<Subprocess> StartAgent(const TempDir& dir, const AgentSpec& spec) {
@@ -136,8 +123,6 @@ class Observer {
   bus::Writer<Mission> missions_;
   std::map<std::string, std::vector<VehicleState>> history_;
 };
-
-std::string Logs(Subprocess& p) { return p.command() + " stderr:\n" + p.err(); }
 
 // 1. A static obstacle on the route, published by wellclear-topic.
 TEST(AgentIntegration, GoesRoundAStaticTrackAndArrivesWithClearanceAboveRs) {
