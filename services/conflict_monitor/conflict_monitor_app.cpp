@@ -24,14 +24,6 @@
 namespace wellclear::conflict_monitor {
 namespace {
 
-// Everything waiting on `reader` to `handle`; a take error is logged, not
-// fatal (the next cycle tries again).
-template <typename T, typename F>
-void TakeAll(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
-  if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
-    log.warn("{}", taken.error().message);
-}
-
 template <typename T>
 TopicSamples Samples(const bus::Reader<T>& reader) {
   return {std::string(bus::TopicTraits<T>::kShortName), reader.received(),
@@ -144,11 +136,12 @@ int ConflictMonitorApp::Run() {
     }
     const StampNs now = WallClockNowNs();
     const std::int64_t started = MonotonicNowNs();
-    TakeAll(vehicles, *log_, [&](VehicleState&& v) { monitor.OnVehicleState(v); });
-    TakeAll(tracks, *log_, [&](Track&& t) { monitor.OnTrack(t); });
-    TakeAll(truths, *log_, [&](TruthState&& t) { monitor.OnTruth(t); });
-    TakeAll(missions, *log_, [&](Mission&& m) { latest_missions[m.vehicle_id] = std::move(m); });
-    TakeAll(statuses, *log_, [&](ServiceStatus&& s) {
+    bus::TakeAllOrWarn(vehicles, *log_, [&](VehicleState&& v) { monitor.OnVehicleState(v); });
+    bus::TakeAllOrWarn(tracks, *log_, [&](Track&& t) { monitor.OnTrack(t); });
+    bus::TakeAllOrWarn(truths, *log_, [&](TruthState&& t) { monitor.OnTruth(t); });
+    bus::TakeAllOrWarn(missions, *log_,
+                       [&](Mission&& m) { latest_missions[m.vehicle_id] = std::move(m); });
+    bus::TakeAllOrWarn(statuses, *log_, [&](ServiceStatus&& s) {
       if (s.service_id == options_.service_id) return;
       PeerEntry& p = peers[s.service_id];
       p.peer.service_id = s.service_id;

@@ -24,14 +24,6 @@
 namespace wellclear::surveillance {
 namespace {
 
-// Everything waiting on `reader` to `handle`; a take error is logged, not
-// fatal (the next tick tries again).
-template <typename T, typename F>
-void TakeAll(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
-  if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
-    log.warn("{}", taken.error().message);
-}
-
 // A feed's counters as feed.<name>.<counter>.
 void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
   const std::string prefix = "feed." + f.name + ".";
@@ -140,11 +132,12 @@ int SurveillanceTrackerApp::Run() {
     }
     const StampNs now = WallClockNowNs();
     batch.clear();
-    if (plots) TakeAll(*plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
+    if (plots)
+      bus::TakeAllOrWarn(*plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
     if (feeds) {
       for (tracking::Plot& p : feeds->TakePlots()) batch.push_back(std::move(p));
     }
-    TakeAll(vehicles, *log_, [&](VehicleState&& v) {
+    bus::TakeAllOrWarn(vehicles, *log_, [&](VehicleState&& v) {
       auto it = latest.find(v.vehicle_id);
       if (it == latest.end() || v.stamp_ns >= it->second.stamp_ns)
         latest[v.vehicle_id] = std::move(v);

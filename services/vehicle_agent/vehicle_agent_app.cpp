@@ -17,14 +17,6 @@
 namespace wellclear::agent {
 namespace {
 
-// Everything waiting on `reader` to `handle`; a take error is logged, not
-// fatal (the next tick tries again).
-template <typename T, typename F>
-void TakeAll(bus::Reader<T>& reader, spdlog::logger& log, F&& handle) {
-  if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
-    log.warn("{}", taken.error().message);
-}
-
 std::chrono::nanoseconds Period(double rate_hz) {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / rate_hz)));
 }
@@ -102,13 +94,14 @@ int VehicleAgentApp::Run() {
       if (waitset.triggered()) break;
     }
     now = WallClockNowNs();
-    TakeAll(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
-    TakeAll(statuses, *log_, [&](const ServiceStatus& s) {
+    bus::TakeAllOrWarn(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
+    bus::TakeAllOrWarn(statuses, *log_, [&](const ServiceStatus& s) {
       if (s.kind == kTrackerKind && s.state != ServiceState::kStopping)
         core.OnTrackerHeartbeat(now);
     });
-    TakeAll(vehicles, *log_, [&](const VehicleState& v) { core.OnVehicleState(v, now); });
-    TakeAll(tracks, *log_, [&](const Track& t) { core.OnTrack(t, now); });
+    bus::TakeAllOrWarn(vehicles, *log_,
+                       [&](const VehicleState& v) { core.OnVehicleState(v, now); });
+    bus::TakeAllOrWarn(tracks, *log_, [&](const Track& t) { core.OnTrack(t, now); });
 
     const avoidance::Kinematics own = backend.Read(now);
     const TickResult result = core.Tick(own, now);

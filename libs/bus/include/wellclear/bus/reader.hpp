@@ -1,11 +1,14 @@
 #pragma once
 
+#include <spdlog/logger.h>
+
 #include <array>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wellclear/bus/error.hpp"
@@ -136,5 +139,13 @@ class Reader {
   RejectionLog rejections_;
   std::uint64_t received_ = 0;
 };
+
+/// Reader::TakeAll in a service loop: a take error is logged as a warning,
+/// not fatal (the next cycle tries again).
+template <typename T, typename F>
+void TakeAllOrWarn(Reader<T>& reader, spdlog::logger& log, F&& handle) {
+  if (auto taken = reader.TakeAll(std::forward<F>(handle)); !taken)
+    log.warn("{}", taken.error().message);
+}
 
 }  // namespace wellclear::bus
