@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "../bus/test_messages.hpp"
 #include "sample_messages.hpp"
 
 namespace wellclear::record {
@@ -30,21 +31,25 @@ T RoundTrip(const T& message) {
 // Every field of every sample message differs from its default, so equality
 // after the round trip means each field was carried.
 TEST(Convert, VehicleStateRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(SampleVehicleState()), SampleVehicleState());
+  EXPECT_EQ(RoundTrip(bus::testing::FullVehicleState()), bus::testing::FullVehicleState());
 }
 TEST(Convert, MissionRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(SampleMission()), SampleMission());
+  EXPECT_EQ(RoundTrip(bus::testing::FullMission()), bus::testing::FullMission());
 }
-TEST(Convert, PlotRoundTripsEveryField) { EXPECT_EQ(RoundTrip(SamplePlot()), SamplePlot()); }
-TEST(Convert, TrackRoundTripsEveryField) { EXPECT_EQ(RoundTrip(SampleTrack()), SampleTrack()); }
+TEST(Convert, PlotRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(bus::testing::FullPlot()), bus::testing::FullPlot());
+}
+TEST(Convert, TrackRoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(bus::testing::FullTrack()), bus::testing::FullTrack());
+}
 TEST(Convert, ConflictAlertRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(SampleConflictAlert()), SampleConflictAlert());
+  EXPECT_EQ(RoundTrip(bus::testing::FullConflictAlert()), bus::testing::FullConflictAlert());
 }
 TEST(Convert, TruthStateRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(SampleTruthState()), SampleTruthState());
+  EXPECT_EQ(RoundTrip(bus::testing::FullTruthState()), bus::testing::FullTruthState());
 }
 TEST(Convert, ServiceStatusRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(SampleServiceStatus()), SampleServiceStatus());
+  EXPECT_EQ(RoundTrip(bus::testing::FullServiceStatus()), bus::testing::FullServiceStatus());
 }
 
 TEST(Convert, SampleMessagesSetEveryFieldOffItsDefault) {
@@ -56,10 +61,12 @@ TEST(Convert, SampleMessagesSetEveryFieldOffItsDefault) {
     return std::make_pair(set.size(), static_cast<std::size_t>(m.GetDescriptor()->field_count()));
   };
   for (const auto& [set, total] :
-       {count_set(ToProto(SampleVehicleState())), count_set(ToProto(SampleMission())),
-        count_set(ToProto(SamplePlot())), count_set(ToProto(SampleTrack())),
-        count_set(ToProto(SampleConflictAlert())), count_set(ToProto(SampleTruthState())),
-        count_set(ToProto(SampleServiceStatus()))}) {
+       {count_set(ToProto(bus::testing::FullVehicleState())),
+        count_set(ToProto(bus::testing::FullMission())),
+        count_set(ToProto(bus::testing::FullPlot())), count_set(ToProto(bus::testing::FullTrack())),
+        count_set(ToProto(bus::testing::FullConflictAlert())),
+        count_set(ToProto(bus::testing::FullTruthState())),
+        count_set(ToProto(bus::testing::FullServiceStatus()))}) {
     EXPECT_EQ(set, total);
   }
 }
@@ -108,7 +115,7 @@ TEST(Convert, EnumeratorsHaveTheIdlLiterals) {
 }
 
 TEST(Convert, UnknownEnumeratorIsAnErrorNamingTheField) {
-  pb::Track track = ToProto(SampleTrack());
+  pb::Track track = ToProto(bus::testing::FullTrack());
   track.set_status(static_cast<pb::TrackStatus>(9));
   const Result<Track> back = FromProto(track);
   ASSERT_FALSE(back.ok());
