@@ -19,7 +19,7 @@ cd "$root"
 
 scenario=deploy/scenarios/demo.textproto
 agents=0 headless=0 duration=0 http_port=8080 domain=0 run_dir=""
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
 need() { [[ $# -ge 2 && -n $2 ]] || { echo "demo.sh: $1 needs a value (see --help)" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
