@@ -278,8 +278,9 @@ TEST(ShutdownSignals, SigintAndSigtermOnlyTriggerTheGuard) {
     EXPECT_FALSE(ShutdownSignals::requested());
     std::raise(SIGINT);
     EXPECT_TRUE(ShutdownSignals::requested());
-    EXPECT_TRUE(waitset.triggered());
+    // The guard is set by the relay thread, promptly: Wait returns with it.
     EXPECT_EQ(waitset.Wait(1s).value(), 1);
+    EXPECT_TRUE(waitset.triggered());
     std::raise(SIGTERM);  // still handled, still alive
     EXPECT_THROW(ShutdownSignals again(waitset), std::logic_error);
   }

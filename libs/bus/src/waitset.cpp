@@ -1,6 +1,10 @@
 #include "wellclear/bus/waitset.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
 #include <stdexcept>
 
 #include "wellclear/bus/error.hpp"
@@ -34,22 +38,42 @@ bool WaitSet::triggered() const {
 
 namespace {
 
-std::atomic<dds_entity_t> g_guard{0};
 volatile std::sig_atomic_t g_requested = 0;
+std::atomic<int> g_pipe_write{-1};
 std::atomic<bool> g_installed{false};
 
 extern "C" void OnShutdownSignal(int /*signal*/) {
+  const int saved_errno = errno;
   g_requested = 1;
-  const dds_entity_t guard = g_guard.load();
-  if (guard > 0) dds_set_guardcondition(guard, true);
+  const int fd = g_pipe_write.load();
+  const char byte = 's';
+  if (fd >= 0) (void)!write(fd, &byte, 1);
+  errno = saved_errno;
 }
 
 }  // namespace
 
 ShutdownSignals::ShutdownSignals(const WaitSet& waitset) {
   if (g_installed.exchange(true)) throw std::logic_error("ShutdownSignals: already installed");
+  if (pipe2(pipe_, O_CLOEXEC) != 0) {
+    g_installed.store(false);
+    throw std::runtime_error("ShutdownSignals: cannot create a pipe");
+  }
   g_requested = 0;
-  g_guard.store(waitset.guard());
+  g_pipe_write.store(pipe_[1]);
+  // The relay: one byte = a signal (trigger the guard); end of file = the
+  // destructor closed the pipe.
+  relay_ = std::thread([read_fd = pipe_[0], guard = waitset.guard()] {
+    char byte = 0;
+    while (true) {
+      const ssize_t n = read(read_fd, &byte, 1);
+      if (n == 1 && byte == 's') {
+        dds_set_guardcondition(guard, true);
+      } else if (n == 0 || (n < 0 && errno != EINTR) || byte == 'q') {
+        return;
+      }
+    }
+  });
   struct sigaction action {};
   action.sa_handler = OnShutdownSignal;
   sigemptyset(&action.sa_mask);
@@ -60,7 +84,12 @@ ShutdownSignals::ShutdownSignals(const WaitSet& waitset) {
 ShutdownSignals::~ShutdownSignals() {
   sigaction(SIGINT, &previous_int_, nullptr);
   sigaction(SIGTERM, &previous_term_, nullptr);
-  g_guard.store(0);
+  g_pipe_write.store(-1);
+  const char quit = 'q';
+  (void)!write(pipe_[1], &quit, 1);
+  relay_.join();
+  close(pipe_[0]);
+  close(pipe_[1]);
   g_installed.store(false);
 }
 

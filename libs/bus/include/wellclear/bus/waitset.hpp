@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <thread>
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/core/result.hpp"
@@ -21,8 +22,8 @@ class WaitSet {
   /// Number of triggered conditions (the guard counts), 0 at the timeout.
   Result<int> Wait(std::chrono::nanoseconds timeout) const;
 
-  /// Sets the guard condition. Only calls dds_set_guardcondition, which is
-  /// what Cyclone's own examples call from a SIGINT handler.
+  /// Sets the guard condition (not from a signal handler: it takes Cyclone's
+  /// locks; ShutdownSignals calls it from a thread of its own).
   void Trigger() const;
   [[nodiscard]] bool triggered() const;
   [[nodiscard]] dds_entity_t guard() const { return guard_.handle(); }
@@ -32,9 +33,12 @@ class WaitSet {
   ChildEntity guard_;
 };
 
-/// While alive, SIGINT and SIGTERM trigger one waitset's guard condition —
-/// the handler does nothing else — so a service loop blocked in Wait()
-/// returns and shuts down cleanly. Restores the previous handlers on
+/// While alive, SIGINT and SIGTERM trigger one waitset's guard condition,
+/// so a service loop blocked in Wait() returns and shuts down cleanly. The
+/// handler only sets a flag and writes a byte to a pipe (async-signal-safe);
+/// a thread of this object reads it and sets the guard condition — calling
+/// Cyclone from the handler could deadlock on a lock the interrupted thread
+/// holds (seen as a rare hang at SIGTERM). Restores the previous handlers on
 /// destruction. One instance per process at a time.
 class ShutdownSignals {
  public:
@@ -49,6 +53,8 @@ class ShutdownSignals {
  private:
   struct sigaction previous_int_ {};
   struct sigaction previous_term_ {};
+  int pipe_[2] = {-1, -1};
+  std::thread relay_;
 };
 
 }  // namespace wellclear::bus
