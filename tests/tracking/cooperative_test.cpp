@@ -2,7 +2,9 @@
 // AND velocity agree, and the identity it then carries is sticky.
 #include "wellclear/tracking/cooperative.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
+#include <random>
 #include <vector>
 
 #include "wellclear/tracking/tracker.hpp"
@@ -114,6 +116,67 @@ TEST(Cooperative, ReportsAndTracksAreComparedAtOneTime) {
   const std::vector<VehicleMatch> matches = MatchVehiclesToTracks(tracks, old_report, {});
   ASSERT_EQ(matches.size(), 1U);
   EXPECT_LT(matches[0].distance2, 0.1);
+}
+
+// One vehicle (l = 3 1/s, 15 m/s) seen by a 10 Hz radar (σ = 2 m) and
+// reporting its own state at 10 Hz; each cycle the tracker is updated with
+// the radar plot and fused with the report, as wellclear-tracker does.
+struct ManoeuvreRun {
+  int duplicates = 0;  // cycles with a second live, unidentified track on the vehicle
+  bool fused_throughout =
+      true;  // one FUSED track carried the vehicle's id every cycle after fusing
+};
+
+ManoeuvreRun FlyHardTurns(unsigned seed) {
+  Tracker tracker;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  const double l = 3.0, dt = 0.1;
+  Vec2 p(0.0, 0.0), v(15.0, 0.0);
+  ManoeuvreRun run;
+  bool fused = false;
+  for (int k = 0; k < 300; ++k) {
+    const StampNs t = kT0 + k * kNsPerSecond / 10;
+    // Every 3 s the command turns by 90°: an acceleration of l·Δv ≈ 64 m/s².
+    const double heading = M_PI / 2.0 * static_cast<double>(k / 30);
+    const Vec2 command = 15.0 * Vec2(std::cos(heading), std::sin(heading));
+    const double decay = std::exp(-l * dt);
+    p += command * dt + (v - command) * (1.0 - decay) / l;
+    v = command + (v - command) * decay;
+    Plot plot;
+    plot.stamp_ns = t;
+    plot.position = p + Vec2(noise(rng), noise(rng));
+    plot.covariance = 4.0 * Mat2::Identity();
+    EXPECT_TRUE(tracker.Update(std::vector<Plot>{plot}, t).empty());
+    tracker.FuseCooperative(std::vector{Vehicle("uav1", p, v, t)});
+    int own = 0, others = 0;
+    for (const Track& track : tracker.Tracks()) {
+      if (track.status == TrackStatus::kDeleted || track.status == TrackStatus::kTentative)
+        continue;
+      if (track.external_id == "uav1") {
+        ++own;
+      } else if ((track.position - p).norm() < 20.0) {
+        ++others;
+      }
+    }
+    fused = fused || own == 1;
+    if (fused && own != 1) run.fused_throughout = false;
+    if (others > 0) ++run.duplicates;
+  }
+  EXPECT_TRUE(fused);
+  return run;
+}
+
+// Given a vehicle that turns hard every 3 s, when the radar sees it and it
+// reports itself, then its radar returns stay on its one FUSED track: no
+// second track of the same vehicle, which agents and the monitor would take
+// for an obstacle right on top of it.
+TEST(Cooperative, AManoeuvringVehicleKeepsOneTrack) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const ManoeuvreRun run = FlyHardTurns(seed);
+    EXPECT_EQ(run.duplicates, 0) << "seed " << seed;
+    EXPECT_TRUE(run.fused_throughout) << "seed " << seed;
+  }
 }
 
 }  // namespace

@@ -111,5 +111,26 @@ TEST(Kalman, NegativeStepIsABrokenPrecondition) {
   EXPECT_THROW(Predict(s, 0.1, -1.0), std::invalid_argument);
 }
 
+// Two independent estimates of the whole state with equal covariances: the
+// update lands half-way with half the covariance, and d² is νᵀ (2P)⁻¹ ν.
+TEST(Kalman, FullStateUpdateWeighsTwoEqualEstimatesEqually) {
+  CvState s;
+  s.x << 0.0, 0.0, 10.0, 0.0;
+  s.P = Vec4(4.0, 4.0, 1.0, 1.0).asDiagonal();
+  const Vec4 z(2.0, -2.0, 8.0, 2.0);
+  const double d2 = UpdateFullState(s, z, Vec4(4.0, 4.0, 1.0, 1.0).asDiagonal());
+  EXPECT_TRUE(s.x.isApprox(Vec4(1.0, -1.0, 9.0, 1.0), 1e-12));
+  EXPECT_TRUE(s.P.isApprox(Mat4(Vec4(2.0, 2.0, 0.5, 0.5).asDiagonal()), 1e-12));
+  EXPECT_NEAR(d2, 4.0 / 8.0 + 4.0 / 8.0 + 4.0 / 2.0 + 4.0 / 2.0, 1e-12);
+}
+
+TEST(Kalman, FullStateUpdateRefusesASingularCovariance) {
+  CvState s;
+  s.P.setZero();
+  const Vec4 before = s.x;
+  EXPECT_TRUE(std::isinf(UpdateFullState(s, Vec4::Ones(), Mat4::Zero())));
+  EXPECT_EQ(s.x, before);
+}
+
 }  // namespace
 }  // namespace wellclear::tracking

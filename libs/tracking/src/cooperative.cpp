@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 
 #include "wellclear/tracking/assignment.hpp"
@@ -48,14 +49,9 @@ std::vector<VehicleMatch> MatchVehiclesToTracks(std::span<const Track> tracks,
   }
   std::vector<CvState> vehicle_states(vehicles.size());
   std::vector<GaussianPoint> vehicle_points(vehicles.size());
-  const double var_p = gate.position_sigma_m * gate.position_sigma_m;
-  const double var_v = gate.velocity_sigma_mps * gate.velocity_sigma_mps;
   for (std::size_t j = 0; j < vehicles.size(); ++j) {
-    CvState& s = vehicle_states[j];
-    s.x << vehicles[j].position, vehicles[j].velocity;
-    s.P = Vec4(var_p, var_p, var_v, var_v).asDiagonal();
-    Predict(s, NsToSeconds(reference_ns - vehicles[j].stamp_ns), gate.process_noise_q);
-    vehicle_points[j] = {s.position(), s.position_covariance()};
+    vehicle_states[j] = ReportStateAt(vehicles[j], reference_ns, gate);
+    vehicle_points[j] = {vehicle_states[j].position(), vehicle_states[j].position_covariance()};
   }
 
   std::vector<GatedPair> pairs;
@@ -87,6 +83,19 @@ std::vector<VehicleMatch> MatchVehiclesToTracks(std::span<const Track> tracks,
     matches.push_back({static_cast<int>(j), t, d2});
   }
   return matches;
+}
+
+CvState ReportStateAt(const VehicleReport& report, StampNs stamp_ns, const CooperativeGate& gate) {
+  const double var_p = gate.position_sigma_m * gate.position_sigma_m;
+  const double var_v = gate.velocity_sigma_mps * gate.velocity_sigma_mps;
+  const double dt = NsToSeconds(stamp_ns - report.stamp_ns);
+  const Mat4 F = TransitionMatrix(dt);
+  CvState s;
+  s.x << report.position, report.velocity;
+  s.x = F * s.x;
+  s.P = F * Vec4(var_p, var_p, var_v, var_v).asDiagonal() * F.transpose() +
+        ProcessNoise(std::abs(dt), gate.process_noise_q);
+  return s;
 }
 
 void MarkFused(Track& track, const std::string& vehicle_id) {

@@ -1,5 +1,6 @@
 #include "wellclear/tracking/kalman.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <limits>
 #include <stdexcept>
@@ -87,6 +88,19 @@ Innovation Update(CvState& state, const Vec2& z, const Mat2& R) {
   // block-wise prediction above stays consistent.
   state.P = 0.5 * (state.P + state.P.transpose()).eval();
   return innovation;
+}
+
+double UpdateFullState(CvState& state, const Vec4& z, const Mat4& R) {
+  const Vec4 nu = z - state.x;
+  const Eigen::LLT<Mat4> S(state.P + R);
+  if (S.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  // K = P S⁻¹ (S symmetric): solve S Kᵀ = P.
+  const Mat4 K = S.solve(state.P).transpose();
+  state.x += K * nu;
+  const Mat4 I_K = Mat4::Identity() - K;
+  state.P = I_K * state.P * I_K.transpose() + K * R * K.transpose();
+  state.P = 0.5 * (state.P + state.P.transpose()).eval();
+  return nu.dot(S.solve(nu));
 }
 
 }  // namespace wellclear::tracking

@@ -415,19 +415,40 @@ void Tracker::RebuildView() {
   }
 }
 
+void Tracker::FollowVehicle(Entry& entry, const VehicleReport& report) {
+  const CvState measured = ReportStateAt(report, entry.track.stamp_ns, config_.cooperative);
+  UpdateFullState(entry.filter, measured.x, measured.P);
+  entry.last_update_ns = std::max(entry.last_update_ns, report.stamp_ns);
+  entry.identified = true;
+  if (entry.track.status == TrackStatus::kCoasting) entry.track.status = TrackStatus::kConfirmed;
+}
+
 int Tracker::FuseCooperative(std::span<const VehicleReport> vehicles) {
+  // A vehicle whose track already carries its id updates that track with no
+  // gate: the identity was established once, and a hard manoeuvre would
+  // fail the 4-dof test against the track's own prediction.
+  std::vector<VehicleReport> unowned;
+  for (const VehicleReport& report : vehicles) {
+    const auto it = by_external_id_.find(report.vehicle_id);
+    Entry* owner = it == by_external_id_.end() ? nullptr : &tracks_[it->second];
+    if (owner != nullptr && owner->track.source == TrackSource::kFused &&
+        owner->track.status != TrackStatus::kDeleted) {
+      FollowVehicle(*owner, report);
+    } else {
+      unowned.push_back(report);
+    }
+  }
   int newly = 0;
-  for (const VehicleMatch& m : MatchVehiclesToTracks(view_, vehicles, config_.cooperative)) {
-    const std::string& id = vehicles[static_cast<std::size_t>(m.vehicle)].vehicle_id;
+  for (const VehicleMatch& m : MatchVehiclesToTracks(view_, unowned, config_.cooperative)) {
+    const VehicleReport& report = unowned[static_cast<std::size_t>(m.vehicle)];
     const auto index = static_cast<std::size_t>(m.track);
-    Track& t = tracks_[index].track;
-    if (t.external_id == id && t.source == TrackSource::kFused) continue;
-    MarkFused(t, id);
-    MarkFused(view_[index], id);
-    by_external_id_.insert_or_assign(id, index);
+    FollowVehicle(tracks_[index], report);
+    MarkFused(tracks_[index].track, report.vehicle_id);
+    by_external_id_.insert_or_assign(report.vehicle_id, index);
     ++newly;
   }
   counters_.vehicles_fused += newly;
+  RebuildView();
   return newly;
 }
 

@@ -18,6 +18,14 @@
 // gating.hpp, run on positions with the same g, finds every candidate. Pairs
 // are then assigned optimally (GNN, assignment.hpp).
 //
+// Once matched, the track follows the vehicle's own state: each report
+// updates it as a measurement of the whole state (kalman.hpp
+// UpdateFullState), so the track's prediction keeps up with manoeuvres that
+// a constant-velocity model with a small q cannot follow, and the radar's
+// returns of the vehicle keep associating with it instead of starting a
+// second track — an obstacle right on top of the vehicle for agents and the
+// monitor.
+//
 // Identity is sticky: a live track that carries a vehicle's id is the only
 // track that vehicle can match, and it can match no other vehicle; a track
 // with any other external_id (an ADS-B identity, another vehicle) is never
@@ -28,6 +36,7 @@
 #include <vector>
 
 #include "wellclear/tracking/gating.hpp"
+#include "wellclear/tracking/kalman.hpp"
 #include "wellclear/tracking/types.hpp"
 
 namespace wellclear::tracking {
@@ -50,6 +59,11 @@ struct VehicleMatch {
 std::vector<VehicleMatch> MatchVehiclesToTracks(std::span<const Track> tracks,
                                                 std::span<const VehicleReport> vehicles,
                                                 const CooperativeGate& gate);
+
+/// A report as a state at `stamp_ns` (before or after its own stamp) under
+/// the constant-velocity model: mean F(Δt) x, covariance
+/// F diag(σ_p² I, σ_v² I) Fᵀ + Q(|Δt|, q).
+CvState ReportStateAt(const VehicleReport& report, StampNs stamp_ns, const CooperativeGate& gate);
 
 /// Marks a track as the vehicle's own: external_id = vehicle_id, source FUSED.
 void MarkFused(Track& track, const std::string& vehicle_id);

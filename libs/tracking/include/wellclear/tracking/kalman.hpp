@@ -69,4 +69,10 @@ double MahalanobisSquared(const Vec2& nu, const Mat2& S);
 /// positive definite under rounding). Returns the innovation it used.
 Innovation Update(CvState& state, const Vec2& z, const Mat2& R);
 
+/// The update with a measurement of the whole state, z = x + w, w ~ N(0, R)
+/// (H = I, Joseph form): a cooperative vehicle's report of its own position
+/// and velocity. Returns νᵀ S⁻¹ ν (4 dof); +∞, with the state unchanged,
+/// when S = P + R is not positive definite.
+double UpdateFullState(CvState& state, const Vec4& z, const Mat4& R);
+
 }  // namespace wellclear::tracking

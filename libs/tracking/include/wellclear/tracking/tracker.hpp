@@ -144,8 +144,9 @@ class Tracker {
   /// skipped; the others are processed).
   std::vector<Error> Update(std::span<const Plot> plots, StampNs now_ns);
 
-  /// Marks the tracks that are cooperative vehicles (cooperative.hpp) and
-  /// returns how many were newly marked.
+  /// Marks the tracks that are cooperative vehicles (cooperative.hpp),
+  /// updates each vehicle's track with its report, and returns how many
+  /// tracks were newly marked.
   int FuseCooperative(std::span<const VehicleReport> vehicles);
 
   /// Every track after the last call: live ones, and those deleted by it.
@@ -180,6 +181,9 @@ class Tracker {
   void Manage(StampNs now_ns);
   void Delete(Entry& entry);
   void RebuildView();
+  // Updates a vehicle's own track with its report (a whole-state
+  // measurement) and keeps it alive on the reports.
+  void FollowVehicle(Entry& entry, const VehicleReport& report);
 
   TrackerConfig config_;
   std::vector<Entry> tracks_;
