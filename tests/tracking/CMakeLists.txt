@@ -6,3 +6,8 @@ wellclear_add_test(tracking_test
 # Two targets crossing under a simulated radar, 300 s in process (no DDS).
 wellclear_add_test(tracking_accuracy_test SOURCES accuracy_test.cpp
   LIBRARIES wellclear::tracking wellclear::sim LABELS tracking)
+
+# The demo scenario with a radar that also sees the vehicles (no DDS).
+wellclear_add_test(tracking_echo_test SOURCES echo_test.cpp
+  LIBRARIES wellclear::tracking wellclear::sim wellclear::config LABELS tracking)
+target_compile_definitions(tracking_echo_test PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
