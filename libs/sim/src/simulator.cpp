@@ -1,5 +1,6 @@
 #include "wellclear/sim/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -9,7 +10,8 @@
 
 namespace wellclear::sim {
 
-Simulator::Simulator(Scenario scenario) : scenario_(std::move(scenario)) {
+Simulator::Simulator(Scenario scenario, NeighbourSearch search)
+    : scenario_(std::move(scenario)), search_(search) {
   for (const Finding& f : CheckScenario(scenario_)) {
     if (f.severity == Finding::Severity::kError) {
       throw std::invalid_argument("Simulator: invalid scenario: " + f.message);
@@ -17,10 +19,13 @@ Simulator::Simulator(Scenario scenario) : scenario_(std::move(scenario)) {
   }
   total_steps_ = std::lround(scenario_.duration_s / scenario_.control_period_s);
   const std::size_t nv = scenario_.vehicles.size();
-  const std::size_t no = scenario_.obstacles.size();
 
   std::vector<Vec2> positions;
+  min_gain_l_ = std::numeric_limits<double>::infinity();
   for (const VehicleSpec& v : scenario_.vehicles) {
+    max_safety_radius_m_ = std::max(max_safety_radius_m_, v.params.safety_radius_m);
+    max_avoidance_radius_m_ = std::max(max_avoidance_radius_m_, v.params.avoidance_radius_m);
+    min_gain_l_ = std::min(min_gain_l_, v.params.gain_l);
     kinematics_.push_back({v.position, v.velocity});
     positions.push_back(v.position);
     VehicleSummary summary;
@@ -29,7 +34,6 @@ Simulator::Simulator(Scenario scenario) : scenario_(std::move(scenario)) {
   }
   waypoint_index_.assign(nv, 0);
   last_outside_time_.assign(nv, -1.0);
-  outside_now_.assign(nv, false);
   for (const ObstacleSpec& o : scenario_.obstacles) {
     int target = -1;
     if (o.motion == MotionKind::kChase) {
@@ -41,7 +45,6 @@ Simulator::Simulator(Scenario scenario) : scenario_(std::move(scenario)) {
     snapshot_.obstacles.push_back(InitialObstacleState(o, positions, target));
   }
   snapshot_.vehicles.resize(nv);
-  pairs_.resize(nv * no + nv * (nv - (nv > 0 ? 1 : 0)) / 2);
   ComputeCommands();
   Observe();
 }
@@ -58,6 +61,24 @@ void Simulator::ComputeCommands() {
     s.velocity = kinematics_[i].velocity;
     s.filtered_position = avoidance::FilteredPosition(s.position, s.velocity, spec.params.gain_l);
   }
+  if (search_ == NeighbourSearch::kGrid) {
+    // Vehicles by ξ, in cells that hold every other vehicle a law can see
+    // (r_a + r_s,j) within the 3 × 3 around it; obstacles by p, the law's
+    // ξ_k = p_k + v_k/l being within max |v_k| / l of it.
+    grid_points_.clear();
+    for (const VehicleSample& v : snapshot_.vehicles) grid_points_.push_back(v.filtered_position);
+    vehicle_grid_.Build(grid_points_, max_avoidance_radius_m_ + max_safety_radius_m_);
+    grid_points_.clear();
+    max_obstacle_radius_m_ = 0.0;
+    max_obstacle_speed_mps_ = 0.0;
+    for (const ObstacleState& o : obstacles) {
+      grid_points_.push_back(o.position);
+      max_obstacle_radius_m_ = std::max(max_obstacle_radius_m_, o.radius_m);
+      max_obstacle_speed_mps_ = std::max(max_obstacle_speed_mps_, o.velocity.norm());
+    }
+    obstacle_grid_.Build(grid_points_, max_avoidance_radius_m_ + max_obstacle_radius_m_ +
+                                           max_obstacle_speed_mps_ / min_gain_l_);
+  }
 
   // Combined obstacles depend only on the grouping vehicle's r_a: compute
   // them once per distinct r_a at this instant.
@@ -71,7 +92,6 @@ void Simulator::ComputeCommands() {
   for (std::size_t i = 0; i < nv; ++i) {
     const VehicleSpec& spec = scenario_.vehicles[i];
     VehicleSample& s = snapshot_.vehicles[i];
-    const double l = spec.params.gain_l;
 
     // Move on to the next waypoint once ξ is within tolerance of this one.
     int& wp_index = waypoint_index_[i];
@@ -84,8 +104,6 @@ void Simulator::ComputeCommands() {
     s.waypoint_index = wp_index;
     s.waypoint_distance_m = (s.filtered_position - waypoint).norm();
 
-    // Filled by index into a buffer sized once: push_back per obstacle was a
-    // fifth of the run time (perf, paper_super_conflict).
     const std::vector<avoidance::CombinedObstacle>* groups = nullptr;
     if (scenario_.combine_parallel_obstacles && !obstacles.empty()) {
       const double r_a = spec.params.avoidance_radius_m;
@@ -98,28 +116,7 @@ void Simulator::ComputeCommands() {
         groups = &combined.back().second;
       }
     }
-    const std::size_t n_obstacles = groups != nullptr ? groups->size() : obstacles.size();
-    const std::size_t n_vehicles = scenario_.vehicles_avoid_each_other ? nv - 1 : 0;
-    law_obstacles_.resize(n_obstacles + n_vehicles);
-    avoidance::FilteredObstacle* slot = law_obstacles_.data();
-    if (groups != nullptr) {
-      for (const avoidance::CombinedObstacle& g : *groups) {
-        *slot++ = {avoidance::FilteredPosition(g.obstacle.position, g.obstacle.velocity, l),
-                   g.obstacle.radius_m};
-      }
-    } else {
-      for (const ObstacleState& o : obstacles) {
-        *slot++ = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
-      }
-    }
-    if (n_vehicles > 0) {
-      for (std::size_t j = 0; j < nv; ++j) {
-        if (j == i) continue;
-        *slot++ = {snapshot_.vehicles[j].filtered_position,
-                   scenario_.vehicles[j].params.safety_radius_m};
-      }
-    }
-
+    FillLawObstacles(i, groups);
     avoidance::ComputeCommand(s.filtered_position, waypoint, law_obstacles_, spec.params, spec.law,
                               command_);
     s.command = command_.command;
@@ -134,21 +131,192 @@ void Simulator::ComputeCommands() {
   }
 }
 
+// The law's obstacles for vehicle i: the obstacles (or their groups), then
+// the other vehicles, each in scenario order. The grid leaves out only what
+// is beyond the avoidance area (inactive: the law adds nothing for it), so
+// the command is the same.
+void Simulator::FillLawObstacles(std::size_t i,
+                                 const std::vector<avoidance::CombinedObstacle>* groups) {
+  const std::size_t nv = scenario_.vehicles.size();
+  const VehicleSpec& spec = scenario_.vehicles[i];
+  const Vec2& xi = snapshot_.vehicles[i].filtered_position;
+  const double l = spec.params.gain_l;
+  const auto& obstacles = snapshot_.obstacles;
+  law_obstacles_.clear();
+  if (groups != nullptr) {
+    for (const avoidance::CombinedObstacle& g : *groups) {
+      law_obstacles_.push_back(
+          {avoidance::FilteredPosition(g.obstacle.position, g.obstacle.velocity, l),
+           g.obstacle.radius_m});
+    }
+  } else if (search_ == NeighbourSearch::kBruteForce) {
+    for (const ObstacleState& o : obstacles) {
+      law_obstacles_.push_back(
+          {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+    }
+  } else {
+    candidates_.clear();
+    obstacle_grid_.ForEachCandidate(
+        xi, spec.params.avoidance_radius_m + max_obstacle_radius_m_ + max_obstacle_speed_mps_ / l,
+        [&](std::uint32_t k) { candidates_.push_back(k); });
+    std::sort(candidates_.begin(), candidates_.end());
+    for (const std::uint32_t k : candidates_) {
+      const ObstacleState& o = obstacles[k];
+      law_obstacles_.push_back(
+          {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+    }
+  }
+  if (!scenario_.vehicles_avoid_each_other) return;
+  if (search_ == NeighbourSearch::kBruteForce) {
+    for (std::size_t j = 0; j < nv; ++j) {
+      if (j == i) continue;
+      law_obstacles_.push_back(
+          {snapshot_.vehicles[j].filtered_position, scenario_.vehicles[j].params.safety_radius_m});
+    }
+    return;
+  }
+  candidates_.clear();
+  vehicle_grid_.ForEachCandidate(xi, spec.params.avoidance_radius_m + max_safety_radius_m_,
+                                 [&](std::uint32_t j) {
+                                   if (j != i) candidates_.push_back(j);
+                                 });
+  std::sort(candidates_.begin(), candidates_.end());
+  for (const std::uint32_t j : candidates_) {
+    law_obstacles_.push_back(
+        {snapshot_.vehicles[j].filtered_position, scenario_.vehicles[j].params.safety_radius_m});
+  }
+}
+
+std::uint64_t Simulator::ObstaclePairId(std::size_t i, std::size_t k) const {
+  return static_cast<std::uint64_t>(i) * (scenario_.vehicles.size() + scenario_.obstacles.size()) +
+         scenario_.vehicles.size() + k;
+}
+
+std::uint64_t Simulator::VehiclePairId(std::size_t i, std::size_t j) const {
+  return static_cast<std::uint64_t>(i) * (scenario_.vehicles.size() + scenario_.obstacles.size()) +
+         j;
+}
+
+void Simulator::UpdateConflicts(double t) {
+  // A conflict begins for a pair in conflict now and not before, and ends
+  // for one in conflict before and not now.
+  std::sort(in_conflict_.begin(), in_conflict_.end());
+  for (const std::uint64_t id : in_conflict_) {
+    if (!std::binary_search(was_in_conflict_.begin(), was_in_conflict_.end(), id)) ++conflicts_;
+  }
+  for (const std::uint64_t id : was_in_conflict_) {
+    if (!std::binary_search(in_conflict_.begin(), in_conflict_.end(), id)) {
+      last_conflict_end_s_ = t;
+    }
+  }
+  std::swap(in_conflict_, was_in_conflict_);
+  in_conflict_.clear();
+}
+
 void Simulator::Observe() {
   const double t = static_cast<double>(step_) * scenario_.control_period_s;
   snapshot_.time_s = t;
+  if (search_ == NeighbourSearch::kGrid) {
+    ObserveGrid();
+  } else {
+    ObserveBruteForce();
+  }
+  UpdateConflicts(t);
+  for (std::size_t i = 0; i < scenario_.vehicles.size(); ++i) {
+    const VehicleSpec& spec = scenario_.vehicles[i];
+    if ((snapshot_.vehicles[i].position - spec.waypoints.back()).norm() >
+        spec.arrival_tolerance_m) {
+      last_outside_time_[i] = t;
+    }
+  }
+}
+
+namespace {
+
+void Lower(std::optional<double>& slot, double value) {
+  if (!slot || value < *slot) slot = value;
+}
+
+}  // namespace
+
+void Simulator::ObserveGrid() {
   const std::size_t nv = scenario_.vehicles.size();
   const std::size_t no = scenario_.obstacles.size();
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  const auto& obstacles = snapshot_.obstacles;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const VehicleSpec& spec = scenario_.vehicles[i];
+    VehicleSample& s = snapshot_.vehicles[i];
+    VehicleSummary& sum = per_vehicle_[i];
+    const double l = spec.params.gain_l;
+    const double r_s = spec.params.safety_radius_m;
+    s.obstacle_clearance_m.reset();
+    s.vehicle_clearance_m.reset();
+    if (no > 0) {
+      // ‖ξ − ξ_k‖ − r_k, nearest first: ξ_k is within max |v_k| / l of p_k.
+      double filtered_clearance = kNone;
+      const double slack = max_obstacle_speed_mps_ / l + max_obstacle_radius_m_;
+      obstacle_grid_.ForEachByRing(
+          s.filtered_position,
+          [&](std::uint32_t k) {
+            const ObstacleState& o = obstacles[k];
+            const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, l);
+            const double filtered = (s.filtered_position - xi_k).norm();
+            filtered_clearance = std::min(filtered_clearance, filtered - o.radius_m);
+          },
+          [&](double bound) { return bound - slack >= filtered_clearance; });
+      s.obstacle_clearance_m = filtered_clearance;
+      Lower(sum.min_obstacle_clearance_m, filtered_clearance);
+      double true_clearance = kNone;
+      obstacle_grid_.ForEachByRing(
+          s.position,
+          [&](std::uint32_t k) {
+            true_clearance = std::min(true_clearance, (s.position - obstacles[k].position).norm() -
+                                                          obstacles[k].radius_m);
+          },
+          [&](double bound) { return bound - max_obstacle_radius_m_ >= true_clearance; });
+      Lower(sum.min_obstacle_clearance_true_m, true_clearance);
+      obstacle_grid_.ForEachCandidate(
+          s.filtered_position, r_s + max_obstacle_radius_m_ + max_obstacle_speed_mps_ / l,
+          [&](std::uint32_t k) {
+            const ObstacleState& o = obstacles[k];
+            const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, l);
+            if ((s.filtered_position - xi_k).norm() <= r_s + o.radius_m) {
+              in_conflict_.push_back(ObstaclePairId(i, k));
+            }
+          });
+    }
+    if (nv < 2) continue;
+    // Nearest other vehicle by ξ: separation ‖ξ − ξ_j‖ and clearance
+    // ‖ξ − ξ_j‖ − r_s,j.
+    double separation = kNone, clearance = kNone;
+    vehicle_grid_.ForEachByRing(
+        s.filtered_position,
+        [&](std::uint32_t j) {
+          if (j == i) return;
+          const double d = (s.filtered_position - snapshot_.vehicles[j].filtered_position).norm();
+          separation = std::min(separation, d);
+          clearance = std::min(clearance, d - scenario_.vehicles[j].params.safety_radius_m);
+        },
+        [&](double bound) {
+          return bound >= separation && bound - max_safety_radius_m_ >= clearance;
+        });
+    Lower(sum.min_vehicle_separation_m, separation);
+    s.vehicle_clearance_m = clearance;
+    vehicle_grid_.ForEachCandidate(
+        s.filtered_position, r_s + max_safety_radius_m_, [&](std::uint32_t j) {
+          if (j <= i) return;
+          const double d = (s.filtered_position - snapshot_.vehicles[j].filtered_position).norm();
+          if (d <= r_s + scenario_.vehicles[j].params.safety_radius_m) {
+            in_conflict_.push_back(VehiclePairId(i, j));
+          }
+        });
+  }
+}
 
-  auto update_pair = [&](std::size_t pair, bool in_conflict) {
-    PairState& p = pairs_[pair];
-    if (in_conflict && !p.in_conflict) ++conflicts_;
-    if (!in_conflict && p.in_conflict) last_conflict_end_s_ = t;
-    p.in_conflict = in_conflict;
-  };
-  auto lower = [](std::optional<double>& slot, double value) {
-    if (!slot || value < *slot) slot = value;
-  };
+void Simulator::ObserveBruteForce() {
+  const std::size_t nv = scenario_.vehicles.size();
+  const std::size_t no = scenario_.obstacles.size();
 
   for (std::size_t i = 0; i < nv; ++i) {
     const VehicleSpec& spec = scenario_.vehicles[i];
@@ -160,14 +328,13 @@ void Simulator::Observe() {
       const ObstacleState& o = snapshot_.obstacles[k];
       const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, spec.params.gain_l);
       const double filtered = (s.filtered_position - xi_k).norm();
-      lower(s.obstacle_clearance_m, filtered - o.radius_m);
-      lower(sum.min_obstacle_clearance_true_m, (s.position - o.position).norm() - o.radius_m);
-      update_pair(i * no + k, filtered <= spec.params.safety_radius_m + o.radius_m);
+      Lower(s.obstacle_clearance_m, filtered - o.radius_m);
+      Lower(sum.min_obstacle_clearance_true_m, (s.position - o.position).norm() - o.radius_m);
+      if (filtered <= spec.params.safety_radius_m + o.radius_m) {
+        in_conflict_.push_back(ObstaclePairId(i, k));
+      }
     }
-    if (s.obstacle_clearance_m) lower(sum.min_obstacle_clearance_m, *s.obstacle_clearance_m);
-
-    const Vec2& last = spec.waypoints.back();
-    if ((s.position - last).norm() > spec.arrival_tolerance_m) last_outside_time_[i] = t;
+    if (s.obstacle_clearance_m) Lower(sum.min_obstacle_clearance_m, *s.obstacle_clearance_m);
   }
 
   // Pairs of vehicles, with plain minima first and optionals set once per
@@ -175,23 +342,22 @@ void Simulator::Observe() {
   constexpr double kNone = std::numeric_limits<double>::infinity();
   separation_scratch_.assign(nv, kNone);
   clearance_scratch_.assign(nv, kNone);
-  std::size_t pair = nv * no;
   for (std::size_t i = 0; i < nv; ++i) {
     const Vec2& xi_i = snapshot_.vehicles[i].filtered_position;
     const double r_i = scenario_.vehicles[i].params.safety_radius_m;
-    for (std::size_t j = i + 1; j < nv; ++j, ++pair) {
+    for (std::size_t j = i + 1; j < nv; ++j) {
       const double r_j = scenario_.vehicles[j].params.safety_radius_m;
       const double d = (xi_i - snapshot_.vehicles[j].filtered_position).norm();
       separation_scratch_[i] = std::min(separation_scratch_[i], d);
       separation_scratch_[j] = std::min(separation_scratch_[j], d);
       clearance_scratch_[i] = std::min(clearance_scratch_[i], d - r_j);
       clearance_scratch_[j] = std::min(clearance_scratch_[j], d - r_i);
-      update_pair(pair, d <= r_i + r_j);
+      if (d <= r_i + r_j) in_conflict_.push_back(VehiclePairId(i, j));
     }
   }
   if (nv > 1) {
     for (std::size_t i = 0; i < nv; ++i) {
-      lower(per_vehicle_[i].min_vehicle_separation_m, separation_scratch_[i]);
+      Lower(per_vehicle_[i].min_vehicle_separation_m, separation_scratch_[i]);
       snapshot_.vehicles[i].vehicle_clearance_m = clearance_scratch_[i];
     }
   }
@@ -230,9 +396,8 @@ Summary Simulator::summary() const {
   out.control_period_s = scenario_.control_period_s;
   out.conflicts = conflicts_;
   out.last_conflict_end_s = last_conflict_end_s_;
-  for (const PairState& p : pairs_) {
-    if (p.in_conflict) out.last_conflict_end_s = out.duration_s;  // still going: ends with the run
-  }
+  // A conflict still going ends with the run.
+  if (!was_in_conflict_.empty()) out.last_conflict_end_s = out.duration_s;
   for (std::size_t i = 0; i < per_vehicle_.size(); ++i) {
     VehicleSummary v = per_vehicle_[i];
     const VehicleSpec& spec = scenario_.vehicles[i];
@@ -249,8 +414,8 @@ Summary Simulator::summary() const {
 }
 
 Summary Run(const Scenario& scenario, const std::function<void(const Snapshot&)>& on_sample,
-            const std::function<void(double)>& on_progress) {
-  Simulator sim(scenario);
+            const std::function<void(double)>& on_progress, NeighbourSearch search) {
+  Simulator sim(scenario, search);
   const long every =
       std::max(1L, std::lround(scenario.output_period_s / scenario.control_period_s));
   const long progress_every = std::max(1L, sim.total_steps() / 100);

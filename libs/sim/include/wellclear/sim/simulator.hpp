@@ -13,6 +13,7 @@
 #include "wellclear/avoidance/law.hpp"
 #include "wellclear/avoidance/vehicle_model.hpp"
 #include "wellclear/core/messages.hpp"
+#include "wellclear/core/point_grid.hpp"
 #include "wellclear/sim/obstacle_motion.hpp"
 #include "wellclear/sim/scenario.hpp"
 
@@ -61,12 +62,19 @@ struct Summary {
   std::optional<double> last_conflict_end_s;
 };
 
+/// How the Simulator finds the vehicles and obstacles near a vehicle: a
+/// uniform grid (a step costs O(n) at bounded density) or every pair (O(n²),
+/// the benchmarks' baseline). Both give the same snapshots and summary, bit
+/// for bit: the law sees the same active obstacles in the same order, and
+/// clearances are exact minima found nearest first.
+enum class NeighbourSearch { kGrid, kBruteForce };
+
 /// Steps a scenario. The caller owns the clock: each Step() advances one
 /// control period. Preconditions (std::invalid_argument): CheckScenario has
 /// no errors.
 class Simulator {
  public:
-  explicit Simulator(Scenario scenario);
+  explicit Simulator(Scenario scenario, NeighbourSearch search = NeighbourSearch::kGrid);
 
   /// The state at the current instant, including the commands that Step()
   /// will hold over the next period.
@@ -83,15 +91,17 @@ class Simulator {
   [[nodiscard]] Summary summary() const;
 
  private:
-  struct VehicleRuntime;
-  struct PairState {
-    bool in_conflict = false;
-  };
-
   void ComputeCommands();
+  void FillLawObstacles(std::size_t i, const std::vector<avoidance::CombinedObstacle>* groups);
   void Observe();
+  void ObserveBruteForce();
+  void ObserveGrid();
+  void UpdateConflicts(double t);
+  [[nodiscard]] std::uint64_t VehiclePairId(std::size_t i, std::size_t j) const;
+  [[nodiscard]] std::uint64_t ObstaclePairId(std::size_t i, std::size_t k) const;
 
   Scenario scenario_;
+  NeighbourSearch search_;
   long step_ = 0;
   long total_steps_ = 0;
   std::vector<avoidance::Kinematics> kinematics_;
@@ -100,8 +110,9 @@ class Simulator {
   Snapshot snapshot_;
   std::vector<VehicleSummary> per_vehicle_;
   std::vector<double> last_outside_time_;  // −1: never outside tolerance
-  std::vector<bool> outside_now_;
-  std::vector<PairState> pairs_;  // vehicle–obstacle then vehicle–vehicle
+  // Pairs in conflict at this instant and at the one before, as sorted ids.
+  std::vector<std::uint64_t> in_conflict_;
+  std::vector<std::uint64_t> was_in_conflict_;
   int conflicts_ = 0;
   std::optional<double> last_conflict_end_s_;
   // Reused buffers so a step does not allocate.
@@ -109,6 +120,16 @@ class Simulator {
   std::vector<avoidance::MovingObstacle> moving_;
   std::vector<double> separation_scratch_;
   std::vector<double> clearance_scratch_;
+  // Grid search: ξ of the vehicles and p of the obstacles at this instant.
+  PointGrid vehicle_grid_;
+  PointGrid obstacle_grid_;
+  std::vector<Vec2> grid_points_;
+  std::vector<std::uint32_t> candidates_;
+  double max_safety_radius_m_ = 0.0;
+  double max_avoidance_radius_m_ = 0.0;
+  double max_obstacle_radius_m_ = 0.0;
+  double max_obstacle_speed_mps_ = 0.0;
+  double min_gain_l_ = 0.0;
   avoidance::CommandResult command_;
 };
 
@@ -116,6 +137,7 @@ class Simulator {
 /// output period, starting at t = 0 and ending with the final instant;
 /// `on_progress` (optional) is told the fraction done about 100 times.
 Summary Run(const Scenario& scenario, const std::function<void(const Snapshot&)>& on_sample = {},
-            const std::function<void(double)>& on_progress = {});
+            const std::function<void(double)>& on_progress = {},
+            NeighbourSearch search = NeighbourSearch::kGrid);
 
 }  // namespace wellclear::sim
