@@ -10,7 +10,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   wellclear::sim_app::RunOptions options;
   CLI::App* run = app.add_subcommand("run", "Run SCENARIO (Protobuf text file) to its end");
-  run->add_option("SCENARIO", options.scenario_path, "scenario file (.textproto)")->required();
+  CLI::Option* file =
+      run->add_option("SCENARIO", options.scenario_path, "scenario file (.textproto)");
+  CLI::Option* generate =
+      run->add_option("--generate", options.generate,
+                      "instead of a file, a dense random airspace: vehicles=N,area=SIDE_M[,seed=S]"
+                      "[,obstacles=M][,duration=S]");
+  file->excludes(generate);
+  run->callback([&] {
+    if (file->count() == 0 && generate->count() == 0) {
+      throw CLI::RequiredError("SCENARIO or --generate");
+    }
+  });
   run->add_option("--summary-json", options.summary_json_path, "write the summary JSON here");
   run->add_option("--csv", options.csv_path, "write one row per vehicle per output sample here");
   run->add_option("--trajectory-svg", options.trajectory_svg_path,

@@ -1,9 +1,13 @@
 #include "sim_app.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <ostream>
+#include <random>
+#include <sstream>
 #include <vector>
 
 #include "svg_plots.hpp"
@@ -100,14 +104,98 @@ int ListVehiclesCommand(const std::string& scenario_path, bool missions, std::os
   return 0;
 }
 
-int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostream& log) {
-  Result<config::LoadedScenario> loaded = config::LoadScenarioFile(options.scenario_path);
-  if (!loaded) {
-    log << loaded.error().message << "\n";
-    return 1;
+Result<GenerateSpec> ParseGenerateSpec(const std::string& text) {
+  GenerateSpec spec;
+  bool has_vehicles = false, has_area = false;
+  std::istringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    std::size_t used = 0;
+    double number = std::nan("");
+    try {
+      number = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !std::isfinite(number)) {
+      return Error{"--generate: " + key + " = '" + value + "': not a number"};
+    }
+    const bool whole = number == std::floor(number);
+    if (key == "vehicles" && whole && number >= 1 && number <= 1e6) {
+      spec.vehicles = static_cast<int>(number);
+      has_vehicles = true;
+    } else if (key == "area" && number > 0) {
+      spec.area_m = number;
+      has_area = true;
+    } else if (key == "seed" && whole && number >= 0 && number <= 4294967295.0) {
+      spec.seed = static_cast<unsigned>(number);
+    } else if (key == "obstacles" && whole && number >= 0 && number <= 1e6) {
+      spec.obstacles = static_cast<int>(number);
+    } else if (key == "duration" && number > 0) {
+      spec.duration_s = number;
+    } else if (key == "vehicles" || key == "area" || key == "seed" || key == "obstacles" ||
+               key == "duration") {
+      return Error{"--generate: " + key + " = " + value + ": out of range"};
+    } else {
+      return Error{"--generate: unknown key '" + key +
+                   "' (vehicles, area, seed, obstacles, duration)"};
+    }
   }
-  for (const std::string& w : loaded.value().warnings) log << "warning: " << w << "\n";
-  const sim::Scenario& scenario = loaded.value().scenario;
+  if (!has_vehicles || !has_area) return Error{"--generate: vehicles=N and area=A are required"};
+  return spec;
+}
+
+sim::Scenario GenerateScenario(const GenerateSpec& spec) {
+  sim::Scenario s;
+  s.name = "generated_" + std::to_string(spec.vehicles) + "_" + FormatNumber(spec.area_m) + "_" +
+           std::to_string(spec.seed);
+  s.description = "dense random airspace (--generate)";
+  s.duration_s = spec.duration_s;
+  std::mt19937_64 rng(spec.seed);
+  std::uniform_real_distribution<double> coordinate(-spec.area_m / 2.0, spec.area_m / 2.0);
+  std::uniform_real_distribution<double> speed(1.0, 8.0), heading(0.0, 2.0 * std::numbers::pi);
+  for (int i = 0; i < spec.vehicles; ++i) {
+    sim::VehicleSpec v;
+    v.id = "uav" + std::to_string(i + 1);
+    v.position = Vec2(coordinate(rng), coordinate(rng));
+    v.waypoints = {Vec2(coordinate(rng), coordinate(rng))};
+    v.params = {5.0, 5.0, 15.0, 22.5};
+    s.vehicles.push_back(std::move(v));
+  }
+  for (int k = 0; k < spec.obstacles; ++k) {
+    sim::ObstacleSpec o;
+    o.id = "obstacle" + std::to_string(k + 1);
+    o.radius_m = 5.0;
+    o.kind = "drone";
+    o.position = Vec2(coordinate(rng), coordinate(rng));
+    const double h = heading(rng);
+    o.velocity = speed(rng) * Vec2(std::cos(h), std::sin(h));
+    s.obstacles.push_back(std::move(o));
+  }
+  return s;
+}
+
+int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostream& log) {
+  sim::Scenario scenario;
+  if (options.generate) {
+    const Result<GenerateSpec> spec = ParseGenerateSpec(*options.generate);
+    if (!spec) {
+      log << spec.error().message << "\n";
+      return 2;
+    }
+    scenario = GenerateScenario(spec.value());
+  } else {
+    Result<config::LoadedScenario> loaded = config::LoadScenarioFile(options.scenario_path);
+    if (!loaded) {
+      log << loaded.error().message << "\n";
+      return 1;
+    }
+    for (const std::string& w : loaded.value().warnings) log << "warning: " << w << "\n";
+    scenario = std::move(loaded.value().scenario);
+  }
 
   const bool keep_samples =
       options.csv_path || options.trajectory_svg_path || options.distance_svg_path;

@@ -1,0 +1,123 @@
+// libs/sim: the grid neighbour search gives the same run as brute force over
+// every pair — every snapshot and the summary equal bit for bit — on the
+// paper's super conflict and on generated dense and sparse airspaces.
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
+#include "sim_app.hpp"
+
+#include "wellclear/config/scenario_file.hpp"
+#include "wellclear/sim/simulator.hpp"
+
+namespace wellclear::sim {
+namespace {
+
+void ExpectSame(const std::optional<double>& grid, const std::optional<double>& brute,
+                const std::string& what) {
+  ASSERT_EQ(grid.has_value(), brute.has_value()) << what;
+  if (grid) {
+    EXPECT_EQ(*grid, *brute) << what;
+  }
+}
+
+// Steps both simulators together and compares every instant.
+void ExpectSameRun(const Scenario& scenario) {
+  Simulator grid(scenario, NeighbourSearch::kGrid);
+  Simulator brute(scenario, NeighbourSearch::kBruteForce);
+  for (;;) {
+    const Snapshot& g = grid.snapshot();
+    const Snapshot& b = brute.snapshot();
+    ASSERT_EQ(g.time_s, b.time_s);
+    for (std::size_t i = 0; i < g.vehicles.size(); ++i) {
+      const VehicleSample& vg = g.vehicles[i];
+      const VehicleSample& vb = b.vehicles[i];
+      const std::string at = scenario.vehicles[i].id + " at t = " + std::to_string(g.time_s);
+      ASSERT_EQ(vg.position, vb.position) << at;
+      ASSERT_EQ(vg.velocity, vb.velocity) << at;
+      ASSERT_EQ(vg.command, vb.command) << at;
+      ASSERT_EQ(vg.mode, vb.mode) << at;
+      ASSERT_EQ(vg.waypoint_index, vb.waypoint_index) << at;
+      ASSERT_EQ(vg.waypoint_distance_m, vb.waypoint_distance_m) << at;
+      ExpectSame(vg.obstacle_clearance_m, vb.obstacle_clearance_m, "obstacle clearance, " + at);
+      ExpectSame(vg.vehicle_clearance_m, vb.vehicle_clearance_m, "vehicle clearance, " + at);
+      if (::testing::Test::HasFailure()) return;
+    }
+    for (std::size_t k = 0; k < g.obstacles.size(); ++k) {
+      ASSERT_EQ(g.obstacles[k].position, b.obstacles[k].position);
+    }
+    if (grid.done()) break;
+    grid.Step();
+    brute.Step();
+  }
+  ASSERT_TRUE(brute.done());
+  const Summary g = grid.summary();
+  const Summary b = brute.summary();
+  EXPECT_EQ(g.conflicts, b.conflicts);
+  ExpectSame(g.last_conflict_end_s, b.last_conflict_end_s, "last conflict end");
+  ASSERT_EQ(g.vehicles.size(), b.vehicles.size());
+  for (std::size_t i = 0; i < g.vehicles.size(); ++i) {
+    const VehicleSummary& vg = g.vehicles[i];
+    const VehicleSummary& vb = b.vehicles[i];
+    EXPECT_EQ(vg.arrived, vb.arrived) << vg.id;
+    ExpectSame(vg.arrival_time_s, vb.arrival_time_s, vg.id + " arrival");
+    EXPECT_EQ(vg.final_waypoint_distance_m, vb.final_waypoint_distance_m) << vg.id;
+    ExpectSame(vg.min_obstacle_clearance_m, vb.min_obstacle_clearance_m, vg.id);
+    ExpectSame(vg.min_obstacle_clearance_true_m, vb.min_obstacle_clearance_true_m, vg.id);
+    ExpectSame(vg.min_vehicle_separation_m, vb.min_vehicle_separation_m, vg.id);
+    EXPECT_EQ(vg.path_length_m, vb.path_length_m) << vg.id;
+  }
+}
+
+Scenario Generated(int vehicles, double area_m, int obstacles, double duration_s) {
+  sim_app::GenerateSpec spec;
+  spec.vehicles = vehicles;
+  spec.area_m = area_m;
+  spec.seed = 7;
+  spec.obstacles = obstacles;
+  spec.duration_s = duration_s;
+  return sim_app::GenerateScenario(spec);
+}
+
+TEST(NeighbourSearch, SuperConflictGridEqualsBruteForce) {
+  // Given the paper's 41 vehicles, at 20 Hz to keep the test short (the
+  // first 90 s: both circles meet in the centre)
+  const Result<config::LoadedScenario> loaded = config::LoadScenarioFile(
+      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/scenarios/paper_super_conflict.textproto");
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  Scenario scenario = loaded.value().scenario;
+  scenario.duration_s = 90.0;
+  scenario.control_period_s = 0.05;
+  // Then the grid run is the brute-force run
+  ExpectSameRun(scenario);
+}
+
+TEST(NeighbourSearch, DenseAirspaceWithObstaclesGridEqualsBruteForce) {
+  // Given 80 vehicles and 20 moving obstacles in 400 m × 400 m (a vehicle
+  // every 45 m, r_a = 22.5 m), obstacles uncombined (the law sees them
+  // through the grid) and combined
+  for (const bool combine : {false, true}) {
+    Scenario scenario = Generated(80, 400.0, 20, 10.0);
+    scenario.control_period_s = 0.05;
+    scenario.combine_parallel_obstacles = combine;
+    SCOPED_TRACE(combine ? "combined" : "uncombined");
+    ExpectSameRun(scenario);
+  }
+}
+
+TEST(NeighbourSearch, SparseAirspaceGridEqualsBruteForce) {
+  // Given a few vehicles and obstacles tens of kilometres apart (the grid's
+  // cells grow; the nearest is many cells away)
+  Scenario scenario = Generated(6, 50'000.0, 3, 5.0);
+  scenario.control_period_s = 0.05;
+  ExpectSameRun(scenario);
+}
+
+TEST(NeighbourSearch, OneVehicleAloneHasNoVehicleClearance) {
+  Simulator sim(Generated(1, 100.0, 0, 1.0));
+  EXPECT_FALSE(sim.snapshot().vehicles[0].vehicle_clearance_m.has_value());
+  EXPECT_FALSE(sim.snapshot().vehicles[0].obstacle_clearance_m.has_value());
+}
+
+}  // namespace
+}  // namespace wellclear::sim
