@@ -109,6 +109,61 @@ double RepulsionGain(double distance_m, const BarrierRange& range, const LawPara
   return -BarrierDerivative(d, range, law) / d;
 }
 
+namespace {
+
+// RepulsionGain for one obstacle, fused for the command loop: the bump's
+// width r_a − γ r_s and the knots of s are the same for every obstacle, and
+// −(σ′ g − σ g′)/g² / d is one division. Equal to RepulsionGain within a
+// few ulps (tests/avoidance/law_speed_test.cpp).
+class FusedGain {
+ public:
+  FusedGain(const VehicleParams& vehicle, const LawParams& law)
+      : inner_base_(law.gamma * vehicle.safety_radius_m),
+        inverse_width_(1.0 / (vehicle.avoidance_radius_m - inner_base_)),
+        knots_(SmoothSatKnotsFor(law.epsilon_s)),
+        epsilon_(law.epsilon),
+        one_plus_epsilon_(1.0 + law.epsilon),
+        epsilon_s_(law.epsilon_s),
+        k2_(law.k2) {}
+
+  // Precondition: distance_m < r_a + r_k (the obstacle is active).
+  [[nodiscard]] double operator()(double distance_m, double obstacle_radius_m) const {
+    const double d = std::max(distance_m, kMinDistance_m);
+    const double inner = inner_base_ + obstacle_radius_m;
+    // σ and σ′ of eq. (13) in the (1 − t)² (1 + 2t) form of Bump.
+    double sigma = 1.0, sigma_prime = 0.0;
+    if (d > inner) {
+      const double t = (d - inner) * inverse_width_;
+      sigma = (1.0 - t) * (1.0 - t) * (1.0 + 2.0 * t);
+      sigma_prime = -6.0 * t * (1.0 - t) * inverse_width_;
+    }
+    // g = (1 + ε) d − R s(d/R) and g′, as BarrierDenominator.
+    const double x = d / inner;
+    double g = epsilon_ * d, g_prime = epsilon_;
+    if (x >= knots_.x2) {
+      g = one_plus_epsilon_ * d - inner;
+      g_prime = one_plus_epsilon_;
+    } else if (x > knots_.x1) {
+      const double u = x - knots_.x2;
+      const double root = std::sqrt(epsilon_s_ * epsilon_s_ - u * u);
+      g = one_plus_epsilon_ * d - inner * ((1.0 - epsilon_s_) + root);
+      g_prime = one_plus_epsilon_ + u / root;
+    }
+    return k2_ * (sigma * g_prime - sigma_prime * g) / (g * g * d);
+  }
+
+ private:
+  double inner_base_;
+  double inverse_width_;
+  SmoothSatKnots knots_;
+  double epsilon_;
+  double one_plus_epsilon_;
+  double epsilon_s_;
+  double k2_;
+};
+
+}  // namespace
+
 void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
                     std::span<const FilteredObstacle> obstacles, const VehicleParams& vehicle,
                     const LawParams& law, CommandResult& out) {
@@ -120,34 +175,44 @@ void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
   }
   const double v_m = vehicle.max_speed_mps;
   out.attraction = Sat(law.k1 * (filtered_position - waypoint), v_m);
-  out.repulsion = Vec2::Zero();
   out.terms.resize(obstacles.size());
   out.active_count = 0;
   out.nearest_index = -1;
   out.nearest_clearance_m = std::numeric_limits<double>::infinity();
 
-  const double inner_base = law.gamma * vehicle.safety_radius_m;
-  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+  const FusedGain gain_of(vehicle, law);
+  const double r_a = vehicle.avoidance_radius_m;
+  const double px = filtered_position.x(), py = filtered_position.y();
+  double repulsion_x = 0.0, repulsion_y = 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  int nearest_index = -1;
+  ObstacleTerm* term = out.terms.data();
+  for (std::size_t k = 0; k < obstacles.size(); ++k, ++term) {
     const FilteredObstacle& obstacle = obstacles[k];
-    const Vec2 offset = filtered_position - obstacle.filtered_position;
-    const double d = offset.norm();
-    ObstacleTerm& term = out.terms[k];
-    term.distance_m = d;
-    term.clearance_m = d - obstacle.radius_m;
-    if (term.clearance_m < out.nearest_clearance_m) {
-      out.nearest_clearance_m = term.clearance_m;
-      out.nearest_index = static_cast<int>(k);
+    // Scalars rather than Eigen temporaries: the loop is most of the
+    // command's time with many obstacles.
+    const double ox = px - obstacle.filtered_position.x();
+    const double oy = py - obstacle.filtered_position.y();
+    const double d = std::sqrt(ox * ox + oy * oy);
+    const double clearance = d - obstacle.radius_m;
+    term->distance_m = d;
+    term->clearance_m = clearance;
+    if (clearance < nearest) {
+      nearest = clearance;
+      nearest_index = static_cast<int>(k);
     }
-    const double outer = vehicle.avoidance_radius_m + obstacle.radius_m;
-    term.active = d < outer;
-    if (!term.active) {
-      term.gain = 0.0;
-      continue;
-    }
-    term.gain = RepulsionGain(d, {inner_base + obstacle.radius_m, outer}, law);
-    out.repulsion += term.gain * offset;
+    term->active = d < r_a + obstacle.radius_m;
+    term->gain = 0.0;
+    if (!term->active) continue;
+    const double gain = gain_of(d, obstacle.radius_m);
+    term->gain = gain;
+    repulsion_x += gain * ox;
+    repulsion_y += gain * oy;
     ++out.active_count;
   }
+  out.nearest_clearance_m = nearest;
+  out.nearest_index = nearest_index;
+  out.repulsion = Vec2(repulsion_x, repulsion_y);
   out.command = -Sat(out.attraction - out.repulsion, v_m);
 }
 
