@@ -25,6 +25,7 @@ add_subdirectory(surveillance)
 add_subdirectory(browser)
 add_subdirectory(docker)
 add_subdirectory(record)
+add_subdirectory(security)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)
