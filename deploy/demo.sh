@@ -13,19 +13,22 @@
 #   deploy/demo.sh --http-port P        dashboard port (default 8080)
 #   deploy/demo.sh --domain D           DDS domain (default 0)
 #   deploy/demo.sh --run-dir DIR        logs and recording here (default runs/demo-<time>)
+#   deploy/demo.sh --secure             DDS Security: each process with its identity from
+#                                       $WELLCLEAR_PKI_DIR (default deploy/security/pki, made if missing)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
 scenario=deploy/scenarios/demo.textproto
-agents=0 headless=0 duration=0 http_port=8080 domain=0 run_dir=""
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+agents=0 headless=0 secure=0 duration=0 http_port=8080 domain=0 run_dir=""
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 need() { [[ $# -ge 2 && -n $2 ]] || { echo "demo.sh: $1 needs a value (see --help)" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scenario) need "$@"; scenario=$2; shift 2 ;;
     --agents) need "$@"; agents=$2; shift 2 ;;
     --headless) headless=1; shift ;;
+    --secure) secure=1; shift ;;
     --duration) need "$@"; duration=$2; shift 2 ;;
     --http-port) need "$@"; http_port=$2; shift 2 ;;
     --domain) need "$@"; domain=$2; shift 2 ;;
@@ -86,13 +89,31 @@ run_dir=$(cd "$run_dir" && pwd)
 # Every DDS participant of the demo uses the loopback configuration
 # (DESIGN.md §3, network rule).
 export CYCLONEDDS_URI="file://$root/deploy/cyclonedds/loopback.xml"
+if [[ $secure -eq 1 ]]; then
+  # DDS Security (deploy/cyclonedds/secure.xml): the PKI is made when an
+  # identity is missing, and must pass check-pki.sh (two separate CAs).
+  export WELLCLEAR_PKI_DIR=${WELLCLEAR_PKI_DIR:-$root/deploy/security/pki}
+  ids=(traffic tracker monitor recorder operator "${vehicles[@]}")
+  bash deploy/security/check-pki.sh --pki "$WELLCLEAR_PKI_DIR" "${ids[@]}" >/dev/null 2>&1 ||
+    bash deploy/security/make-pki.sh --out "$WELLCLEAR_PKI_DIR" --scenario "$scenario" >/dev/null
+  bash deploy/security/check-pki.sh --pki "$WELLCLEAR_PKI_DIR" "${ids[@]}" | sed 's/^check-pki/demo/'
+  CYCLONEDDS_URI+=",file://$root/deploy/cyclonedds/secure.xml"
+fi
+# The DDS Security identity of a process started as NAME (used with --secure).
+identity() {
+  case "$1" in
+    agent-*) echo "${1#agent-}" ;;
+    conflicts | mission-*) echo operator ;;
+    *) echo "$1" ;;
+  esac
+}
 
 # 3. The services. Each child's pid is kept; on exit every one still alive
 #    gets SIGTERM, then SIGKILL after 10 s — no orphans, even when one died.
 pids=() names=()
 start() {  # start NAME CMD...: logs to RUN/NAME.log
   local name=$1; shift
-  "$@" >"$run_dir/$name.log" 2>&1 &
+  WELLCLEAR_DDS_IDENTITY=$(identity "$name") "$@" >"$run_dir/$name.log" 2>&1 &
   pids+=($!) names+=("$name")
 }
 stopping=0
