@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -150,6 +152,42 @@ TEST_F(SimCli, HelpAndUsageErrors) {
   EXPECT_NE(o.exit_code, 0);
   o = Shell(sim_ + " run " + scenarios_ + "paper_head_on.textproto --no-such-flag");
   EXPECT_NE(o.exit_code, 0);
+}
+
+TEST_F(SimCli, GenerateRunsADenseRandomAirspaceTheSameForASeed) {
+  // Given a generated airspace of 30 vehicles and 5 obstacles, run twice
+  const std::string command = sim_ +
+                              " run --generate vehicles=30,area=500,seed=4,obstacles=5,duration=3"
+                              " --summary-json ";
+  const Outcome first = Shell(command + (dir_ / "a.json").string());
+  const Outcome second = Shell(command + (dir_ / "b.json").string());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  // Then it names itself, has 30 vehicles, and the same seed is the same run
+  EXPECT_THAT(first.output, HasSubstr("generated_30_500_4: 3 s, 30 vehicle(s), 5 obstacle(s)"));
+  const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "a.json"));
+  EXPECT_EQ(summary["vehicles"].size(), 30U);
+  EXPECT_EQ(Slurp(dir_ / "a.json"), Slurp(dir_ / "b.json"));
+}
+
+TEST_F(SimCli, GenerateRejectsBadSpecsAsUsageErrors) {
+  for (const auto& [spec, message] : std::vector<std::pair<std::string, std::string>>{
+           {"vehicles=10", "vehicles=N and area=A are required"},
+           {"vehicles=10,area=-5", "area = -5: out of range"},
+           {"vehicles=2.5,area=100", "vehicles = 2.5: out of range"},
+           {"vehicles=10,area=1e3,speed=3", "unknown key 'speed'"},
+           {"vehicles=ten,area=100", "vehicles = 'ten': not a number"}}) {
+    const Outcome o = Shell(sim_ + " run --generate " + spec);
+    EXPECT_EQ(o.exit_code, 2) << spec << ": " << o.output;
+    EXPECT_THAT(o.output, HasSubstr(message)) << spec;
+  }
+  // A file and --generate together, or neither, is a usage error too.
+  EXPECT_NE(Shell(sim_ + " run " + scenarios_ +
+                  "paper_converging.textproto --generate "
+                  "vehicles=1,area=10")
+                .exit_code,
+            0);
+  EXPECT_NE(Shell(sim_ + " run").exit_code, 0);
 }
 
 }  // namespace
