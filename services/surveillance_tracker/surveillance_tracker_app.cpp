@@ -70,6 +70,7 @@ Track ToBusTrack(const tracking::Track& track) {
   out.altitude_m = track.altitude_m.value_or(0.0);
   out.status = track.status;
   out.quality = track.quality;
+  out.source_stamp_ns = track.source_stamp_ns;
   return out;
 }
 
@@ -92,13 +93,15 @@ int SurveillanceTrackerApp::Run() {
   status.Watch(track_writer);
   bus::WaitSet waitset(participant);
   bus::ShutdownSignals signals(waitset);
+  if (options_.publish_on_plot) waitset.Attach(plots->condition());
 
   tracking::Tracker tracker(options_.tracker);
   const tracking::TrackerConfig& c = options_.tracker;
-  log_->info("tracker {}: {} Hz, q {} m²/s³, gate {}, confirm {} of {}, coast {} s{}",
+  log_->info("tracker {}: {} Hz, q {} m²/s³, gate {}, confirm {} of {}, coast {} s{}{}",
              options_.service_id, options_.publish_rate_hz, c.process_noise_q, c.gate,
              c.confirm_hits, c.confirm_window, c.coast_time_s,
-             options_.publish_tentative ? ", tentative tracks published" : "");
+             options_.publish_tentative ? ", tentative tracks published" : "",
+             options_.publish_on_plot ? ", a cycle on each plot arrival too" : "");
 
   std::optional<FeedSources> feeds;
   if (!options_.feeds.empty()) {
@@ -125,10 +128,12 @@ int SurveillanceTrackerApp::Run() {
 
   while (!bus::ShutdownSignals::requested()) {
     const std::int64_t wait_ns = next_cycle - MonotonicNowNs();
+    bool plots_arrived = false;  // a cycle before it is due (publish_on_plot)
     if (wait_ns > 0) {
       const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
       if (!woke) log_->warn("{}", woke.error().message);
       if (waitset.triggered()) break;
+      plots_arrived = woke && woke.value() > 0;
     }
     const StampNs now = WallClockNowNs();
     batch.clear();
@@ -210,8 +215,10 @@ int SurveillanceTrackerApp::Run() {
       if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
       next_status = mono + status_period;
     }
-    next_cycle += period;
-    if (next_cycle < mono - period) next_cycle = mono;  // overran: do not burst
+    if (!plots_arrived) {
+      next_cycle += period;
+      if (next_cycle < mono - period) next_cycle = mono;  // overran: do not burst
+    }
   }
 
   log_->info("shutting down: dispose {} track(s) ({} track samples published)", published.size(),

@@ -1,10 +1,11 @@
 #pragma once
 
 // wellclear-tracker: plots and vehicle states in, tracks out. At the publish
-// rate (monotonic clock) it runs one tracker scan on the plots taken since
-// the last cycle, fuses the cooperative vehicles' self-reports, publishes
-// every track (a DELETED one once, then disposed) and, at 4 Hz, its
-// ServiceStatus of kind "tracker" — the agents' surveillance heartbeat.
+// rate (monotonic clock; with publish_on_plot also as soon as DDS plots
+// arrive) it runs one tracker scan on the plots taken since the last cycle,
+// fuses the cooperative vehicles' self-reports, publishes every track (a
+// DELETED one once, then disposed) and, at 4 Hz, its ServiceStatus of kind
+// "tracker" — the agents' surveillance heartbeat.
 
 #include <spdlog/logger.h>
 

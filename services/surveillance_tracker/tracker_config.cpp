@@ -80,6 +80,9 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
     error({{FileField(issue.field)}}, issue.message);
   }
   if (proto.has_dds_plots()) out.dds_plots = proto.dds_plots();
+  if (proto.has_publish_on_plot()) out.publish_on_plot = proto.publish_on_plot();
+  if (out.publish_on_plot && !out.dds_plots)
+    error({{"publish_on_plot"}}, "publish_on_plot = true needs dds_plots = true");
 
   // Feeds. Names are unique: they key the counters.
   FeedOptions& feeds = out.feeds;

@@ -22,6 +22,8 @@ struct TrackerOptions {
   std::uint32_t domain_id = 0;
   FeedOptions feeds;      ///< SBS-1, aircraft.json and capture feeds
   bool dds_plots = true;  ///< take wellclear/plot as well
+  /// Also run a cycle as soon as DDS plots arrive (latency measurements).
+  bool publish_on_plot = false;
 };
 
 /// Loads and validates the file; every problem at once, one

@@ -88,6 +88,7 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
   if (proto.has_control_rate_hz()) out.control_rate_hz = proto.control_rate_hz();
   out.state_rate_hz = proto.has_state_rate_hz() ? proto.state_rate_hz() : out.control_rate_hz;
   out.domain_id = proto.has_domain_id() ? proto.domain_id() : 0;
+  if (proto.has_tick_on_track()) out.tick_on_track = proto.tick_on_track();
   out.backend = config::AgentConfig::Backend_Name(proto.backend());
 
   if (overrides.scenario) {

@@ -22,6 +22,8 @@ struct AgentOptions {
   double state_rate_hz = 20.0;
   std::uint32_t domain_id = 0;
   std::string backend = "SIMULATED";
+  /// Also tick, and publish the state, as soon as tracks arrive.
+  bool tick_on_track = false;
 };
 
 /// What the command line may override.

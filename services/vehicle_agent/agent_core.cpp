@@ -80,6 +80,7 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe) {
     const double age_s = std::max(0.0, NsToSeconds(now_ns - t.stamp_ns));
     ObstacleInUse o;
     o.id = t.track_id;
+    o.source_stamp_ns = t.source_stamp_ns;
     o.position = t.position + t.velocity * age_s;
     o.velocity = t.velocity;
     o.radius_m = t.radius_m;

@@ -65,6 +65,7 @@ struct ObstacleInUse {
   Vec2 filtered_position = Vec2::Zero();  ///< p + v/l (a vehicle's own l_j)
   double radius_m = 0.0;                  ///< inflated
   bool is_vehicle = false;
+  StampNs source_stamp_ns = 0;  ///< Track::source_stamp_ns; 0 for a vehicle
 };
 
 struct TickResult {

@@ -2,9 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "backend.hpp"
 
@@ -19,6 +21,14 @@ namespace {
 
 std::chrono::nanoseconds Period(double rate_hz) {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / rate_hz)));
+}
+
+// VehicleState.source_stamp_ns: the newest source stamp of the obstacles a
+// tick used (vehicles carry none).
+StampNs NewestSourceStamp(const std::vector<ObstacleInUse>& obstacles) {
+  StampNs newest = 0;
+  for (const ObstacleInUse& o : obstacles) newest = std::max(newest, o.source_stamp_ns);
+  return newest;
 }
 
 }  // namespace
@@ -45,6 +55,7 @@ int VehicleAgentApp::Run() {
   status.Watch(state_writer);
   bus::WaitSet waitset(participant);
   bus::ShutdownSignals signals(waitset);
+  if (options_.tick_on_track) waitset.Attach(tracks.condition());
 
   AgentCore core(settings);
   core.SetRoute(options_.route);
@@ -52,10 +63,11 @@ int VehicleAgentApp::Run() {
   SimulatedBackend backend(options_.initial, settings.vehicle.gain_l, now);
   log_->info(
       "vehicle {}: backend {}, start ({:.1f}, {:.1f}) m, route of {} waypoint(s), control {} Hz, "
-      "state {} Hz, v_m {} m/s, l {} 1/s, r_s {} m, r_a {} m{}",
+      "state {} Hz{}, v_m {} m/s, l {} 1/s, r_s {} m, r_a {} m{}",
       settings.id, backend.name(), options_.initial.position.x(), options_.initial.position.y(),
       options_.route.size(), options_.control_rate_hz, options_.state_rate_hz,
-      settings.vehicle.max_speed_mps, settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
+      options_.tick_on_track ? " and on each track arrival" : "", settings.vehicle.max_speed_mps,
+      settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
       settings.vehicle.avoidance_radius_m, settings.avoidance_enabled ? "" : ", AVOIDANCE OFF");
 
   const auto control_period = Period(options_.control_rate_hz);
@@ -83,15 +95,18 @@ int VehicleAgentApp::Run() {
     s.waypoint_index = r.waypoint_index;
     s.nearest_obstacle_id = r.nearest_obstacle_id;
     s.nearest_clearance_m = r.nearest_clearance_m;
+    s.source_stamp_ns = NewestSourceStamp(core.obstacles_in_use());
     return s;
   };
 
   while (!bus::ShutdownSignals::requested()) {
     const std::int64_t wait_ns = next_tick - MonotonicNowNs();
+    bool tracks_arrived = false;  // a tick before it is due (tick_on_track)
     if (wait_ns > 0) {
       const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
       if (!woke) log_->warn("{}", woke.error().message);
       if (waitset.triggered()) break;
+      tracks_arrived = woke && woke.value() > 0;
     }
     now = WallClockNowNs();
     bus::TakeAllOrWarn(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
@@ -129,8 +144,11 @@ int VehicleAgentApp::Run() {
 
     const std::int64_t mono = MonotonicNowNs();
     state = make_state(own, result, now);
-    if (mono >= next_state) {
+    const bool state_due = mono >= next_state;
+    if (state_due || tracks_arrived) {
       if (auto w = state_writer.Write(state); !w) log_->warn("{}", w.error().message);
+    }
+    if (state_due) {
       next_state += state_period.count();
       if (next_state < mono) next_state = mono + state_period.count();
     }
@@ -141,8 +159,10 @@ int VehicleAgentApp::Run() {
       if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
       next_status = mono + status_period.count();
     }
-    next_tick += control_period.count();
-    if (next_tick < mono - control_period.count()) next_tick = mono;  // overran: do not burst
+    if (!tracks_arrived) {
+      next_tick += control_period.count();
+      if (next_tick < mono - control_period.count()) next_tick = mono;  // overran: do not burst
+    }
   }
 
   log_->info("shutting down: last state, then dispose");

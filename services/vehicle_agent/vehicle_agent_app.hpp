@@ -2,8 +2,9 @@
 
 // wellclear-agent: one vehicle on the bus. Takes tracks, other vehicles'
 // states, missions and tracker heartbeats; runs AgentCore at the control
-// rate on a monotonic clock; drives the backend; publishes VehicleState and
-// its ServiceStatus.
+// rate on a monotonic clock (with tick_on_track also as soon as tracks
+// arrive); drives the backend; publishes VehicleState, stamped with the
+// newest source stamp of the tracks it used, and its ServiceStatus.
 
 #include <spdlog/logger.h>
 

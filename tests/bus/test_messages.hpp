@@ -24,6 +24,7 @@ inline VehicleState FullVehicleState() {
   m.waypoint_index = 3;
   m.nearest_obstacle_id = "track-12";
   m.nearest_clearance_m = 14.75;
+  m.source_stamp_ns = 1'700'000'000'100'000'007;
   return m;
 }
 
@@ -63,6 +64,7 @@ inline Track FullTrack() {
   m.altitude_m = 300.0;
   m.status = TrackStatus::kCoasting;
   m.quality = 0.875;
+  m.source_stamp_ns = 1'700'000'000'000'000'002;
   return m;
 }
 

@@ -42,3 +42,16 @@ add_test(NAME netns_integration_test
     --topic $<TARGET_FILE:wellclear-topic>
     --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(netns_integration_test PROPERTIES LABELS netns TIMEOUT 120)
+
+# The end-to-end latency's source stamp through traffic -> tracker -> agent
+# (issue 11, item 5; the measurement itself is tests/perf/e2e_latency.sh).
+wellclear_add_test(source_stamp_integration_test
+  SOURCES source_stamp_test.cpp
+  LIBRARIES wellclear_integration_support LABELS integration)
+target_compile_definitions(source_stamp_integration_test PRIVATE
+  WELLCLEAR_AGENT_EXE="$<TARGET_FILE:wellclear-agent>"
+  WELLCLEAR_TRAFFIC_EXE="$<TARGET_FILE:wellclear-traffic>"
+  WELLCLEAR_TRACKER_EXE="$<TARGET_FILE:wellclear-tracker>")
+add_dependencies(source_stamp_integration_test wellclear-agent wellclear-traffic wellclear-tracker)
+set_tests_properties(source_stamp_integration_test PROPERTIES
+  ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=60" TIMEOUT 60)

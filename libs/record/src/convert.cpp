@@ -62,6 +62,7 @@ pb::VehicleState ToProto(const VehicleState& m) {
   p.set_waypoint_index(m.waypoint_index);
   p.set_nearest_obstacle_id(m.nearest_obstacle_id);
   p.set_nearest_clearance_m(m.nearest_clearance_m);
+  p.set_source_stamp_ns(m.source_stamp_ns);
   return p;
 }
 
@@ -83,6 +84,7 @@ Result<VehicleState> FromProto(const pb::VehicleState& p) {
   m.waypoint_index = p.waypoint_index();
   m.nearest_obstacle_id = p.nearest_obstacle_id();
   m.nearest_clearance_m = p.nearest_clearance_m();
+  m.source_stamp_ns = p.source_stamp_ns();
   return m;
 }
 
@@ -145,6 +147,7 @@ pb::Track ToProto(const Track& m) {
   p.set_altitude_m(m.altitude_m);
   p.set_status(ToEnum<pb::TrackStatus>(m.status));
   p.set_quality(m.quality);
+  p.set_source_stamp_ns(m.source_stamp_ns);
   return p;
 }
 
@@ -168,6 +171,7 @@ Result<Track> FromProto(const pb::Track& p) {
   m.altitude_m = p.altitude_m();
   m.status = status.value();
   m.quality = p.quality();
+  m.source_stamp_ns = p.source_stamp_ns();
   return m;
 }
 

@@ -297,6 +297,7 @@ void Tracker::ApplyPlot(Entry& entry, const Plot& plot) {
   entry.last_update_ns = plot.stamp_ns;
   entry.hit = true;
   Track& t = entry.track;
+  t.source_stamp_ns = plot.stamp_ns;
   if (!plot.external_id.empty()) {
     if (t.external_id.empty() && !by_external_id_.contains(plot.external_id)) {
       t.external_id = plot.external_id;
@@ -323,6 +324,7 @@ void Tracker::StartTrack(const Plot& plot) {
   Track& t = e.track;
   t.track_id = config_.track_id_prefix + std::to_string(next_serial_++);
   t.stamp_ns = plot.stamp_ns;
+  t.source_stamp_ns = plot.stamp_ns;
   t.source = plot.source;
   t.callsign = plot.callsign;
   t.altitude_m = plot.altitude_m;

@@ -72,7 +72,8 @@ struct Fields<VehicleState> {
       MakeField("mode", &D::mode, &S::mode),
       MakeField("waypoint_index", &D::waypoint_index, &S::waypoint_index),
       MakeField("nearest_obstacle_id", &D::nearest_obstacle_id, &S::nearest_obstacle_id),
-      MakeField("nearest_clearance_m", &D::nearest_clearance_m, &S::nearest_clearance_m));
+      MakeField("nearest_clearance_m", &D::nearest_clearance_m, &S::nearest_clearance_m),
+      MakeField("source_stamp_ns", &D::source_stamp_ns, &S::source_stamp_ns));
 };
 
 template <>
@@ -119,7 +120,8 @@ struct Fields<Track> {
       MakeField("position_covariance", &D::position_covariance, &S::position_covariance),
       MakeField("radius_m", &D::radius_m, &S::radius_m),
       MakeField("altitude_m", &D::altitude_m, &S::altitude_m),
-      MakeField("status", &D::status, &S::status), MakeField("quality", &D::quality, &S::quality));
+      MakeField("status", &D::status, &S::status), MakeField("quality", &D::quality, &S::quality),
+      MakeField("source_stamp_ns", &D::source_stamp_ns, &S::source_stamp_ns));
 };
 
 template <>

@@ -67,6 +67,8 @@ struct VehicleState {
   std::uint32_t waypoint_index = 0;
   std::string nearest_obstacle_id;  ///< empty = none
   double nearest_clearance_m = 0.0;
+  /// Newest Track::source_stamp_ns among the tracks the command used; 0 = none.
+  StampNs source_stamp_ns = 0;
 
   bool operator==(const VehicleState&) const = default;
 };
@@ -109,6 +111,8 @@ struct Track {
   double altitude_m = 0.0;
   TrackStatus status = TrackStatus::kTentative;
   double quality = 0.0;  ///< 0..1
+  /// Plot::stamp_ns of the newest plot that updated the track; 0 = none.
+  StampNs source_stamp_ns = 0;
 
   bool operator==(const Track&) const = default;
 };

@@ -52,7 +52,8 @@ struct Track {
   double radius_m = 0.0;             ///< r_k the agents avoid
   std::optional<double> altitude_m;  ///< last reported altitude
   TrackStatus status = TrackStatus::kTentative;
-  double quality = 0.0;  ///< 0..1: fraction of the last N scans that updated the track
+  double quality = 0.0;         ///< 0..1: fraction of the last N scans that updated the track
+  StampNs source_stamp_ns = 0;  ///< stamp_ns of the newest plot that updated it (latency probes)
 };
 
 /// A cooperative vehicle's report of itself (from wellclear/vehicle_state).

@@ -1,0 +1,110 @@
+// The source stamp of the end-to-end latency (issue 11, item 5) survives the
+// surveillance chain as real processes on the loopback configuration:
+// wellclear-traffic's radar plots one static obstacle, wellclear-tracker
+// makes it a track, wellclear-agent flies past it. Given the plots this test
+// receives, then Track.source_stamp_ns and VehicleState.source_stamp_ns are
+// stamps of plots that were sent (not zero, not a time of their own), and a
+// command never carries a stamp later than its own.
+
+#include <chrono>
+#include <functional>
+#include <gtest/gtest.h>
+#include <set>
+#include <string>
+#include <thread>
+
+#include "../bus/loopback_env.hpp"
+#include "subprocess.hpp"
+#include "temp_dir.hpp"
+
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+
+namespace wellclear::integration {
+namespace {
+
+using bus::testing::Domain;
+using namespace std::chrono_literals;
+
+constexpr const char* kScenario = R"(name: "source_stamp"
+duration_s: 600
+obstacles {
+  id: "rock"
+  radius_m: 5
+  constant_velocity { position { x: 60 y: 30 } velocity { x: 0 y: 0 } }
+}
+)";
+
+constexpr const char* kTraffic = R"(scenario: "scenario.textproto"
+radars { sensor_id: "radar1" site { x: 0 y: 0 } update_period_s: 0.1 position_sigma_m: 1
+  detection_probability: 1 sees_vehicles: false }
+)";
+
+constexpr const char* kTracker = "publish_rate_hz: 10\n";
+
+constexpr const char* kAgent = R"(id: "uav1"
+position { x: 0 y: 0 }
+route { x: 120 y: 0 }
+max_speed_mps: 2
+gain_l: 5
+safety_radius_m: 5
+avoidance_radius_m: 7.5
+)";
+
+TEST(SourceStampIntegration, PlotStampSurvivesTrafficTrackerAgent) {
+  TempDir dir;
+  const bus::Participant participant(bus::testing::TestDomain());
+  bus::Reader<Plot> plots(participant);
+  bus::Reader<Track> tracks(participant);
+  bus::Reader<VehicleState> states(participant);
+
+  dir.File("scenario.textproto", kScenario);
+  Subprocess agent({WELLCLEAR_AGENT_EXE, "--config", dir.File("agent.textproto", kAgent).string(),
+                    "--domain", Domain()});
+  Subprocess tracker({WELLCLEAR_TRACKER_EXE, "--config",
+                      dir.File("tracker.textproto", kTracker).string(), "--domain", Domain()});
+  // The plots reader must match traffic's writer before the first plot
+  // (best effort): traffic starts once the others are up.
+  ASSERT_TRUE(states.WaitForWriters(1, 20s)) << Logs(agent);
+  Subprocess traffic({WELLCLEAR_TRAFFIC_EXE, "--config",
+                      dir.File("traffic.textproto", kTraffic).string(), "--domain", Domain()});
+  auto all_logs = [&] { return Logs(traffic) + Logs(tracker) + Logs(agent); };
+  ASSERT_TRUE(plots.WaitForWriters(1, 20s)) << all_logs();
+
+  std::set<StampNs> plot_stamps;
+  std::set<StampNs> track_stamps;  // Track.source_stamp_ns received
+  int tracks_with_stamp = 0, states_with_stamp = 0;
+  StampNs state_source = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (std::chrono::steady_clock::now() < deadline && states_with_stamp < 5) {
+    (void)plots.TakeAll([&](Plot&& p) { plot_stamps.insert(p.stamp_ns); });
+    (void)tracks.TakeAll([&](Track&& t) {
+      if (t.source_stamp_ns == 0) return;
+      ++tracks_with_stamp;
+      track_stamps.insert(t.source_stamp_ns);
+      EXPECT_TRUE(plot_stamps.contains(t.source_stamp_ns))
+          << "track " << t.track_id << ": source_stamp_ns " << t.source_stamp_ns
+          << " is no plot's stamp";
+    });
+    (void)states.TakeAll([&](VehicleState&& s) {
+      if (s.source_stamp_ns == 0) return;
+      ++states_with_stamp;
+      state_source = s.source_stamp_ns;
+      EXPECT_TRUE(plot_stamps.contains(s.source_stamp_ns))
+          << "state at " << s.stamp_ns << ": source_stamp_ns " << s.source_stamp_ns
+          << " is no plot's stamp";
+      EXPECT_LE(s.source_stamp_ns, s.stamp_ns);
+    });
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_GE(states_with_stamp, 5) << plot_stamps.size() << " plots, " << tracks_with_stamp
+                                  << " tracks with a source stamp\n"
+                                  << all_logs();
+  EXPECT_GT(tracks_with_stamp, 0);
+  // The command's stamp is one the tracker published (it came through the
+  // track, not straight from a plot).
+  EXPECT_TRUE(track_stamps.contains(state_source));
+}
+
+}  // namespace
+}  // namespace wellclear::integration
