@@ -19,3 +19,9 @@ target_link_libraries(tracking_bench PRIVATE wellclear::tracking wellclear::sim 
 
 add_executable(monitor_bench monitor_bench.cpp)
 target_link_libraries(monitor_bench PRIVATE wellclear::monitor benchmark::benchmark)
+
+# End-to-end latency and discovery probe of tests/perf/e2e_latency.sh and
+# many_agents.sh (a subscriber of wellclear/vehicle_state and wellclear/status).
+find_package(CLI11 REQUIRED)
+add_executable(e2e_probe e2e_probe.cpp)
+target_link_libraries(e2e_probe PRIVATE wellclear::bus CLI11::CLI11)

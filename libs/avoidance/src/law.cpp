@@ -176,40 +176,43 @@ void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
   const double v_m = vehicle.max_speed_mps;
   out.attraction = Sat(law.k1 * (filtered_position - waypoint), v_m);
   out.terms.resize(obstacles.size());
-  out.active_count = 0;
-  out.nearest_index = -1;
-  out.nearest_clearance_m = std::numeric_limits<double>::infinity();
 
-  const FusedGain gain_of(vehicle, law);
+  // Two passes: distances for all (a tight loop, most obstacles being
+  // outside the avoidance area), then the gains of the active ones in input
+  // order.
   const double r_a = vehicle.avoidance_radius_m;
   const double px = filtered_position.x(), py = filtered_position.y();
-  double repulsion_x = 0.0, repulsion_y = 0.0;
   double nearest = std::numeric_limits<double>::infinity();
   int nearest_index = -1;
-  ObstacleTerm* term = out.terms.data();
-  for (std::size_t k = 0; k < obstacles.size(); ++k, ++term) {
+  int active_count = 0;
+  ObstacleTerm* terms = out.terms.data();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const FilteredObstacle& obstacle = obstacles[k];
-    // Scalars rather than Eigen temporaries: the loop is most of the
-    // command's time with many obstacles.
     const double ox = px - obstacle.filtered_position.x();
     const double oy = py - obstacle.filtered_position.y();
     const double d = std::sqrt(ox * ox + oy * oy);
     const double clearance = d - obstacle.radius_m;
-    term->distance_m = d;
-    term->clearance_m = clearance;
     if (clearance < nearest) {
       nearest = clearance;
       nearest_index = static_cast<int>(k);
     }
-    term->active = d < r_a + obstacle.radius_m;
-    term->gain = 0.0;
-    if (!term->active) continue;
-    const double gain = gain_of(d, obstacle.radius_m);
-    term->gain = gain;
-    repulsion_x += gain * ox;
-    repulsion_y += gain * oy;
-    ++out.active_count;
+    const bool active = d < r_a + obstacle.radius_m;
+    terms[k] = {d, clearance, 0.0, active};
+    active_count += active ? 1 : 0;
   }
+  double repulsion_x = 0.0, repulsion_y = 0.0;
+  if (active_count > 0) {
+    const FusedGain gain_of(vehicle, law);
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      ObstacleTerm& term = terms[k];
+      if (!term.active) continue;
+      const FilteredObstacle& obstacle = obstacles[k];
+      term.gain = gain_of(term.distance_m, obstacle.radius_m);
+      repulsion_x += term.gain * (px - obstacle.filtered_position.x());
+      repulsion_y += term.gain * (py - obstacle.filtered_position.y());
+    }
+  }
+  out.active_count = active_count;
   out.nearest_clearance_m = nearest;
   out.nearest_index = nearest_index;
   out.repulsion = Vec2(repulsion_x, repulsion_y);
