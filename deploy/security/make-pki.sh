@@ -86,7 +86,11 @@ days=3650
 
 # ca NAME SUBJECT: a self-signed CA certificate NAME.pem with its key NAME.key.
 ca() {
-  [[ -f $out/$1.pem && -f $out/$1.key ]] && return
+  if [[ -f $out/$1.pem ]]; then
+    [[ -f $out/$1.key ]] && return
+    echo "make-pki.sh: $out/$1.pem without its key $1.key: cannot sign with it" >&2
+    exit 1
+  fi
   (umask 077 && openssl genpkey -algorithm EC -pkeyopt ec_paramgen_curve:P-256 -out "$out/$1.key" 2>/dev/null)
   openssl req -x509 -new -key "$out/$1.key" -subj "$2" -days "$days" -sha256 \
     -addext "basicConstraints=critical,CA:TRUE" \

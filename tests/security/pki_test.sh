@@ -4,7 +4,8 @@
 # as the issue says, documents that verify against the Permissions CA only;
 # a second run changes nothing; check-pki.sh fails, naming the problem, when
 # the Identity CA and the Permissions CA are one certificate or one key, or
-# when a permissions document is signed by the Identity CA.
+# when an identity signed its own permissions; make-pki.sh
+# does not replace a CA whose key is not there.
 #
 #   tests/security/pki_test.sh [--source-dir DIR]
 set -euo pipefail
@@ -86,6 +87,14 @@ grep -q '<subject_name>CN=uav1,O=wellclear</subject_name>' "$pki/identities/uav1
   fail "uav1's grant is not for its certificate's subject"
 [[ $(openssl x509 -in "$pki/identities/uav1/cert.pem" -noout -subject) == "subject=O = wellclear, CN = uav1" ]] ||
   fail "uav1's subject: $(openssl x509 -in "$pki/identities/uav1/cert.pem" -noout -subject)"
+
+# A PKI handed out without the Permissions CA's key: make-pki.sh does not
+# replace that CA, it says why it cannot sign.
+nokey=$work/nokey
+cp -r "$pki" "$nokey"
+rm "$nokey/permissions_ca.key"
+expect 1 "permissions_ca.pem without its key permissions_ca.key" bash "$make_pki" --out "$nokey" --identity uav7=agent
+cmp -s "$pki/permissions_ca.pem" "$nokey/permissions_ca.pem" || fail "make-pki.sh replaced a CA without its key"
 
 expect 0 "ok (separate Identity and Permissions CAs; tracker uav1)" bash "$check_pki" --pki "$pki" tracker uav1
 expect 1 "identity 'nobody'" bash "$check_pki" --pki "$pki" nobody
