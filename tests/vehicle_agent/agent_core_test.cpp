@@ -122,6 +122,17 @@ TEST(AgentCore, TracksArePropagatedFromTheirStampToNow) {
   EXPECT_NEAR((o.filtered_position - Vec2(47.0, 0.0)).norm(), 0.0, 1e-9);  // ξ_k = p_k + v_k/l
 }
 
+TEST(AgentCore, ObstaclesInUseCarryTheirTracksSourceStamp) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  Track t = MakeTrack("t1", Vec2(50.0, 0.0), Vec2::Zero(), kT0 - 100'000'000);
+  t.source_stamp_ns = kT0 - 120'000'000;  // the plot, before the track's predicted stamp
+  core.OnTrack(t, kT0);
+  core.Tick(kAtOrigin, kT0);
+  ASSERT_EQ(core.obstacles_in_use().size(), 1u);
+  EXPECT_EQ(core.obstacles_in_use()[0].source_stamp_ns, kT0 - 120'000'000);
+}
+
 TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
   AgentCore core(Settings());
   core.SetRoute({Vec2(100.0, 0.0)});

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# End-to-end latency over DDS on loopback (issue 11, item 5): the time from a
+# plot's stamp_ns to the agent's command that used it, through
+# wellclear-traffic -> wellclear-tracker -> wellclear-agent, as seen by
+# e2e_probe (now - VehicleState.source_stamp_ns, one sample per new command),
+# beside ddsperf's one-way latency measured in the same run.
+#
+#   e2e_latency.sh --bin BIN_DIR --out ROWS_FILE [--domain 61]
+#
+# Three measurements, one after the other, every process on
+# deploy/cyclonedds/loopback.xml and domain 61 (--domain):
+#   1. ddsperf ping/pong at 200 Hz for 10 s: one-way = round trip / 2.
+#   2. event-driven chain, >= 10,000 samples: a 200 Hz radar, the tracker
+#      cycles on each plot arrival (publish_on_plot), two agents tick on each
+#      track arrival (tick_on_track): 3 DDS hops plus the processing.
+#   3. periodic chain (the defaults: tracker 10 Hz, agents 20 Hz), 300
+#      samples, radar period 93.7 ms so that the scans sweep the cycles'
+#      phases: the same plus the waits for the tracker cycle and agent tick.
+# Appends Markdown rows | figure | value | baseline | ratio | target | met? |
+# command | to ROWS_FILE and the decomposition to ROWS_FILE.notes. Progress
+# on stderr; exits 1 when a measurement fails (the target missed is a "no"
+# in the table, not a failure). About 75 s; every process it started is
+# stopped on exit.
+set -euo pipefail
+
+name=e2e_latency
+usage_lines=2,22
+domain=61
+# shellcheck source=tests/perf/e2e_lib.sh
+source "$(dirname "$0")/e2e_lib.sh"
+parse_args "$@"
+command -v ddsperf >/dev/null || die "needs ddsperf (cyclonedds-tools)"
+readonly samples=10000 periodic_samples=300
+cmd="tests/perf/e2e_latency.sh --bin $bin_dir --out $out"
+
+# 1. ddsperf: per-second lines "... 50% 121.500us 90% ... 99% 586.975us ...";
+# the median over the seconds of each percentile, halved.
+log "ddsperf ping/pong at 200 Hz, 10 s, domain $domain"
+start ddsperf_pong ddsperf -i "$domain" -D 13 pong waitset
+sleep 1
+ddsperf -i "$domain" -D 10 ping 200Hz waitset >"$work/ping.out" 2>&1 ||
+  die "ddsperf ping failed: $(tail -n 3 "$work/ping.out")"
+stop_all
+one_way_us() { # PERCENTILE_LABEL: median of the per-second values / 2
+  grep -o " $1 [0-9.]*us" "$work/ping.out" | grep -o '[0-9.]*us' | tr -d 'us' | sort -g |
+    awk '{ v[NR] = $1 } END { if (NR) printf "%.1f", v[int((NR + 1) / 2)] / 2 }'
+}
+dds_p50=$(one_way_us "50%")
+dds_p99=$(one_way_us "99%")
+[[ -n $dds_p50 && -n $dds_p99 ]] || die "no latency lines in ddsperf's output: $(tail -n 3 "$work/ping.out")"
+log "ddsperf one-way p50 $dds_p50 us, p99 $dds_p99 us"
+
+# run_chain LABEL RADAR_PERIOD_S TRACKER_EXTRA AGENT_EXTRA SAMPLES MAX_RUN_S:
+# probe, two hovering agents, tracker, traffic; the probe's JSON line in
+# $work/LABEL.json.
+run_chain() {
+  write_configs "$2" "$3" "$4"
+  start probe "$bin_dir/e2e_probe" --domain "$domain" --samples "$5" --warmup 3 --max-run "$6"
+  local probe_pid=$started_pid
+  start agent1 "$bin_dir/wellclear-agent" --config "$work/agent.textproto" --id uav1 \
+    --start 0,0 --route 0,0 --domain "$domain" --log-level warn
+  start agent2 "$bin_dir/wellclear-agent" --config "$work/agent.textproto" --id uav2 \
+    --start 100,0 --route 100,0 --domain "$domain" --log-level warn
+  start tracker "$bin_dir/wellclear-tracker" --config "$work/tracker.textproto" \
+    --domain "$domain" --log-level warn
+  start traffic "$bin_dir/wellclear-traffic" --config "$work/traffic.textproto" \
+    --domain "$domain" --log-level warn
+  if ! wait "$probe_pid"; then
+    tail_err probe; tail_err tracker; tail_err agent1; tail_err traffic
+    die "$1: the probe did not get $5 samples within $6 s: $(cat "$work/probe.out")"
+  fi
+  stop_all
+  cp "$work/probe.out" "$work/$1.json"
+}
+
+log "event-driven chain: 200 Hz radar, publish_on_plot, tick_on_track, $samples samples"
+run_chain event 0.005 "publish_on_plot: true" "tick_on_track: true" "$samples" 100
+event=$(cat "$work/event.json")
+log "event-driven: $event"
+log "periodic chain: tracker 10 Hz, agents 20 Hz, $periodic_samples samples"
+run_chain periodic 0.0937 "" "" "$periodic_samples" 60
+periodic=$(cat "$work/periodic.json")
+log "periodic: $periodic"
+
+field() { jq -r ".$2" <<<"$1"; }
+ev_p50=$(field "$event" p50_us) ev_p99=$(field "$event" p99_us) ev_max=$(field "$event" max_us)
+ev_mean=$(field "$event" mean_us) ev_n=$(field "$event" samples)
+ev_plot=$(field "$event" plot.p50_us) ev_track=$(field "$event" track.p50_us)
+pe_p50=$(field "$periodic" p50_us) pe_p99=$(field "$periodic" p99_us)
+pe_max=$(field "$periodic" max_us) pe_mean=$(field "$periodic" mean_us)
+pe_n=$(field "$periodic" samples)
+hops_p50=$(awk -v x="$dds_p50" 'BEGIN { printf "%.1f", 3 * x }')
+hops_p99=$(awk -v x="$dds_p99" 'BEGIN { printf "%.1f", 3 * x }')
+p50_ratio=$(ratio "$ev_p50" "$hops_p50")
+met=$(awk -v r="$p50_ratio" 'BEGIN { print (r <= 1.3 ? "yes" : "no") }')
+f1() { awk -v x="$1" 'BEGIN { printf "%.1f", x }'; }
+
+row "ddsperf one-way latency p50 / p99 (ping/pong 200 Hz, round trip / 2, loopback.xml)" \
+  "$dds_p50 / $dds_p99 µs" "—" "—" "—" "—" "$cmd"
+row "End-to-end latency p50, plot stamp → agent command → probe (event-driven, $ev_n samples)" \
+  "$(f1 "$ev_p50") µs" "3 hops of ddsperf p50: $hops_p50 µs" "$p50_ratio" "≤ 1.3" "$met" "$cmd"
+row "End-to-end latency p99 / max (event-driven)" "$(f1 "$ev_p99") / $(f1 "$ev_max") µs" \
+  "3 hops of ddsperf p99: $hops_p99 µs" "$(ratio "$ev_p99" "$hops_p99")" "—" "—" "$cmd"
+row "Event-driven p50 by stage, from the plot stamp: plot at the probe / track / command (one more hop each)" \
+  "$(f1 "$ev_plot") / $(f1 "$ev_track") / $(f1 "$ev_p50") µs" "1 / 2 / 3 hops of ddsperf p50: $(f1 "$dds_p50") / $(awk -v x="$dds_p50" 'BEGIN { printf "%.1f", 2 * x }') / $hops_p50 µs" \
+  "$(ratio "$ev_plot" "$dds_p50") / $(ratio "$ev_track" "$(awk -v x="$dds_p50" 'BEGIN { print 2 * x }')") / $p50_ratio" "—" "—" "$cmd"
+row "End-to-end latency p50 / p99 / max with the periodic tracker (10 Hz) and agents (20 Hz), $pe_n samples" \
+  "$(us_to_ms "$pe_p50") / $(us_to_ms "$pe_p99") / $(us_to_ms "$pe_max") ms" \
+  "event-driven p50 $(f1 "$ev_p50") µs" "$(ratio "$pe_p50" "$ev_p50")" "reported separately" "—" "$cmd"
+
+waits_ms=$(awk -v a="$pe_mean" -v b="$ev_mean" 'BEGIN { printf "%.1f", (a - b) / 1000 }')
+# stage STAGE_P50 PREVIOUS_P50: the p50 added by one stage, µs.
+stage() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.0f", a - b }'; }
+cat >>"$out.notes" <<EOF
+End-to-end latency (tests/perf/e2e_latency.sh): the time from a radar plot's
+stamp_ns to the probe's reception of the first VehicleState whose command
+used it, through wellclear-traffic → wellclear-tracker → wellclear-agent → the
+probe: three DDS hops on loopback.xml. ddsperf ping/pong at 200 Hz in the same
+run gives $dds_p50 µs one way at p50 ($dds_p99 µs at p99), so three hops take
+$hops_p50 µs. With the tracker cycling on each plot arrival (publish_on_plot)
+and the agents ticking on each track arrival (tick_on_track), the chain's p50
+is $(f1 "$ev_p50") µs: $p50_ratio × the three hops (target ≤ 1.3: $met); p99 $(f1 "$ev_p99") µs,
+max $(f1 "$ev_max") µs over $ev_n commands. The probe also reads the plots and the tracks,
+which decomposes the p50 by stage: the plot reaches the probe $(f1 "$ev_plot") µs after its
+stamp (traffic waking at the scheduled scan instant, which is the stamp, and
+one hop), the track $(stage "$ev_track" "$ev_plot") µs later (the tracker's wake-up, take, one
+Kalman update, publication and a hop) and the command $(stage "$ev_p50" "$ev_track") µs after the track
+(the agent's wake-up, take, one control step and a hop). Each stage costs a
+process wake-up on a 2-core machine shared with other work, which is what the
+excess over ddsperf's bare hop is made of.
+With the default periodic loops (tracker 10 Hz, agents 20 Hz; radar period
+93.7 ms so that plots arrive at every phase of the cycles) the p50 is
+$(us_to_ms "$pe_p50") ms and the mean $(us_to_ms "$pe_mean") ms over $pe_n commands: $waits_ms ms more than the
+event-driven mean, which is the wait for the tracker's next publish cycle
+(uniform over 0–100 ms, mean 50 ms) plus the wait for the agent's next
+control tick (0–50 ms, mean 25 ms); the DDS hops are a fraction of a
+millisecond of it.
+
+EOF
+log "rows appended to $out, notes to $out.notes"
