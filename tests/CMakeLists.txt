@@ -26,6 +26,7 @@ add_subdirectory(browser)
 add_subdirectory(docker)
 add_subdirectory(record)
 add_subdirectory(security)
+add_subdirectory(faults)
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

@@ -1,0 +1,126 @@
+// A lossy network (issue 10, faults): every process of this binary, the test
+// included, runs on deploy/cyclonedds/loopback-lossy.xml, which drops 20 %
+// of the UDP packets each participant sends (Internal/Test/XmitLossiness
+// 200 per mille). On the paper's converging encounter (agent + traffic +
+// tracker + monitor):
+//   - no Mission is lost: 31 missions published by the test, every one in
+//     the monitor's snapshot, the agent's own applied;
+//   - no ConflictAlert is lost: every sample the monitor wrote (its
+//     alerts_published_total) reached the test's reader, and every
+//     lifecycle event of its /api/alerts is among them;
+//   - the encounter stays clear: never CONFLICT or COLLISION, the true
+//     clearance stays positive, the agent arrives.
+#include <gtest/gtest.h>
+#include <iostream>
+#include <set>
+#include <tuple>
+
+#include "fault_env.hpp"
+
+#include "wellclear/bus/json.hpp"
+
+namespace wellclear::faults {
+namespace {
+
+TEST(Faults, TwentyPercentPacketLossLosesNoMissionOrAlertAndTheEncounterStaysClear) {
+  // Before any participant: this process and every child it starts.
+  ASSERT_EQ(setenv("CYCLONEDDS_URI", "file://" WELLCLEAR_LOSSY_XML, 1), 0);
+  TempDir dir("wellclear_faults");
+  BusLog bus;
+  std::optional<MonitorProcess> monitor = StartMonitor();
+  ASSERT_TRUE(monitor) << "the monitor did not start";
+  const int port = monitor->port;
+
+  // The agent (IDLE until it hears the tracker) and its mission, then the
+  // world: the encounter starts as in the paper.
+  Subprocess agent({WELLCLEAR_AGENT_EXE, "--config",
+                    dir.File("uav1.textproto", monitor::testing::AgentConfig(true)).string(),
+                    "--domain", Domain()});
+  ASSERT_TRUE(bus.missions().WaitForReaders(2, 20s)) << Logs(agent);
+  std::map<std::string, Mission> published;
+  for (int i = 0; i <= 30; ++i) {
+    Mission m;
+    m.vehicle_id = i == 0 ? std::string("uav1") : "ghost" + std::to_string(i);
+    m.stamp_ns = WallClockNowNs();
+    m.waypoints = {i == 0 ? Vec2(30, 0) : Vec2(i, -500)};
+    m.revision = 10 + i;
+    ASSERT_TRUE(bus.missions().Write(m).ok());
+    published[m.vehicle_id] = m;
+  }
+  ASSERT_TRUE(agent.WaitForStderr("mission applied: revision 10", 20s)) << Logs(agent);
+  std::string traffic_config = monitor::testing::TrafficConfig();
+  traffic_config.replace(traffic_config.find("latency_s: 0.05 }"), 17,
+                         "latency_s: 0.05 sees_vehicles: false }");
+  Subprocess traffic({WELLCLEAR_TRAFFIC_EXE, "--config",
+                      dir.File("traffic.textproto", traffic_config).string(), "--domain",
+                      Domain()});
+  Subprocess tracker(
+      {WELLCLEAR_TRACKER_EXE, "--config", monitor::testing::TrackerConfig(), "--domain", Domain()});
+
+  ASSERT_TRUE(bus.RunUntil(60s, [&] { return bus.InMode("uav1", VehicleMode::kArrived); }))
+      << Logs(agent) << Logs(tracker) << Logs(*monitor->process);
+  // The encounter is over (or ends within the hysteresis hold).
+  ASSERT_TRUE(PollUntil(8s, [&] {
+    const nlohmann::json s = GetJson(port, "/api/snapshot");
+    return s.is_object() && s["alerts"].empty();
+  })) << GetJson(port, "/api/snapshot").dump();
+
+  // Missions: every one reached the monitor, field for field.
+  const nlohmann::json snapshot = GetJson(port, "/api/snapshot");
+  ASSERT_TRUE(snapshot.is_object());
+  std::set<std::string> arrived;
+  for (const nlohmann::json& m : snapshot["missions"]) {
+    const std::string id = m.value("vehicle_id", "");
+    ASSERT_TRUE(published.count(id)) << m.dump();
+    EXPECT_EQ(m, bus::ToJson(published[id])) << id;
+    arrived.insert(id);
+  }
+  EXPECT_EQ(arrived.size(), published.size());
+
+  // Alerts: everything written arrived, in order per pair, every event too.
+  const auto written = static_cast<long>(Metric(port, "wellclear_monitor_alerts_published_total"));
+  ASSERT_TRUE(bus.RunUntil(10s, [&] { return static_cast<long>(bus.conflicts.size()) >= written; }))
+      << bus.conflicts.size() << " of " << written << " alerts arrived";
+  EXPECT_EQ(static_cast<long>(bus.conflicts.size()), written);
+  std::set<std::tuple<std::string, std::string, std::string, StampNs>> received;
+  for (const ConflictAlert& a : bus.conflicts)
+    received.insert({a.first_id, a.second_id,
+                     std::string(kAlertLevelNames[static_cast<std::size_t>(a.level)]), a.since_ns});
+  const nlohmann::json history = GetJson(port, "/api/alerts?since=0");
+  std::vector<std::string> sequence;
+  std::set<std::string> levels;
+  for (const nlohmann::json& e : history["events"]) {
+    const nlohmann::json& a = e["alert"];
+    const std::string level = a["level"];
+    sequence.push_back(e["event"].get<std::string>() + " " + level);
+    levels.insert(level);
+    EXPECT_TRUE(received.count({a["first_id"], a["second_id"], level, a["since_ns"]}))
+        << "lost: " << e.dump();
+  }
+  std::cout << "20 % loss: " << published.size() << " missions published, " << arrived.size()
+            << " at the monitor; " << written << " alerts written, " << bus.conflicts.size()
+            << " received; events:";
+  for (const std::string& s : sequence) std::cout << " [" << s << "]";
+  std::cout << "\n";
+  EXPECT_GE(written, 2);  // the encounter happened: a begin and an end at least
+  EXPECT_EQ(levels.count("CONFLICT"), 0U) << Logs(*monitor->process);
+  EXPECT_EQ(levels.count("COLLISION"), 0U);
+  const nlohmann::json& sep = snapshot["separation"];
+  ASSERT_TRUE(sep["true_min_clearance_run_m"].is_number()) << sep.dump();
+  std::cout << "smallest true clearance " << sep["true_min_clearance_run_m"] << " m\n";
+  EXPECT_GT(sep["true_min_clearance_run_m"].get<double>(), 0.0);
+  EXPECT_EQ(sep["true_losses_of_separation"], 0);
+
+  // The loss is real: of the agent's best-effort states, about 20 % never
+  // arrived (its own count of what it wrote against what this test got).
+  const double written_states = static_cast<double>(bus.Counter("uav1", "vehicle_state.written"));
+  const double delivered = static_cast<double>(bus.states["uav1"].size()) / written_states;
+  std::cout << "best-effort vehicle_state delivered: " << delivered * 100 << " % of "
+            << written_states << "\n";
+  EXPECT_LT(delivered, 0.9);
+
+  StopAll({monitor->process.get(), &agent, &traffic, &tracker});
+}
+
+}  // namespace
+}  // namespace wellclear::faults
