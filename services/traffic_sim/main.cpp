@@ -22,7 +22,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 230));
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0; a usage error prints why and exits 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   auto log = spdlog::stderr_color_mt("wellclear-traffic");
   log->set_level(spdlog::level::from_str(log_level));
