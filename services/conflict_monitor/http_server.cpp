@@ -16,6 +16,8 @@ namespace wellclear::conflict_monitor {
 namespace {
 
 constexpr const char* kJson = "application/json";
+/// HTTP worker threads: one per open connection, dashboards' streams included.
+constexpr std::size_t kHttpWorkers = 32;
 
 void SendError(httplib::Response& res, int status, const std::string& message) {
   res.status = status;
@@ -50,6 +52,13 @@ HttpServer::HttpServer(DashboardState& state, double stream_rate_hz,
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
   });
+  // An open connection holds a worker while it sends nothing (a stalled
+  // client, an idle keep-alive, every dashboard's event stream). httplib's
+  // default of 8 workers and 5 s timeouts let 16 silent connections hold
+  // /api/snapshot for 5 s (tests/faults): more workers, silence cut at 1 s.
+  s.new_task_queue = [] { return new httplib::ThreadPool(kHttpWorkers); };
+  s.set_read_timeout(1, 0);
+  s.set_keep_alive_timeout(1);
   for (const WebAsset& asset : WebAssets()) {
     const std::string path = asset.name == "index.html" ? "/" : "/" + std::string(asset.name);
     auto serve = [asset](const httplib::Request&, httplib::Response& res) {
