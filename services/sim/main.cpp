@@ -1,8 +1,10 @@
 // wellclear-sim: the offline, deterministic scenario runner (no DDS).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <exception>
 #include <iostream>
 
+#include "batch_app.hpp"
 #include "sim_app.hpp"
 
 int main(int argc, char** argv) {
@@ -34,8 +36,37 @@ int main(int argc, char** argv) {
   bool missions = false;
   vehicles->add_flag("--missions", missions,
                      "print each vehicle's route as Mission JSON (for wellclear-topic pub)");
-  CLI11_PARSE(app, argc, argv);
+  wellclear::sim_app::BatchOptions batch_options;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Monte Carlo: N random encounters, the paper's law against the traditional barrier");
+  batch->add_option("--encounters", batch_options.encounters, "number of encounters N")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{10'000'000}))
+      ->capture_default_str();
+  batch->add_option("--seed", batch_options.seed, "encounter i depends only on (seed, i)")
+      ->capture_default_str();
+  batch->add_option("--latency-ms", batch_options.latency_ms, "obstacles are seen this old (ms)")
+      ->check(CLI::Range(0.0, 10'000.0))
+      ->capture_default_str();
+  batch->add_flag("--latency-compensation", batch_options.compensate_latency,
+                  "propagate what is seen to the control instant with its velocity");
+  batch
+      ->add_option("--noise-m", batch_options.noise_m,
+                   "sigma of the Gaussian noise on seen obstacle positions, each step (m)")
+      ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch->add_option("--threads", batch_options.threads, "worker threads, 0 = every core")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  batch->add_option("--json", batch_options.json_path, "write the figures as JSON here");
   try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0; a usage error prints why and exits 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (batch->parsed())
+      return wellclear::sim_app::BatchCommand(batch_options, std::cout, std::cerr);
     if (vehicles->parsed())
       return wellclear::sim_app::ListVehiclesCommand(list_path, missions, std::cout, std::cerr);
     return wellclear::sim_app::RunScenarioCommand(options, std::cout, std::cerr);

@@ -15,3 +15,10 @@ wellclear_add_test(sim_neighbour_search_test SOURCES neighbour_search_test.cpp
   LIBRARIES wellclear_sim_app LABELS unit)
 target_compile_definitions(sim_neighbour_search_test PRIVATE
   WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The Monte Carlo assessment (wellclear-sim batch): the library, then the CLI.
+wellclear_add_test(sim_batch_test SOURCES batch_test.cpp LIBRARIES wellclear::sim LABELS sim)
+wellclear_add_test(sim_batch_cli_test SOURCES batch_cli_test.cpp
+  LIBRARIES wellclear_integration_support nlohmann_json::nlohmann_json LABELS sim)
+target_compile_definitions(sim_batch_cli_test PRIVATE WELLCLEAR_SIM_EXE="$<TARGET_FILE:wellclear-sim>")
+add_dependencies(sim_batch_cli_test wellclear-sim)
