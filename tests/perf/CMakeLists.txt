@@ -4,9 +4,10 @@ find_package(benchmark REQUIRED)
 
 add_executable(avoidance_bench avoidance_bench.cpp)
 target_link_libraries(avoidance_bench PRIVATE wellclear::avoidance benchmark::benchmark)
+target_include_directories(avoidance_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/avoidance)
 
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE wellclear::sim wellclear::config benchmark::benchmark)
+target_link_libraries(sim_bench PRIVATE wellclear_sim_app benchmark::benchmark)
 target_compile_definitions(sim_bench PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(agent_bench agent_bench.cpp)

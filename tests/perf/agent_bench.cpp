@@ -72,7 +72,9 @@ BENCHMARK(BM_AgentTick)
 void BM_AgentTickWithDdsTake(benchmark::State& state) {
   setenv("CYCLONEDDS_URI", "file://" WELLCLEAR_LOOPBACK_XML, 1);
   const std::vector<Track> tracks = RandomTracks(static_cast<int>(state.range(0)));
-  bus::Participant participant(77);
+  // tests/perf/run.sh sets the domain (59); 77 when run alone.
+  const char* domain = std::getenv("WELLCLEAR_TEST_DOMAIN");
+  bus::Participant participant(domain != nullptr ? std::atoi(domain) : 77);
   bus::Writer<Track> writer(participant);
   bus::Reader<Track> reader(participant);
   AgentCore core(Settings());

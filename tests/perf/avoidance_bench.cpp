@@ -1,9 +1,13 @@
 // The velocity command of paper eq. (20) with N obstacles. Reported as
 // time per obstacle (the counter "per_obstacle", seconds, shown with an SI
-// prefix: "3n" is 3 ns). Run: build/release/bin/avoidance_bench
+// prefix: "3n" is 3 ns). BM_Reference* time the law as it was before the
+// fused loop (tests/avoidance/law_reference.hpp), the baseline of
+// BENCHMARKS.md. Run: build/release/bin/avoidance_bench
 #include <benchmark/benchmark.h>
 #include <random>
 #include <vector>
+
+#include "law_reference.hpp"
 
 #include "wellclear/avoidance/law.hpp"
 
@@ -24,7 +28,10 @@ std::vector<FilteredObstacle> Scatter(int n, double spread_m) {
   return out;
 }
 
-void Run(benchmark::State& state, double spread_m) {
+using CommandFunction = void (*)(const Vec2&, const Vec2&, std::span<const FilteredObstacle>,
+                                 const VehicleParams&, const LawParams&, CommandResult&);
+
+void Run(benchmark::State& state, double spread_m, CommandFunction command) {
   const int n = static_cast<int>(state.range(0));
   const std::vector<FilteredObstacle> obstacles = Scatter(n, spread_m);
   const LawParams law;
@@ -32,7 +39,10 @@ void Run(benchmark::State& state, double spread_m) {
   Vec2 xi(0.0, 0.0);
   const Vec2 waypoint(300.0, 200.0);
   for (auto _ : state) {
-    ComputeCommand(xi, waypoint, obstacles, kVehicle, law, out);
+    // The position is opaque to the optimiser: the attraction term cannot be
+    // hoisted out of the loop when the reference is inlined here.
+    benchmark::DoNotOptimize(xi);
+    command(xi, waypoint, obstacles, kVehicle, law, out);
     benchmark::DoNotOptimize(out.command);
     benchmark::ClobberMemory();
   }
@@ -42,11 +52,15 @@ void Run(benchmark::State& state, double spread_m) {
   state.counters["active"] = out.active_count;
 }
 
-void BM_CommandSparse(benchmark::State& state) { Run(state, 1000.0); }
-void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0); }
+void BM_CommandSparse(benchmark::State& state) { Run(state, 1000.0, ComputeCommand); }
+void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0, ComputeCommand); }
+void BM_ReferenceSparse(benchmark::State& state) { Run(state, 1000.0, reference::ComputeCommand); }
+void BM_ReferenceAllActive(benchmark::State& state) { Run(state, 15.0, reference::ComputeCommand); }
 
 BENCHMARK(BM_CommandSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK(BM_CommandAllActive)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK(BM_ReferenceSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
+BENCHMARK(BM_ReferenceAllActive)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 
 }  // namespace
 }  // namespace wellclear::avoidance

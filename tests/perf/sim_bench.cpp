@@ -1,14 +1,24 @@
-// The offline simulator on the paper's super conflict (41 vehicles, 300 s at
-// 0.01 s: 30,000 control steps). Reports agent-steps per second (counter
-// "agent_steps", per second) and the wall time of one whole run.
+// The offline simulator, grid neighbour search against brute force over
+// every pair (range(1): 1 grid, 0 brute force). BM_SuperConflict runs the
+// paper's super conflict (41 vehicles, 300 s at 0.01 s: 30,000 control
+// steps) whole; BM_GeneratedStep times single control steps of a generated
+// airspace (wellclear-sim run --generate) of N vehicles, one per hectare
+// (side 100 sqrt(N) m), and 1 obstacle per 10 vehicles. Both report
+// agent-steps per second of CPU time (counter "agent_steps").
 // Run: build/release/bin/sim_bench
 #include <benchmark/benchmark.h>
+#include <cmath>
+#include <memory>
 #include <string>
+
+#include "sim_app.hpp"
 
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/sim/simulator.hpp"
 
 namespace {
+
+using wellclear::sim::NeighbourSearch;
 
 wellclear::sim::Scenario SuperConflict() {
   const auto loaded = wellclear::config::LoadScenarioFile(
@@ -17,12 +27,16 @@ wellclear::sim::Scenario SuperConflict() {
   return loaded.value().scenario;
 }
 
+NeighbourSearch SearchOf(const benchmark::State& state) {
+  return state.range(1) != 0 ? NeighbourSearch::kGrid : NeighbourSearch::kBruteForce;
+}
+
 void BM_SuperConflict(benchmark::State& state) {
   const wellclear::sim::Scenario scenario = SuperConflict();
   wellclear::sim::Summary summary;
   long steps = 0;
   for (auto _ : state) {
-    wellclear::sim::Simulator sim(scenario);
+    wellclear::sim::Simulator sim(scenario, SearchOf(state));
     while (!sim.done()) sim.Step();
     steps += sim.total_steps();
     summary = sim.summary();
@@ -33,7 +47,36 @@ void BM_SuperConflict(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
   state.counters["conflicts"] = summary.conflicts;
 }
-BENCHMARK(BM_SuperConflict)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SuperConflict)
+    ->ArgsProduct({{41}, {1, 0}})
+    ->ArgNames({"vehicles", "grid"})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_GeneratedStep(benchmark::State& state) {
+  wellclear::sim_app::GenerateSpec spec;
+  spec.vehicles = static_cast<int>(state.range(0));
+  spec.area_m = 100.0 * std::sqrt(static_cast<double>(spec.vehicles));
+  spec.obstacles = spec.vehicles / 10;
+  spec.seed = 1;
+  const wellclear::sim::Scenario scenario = wellclear::sim_app::GenerateScenario(spec);
+  auto sim = std::make_unique<wellclear::sim::Simulator>(scenario, SearchOf(state));
+  long steps = 0;
+  for (auto _ : state) {
+    if (sim->done()) {
+      state.PauseTiming();
+      sim = std::make_unique<wellclear::sim::Simulator>(scenario, SearchOf(state));
+      state.ResumeTiming();
+    }
+    sim->Step();
+    ++steps;
+  }
+  state.counters["agent_steps"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(spec.vehicles), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_GeneratedStep)
+    ->ArgsProduct({{1000, 10000}, {1, 0}})
+    ->ArgNames({"vehicles", "grid"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

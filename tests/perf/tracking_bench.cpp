@@ -115,8 +115,7 @@ BENCHMARK(BM_TrackerUpdate)
     ->Args({100, 6000})
     ->Args({1000, 19000})
     ->Args({1000, 1900})
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,0 +1,262 @@
+#!/usr/bin/env python3
+"""Writes BENCHMARKS.md from the Google Benchmark JSON files of tests/perf/run.sh.
+
+Every figure is the median over the repetitions (the single run with
+--quick) of CPU time, so that a loaded machine shows what one core does. A
+figure that misses its target gets a callgrind profile (top functions by
+self cost) unless --quick.
+"""
+import argparse
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+
+
+def load(work, bench):
+    path = os.path.join(work, bench + ".json")
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError):
+        return {}, {}
+    by_name = {}
+    for b in data.get("benchmarks", []):
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") != "median":
+                continue
+            by_name[b["run_name"]] = b
+        else:
+            by_name.setdefault(b.get("run_name", b["name"]), b)
+    return by_name, data.get("context", {})
+
+
+def fmt(value, digits=3):
+    if value is None:
+        return "missing"
+    if value >= 1e6:
+        return f"{value / 1e6:.{digits}g} M"
+    if value >= 100:
+        return f"{value:,.0f}"
+    return f"{value:.{digits}g}"
+
+
+class Table:
+    def __init__(self):
+        self.rows = []
+        self.misses = []  # (figure, binary, filter)
+
+    def add(self, figure, value, baseline, unit, target, lower_is_better, command,
+            profile=None):
+        """One row; ratio = how many times better than the baseline."""
+        ratio = "—"
+        if value is not None and baseline is not None and value > 0 and baseline > 0:
+            ratio = f"{(baseline / value if lower_is_better else value / baseline):.2f}×"
+        met = "—"
+        if target is not None:
+            if value is None:
+                met = "missing"
+            else:
+                ok = value <= target if lower_is_better else value >= target
+                met = "yes" if ok else "**no**"
+                if not ok and profile:
+                    self.misses.append((figure, *profile))
+        target_text = "—" if target is None else (
+            ("≤ " if lower_is_better else "≥ ") + fmt(target) + " " + unit)
+        self.rows.append(
+            f"| {figure} | {fmt(value)} {unit if value is not None else ''} | "
+            f"{fmt(baseline) + ' ' + unit if baseline is not None else '—'} | {ratio} | "
+            f"{target_text} | {met} | `{command}` |")
+
+
+def value_of(runs, name, key):
+    b = runs.get(name)
+    if b is None:
+        return None
+    if key in ("cpu_time", "real_time"):
+        return b[key]
+    return b.get(key)
+
+
+def profile(binary, bench_filter, work):
+    """Top functions by self cost of one benchmark under callgrind."""
+    out_file = os.path.join(work, "callgrind." + re.sub(r"\W", "_", bench_filter))
+    cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", binary,
+           f"--benchmark_filter=^{bench_filter}$", "--benchmark_min_time=0.01",
+           "--benchmark_repetitions=1"]
+    try:
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=600,
+                       check=True)
+        text = subprocess.run(["callgrind_annotate", out_file], capture_output=True,
+                              text=True, check=True).stdout
+    except (OSError, subprocess.SubprocessError) as e:
+        return [f"(profile failed: {e})"]
+    top = []
+    for line in text.splitlines():
+        m = re.match(r"\s*([\d,]+)\s+\(\s*([\d.]+)%\)\s+(.*)$", line)
+        if not m or "PROGRAM TOTALS" in line:
+            continue
+        name = m.group(3)
+        name = re.sub(r"^\S*/", "", name.split(" [")[0])  # drop the file path and object
+        if len(name) > 110:
+            name = name[:107] + "..."
+        top.append(f"{m.group(2)}% `{name}`")
+        if len(top) == 6:
+            break
+    return top or ["(no functions in the profile)"]
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--work", required=True)
+    p.add_argument("--bin", required=True)
+    p.add_argument("--root", required=True)
+    p.add_argument("--quick", type=int, default=0)
+    p.add_argument("--started", type=int, required=True)
+    p.add_argument("--out", required=True)
+    a = p.parse_args()
+    rel_bin = os.path.relpath(a.bin, a.root)
+    t = Table()
+
+    law, context = load(a.work, "avoidance_bench")
+    law_bin = f"{a.bin}/avoidance_bench"
+    for layout, label in (("AllActive", "all inside r_a"), ("Sparse", "most outside r_a")):
+        for n in (1, 10, 100, 1000):
+            name = f"BM_Command{layout}/{n}"
+            v = value_of(law, name, "per_obstacle")
+            base = value_of(law, f"BM_Reference{layout}/{n}", "per_obstacle")
+            t.add(f"law, {n} obstacle{'s' if n > 1 else ''} ({label}), per obstacle",
+                  None if v is None else v * 1e9, None if base is None else base * 1e9, "ns",
+                  10.0, True, f"{rel_bin}/avoidance_bench --benchmark_filter='{name}$'",
+                  (law_bin, name))
+
+    sim, _ = load(a.work, "sim_bench")
+    sim_bin = f"{a.bin}/sim_bench"
+    for n, bench, target in ((41, "BM_SuperConflict", 3e6), (1000, "BM_GeneratedStep", 2e6),
+                             (10000, "BM_GeneratedStep", None)):
+        name = f"{bench}/vehicles:{n}/grid:1"
+        what = "super conflict" if n == 41 else "generated, 1 per ha, +10% obstacles"
+        t.add(f"simulation, {n:,} vehicles ({what}), grid vs brute force",
+              value_of(sim, name, "agent_steps"),
+              value_of(sim, f"{bench}/vehicles:{n}/grid:0", "agent_steps"), "agent-steps/s",
+              target, False, f"{rel_bin}/sim_bench --benchmark_filter='{bench}/vehicles:{n}/'",
+              (sim_bin, name))
+
+    mon, _ = load(a.work, "monitor_bench")
+    for n in (1000, 10000, 20000):
+        name = f"BM_MonitorCycleGrid/{n}"
+        t.add(f"monitor cycle, {n:,} objects, grid vs brute force",
+              value_of(mon, name, "cpu_time"),
+              value_of(mon, f"BM_MonitorCycleBruteForce/{n}", "cpu_time"), "ms",
+              25.0 if n == 20000 else None, True,
+              f"{rel_bin}/monitor_bench --benchmark_filter='/{n}$'",
+              (f"{a.bin}/monitor_bench", name))
+
+    trk, _ = load(a.work, "tracking_bench")
+    for n, side, target in ((100, 6000, None), (1000, 19000, 1e5), (1000, 1900, None)):
+        name = f"BM_TrackerUpdate/{n}/{side}"
+        t.add(f"tracker, {n:,} targets in {side / 1000:g} km square, {n // 10} false plots/scan",
+              value_of(trk, name, "plots"), None, "plots/s", target, False,
+              f"{rel_bin}/tracking_bench --benchmark_filter='{name}$'",
+              (f"{a.bin}/tracking_bench", name))
+
+    agent, _ = load(a.work, "agent_bench")
+    for n in (10, 100, 1000):
+        name = f"BM_AgentTick/tracks:{n}/combine:1"
+        t.add(f"agent tick, {n:,} tracks (combining on; baseline: off)",
+              value_of(agent, name, "cpu_time"),
+              value_of(agent, f"BM_AgentTick/tracks:{n}/combine:0", "cpu_time"), "µs",
+              20.0 if n == 1000 else None, True,
+              f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTick/tracks:{n}/'",
+              (f"{a.bin}/agent_bench", name))
+        t.add(f"agent tick with DDS take, {n:,} tracks",
+              value_of(agent, f"BM_AgentTickWithDdsTake/{n}", "cpu_time"), None, "µs", None,
+              True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTickWithDdsTake/{n}$'")
+
+    profiles = []
+    if not a.quick:
+        for figure, binary, bench_filter in t.misses:
+            print(f"[perf] callgrind: {bench_filter}", file=sys.stderr, flush=True)
+            profiles.append((figure, bench_filter, profile(binary, bench_filter, a.work)))
+
+    def read(name):
+        try:
+            with open(os.path.join(a.work, name)) as f:
+                return f.read().strip()
+        except OSError:
+            return ""
+
+    describe = subprocess.run(["git", "-C", a.root, "describe", "--always", "--dirty"],
+                              capture_output=True, text=True).stdout.strip() or "unknown"
+    cpu = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    load_avg = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    wall = int(time.time()) - a.started
+    header = "| figure | value | baseline | ratio | target | met? | command |\n|---|---|---|---|---|---|---|"
+    lines = [
+        "# Benchmarks",
+        "",
+        "Written by `tests/perf/run.sh" + (" --quick" if a.quick else "") +
+        "` (issue 11); do not edit by hand. Every figure was measured in the same run on this "
+        "machine. Values are the median of 3 repetitions (1 with `--quick`) of CPU time per "
+        "iteration, one core; the baseline is the unoptimised or brute-force variant measured "
+        "beside it, and the ratio says how many times better the value is.",
+        "",
+        f"- machine: {os.cpu_count()} CPUs (`nproc`), {cpu}, {platform.machine()}, load average "
+        f"at the end {load_avg}",
+        f"- date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; `git describe`: "
+        f"`{describe}`; binaries: `{rel_bin}` (preset release, RelWithDebInfo)",
+        f"- Google Benchmark's own view of the machine: {context.get('num_cpus', '?')} CPUs at "
+        f"{context.get('mhz_per_cpu', '?')} MHz, library build `{context.get('library_build_type', '?')}`",
+        f"- whole run (build, benchmarks, system scripts, profiles): {wall} s",
+        "",
+        "## Maths and services, one process",
+        "",
+        header,
+        *t.rows,
+        "",
+        "Law: `BM_Command*` is `avoidance::ComputeCommand`; the baseline `BM_Reference*` is the "
+        "law as it was before the fused loop (`tests/avoidance/law_reference.hpp`, held equal "
+        "within 1e-12 by `avoidance_law_speed_test`). Simulation: `NeighbourSearch::kGrid` "
+        "against `kBruteForce` (equal runs, `sim_neighbour_search_test`). Monitor: "
+        "`PairSearch::kGrid` against `kBruteForce`. Agent: `AgentCore::OnTrack` × N + `Tick`.",
+        "",
+    ]
+    system_rows = read("system.rows")
+    lines += ["## System, several processes over DDS (loopback)", ""]
+    if system_rows:
+        lines += [header, system_rows, ""]
+        notes = read("system.notes")
+        if notes:
+            lines += [notes, ""]
+    else:
+        lines += ["Not measured: neither `tests/perf/e2e_latency.sh` nor "
+                  "`tests/perf/many_agents.sh` was there and executable.", ""]
+    lines += ["## Figures that miss their target", ""]
+    if not t.misses:
+        lines += ["None.", ""]
+    elif a.quick:
+        lines += ["Not profiled (`--quick`): " + "; ".join(m[0] for m in t.misses) + ".", ""]
+    else:
+        lines += ["Each with the top functions by self cost under `valgrind --tool=callgrind` "
+                  "(the benchmark alone, `--benchmark_min_time=0.01`).", ""]
+        for figure, bench_filter, top in profiles:
+            lines += [f"- **{figure}** (`{bench_filter}`): " + "; ".join(top)]
+        lines += [""]
+    with open(a.out, "w") as f:
+        f.write("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Builds the release preset, runs every benchmark of tests/perf with
+# repetitions, and writes BENCHMARKS.md at the repository root: one table of
+# figure, value, baseline, ratio, target, met?, command (issue 11), then the
+# system figures of tests/perf/e2e_latency.sh and many_agents.sh when they
+# are there, and a callgrind summary (top functions) for each figure that
+# misses its target.
+#
+#   tests/perf/run.sh [--build-dir DIR] [--quick] [--no-build] [--out FILE]
+#
+#   --build-dir DIR  build (preset release) and run from DIR (default build/release)
+#   --quick          one repetition, short minimum times, no profiles (a smoke run)
+#   --no-build       use the binaries already in DIR/bin
+#   --out FILE       write the report here instead of BENCHMARKS.md
+#
+# Every DDS participant runs on deploy/cyclonedds/loopback.xml, domain 59.
+# Progress goes to stderr. Exit 0 when the report is written (a target
+# missed is a "no" in the table), 1 when a benchmark binary fails to run, 2
+# for a usage error.
+set -uo pipefail
+
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build_dir=$root/build/release
+quick=0
+build=1
+out=$root/BENCHMARKS.md
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --build-dir) [[ $# -ge 2 ]] || { echo "run.sh: --build-dir needs a value" >&2; exit 2; }
+                 build_dir=$(realpath -m "$2"); shift 2 ;;
+    --quick) quick=1; shift ;;
+    --no-build) build=0; shift ;;
+    --out) [[ $# -ge 2 ]] || { echo "run.sh: --out needs a value" >&2; exit 2; }
+           out=$(realpath -m "$2"); shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+export CYCLONEDDS_URI=file://$root/deploy/cyclonedds/loopback.xml
+export WELLCLEAR_TEST_DOMAIN=59
+export CCACHE_BASEDIR=$root
+bin=$build_dir/bin
+work=$(mktemp -d /tmp/wellclear-perf.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+started=$(date +%s)
+log() { echo "[perf $(date -u +%H:%M:%S)] $*" >&2; }
+
+benches=(avoidance_bench sim_bench monitor_bench tracking_bench agent_bench)
+if [[ $build -eq 1 ]]; then
+  log "configuring $build_dir (preset release)"
+  launcher=()
+  command -v ccache >/dev/null &&
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  (cd "$root" && cmake --preset release -B "$build_dir" -DCMAKE_RUNTIME_OUTPUT_DIRECTORY="$bin" \
+    "${launcher[@]}") > "$work/configure.log" 2>&1 ||
+    { cat "$work/configure.log" >&2; echo "run.sh: configure failed" >&2; exit 1; }
+  targets=("${benches[@]}" wellclear-agent wellclear-tracker wellclear-monitor wellclear-traffic)
+  cmake --build "$build_dir" --target help 2>/dev/null | grep -q '\be2e_probe\b' && targets+=(e2e_probe)
+  log "building ${targets[*]} (-j2)"
+  cmake --build "$build_dir" -j2 --target "${targets[@]}" > "$work/build.log" 2>&1 ||
+    { tail -40 "$work/build.log" >&2; echo "run.sh: build failed" >&2; exit 1; }
+fi
+
+if [[ $quick -eq 1 ]]; then
+  bench_args=(--benchmark_repetitions=1 --benchmark_min_time=0.05)
+else
+  bench_args=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+              --benchmark_min_time=0.5)
+fi
+failed=0
+for b in "${benches[@]}"; do
+  [[ -x $bin/$b ]] || { echo "run.sh: not built: $bin/$b" >&2; exit 1; }
+  log "running $b ${bench_args[*]}"
+  t0=$(date +%s)
+  if ! "$bin/$b" --benchmark_format=json "${bench_args[@]}" > "$work/$b.json" 2> "$work/$b.err"; then
+    tail -5 "$work/$b.err" >&2
+    echo "run.sh: $b failed" >&2
+    failed=1
+  fi
+  log "  $b done in $(( $(date +%s) - t0 )) s"
+done
+
+# The system figures of the end-to-end scripts: their rows, or a "missing"
+# row when a script fails, so the rest of the table is kept.
+: > "$work/system.rows"
+for s in e2e_latency many_agents; do
+  script=$root/tests/perf/$s.sh
+  [[ -x $script ]] || { log "$s.sh not there: skipped"; continue; }
+  log "running tests/perf/$s.sh --bin $bin"
+  t0=$(date +%s)
+  : > "$work/$s.rows"
+  if "$script" --bin "$bin" --out "$work/$s.rows" > "$work/$s.log" 2>&1; then
+    cat "$work/$s.rows" >> "$work/system.rows"
+  else
+    log "  $s.sh failed (exit $?); last lines:"
+    tail -5 "$work/$s.log" >&2
+    cat "$work/$s.rows" >> "$work/system.rows"
+    echo "| $s.sh | missing: the script failed (exit code non-zero), see its log | — | — | — | — | \`tests/perf/$s.sh --bin $bin --out ROWS\` |" >> "$work/system.rows"
+  fi
+  [[ -s $work/$s.rows.notes ]] && { echo "**$s.sh.** $(cat "$work/$s.rows.notes")"; echo; } >> "$work/system.notes"
+  log "  $s.sh done in $(( $(date +%s) - t0 )) s"
+done
+
+python3 "$root/tests/perf/report.py" --work "$work" --bin "$bin" --quick "$quick" \
+  --root "$root" --started "$started" --out "$out" || exit 1
+log "wrote $out ($(( $(date +%s) - started )) s in all)"
+exit $failed
