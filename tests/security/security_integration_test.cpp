@@ -132,13 +132,14 @@ struct Seen {
   void Add(const nlohmann::json& s) {
     if (!s.is_object()) return;
     ++snapshots;
-    for (const nlohmann::json& t : s["tracks"]) {
+    for (const nlohmann::json& t : s.value("tracks", nlohmann::json::array())) {
       track_ids.insert(t.value("track_id", ""));
-      const double dx = t["position"].value("x", 0.0) - kPlotX;
-      const double dy = t["position"].value("y", 0.0) - kPlotY;
+      const nlohmann::json p = t.value("position", nlohmann::json::object());
+      const double dx = p.value("x", 0.0) - kPlotX;
+      const double dy = p.value("y", 0.0) - kPlotY;
       if (dx * dx + dy * dy < 100.0 * 100.0) ++tracks_near_attack_plots;
     }
-    for (const nlohmann::json& v : s["vehicles"]) {
+    for (const nlohmann::json& v : s.value("vehicles", nlohmann::json::array())) {
       const std::string nearest = v.value("nearest_obstacle_id", "");
       if (v.value("vehicle_id", "") == "uav1" && !nearest.empty()) {
         nearest_obstacles.insert(nearest);
@@ -171,17 +172,33 @@ int MakePki(const fs::path& out, const std::vector<std::string>& identities) {
   return done.exit_code;
 }
 
-TEST(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFlows) {
-  TempDir dir("wellclear_security");
-  const fs::path pki = dir.path() / "pki";
-  const fs::path rogue = dir.path() / "rogue";
-  {
-    // Both PKIs at once: openssl on a loaded machine takes a few seconds each.
-    Subprocess real(MakePkiCommand(pki, {"intruder=recorder", "intruder-feed=recorder"}));
-    Subprocess self_made(MakePkiCommand(rogue, {"intruder=tracker", "intruder-feed=traffic"}));
-    ASSERT_EQ(real.Wait(120s), 0) << Logs(real);
-    ASSERT_EQ(self_made.Wait(120s), 0) << Logs(self_made);
+/// The suite's two PKIs, made once and at once (openssl on a loaded machine
+/// takes seconds): the real one with the intruders' identities (recorder
+/// role), and the one the intruders made themselves.
+class SecurityIntegration : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    pkis_ = std::make_unique<TempDir>("wellclear_security_pki");
+    Subprocess real(MakePkiCommand(Pki(), {"intruder=recorder", "intruder-feed=recorder"}));
+    Subprocess self_made(MakePkiCommand(Rogue(), {"intruder=tracker", "intruder-feed=traffic"}));
+    made_ = real.Wait(120s) == 0 && self_made.Wait(120s) == 0;
+    if (!made_) std::cout << Logs(real) << Logs(self_made);
   }
+  static void TearDownTestSuite() { pkis_.reset(); }
+  void SetUp() override { ASSERT_TRUE(made_) << "make-pki.sh failed"; }
+
+  static fs::path Pki() { return pkis_->path() / "pki"; }
+  static fs::path Rogue() { return pkis_->path() / "rogue"; }
+
+ private:
+  static inline std::unique_ptr<TempDir> pkis_;
+  static inline bool made_ = false;
+};
+
+TEST_F(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFlows) {
+  TempDir dir("wellclear_security");
+  const fs::path pki = Pki();
+  const fs::path rogue = Rogue();
   // (c): the real Identity CA and the intruders' real identities, but the
   // self-made Permissions CA, governance and permissions.
   const fs::path forged = dir.path() / "forged";
@@ -232,7 +249,8 @@ TEST(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFlow
   ASSERT_TRUE(PollUntil(40s, [&] {
     const nlohmann::json s = GetJson(monitor->port, "/api/snapshot");
     before.Add(s);
-    return s.is_object() && !s["tracks"].empty() && !s["vehicles"].empty();
+    return s.is_object() && !s.value("tracks", nlohmann::json::array()).empty() &&
+           !s.value("vehicles", nlohmann::json::array()).empty();
   })) << logs();
 
   // The attack: every attacker publishes 50 tracks and 50 plots in 5 s.
@@ -340,10 +358,10 @@ TEST(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFlow
 // Identity CA (check-pki.sh refuses it). The intruder, a recorder, signs
 // permissions that let it publish tracks with its own identity key, and a
 // subscriber with uav1's identity receives its tracks.
-TEST(SecurityIntegration, OneCaForBothLetsSelfSignedPermissionsThrough) {
+TEST_F(SecurityIntegration, OneCaForBothLetsSelfSignedPermissionsThrough) {
   TempDir dir("wellclear_security");
   const fs::path pki = dir.path() / "pki";
-  ASSERT_EQ(MakePki(pki, {"intruder=recorder"}), 0);
+  fs::copy(Pki(), pki, fs::copy_options::recursive);
   fs::copy_file(pki / "identity_ca.pem", pki / "permissions_ca.pem",
                 fs::copy_options::overwrite_existing);
   fs::copy_file(pki / "identity_ca.key", pki / "permissions_ca.key",
@@ -352,7 +370,7 @@ TEST(SecurityIntegration, OneCaForBothLetsSelfSignedPermissionsThrough) {
     if (f.path().extension() == ".p7s") fs::remove(f.path());
   }
   // Signed again by the one CA; its check fails, as it must.
-  ASSERT_EQ(MakePki(pki, {"intruder=recorder"}), 1);
+  ASSERT_EQ(MakePki(pki, {"intruder=recorder", "intruder-feed=recorder"}), 1);
   const fs::path intruder = pki / "identities" / "intruder";
   const integration::Completed self_signed = integration::RunToCompletion(
       {"/bin/bash", "-c",
