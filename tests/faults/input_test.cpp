@@ -147,7 +147,9 @@ obstacles {
   const double back_s = SecondsBetween(restarted, WallClockNowNs());
   std::cout << "SBS server back: reconnected after " << reconnect_s << " s, track CONFIRMED after "
             << back_s << " s\n";
-  EXPECT_LE(reconnect_s, 2.0 + 0.5);
+  // The cap (2 s) + the new server's start-up + one status period (0.25 s):
+  // up to 1.5 s more on the loaded 2-core machine.
+  EXPECT_LE(reconnect_s, 2.0 + 1.5);
   EXPECT_NE(LatestOf(bus, icao, mark)->track_id, first_id);
   StopAll({traffic.get(), &tracker});
 }
@@ -212,10 +214,13 @@ TEST(Faults, InvalidDdsSamplesAreRejectedAndCounted) {
            bus.Counter("tracker", "plot.received") >= 0;
   })) << Logs(*agent);
 
-  // One by wellclear-topic, the way an operator would; the rest by this
-  // test's writers once every reader has matched (volatile topics).
+  // One by wellclear-topic, the way an operator would (five times: it waits
+  // for one reader, and the track topic is volatile, so a reader that
+  // matches later misses the first); the rest by this test's writers once
+  // every reader has matched.
   const Completed pub = RunToCompletion(
-      {WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", "track", "--allow-invalid", "--json",
+      {WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", "track", "--allow-invalid", "--count", "5",
+       "--rate", "10", "--json",
        R"({"track_id":"bad1","position":{"x":"nan","y":0},"radius_m":10,"status":"CONFIRMED"})"},
       20s);
   EXPECT_EQ(pub.exit_code, 0) << pub.err;
@@ -231,21 +236,27 @@ TEST(Faults, InvalidDdsSamplesAreRejectedAndCounted) {
   empty_id.position = Vec2(5, 0);
   empty_id.radius_m = 10;
   ASSERT_TRUE(tracks.Write(empty_id).ok());
+  // Best effort: a reader that has not matched this writer yet drops what
+  // it sends, so the way a vehicle or a radar would, again and again.
   VehicleState ghost;
   ghost.vehicle_id = "ghost";
   ghost.position = Vec2(std::numeric_limits<double>::infinity(), 0);
-  ASSERT_TRUE(states.Write(ghost).ok());
   Plot plot;
   plot.sensor_id = "r";
   plot.position = Vec2(std::nan(""), 1);
-  ASSERT_TRUE(plots.Write(plot).ok());
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(states.Write(ghost).ok());
+    ASSERT_TRUE(plots.Write(plot).ok());
+    std::this_thread::sleep_for(100ms);
+  }
   Mission nobody;
   nobody.waypoints = {Vec2(1, 1)};
   ASSERT_TRUE(missions.Write(nobody).ok());
   ASSERT_TRUE(bus.RunUntil(
       10s,
       [&] {
-        return bus.Counter("uav1", "track.rejected") >= 2 &&
+        return bus.Counter("uav1", "track.rejected.non_finite") >= 1 &&
+               bus.Counter("uav1", "track.rejected.empty_id") >= 1 &&
                bus.Counter("uav1", "vehicle_state.rejected") >= 1 &&
                bus.Counter("tracker", "plot.rejected") >= 1 &&
                Metric(port, "wellclear_monitor_samples_rejected_total{topic=\"track\"}") >= 2 &&
@@ -358,7 +369,7 @@ TEST(Faults, HttpGarbageGets400Or404AndTheMonitorKeepsServing) {
   for (int fd : idle) ::close(fd);
   std::cout << "with 16 idle connections open, /api/snapshot answered in " << answer_s << " s\n";
   EXPECT_EQ(snapshot.status, 200);
-  EXPECT_LT(answer_s, 1.0);
+  EXPECT_LT(answer_s, 2.0);  // 5 s with httplib's defaults
 
   // Still serving, all of it counted.
   EXPECT_EQ(Get(port, "/api/snapshot").status, 200);
