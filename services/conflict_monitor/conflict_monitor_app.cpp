@@ -108,6 +108,11 @@ int ConflictMonitorApp::Run() {
   std::map<std::string, PeerEntry> peers;
   std::deque<monitor::Encounter> recent;                                       // newest first
   std::map<std::pair<std::string, std::string>, std::int64_t> published_mono;  // active alerts
+  // Ended alerts and when to dispose them: one refresh period after their
+  // CLEAR. Disposed at once, the dispose replaced the CLEAR in the writer's
+  // history (keep last 1 per pair) before a lossy network had repaired it,
+  // and readers never saw the END (tests/faults, 20 % loss).
+  std::map<std::pair<std::string, std::string>, std::pair<ConflictAlert, std::int64_t>> ended;
   // Levels each active encounter has been at, one bit per level.
   std::map<std::pair<std::string, std::string>, unsigned> levels_seen;
   MonitorMetrics metrics;
@@ -165,14 +170,23 @@ int ConflictMonitorApp::Run() {
         ++metrics.reached_by_level[level];
       }
       if (event.kind == monitor::AlertEventKind::kEnd) {
-        dispose_alert(e.alert);
+        ended[key] = {e.alert, started + refresh_ns};
         published_mono.erase(key);
         levels_seen.erase(key);
         recent.push_front(e);
         if (recent.size() > options_.recent_encounters) recent.pop_back();
       } else {
         published_mono[key] = started;
+        ended.erase(key);  // the pair is back: new data, no dispose
       }
+    }
+    for (auto it = ended.begin(); it != ended.end();) {
+      if (started < it->second.second) {
+        ++it;
+        continue;
+      }
+      dispose_alert(it->second.first);
+      it = ended.erase(it);
     }
     const std::vector<monitor::Encounter> active = monitor.ActiveEncounters();
     metrics.active_by_level.fill(0);
@@ -239,6 +253,7 @@ int ConflictMonitorApp::Run() {
     write_alert(e.alert);
     dispose_alert(e.alert);
   }
+  for (const auto& [key, pending] : ended) dispose_alert(pending.first);
   http.Stop();
   status.SetState(ServiceState::kStopping);
   (void)status.Publish();
