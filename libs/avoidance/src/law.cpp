@@ -111,15 +111,16 @@ double RepulsionGain(double distance_m, const BarrierRange& range, const LawPara
 
 namespace {
 
-// RepulsionGain for one obstacle, fused for the command loop: the bump's
-// width r_a − γ r_s and the knots of s are the same for every obstacle, and
-// −(σ′ g − σ g′)/g² / d is one division. Equal to RepulsionGain within a
-// few ulps (tests/avoidance/law_speed_test.cpp).
+// RepulsionGain for one obstacle, inlined into the command loop with the
+// knots of s computed once per command. The same operations in the same
+// order as BarrierDerivative: the same gain, bit for bit (a 1-ulp
+// difference, amplified over 30,000 steps, moved the super conflict's
+// arrival times by seconds).
 class FusedGain {
  public:
   FusedGain(const VehicleParams& vehicle, const LawParams& law)
       : inner_base_(law.gamma * vehicle.safety_radius_m),
-        inverse_width_(1.0 / (vehicle.avoidance_radius_m - inner_base_)),
+        avoidance_radius_m_(vehicle.avoidance_radius_m),
         knots_(SmoothSatKnotsFor(law.epsilon_s)),
         epsilon_(law.epsilon),
         one_plus_epsilon_(1.0 + law.epsilon),
@@ -130,31 +131,34 @@ class FusedGain {
   [[nodiscard]] double operator()(double distance_m, double obstacle_radius_m) const {
     const double d = std::max(distance_m, kMinDistance_m);
     const double inner = inner_base_ + obstacle_radius_m;
-    // σ and σ′ of eq. (13) in the (1 − t)² (1 + 2t) form of Bump.
+    const double outer = avoidance_radius_m_ + obstacle_radius_m;
+    // σ and σ′ of eq. (13) as Bump and BumpDerivative.
     double sigma = 1.0, sigma_prime = 0.0;
-    if (d > inner) {
-      const double t = (d - inner) * inverse_width_;
+    if (d >= outer) {
+      sigma = 0.0;
+    } else if (d > inner) {
+      const double t = (d - inner) / (outer - inner);
       sigma = (1.0 - t) * (1.0 - t) * (1.0 + 2.0 * t);
-      sigma_prime = -6.0 * t * (1.0 - t) * inverse_width_;
+      sigma_prime = -6.0 * t * (1.0 - t) / (outer - inner);
     }
     // g = (1 + ε) d − R s(d/R) and g′, as BarrierDenominator.
     const double x = d / inner;
     double g = epsilon_ * d, g_prime = epsilon_;
     if (x >= knots_.x2) {
-      g = one_plus_epsilon_ * d - inner;
-      g_prime = one_plus_epsilon_;
+      g = one_plus_epsilon_ * d - inner * 1.0;
+      g_prime = one_plus_epsilon_ - 0.0;
     } else if (x > knots_.x1) {
       const double u = x - knots_.x2;
       const double root = std::sqrt(epsilon_s_ * epsilon_s_ - u * u);
       g = one_plus_epsilon_ * d - inner * ((1.0 - epsilon_s_) + root);
-      g_prime = one_plus_epsilon_ + u / root;
+      g_prime = one_plus_epsilon_ - (-u / root);
     }
-    return k2_ * (sigma * g_prime - sigma_prime * g) / (g * g * d);
+    return -(k2_ * (sigma_prime * g - sigma * g_prime) / (g * g)) / d;
   }
 
  private:
   double inner_base_;
-  double inverse_width_;
+  double avoidance_radius_m_;
   SmoothSatKnots knots_;
   double epsilon_;
   double one_plus_epsilon_;
