@@ -85,7 +85,7 @@ def profile(binary, bench_filter, work):
     """Top functions by self cost of one benchmark under callgrind."""
     out_file = os.path.join(work, "callgrind." + re.sub(r"\W", "_", bench_filter))
     cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", binary,
-           f"--benchmark_filter=^{bench_filter}$", "--benchmark_min_time=0.01",
+           f"--benchmark_filter=^{bench_filter}$", "--benchmark_min_time=0.2",
            "--benchmark_repetitions=1"]
     try:
         subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=600,
@@ -249,7 +249,7 @@ def main():
         lines += ["Not profiled (`--quick`): " + "; ".join(m[0] for m in t.misses) + ".", ""]
     else:
         lines += ["Each with the top functions by self cost under `valgrind --tool=callgrind` "
-                  "(the benchmark alone, `--benchmark_min_time=0.01`).", ""]
+                  "(the benchmark alone, `--benchmark_min_time=0.2`; the set-up of the benchmark is in the profile too).", ""]
         for figure, bench_filter, top in profiles:
             lines += [f"- **{figure}** (`{bench_filter}`): " + "; ".join(top)]
         lines += [""]
