@@ -36,7 +36,7 @@ parse_args() {
 }
 
 work=$(mktemp -d "/tmp/wellclear-$name.XXXXXX")
-pids=()
+pids=() names=()
 
 # Every process started, SIGTERM then SIGKILL after 5 s; the work folder.
 cleanup() {
@@ -62,6 +62,17 @@ start() {
   "$@" >"$work/$log_name.out" 2>"$work/$log_name.err" &
   started_pid=$!
   pids+=("$started_pid")
+  names+=("$log_name")
+}
+
+# check_alive [PID]: fails, with its last lines of stderr, when a process
+# started (but PID) has exited.
+check_alive() {
+  local i
+  for i in "${!pids[@]}"; do
+    [[ ${pids[$i]} == "${1:-}" ]] && continue
+    kill -0 "${pids[$i]}" 2>/dev/null || { tail_err "${names[$i]}"; die "${names[$i]} exited"; }
+  done
 }
 
 # Stops the processes started so far (SIGTERM, then what cleanup does).
@@ -73,7 +84,7 @@ stop_all() {
     kill -KILL "$pid" 2>/dev/null || true
   done
   wait 2>/dev/null || true
-  pids=()
+  pids=() names=()
 }
 
 # The last lines of a process's stderr, for a failure message.
