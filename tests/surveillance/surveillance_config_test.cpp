@@ -70,6 +70,16 @@ TEST(TrackerConfig, ErrorsNameFileLineAndField) {
   EXPECT_NE(m.find("t.txt:4: radar_radius_m: "), std::string::npos) << m;
 }
 
+TEST(TrackerConfig, PublishOnPlotNeedsTheDdsPlots) {
+  auto on = surveillance::ParseTrackerConfig("publish_on_plot: true\n", "t.txt");
+  ASSERT_TRUE(on.ok()) << on.error().message;
+  EXPECT_TRUE(on.value().publish_on_plot);
+  auto bad = surveillance::ParseTrackerConfig("dds_plots: false\npublish_on_plot: true\n", "t.txt");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("t.txt:2: publish_on_plot: "), std::string::npos)
+      << bad.error().message;
+}
+
 TEST(TrackerConfig, ShippedSbsFileReadsTheReceiverOnPort30003) {
   auto loaded = surveillance::LoadTrackerConfig(kSource + "/deploy/configs/tracker_sbs.textproto");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
@@ -228,6 +238,7 @@ TEST(TrackerConversions, PlotSourceFollowsIdentityAndTrackFieldsCarryOver) {
   t.radius_m = 1.0;
   t.status = TrackStatus::kCoasting;
   t.quality = 0.8;
+  t.source_stamp_ns = 8;
   const Track b = surveillance::ToBusTrack(t);
   EXPECT_EQ(b.track_id, "T7");
   EXPECT_EQ(b.source, TrackSource::kFused);
@@ -236,6 +247,7 @@ TEST(TrackerConversions, PlotSourceFollowsIdentityAndTrackFieldsCarryOver) {
   EXPECT_EQ(b.position, t.position);
   EXPECT_EQ(b.velocity, t.velocity);
   EXPECT_DOUBLE_EQ(b.quality, 0.8);
+  EXPECT_EQ(b.source_stamp_ns, 8);
 }
 
 }  // namespace
