@@ -58,7 +58,9 @@ if [[ $build -eq 1 ]]; then
     "${launcher[@]}") > "$work/configure.log" 2>&1 ||
     { cat "$work/configure.log" >&2; echo "run.sh: configure failed" >&2; exit 1; }
   targets=("${benches[@]}" wellclear-agent wellclear-tracker wellclear-monitor wellclear-traffic)
-  cmake --build "$build_dir" --target help 2>/dev/null | grep -q '\be2e_probe\b' && targets+=(e2e_probe)
+  # Not a pipe into grep -q: under pipefail its early exit fails the pipe.
+  help=$(cmake --build "$build_dir" --target help 2>/dev/null)
+  [[ $help == *" e2e_probe"* ]] && targets+=(e2e_probe)
   log "building ${targets[*]} (-j2)"
   cmake --build "$build_dir" -j2 --target "${targets[@]}" > "$work/build.log" 2>&1 ||
     { tail -40 "$work/build.log" >&2; echo "run.sh: build failed" >&2; exit 1; }
