@@ -13,7 +13,7 @@ set_tests_properties(bus_test PROPERTIES
 # The same binary under valgrind: samples own and free their strings and
 # sequences, and nothing is deleted twice when a participant goes first.
 find_program(VALGRIND_EXECUTABLE valgrind)
-if(VALGRIND_EXECUTABLE)
+if(VALGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")  # valgrind cannot run ASan binaries
   add_test(NAME bus_test_valgrind
     COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=1 --leak-check=full
             $<TARGET_FILE:bus_test>)

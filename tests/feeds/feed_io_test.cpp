@@ -140,7 +140,8 @@ TEST(Capture, LinesRoundTripWithExactNanoseconds) {
       "MSG,8,1,1,ABCDEF,1,2026/12/15,12:00:00.123,2026/12/15,12:00:00.123,,,,,,,,,,,,0";
   const std::string line = FormatCaptureLine(kNoon + 7, sbs);
   EXPECT_EQ(line.substr(0, 21), "1797336000.123000007 ");
-  const auto parsed = ParseCaptureLine(line + "\r\n");
+  const std::string text = line + "\r\n";  // the parsed line is a view into it
+  const auto parsed = ParseCaptureLine(text);
   ASSERT_TRUE(parsed.ok()) << parsed.error().message;
   ASSERT_TRUE(parsed.value().has_value());
   EXPECT_EQ(parsed.value()->receive_ns, kNoon + 7);
