@@ -1,23 +1,29 @@
 #!/usr/bin/env bash
 # Soak test (ctest label soak, not in the default run): the demo on the soak
 # airspace (deploy/scenarios/soak.textproto: the demo's vehicles flying their
-# routes back and forth) for a bounded time, then three verdicts:
+# routes back and forth) for a bounded time, then four verdicts:
 #   - memory: the RSS of every process grows by at most 10 % from the end of
-#     the warm-up to the end (medians of three samples, one sample per 10 s);
+#     the warm-up to the end (medians of three samples, one sample per 10 s).
+#     The warm-up is long (300 s): every DDS process, even an idle publisher,
+#     grows by about 1 MB over its first five minutes (Cyclone's and the
+#     allocator's pools), then stays flat;
 #   - reliable topics: every Mission published reached the recorder, and the
 #     recorder and a second subscriber (the demo's echo of wellclear/conflict)
-#     hold the same ConflictAlert samples up to the last check;
-#   - no alert stuck: no alert of the monitor lasted longer than --max-alert-s.
+#     hold the same ConflictAlert lifecycle events (pair, level, since_ns) up
+#     to the last check (a refresh may be replaced by the next sample of its
+#     pair: keep-last-1);
+#   - no alert stuck: no alert of the monitor lasted longer than --max-alert-s;
+#   - the demo's own: every vehicle arrived, no CONFLICT or COLLISION sample.
 # Stops by itself; exits non-zero when a verdict fails.
 #
-#   tests/soak/soak.sh [--minutes 10] [--warmup-s 120] [--max-alert-s 120]
+#   tests/soak/soak.sh [--minutes 10] [--warmup-s 300] [--max-alert-s 120]
 #                      [--domain 64] [--http-port 8090] [--run-dir DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$PWD
 
-minutes=10 warmup=120 max_alert=120 domain=64 http_port=8090 run_dir=""
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+minutes=10 warmup=300 max_alert=120 domain=64 http_port=8090 run_dir=""
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 need() { [[ $# -ge 2 ]] || { echo "soak: $1 needs a value" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -80,34 +86,51 @@ failed=0
 # 1. Memory.
 echo "soak: RSS (kB) after warm-up → end, per process:"
 if ! awk -F'\t' -v warm="$warmup" '
-    $1 >= warm { n[$2]++; v[$2, n[$2]] = $4; name[$2] = $3 }
-    function med(p, from,   a, b, c, t) { a = v[p, from]; b = v[p, from + 1]; c = v[p, from + 2];
-      if (a > b) { t = a; a = b; b = t } if (b > c) { t = b; b = c; c = t } if (a > b) { t = a; a = b; b = t }
-      return b }
-    END { bad = 0
-      for (p in n) { if (n[p] < 6) continue
+    function med(p, from,   a, b, c, t) {
+      a = v[p, from] + 0; b = v[p, from + 1] + 0; c = v[p, from + 2] + 0
+      if (a > b) { t = a; a = b; b = t }
+      if (b > c) { t = b; b = c; c = t }
+      if (a > b) { t = a; a = b; b = t }
+      return b
+    }
+    $1 >= warm && $3 ~ /^wellclear-/ { n[$2]++; v[$2, n[$2]] = $4; name[$2] = $3 }
+    END {
+      bad = 0
+      for (p in n) {
+        if (n[p] < 6) continue
         first = med(p, 1); last = med(p, n[p] - 2); growth = (last - first) / first * 100
-        printf "  %-28s %8d → %8d  %+5.1f %%%s\n", name[p], first, last, growth, growth > 10 ? "  GROWS" : ""
-        if (growth > 10) bad = 1 }
-      exit bad }' "$run_dir/rss.tsv"; then
+        printf "  %-28s %8d -> %8d kB  %+5.1f %%%s\n", name[p], first, last, growth, (growth > 10 ? "  GROWS" : "")
+        if (growth > 10) bad = 1
+      }
+      exit bad
+    }' "$run_dir/rss.tsv"; then
   echo "soak: FAIL memory: a process grew by more than 10 %"; failed=1
 fi
 
 # 2. Reliable topics.
 recorded=$(mktemp)
 "$root/build/release/bin/wellclear-replay" --print "$run_dir/demo.wcr" >"$recorded"
-stamp_cut() {  # the last stamp_ns of each line (the sample's) up to the check time
-  grep -o '"stamp_ns":[0-9]*' | sed 's/.*://' | awk -v cut="$last_check_ns" '$1 <= cut' | wc -l
+# A ConflictAlert lifecycle event is (pair, level, since_ns): refreshes of one
+# level repeat it. The topic is reliable keep-last-1 per pair, so a refresh
+# may be replaced by the next sample of its pair before a reader takes it;
+# an event never may. Compared up to the last check, when both were alive.
+events() {
+  grep -o '"first_id":"[^"]*","second_id":"[^"]*","level":"[A-Z]*".*"since_ns":[0-9]*' |
+    sed 's/^"first_id":"\([^"]*\)","second_id":"\([^"]*\)","level":"\([A-Z]*\)".*"since_ns":\([0-9]*\)$/\1 \2 \3 \4/' |
+    awk -v cut="$last_check_ns" '$4 <= cut' | sort -u
 }
 missions_published=$(ls "$run_dir"/mission-*.log | wc -l)
 missions_recorded=$(grep -c '"topic":"wellclear/mission"' "$recorded" || true)
-conflict_recorded=$(grep '"topic":"wellclear/conflict"' "$recorded" | sed 's/.*"stamp_ns"/"stamp_ns"/' | stamp_cut)
-conflict_echoed=$(sed 's/.*"stamp_ns"/"stamp_ns"/' "$run_dir/conflicts.log" | stamp_cut)
+grep '"topic":"wellclear/conflict"' "$recorded" | events >"$run_dir/events.recorded"
+events <"$run_dir/conflicts.log" >"$run_dir/events.echoed"
+conflict_recorded=$(wc -l <"$run_dir/events.recorded")
+conflict_echoed=$(wc -l <"$run_dir/events.echoed")
 rm -f "$recorded"
 echo "soak: missions published $missions_published, recorded $missions_recorded;" \
-  "ConflictAlert samples recorded $conflict_recorded, echoed $conflict_echoed"
-if (( missions_recorded != missions_published || conflict_recorded != conflict_echoed || conflict_echoed == 0 )); then
-  echo "soak: FAIL reliable topics: samples differ between subscribers"; failed=1
+  "ConflictAlert lifecycle events recorded $conflict_recorded, echoed $conflict_echoed"
+if (( missions_recorded != missions_published || conflict_echoed == 0 )) ||
+   ! diff "$run_dir/events.recorded" "$run_dir/events.echoed" >/dev/null; then
+  echo "soak: FAIL reliable topics: missions or alert events differ between subscribers"; failed=1
 fi
 
 # 3. No alert stuck.
