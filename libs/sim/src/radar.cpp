@@ -42,30 +42,10 @@ std::vector<Finding> CheckRadarParams(const RadarParams& p) {
 }
 
 RadarModel::RadarModel(RadarParams params, std::uint64_t seed)
-    : params_(std::move(params)), rng_(seed) {
+    : params_(std::move(params)), random_(seed) {
   for (const Finding& f : CheckRadarParams(params_)) {
     throw std::invalid_argument("RadarModel: " + f.message);
   }
-}
-
-double RadarModel::Uniform() {
-  // The top 53 bits of one draw: every double in [0, 1) on the 2⁻⁵³ grid.
-  return static_cast<double>(rng_() >> 11U) * 0x1.0p-53;
-}
-
-double RadarModel::Normal() {
-  if (spare_normal_) {
-    const double z = *spare_normal_;
-    spare_normal_.reset();
-    return z;
-  }
-  // Box–Muller: two uniforms give two independent N(0, 1).
-  const double u1 = 1.0 - Uniform();  // (0, 1], so the log is finite
-  const double u2 = Uniform();
-  const double radius = std::sqrt(-2.0 * std::log(u1));
-  const double angle = 2.0 * std::numbers::pi * u2;
-  spare_normal_ = radius * std::sin(angle);
-  return radius * std::cos(angle);
 }
 
 std::int64_t RadarModel::Poisson(double mean) {
@@ -76,10 +56,10 @@ std::int64_t RadarModel::Poisson(double mean) {
     const double chunk = std::min(mean, 256.0);
     mean -= chunk;
     const double limit = std::exp(-chunk);
-    double product = Uniform();
+    double product = random_.Uniform();
     while (product > limit) {
       ++count;
-      product *= Uniform();
+      product *= random_.Uniform();
     }
   }
   return count;
@@ -111,16 +91,16 @@ RadarScan RadarModel::Scan(StampNs stamp_ns, std::span<const RadarTarget> target
     if (!Covers(target.position)) continue;
     // Both draws are made for every covered target so that one target's
     // outcome does not shift the random stream of the next.
-    const bool detected = Uniform() < params_.detection_probability;
-    const Vec2 noise(Normal(), Normal());
+    const bool detected = random_.Uniform() < params_.detection_probability;
+    const Vec2 noise(random_.Normal(), random_.Normal());
     if (detected) {
       RadarPlot p = plot(target.position + sigma * noise, sigma);
       p.object_id = target.object_id;
       scan.plots.push_back(std::move(p));
     }
     if (target.transponder_id.empty()) continue;
-    const bool replied = Uniform() < params_.transponder_probability;
-    const Vec2 noise_t(Normal(), Normal());
+    const bool replied = random_.Uniform() < params_.transponder_probability;
+    const Vec2 noise_t(random_.Normal(), random_.Normal());
     if (replied) {
       RadarPlot p = plot(target.position + sigma_t * noise_t, sigma_t);
       p.external_id = target.transponder_id;
@@ -133,14 +113,14 @@ RadarScan RadarModel::Scan(StampNs stamp_ns, std::span<const RadarTarget> target
   const std::int64_t false_plots = Poisson(params_.false_plots_per_scan);
   for (std::int64_t k = 0; k < false_plots; ++k) {
     // Uniform over the disc: r = R √u, θ uniform (the area grows as r²).
-    const double r = params_.range_m * std::sqrt(Uniform());
-    const double theta = 2.0 * std::numbers::pi * Uniform();
+    const double r = params_.range_m * std::sqrt(random_.Uniform());
+    const double theta = 2.0 * std::numbers::pi * random_.Uniform();
     scan.plots.push_back(
         plot(params_.site_position + r * Vec2(std::cos(theta), std::sin(theta)), sigma));
   }
   // Fisher–Yates, so the order of the plots says nothing about the truth.
   for (std::size_t i = scan.plots.size(); i > 1; --i) {
-    const auto j = static_cast<std::size_t>(Uniform() * static_cast<double>(i));
+    const auto j = static_cast<std::size_t>(random_.Uniform() * static_cast<double>(i));
     std::swap(scan.plots[i - 1], scan.plots[std::min(j, i - 1)]);
   }
   return scan;

@@ -17,8 +17,8 @@
 //   the measurement stamp.
 //
 // The plots of a scan come in random order. Random numbers come from
-// std::mt19937_64 seeded at construction, turned into uniform, normal
-// (Box–Muller) and Poisson (Knuth) variates by this file rather than by
+// sim::Random (random.hpp) seeded at construction — uniform and normal
+// (Box–Muller) variates — and Poisson (Knuth) ones by this file, rather than by
 // <random>'s distributions, whose algorithms the standard leaves to the
 // library: the same seed gives the same plots with any standard library
 // (up to the last bits of libm's log, sin and cos).
@@ -32,6 +32,7 @@
 
 #include "wellclear/core/time.hpp"
 #include "wellclear/core/vec2.hpp"
+#include "wellclear/sim/random.hpp"
 #include "wellclear/sim/scenario.hpp"
 
 namespace wellclear::sim {
@@ -98,13 +99,10 @@ class RadarModel {
   [[nodiscard]] const RadarParams& params() const { return params_; }
 
  private:
-  double Uniform();  // [0, 1)
-  double Normal();   // N(0, 1)
   std::int64_t Poisson(double mean);
 
   RadarParams params_;
-  std::mt19937_64 rng_;
-  std::optional<double> spare_normal_;
+  Random random_;
 };
 
 }  // namespace wellclear::sim

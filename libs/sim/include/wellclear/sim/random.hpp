@@ -3,7 +3,7 @@
 // Seeded random numbers that are the same with every standard library:
 // std::mt19937_64 turned into uniform and normal (Box–Muller) variates here
 // rather than by <random>'s distributions, whose algorithms the standard
-// leaves to the library (the same scheme as RadarModel's, radar.hpp).
+// leaves to the library.
 
 #include <cmath>
 #include <cstdint>
