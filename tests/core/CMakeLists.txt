@@ -1,2 +1,2 @@
-wellclear_add_test(core_test SOURCES result_test.cpp time_test.cpp
+wellclear_add_test(core_test SOURCES result_test.cpp time_test.cpp point_grid_test.cpp
   LIBRARIES wellclear::core LABELS unit)

@@ -105,6 +105,36 @@ TEST(NeighbourSearch, DenseAirspaceWithObstaclesGridEqualsBruteForce) {
   }
 }
 
+TEST(NeighbourSearch, FormationsCombinedThroughTheGridEqualBruteForce) {
+  // Given the dense airspace crossed by two formations of four obstacles
+  // flying in parallel 12 m apart (each becomes one combined obstacle that
+  // the law sees through the combined set's own grid)
+  Scenario scenario = Generated(80, 400.0, 20, 10.0);
+  scenario.control_period_s = 0.05;
+  for (int f = 0; f < 2; ++f) {
+    for (int m = 0; m < 4; ++m) {
+      ObstacleSpec o;
+      o.id = "formation" + std::to_string(f) + "_" + std::to_string(m);
+      o.radius_m = 3.0;
+      o.position = f == 0 ? Vec2(-200.0, -30.0 + 12.0 * m) : Vec2(30.0 - 12.0 * m, 200.0);
+      o.velocity = f == 0 ? Vec2(8.0, 0.0) : Vec2(0.0, -8.0);
+      scenario.obstacles.push_back(o);
+    }
+  }
+  // (the grouping does combine them: at least six obstacles fewer)
+  const std::vector<avoidance::CombinedObstacle> groups = [&] {
+    std::vector<avoidance::MovingObstacle> moving;
+    for (const ObstacleSpec& o : scenario.obstacles)
+      moving.push_back({o.position, o.velocity, o.radius_m});
+    return avoidance::CombineParallelObstacles(
+        moving,
+        {scenario.vehicles[0].params.avoidance_radius_m, scenario.combine_velocity_tolerance_mps});
+  }();
+  ASSERT_LE(groups.size(), scenario.obstacles.size() - 6);
+  // Then the grid run is the brute-force run
+  ExpectSameRun(scenario);
+}
+
 TEST(NeighbourSearch, SparseAirspaceGridEqualsBruteForce) {
   // Given a few vehicles and obstacles tens of kilometres apart (the grid's
   // cells grow; the nearest is many cells away)

@@ -153,59 +153,24 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
   };
 
   double largest_radius = 0.0;
-  for (const MovingObstacle& o : obstacles) largest_radius = std::max(largest_radius, o.radius_m);
+  bool finite = true;  // the grid indexes finite positions only
+  for (const MovingObstacle& o : obstacles) {
+    largest_radius = std::max(largest_radius, o.radius_m);
+    finite = finite && std::isfinite(o.position.x()) && std::isfinite(o.position.y());
+  }
   const double cell = 2.0 * params.avoidance_radius_m + 2.0 * largest_radius;
-  if (n < kGridThreshold || !(cell > 0.0)) {
+  if (n < kGridThreshold || !(cell > 0.0) || !std::isfinite(cell) || !finite) {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) link_if_close(i, j);
     }
   } else {
-    // Uniform grid with cells as wide as the longest possible link: linked
-    // obstacles are in the same or neighbouring cells, so the cost grows with
-    // the local density, not with n². The cells are runs of a sorted array
-    // (no hashing, no allocation once the workspace has grown).
-    // A cell is one 64-bit key (column in the high half, row in the low
-    // half, both offset to unsigned), so neighbouring cells are key ± small
-    // constants and sorted keys make each cell a run.
-    auto coordinate = [cell](double x) {
-      const double c = std::clamp(std::floor(x / cell), -2.0e9, 2.0e9);
-      return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + (std::int64_t{1} << 31));
-    };
-    std::vector<CombineWorkspace::Entry>& sorted = ws.cells;
-    sorted.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      sorted[i] = {
-          (coordinate(obstacles[i].position.x()) << 32) | coordinate(obstacles[i].position.y()), i};
-    }
-    // Order within a cell does not matter: labels follow member indices.
-    std::sort(sorted.begin(), sorted.end(),
-              [](const auto& a, const auto& b) { return a.key < b.key; });
-    // Pairs within a cell, then with the four neighbours "after" it — (c, r+1),
-    // (c+1, r−1), (c+1, r), (c+1, r+1) — so each pair of cells is seen once.
-    // Cells are visited in key order, so the neighbour keys only grow and each
-    // neighbour is found by a pointer that only moves forward: O(n) overall.
-    constexpr std::uint64_t kColumn = std::uint64_t{1} << 32;
-    constexpr std::uint64_t kOffsets[4] = {1, kColumn - 1, kColumn, kColumn + 1};
-    std::size_t cursor[4] = {0, 0, 0, 0};
-    for (std::size_t run_begin = 0; run_begin < n;) {
-      const std::uint64_t key = sorted[run_begin].key;
-      std::size_t run_end = run_begin;
-      while (run_end < n && sorted[run_end].key == key) ++run_end;
-      for (std::size_t a = run_begin; a < run_end; ++a) {
-        for (std::size_t b = a + 1; b < run_end; ++b)
-          link_if_close(sorted[a].index, sorted[b].index);
-      }
-      for (int d = 0; d < 4; ++d) {
-        const std::uint64_t target = key + kOffsets[d];
-        std::size_t& c = cursor[d];
-        while (c < n && sorted[c].key < target) ++c;
-        for (std::size_t b = c; b < n && sorted[b].key == target; ++b) {
-          for (std::size_t a = run_begin; a < run_end; ++a)
-            link_if_close(sorted[a].index, sorted[b].index);
-        }
-      }
-      run_begin = run_end;
-    }
+    // A uniform grid (cells at least as wide as the longest possible link):
+    // the pairs tried are those in neighbouring cells, so the cost grows with
+    // the local density, not with n².
+    ws.points.clear();
+    for (const MovingObstacle& o : obstacles) ws.points.push_back(o.position);
+    ws.grid.Build(ws.points, cell * (1.0 + 1e-6));  // a margin for the rounding of cell indices
+    ws.grid.ForEachNearPair([&](std::uint32_t i, std::uint32_t j) { link_if_close(i, j); });
   }
 
   // Labels in order of each group's smallest member.

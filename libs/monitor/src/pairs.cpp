@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <limits>
 #include <tuple>
-#include <unordered_map>
+
+#include "wellclear/core/point_grid.hpp"
 
 namespace wellclear::monitor {
 namespace {
@@ -43,12 +44,6 @@ bool IsPair(std::span<const Object> objects, std::size_t vehicle, std::size_t ot
   return objects[vehicle].vehicle && (!objects[other].vehicle || vehicle < other);
 }
 
-using CellKey = std::uint64_t;
-
-CellKey Key(std::int64_t ix, std::int64_t iy) {
-  return (static_cast<std::uint64_t>(ix) << 32) ^ (static_cast<std::uint64_t>(iy) & 0xffffffffU);
-}
-
 void SearchBruteForce(std::span<const Object> objects, Collector& collect) {
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (!objects[i].vehicle) continue;
@@ -58,67 +53,35 @@ void SearchBruteForce(std::span<const Object> objects, Collector& collect) {
   }
 }
 
-void SearchGrid(std::span<const Object> objects, double reach_m, Collector& collect) {
-  // Cells of R/2 (a hair larger: a pair at exactly R must not fall three
-  // cells apart), searched 5×5 around each vehicle: 6.25 R² of candidates
-  // instead of the 9 R² of R-sized cells searched 3×3.
-  constexpr std::int64_t kSpan = 2;
-  const double cell = reach_m * (1.0 + 1e-9) / static_cast<double>(kSpan) + 1e-9;
-  // The objects copied into cell order, so that the candidates of a cell
-  // are contiguous in memory; `index` maps back to the caller's span.
-  std::vector<std::pair<CellKey, std::size_t>> keyed(objects.size());
-  std::vector<std::pair<std::int64_t, std::int64_t>> cell_of(objects.size());
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    const Vec2& p = objects[i].position;
-    cell_of[i] = {static_cast<std::int64_t>(std::floor(p.x() / cell)),
-                  static_cast<std::int64_t>(std::floor(p.y() / cell))};
-    keyed[i] = {Key(cell_of[i].first, cell_of[i].second), i};
-  }
-  std::sort(keyed.begin(), keyed.end());
+// Cells of R/2 (PointGrid may widen them when the objects are spread out),
+// searched over the cells that the square of half-side R around each vehicle
+// touches: 6.25 R² of candidates instead of the 9 R² of R-sized cells.
+// Returns false, having done nothing, when a position is not finite.
+bool SearchGrid(std::span<const Object> objects, double reach_m, Collector& collect) {
   // What the candidate loop reads, compact; the whole object only for a
   // pair within reach.
-  struct Candidate {
-    Vec2 position = Vec2::Zero();
-    std::size_t index = 0;
-    bool vehicle = false;
-  };
-  std::vector<Object> sorted(objects.size());
-  std::vector<Candidate> candidates(objects.size());
-  for (std::size_t k = 0; k < keyed.size(); ++k) {
-    const std::size_t i = keyed[k].second;
-    sorted[k] = objects[i];
-    candidates[k] = {objects[i].position, i, objects[i].vehicle};
+  std::vector<Vec2> positions(objects.size());
+  std::vector<char> vehicle(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    positions[i] = objects[i].position;
+    vehicle[i] = objects[i].vehicle ? 1 : 0;
+    if (!std::isfinite(positions[i].x()) || !std::isfinite(positions[i].y())) return false;
   }
+  PointGrid grid;
+  grid.Build(positions, reach_m / 2.0);
   const double reach2 = reach_m * reach_m;
-  // Cell → [begin, end) in `sorted`.
-  std::unordered_map<CellKey, std::pair<std::size_t, std::size_t>> cells;
-  cells.reserve(keyed.size());
-  for (std::size_t b = 0; b < keyed.size();) {
-    std::size_t e = b;
-    while (e < keyed.size() && keyed[e].first == keyed[b].first) ++e;
-    cells.emplace(keyed[b].first, std::make_pair(b, e));
-    b = e;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (vehicle[i] == 0) continue;
+    const Vec2 p = positions[i];
+    grid.ForEachCandidate(p, reach_m, [&](std::uint32_t j) {
+      // Each pair once, as brute force orders it: a vehicle pair with the
+      // smaller index first.
+      if (j == i || (vehicle[j] != 0 && j < i)) return;
+      if ((positions[j] - p).squaredNorm() > reach2) return;
+      collect.Check(objects[i], objects[j], i, j);
+    });
   }
-  for (std::size_t a = 0; a < sorted.size(); ++a) {
-    if (!sorted[a].vehicle) continue;
-    const std::size_t i = candidates[a].index;
-    const Vec2 p = candidates[a].position;
-    const auto [ix, iy] = cell_of[i];
-    for (std::int64_t dx = -kSpan; dx <= kSpan; ++dx) {
-      for (std::int64_t dy = -kSpan; dy <= kSpan; ++dy) {
-        const auto it = cells.find(Key(ix + dx, iy + dy));
-        if (it == cells.end()) continue;
-        for (std::size_t b = it->second.first; b < it->second.second; ++b) {
-          const Candidate& c = candidates[b];
-          // Each pair once, as brute force orders it: a vehicle pair with
-          // the smaller index first.
-          if (c.index == i || (c.vehicle && c.index < i)) continue;
-          if ((c.position - p).squaredNorm() > reach2) continue;
-          collect.Check(sorted[a], sorted[b], i, c.index);
-        }
-      }
-    }
-  }
+  return true;
 }
 
 }  // namespace
@@ -150,11 +113,9 @@ PairSearchResult FindPairs(std::span<const Object> objects, double look_ahead_s,
   PairSearchResult out;
   out.reach_m = PairReach(objects, look_ahead_s);
   Collector collect(out.reach_m, look_ahead_s, out);
-  if (search == PairSearch::kBruteForce || !(out.reach_m > 0.0)) {
-    SearchBruteForce(objects, collect);
-  } else {
-    SearchGrid(objects, out.reach_m, collect);
-  }
+  const bool grid = search == PairSearch::kGrid && out.reach_m > 0.0 &&
+                    std::isfinite(out.reach_m) && SearchGrid(objects, out.reach_m, collect);
+  if (!grid) SearchBruteForce(objects, collect);
   std::sort(out.alerting.begin(), out.alerting.end(),
             [](const PairAssessment& a, const PairAssessment& b) {
               return std::tie(a.first, a.second) < std::tie(b.first, b.second);

@@ -61,33 +61,35 @@ void Simulator::ComputeCommands() {
     s.velocity = kinematics_[i].velocity;
     s.filtered_position = avoidance::FilteredPosition(s.position, s.velocity, spec.params.gain_l);
   }
-  if (search_ == NeighbourSearch::kGrid) {
+  const bool grid = search_ == NeighbourSearch::kGrid;
+  if (grid) {
     // Vehicles by ξ, in cells that hold every other vehicle a law can see
-    // (r_a + r_s,j) within the 3 × 3 around it; obstacles by p, the law's
-    // ξ_k = p_k + v_k/l being within max |v_k| / l of it.
+    // (r_a + r_s,j) within the 3 × 3 around it.
     grid_points_.clear();
     for (const VehicleSample& v : snapshot_.vehicles) grid_points_.push_back(v.filtered_position);
     vehicle_grid_.Build(grid_points_, max_avoidance_radius_m_ + max_safety_radius_m_);
-    grid_points_.clear();
-    max_obstacle_radius_m_ = 0.0;
-    max_obstacle_speed_mps_ = 0.0;
-    for (const ObstacleState& o : obstacles) {
-      grid_points_.push_back(o.position);
-      max_obstacle_radius_m_ = std::max(max_obstacle_radius_m_, o.radius_m);
-      max_obstacle_speed_mps_ = std::max(max_obstacle_speed_mps_, o.velocity.norm());
+  }
+  plain_.obstacles.clear();
+  for (const ObstacleState& o : obstacles)
+    plain_.obstacles.push_back({o.position, o.velocity, o.radius_m});
+  if (grid) plain_.Index(max_avoidance_radius_m_, min_gain_l_, grid_points_);
+  // Combined obstacles depend only on the grouping vehicle's r_a: formed
+  // (and indexed) once per distinct r_a at this instant.
+  combined_sets_used_ = 0;
+  auto combined_for = [&](double r_a) -> const ObstacleSet& {
+    for (std::size_t k = 0; k < combined_sets_used_; ++k) {
+      if (combined_sets_[k].avoidance_radius_m == r_a) return combined_sets_[k];
     }
-    obstacle_grid_.Build(grid_points_, max_avoidance_radius_m_ + max_obstacle_radius_m_ +
-                                           max_obstacle_speed_mps_ / min_gain_l_);
-  }
-
-  // Combined obstacles depend only on the grouping vehicle's r_a: compute
-  // them once per distinct r_a at this instant.
-  std::vector<std::pair<double, std::vector<avoidance::CombinedObstacle>>> combined;
-  if (scenario_.combine_parallel_obstacles && !obstacles.empty()) {
-    moving_.clear();
-    for (const ObstacleState& o : obstacles)
-      moving_.push_back({o.position, o.velocity, o.radius_m});
-  }
+    if (combined_sets_used_ == combined_sets_.size()) combined_sets_.emplace_back();
+    ObstacleSet& set = combined_sets_[combined_sets_used_++];
+    set.avoidance_radius_m = r_a;
+    avoidance::CombineParallelObstacles(plain_.obstacles,
+                                        {r_a, scenario_.combine_velocity_tolerance_mps},
+                                        combine_workspace_, set.obstacles);
+    if (grid) set.Index(max_avoidance_radius_m_, min_gain_l_, grid_points_);
+    return set;
+  };
+  const bool combine = scenario_.combine_parallel_obstacles && !obstacles.empty();
 
   for (std::size_t i = 0; i < nv; ++i) {
     const VehicleSpec& spec = scenario_.vehicles[i];
@@ -104,19 +106,7 @@ void Simulator::ComputeCommands() {
     s.waypoint_index = wp_index;
     s.waypoint_distance_m = (s.filtered_position - waypoint).norm();
 
-    const std::vector<avoidance::CombinedObstacle>* groups = nullptr;
-    if (scenario_.combine_parallel_obstacles && !obstacles.empty()) {
-      const double r_a = spec.params.avoidance_radius_m;
-      for (auto& [radius, g] : combined) {
-        if (radius == r_a) groups = &g;
-      }
-      if (groups == nullptr) {
-        combined.emplace_back(r_a, avoidance::CombineParallelObstacles(
-                                       moving_, {r_a, scenario_.combine_velocity_tolerance_mps}));
-        groups = &combined.back().second;
-      }
-    }
-    FillLawObstacles(i, groups);
+    FillLawObstacles(i, combine ? combined_for(spec.params.avoidance_radius_m) : plain_);
     avoidance::ComputeCommand(s.filtered_position, waypoint, law_obstacles_, spec.params, spec.law,
                               command_);
     s.command = command_.command;
@@ -131,40 +121,41 @@ void Simulator::ComputeCommands() {
   }
 }
 
-// The law's obstacles for vehicle i: the obstacles (or their groups), then
-// the other vehicles, each in scenario order. The grid leaves out only what
-// is beyond the avoidance area (inactive: the law adds nothing for it), so
-// the command is the same.
-void Simulator::FillLawObstacles(std::size_t i,
-                                 const std::vector<avoidance::CombinedObstacle>* groups) {
+void Simulator::ObstacleSet::Index(double max_avoidance_radius_m, double min_gain_l,
+                                   std::vector<Vec2>& scratch) {
+  scratch.clear();
+  max_radius_m = 0.0;
+  max_speed_mps = 0.0;
+  for (const avoidance::MovingObstacle& o : obstacles) {
+    scratch.push_back(o.position);
+    max_radius_m = std::max(max_radius_m, o.radius_m);
+    max_speed_mps = std::max(max_speed_mps, o.velocity.norm());
+  }
+  grid.Build(scratch, max_avoidance_radius_m + max_radius_m + max_speed_mps / min_gain_l);
+}
+
+// The law's obstacles for vehicle i: the obstacles of `set` (as they are or
+// combined), then the other vehicles, each in scenario order. The grid leaves
+// out only what is beyond the avoidance area (inactive: the law adds nothing
+// for it), so the command is the same.
+void Simulator::FillLawObstacles(std::size_t i, const ObstacleSet& set) {
   const std::size_t nv = scenario_.vehicles.size();
   const VehicleSpec& spec = scenario_.vehicles[i];
   const Vec2& xi = snapshot_.vehicles[i].filtered_position;
   const double l = spec.params.gain_l;
-  const auto& obstacles = snapshot_.obstacles;
   law_obstacles_.clear();
-  if (groups != nullptr) {
-    for (const avoidance::CombinedObstacle& g : *groups) {
-      law_obstacles_.push_back(
-          {avoidance::FilteredPosition(g.obstacle.position, g.obstacle.velocity, l),
-           g.obstacle.radius_m});
-    }
-  } else if (search_ == NeighbourSearch::kBruteForce) {
-    for (const ObstacleState& o : obstacles) {
-      law_obstacles_.push_back(
-          {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
-    }
+  auto add = [&](const avoidance::MovingObstacle& o) {
+    law_obstacles_.push_back({avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+  };
+  if (search_ == NeighbourSearch::kBruteForce) {
+    for (const avoidance::MovingObstacle& o : set.obstacles) add(o);
   } else {
     candidates_.clear();
-    obstacle_grid_.ForEachCandidate(
-        xi, spec.params.avoidance_radius_m + max_obstacle_radius_m_ + max_obstacle_speed_mps_ / l,
+    set.grid.ForEachCandidate(
+        xi, spec.params.avoidance_radius_m + set.max_radius_m + set.max_speed_mps / l,
         [&](std::uint32_t k) { candidates_.push_back(k); });
     std::sort(candidates_.begin(), candidates_.end());
-    for (const std::uint32_t k : candidates_) {
-      const ObstacleState& o = obstacles[k];
-      law_obstacles_.push_back(
-          {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
-    }
+    for (const std::uint32_t k : candidates_) add(set.obstacles[k]);
   }
   if (!scenario_.vehicles_avoid_each_other) return;
   if (search_ == NeighbourSearch::kBruteForce) {
@@ -253,64 +244,54 @@ void Simulator::ObserveGrid() {
     s.obstacle_clearance_m.reset();
     s.vehicle_clearance_m.reset();
     if (no > 0) {
-      // ‖ξ − ξ_k‖ − r_k, nearest first: ξ_k is within max |v_k| / l of p_k.
-      double filtered_clearance = kNone;
-      const double slack = max_obstacle_speed_mps_ / l + max_obstacle_radius_m_;
-      obstacle_grid_.ForEachByRing(
+      // One walk, nearest ξ first, for three things: the filtered clearance
+      // ‖ξ − ξ_k‖ − r_k (ξ_k is within max |v_k| / l of the indexed p_k),
+      // the true clearance ‖p − p_k‖ − r_k (p_k is within ‖ξ − p‖ = ‖v‖/l
+      // more of ξ than of p) and the conflicts ‖ξ − ξ_k‖ ≤ r_s + r_k. It
+      // stops once nothing unseen can lower either minimum or be in conflict.
+      double filtered_clearance = kNone, true_clearance = kNone;
+      const double slack = plain_.max_speed_mps / l + plain_.max_radius_m;
+      const double true_slack = (s.filtered_position - s.position).norm() + plain_.max_radius_m;
+      plain_.grid.ForEachByRing(
           s.filtered_position,
           [&](std::uint32_t k) {
             const ObstacleState& o = obstacles[k];
             const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, l);
             const double filtered = (s.filtered_position - xi_k).norm();
             filtered_clearance = std::min(filtered_clearance, filtered - o.radius_m);
+            true_clearance =
+                std::min(true_clearance, (s.position - o.position).norm() - o.radius_m);
+            if (filtered <= r_s + o.radius_m) in_conflict_.push_back(ObstaclePairId(i, k));
           },
-          [&](double bound) { return bound - slack >= filtered_clearance; });
+          [&](double bound) {
+            return bound - slack >= filtered_clearance && bound - slack > r_s &&
+                   bound - true_slack >= true_clearance;
+          });
       s.obstacle_clearance_m = filtered_clearance;
       Lower(sum.min_obstacle_clearance_m, filtered_clearance);
-      double true_clearance = kNone;
-      obstacle_grid_.ForEachByRing(
-          s.position,
-          [&](std::uint32_t k) {
-            true_clearance = std::min(true_clearance, (s.position - obstacles[k].position).norm() -
-                                                          obstacles[k].radius_m);
-          },
-          [&](double bound) { return bound - max_obstacle_radius_m_ >= true_clearance; });
       Lower(sum.min_obstacle_clearance_true_m, true_clearance);
-      obstacle_grid_.ForEachCandidate(
-          s.filtered_position, r_s + max_obstacle_radius_m_ + max_obstacle_speed_mps_ / l,
-          [&](std::uint32_t k) {
-            const ObstacleState& o = obstacles[k];
-            const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, l);
-            if ((s.filtered_position - xi_k).norm() <= r_s + o.radius_m) {
-              in_conflict_.push_back(ObstaclePairId(i, k));
-            }
-          });
     }
     if (nv < 2) continue;
     // Nearest other vehicle by ξ: separation ‖ξ − ξ_j‖ and clearance
-    // ‖ξ − ξ_j‖ − r_s,j.
+    // ‖ξ − ξ_j‖ − r_s,j; and, in the same walk, the pairs in conflict
+    // (‖ξ − ξ_j‖ ≤ r_s + r_s,j, each pair once).
     double separation = kNone, clearance = kNone;
     vehicle_grid_.ForEachByRing(
         s.filtered_position,
         [&](std::uint32_t j) {
           if (j == i) return;
+          const double r_j = scenario_.vehicles[j].params.safety_radius_m;
           const double d = (s.filtered_position - snapshot_.vehicles[j].filtered_position).norm();
           separation = std::min(separation, d);
-          clearance = std::min(clearance, d - scenario_.vehicles[j].params.safety_radius_m);
+          clearance = std::min(clearance, d - r_j);
+          if (j > i && d <= r_s + r_j) in_conflict_.push_back(VehiclePairId(i, j));
         },
         [&](double bound) {
-          return bound >= separation && bound - max_safety_radius_m_ >= clearance;
+          return bound >= separation && bound - max_safety_radius_m_ >= clearance &&
+                 bound > r_s + max_safety_radius_m_;
         });
     Lower(sum.min_vehicle_separation_m, separation);
     s.vehicle_clearance_m = clearance;
-    vehicle_grid_.ForEachCandidate(
-        s.filtered_position, r_s + max_safety_radius_m_, [&](std::uint32_t j) {
-          if (j <= i) return;
-          const double d = (s.filtered_position - snapshot_.vehicles[j].filtered_position).norm();
-          if (d <= r_s + scenario_.vehicles[j].params.safety_radius_m) {
-            in_conflict_.push_back(VehiclePairId(i, j));
-          }
-        });
   }
 }
 

@@ -5,10 +5,10 @@
 // between them one at a time become one obstacle.
 
 #include <cstddef>
-#include <cstdint>
 #include <span>
 #include <vector>
 
+#include "wellclear/core/point_grid.hpp"
 #include "wellclear/core/vec2.hpp"
 
 namespace wellclear::avoidance {
@@ -48,19 +48,17 @@ struct CombineParams {
 /// separation condition, eq. 38). Each group becomes the smallest circle
 /// enclosing its members' circles, moving with their mean velocity; a group
 /// of one is the obstacle itself. Groups come out ordered by their smallest
-/// member index. Pairs are found with a uniform grid (cells 2 r_a + 2 max r_k
-/// wide), so the cost grows with local density rather than n².
+/// member index. Pairs are found with a uniform grid (wellclear::PointGrid, cells
+/// at least 2 r_a + 2 max r_k wide), so the cost grows with local density
+/// rather than n².
 std::vector<CombinedObstacle> CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
                                                        const CombineParams& params);
 
 /// Buffers reused by the allocation-free forms below (a control loop keeps
 /// one).
 struct CombineWorkspace {
-  struct Entry {
-    std::uint64_t key;  // grid cell
-    std::size_t index;  // obstacle
-  };
-  std::vector<Entry> cells;
+  PointGrid grid;
+  std::vector<Vec2> points;
   std::vector<std::size_t> parent;
   std::vector<int> label_of_root, labels, group_size, members;
   std::vector<Circle> circles;

@@ -81,6 +81,37 @@ class PointGrid {
     }
   }
 
+  /// Calls visit(i, j) once for every pair of points in the same or
+  /// adjacent cells (each unordered pair once, i and j in no set order):
+  /// every pair closer than cell_m() (ask for cells a little wider than
+  /// the distance that matters: cell indices are rounded), and some further.
+  template <typename Visit>
+  void ForEachNearPair(Visit&& visit) const {
+    for (std::int64_t cy = 0; cy < ny_; ++cy) {
+      for (std::int64_t cx = 0; cx < nx_; ++cx) {
+        const auto c = static_cast<std::size_t>(cy * nx_ + cx);
+        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+        if (begin == end) continue;
+        for (std::uint32_t a = begin; a < end; ++a) {
+          for (std::uint32_t b = a + 1; b < end; ++b) visit(order_[a], order_[b]);
+        }
+        // The neighbours "after" this cell, so each pair of cells is seen
+        // once: (x + 1, y), (x − 1, y + 1), (x, y + 1), (x + 1, y + 1).
+        auto with = [&](std::int64_t nx, std::int64_t ny) {
+          if (nx < 0 || nx >= nx_ || ny >= ny_) return;
+          const auto n = static_cast<std::size_t>(ny * nx_ + nx);
+          for (std::uint32_t b = cell_start_[n]; b < cell_start_[n + 1]; ++b) {
+            for (std::uint32_t a = begin; a < end; ++a) visit(order_[a], order_[b]);
+          }
+        };
+        with(cx + 1, cy);
+        with(cx - 1, cy + 1);
+        with(cx, cy + 1);
+        with(cx + 1, cy + 1);
+      }
+    }
+  }
+
   /// Visits the points ring by ring around the cell of `p`: ring k holds the
   /// cells k cells away (Chebyshev). Before each ring k ≥ 1 it calls
   /// stop(lower_bound_m), lower_bound_m being a distance from `p` that no
@@ -91,8 +122,8 @@ class PointGrid {
     if (nx_ == 0) return;
     const double px = std::clamp((p.x() - origin_.x()) / cell_m_, -1e15, 1e15);
     const double py = std::clamp((p.y() - origin_.y()) / cell_m_, -1e15, 1e15);
-    const auto cx = static_cast<std::int64_t>(std::floor(px));
-    const auto cy = static_cast<std::int64_t>(std::floor(py));
+    const std::int64_t cx = Floor(px);
+    const std::int64_t cy = Floor(py);
     const std::int64_t last = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy});
     for (std::int64_t k = 0; k <= last; ++k) {
       if (k > 0) {
@@ -117,13 +148,16 @@ class PointGrid {
   }
 
  private:
+  // ⌊v⌋ for |v| ≤ 1e15 without a call to floor (not inlined for plain x86-64).
+  static std::int64_t Floor(double v) {
+    const auto truncated = static_cast<std::int64_t>(v);
+    return static_cast<double>(truncated) > v ? truncated - 1 : truncated;
+  }
   [[nodiscard]] std::int64_t CellX(double x) const {
-    return static_cast<std::int64_t>(
-        std::floor(std::clamp((x - origin_.x()) / cell_m_, -1e15, 1e15)));
+    return Floor(std::clamp((x - origin_.x()) / cell_m_, -1e15, 1e15));
   }
   [[nodiscard]] std::int64_t CellY(double y) const {
-    return static_cast<std::int64_t>(
-        std::floor(std::clamp((y - origin_.y()) / cell_m_, -1e15, 1e15)));
+    return Floor(std::clamp((y - origin_.y()) / cell_m_, -1e15, 1e15));
   }
   template <typename Visit>
   void VisitCell(std::int64_t cell, Visit& visit) const {

@@ -9,8 +9,8 @@
 //            max r_s + max r_o + look-ahead · 2·v_max )     (WARNING)
 //
 // over the objects of the cycle (|p − p_o| ≤ ‖ξ − ξ_o‖ + |v|/l + |v_o|/l_o,
-// and |p − p_o| ≤ d_cpa + t_cpa·|Δv|). A uniform grid with cells of side R/2
-// finds them among the 5×5 cells around each vehicle, so a cycle costs O(n)
+// and |p − p_o| ≤ d_cpa + t_cpa·|Δv|). A uniform grid (wellclear::PointGrid) with cells of
+// side R/2 finds them among the 5×5 cells around each vehicle, so a cycle costs O(n)
 // at bounded density and speed; a pair beyond its own, tighter reach
 // (ReachOf, geometry.hpp) is CLEAR without a full assessment. Brute force
 // over all pairs gives the same result (pair for pair, bit for bit), which

@@ -92,7 +92,19 @@ class Simulator {
 
  private:
   void ComputeCommands();
-  void FillLawObstacles(std::size_t i, const std::vector<avoidance::CombinedObstacle>* groups);
+  // Obstacles as the law of some vehicles sees them (as they are, or
+  // combined for one r_a), indexed by position, with the largest radius and
+  // speed among them: a law's ξ_k = p_k + v_k/l lies within max |v_k| / l of
+  // p_k.
+  struct ObstacleSet {
+    double avoidance_radius_m = 0.0;  // the grouping's r_a (combined sets)
+    std::vector<avoidance::MovingObstacle> obstacles;
+    PointGrid grid;
+    double max_radius_m = 0.0;
+    double max_speed_mps = 0.0;
+    void Index(double max_avoidance_radius_m, double min_gain_l, std::vector<Vec2>& scratch);
+  };
+  void FillLawObstacles(std::size_t i, const ObstacleSet& set);
   void Observe();
   void ObserveBruteForce();
   void ObserveGrid();
@@ -117,18 +129,18 @@ class Simulator {
   std::optional<double> last_conflict_end_s_;
   // Reused buffers so a step does not allocate.
   std::vector<avoidance::FilteredObstacle> law_obstacles_;
-  std::vector<avoidance::MovingObstacle> moving_;
+  ObstacleSet plain_;                       // the obstacles as they are
+  std::vector<ObstacleSet> combined_sets_;  // one per distinct r_a at this instant
+  std::size_t combined_sets_used_ = 0;
+  avoidance::CombineWorkspace combine_workspace_;
   std::vector<double> separation_scratch_;
   std::vector<double> clearance_scratch_;
   // Grid search: ξ of the vehicles and p of the obstacles at this instant.
   PointGrid vehicle_grid_;
-  PointGrid obstacle_grid_;
   std::vector<Vec2> grid_points_;
   std::vector<std::uint32_t> candidates_;
   double max_safety_radius_m_ = 0.0;
   double max_avoidance_radius_m_ = 0.0;
-  double max_obstacle_radius_m_ = 0.0;
-  double max_obstacle_speed_mps_ = 0.0;
   double min_gain_l_ = 0.0;
   avoidance::CommandResult command_;
 };
