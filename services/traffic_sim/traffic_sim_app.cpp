@@ -60,12 +60,23 @@ TrafficSimApp::TrafficSimApp(TrafficOptions options, std::shared_ptr<spdlog::log
 
 int TrafficSimApp::Run() {
   bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
-  bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
-                                     bus::ReaderOptions{log_});
+  // The vehicles' states matter only to a radar that sees them and to
+  // obstacles that chase them; otherwise every state written would wake this
+  // process for nothing.
+  const bool needs_vehicles =
+      std::any_of(options_.radars.begin(), options_.radars.end(),
+                  [](const auto& r) { return r.sees_vehicles; }) ||
+      std::any_of(options_.scenario.obstacles.begin(), options_.scenario.obstacles.end(),
+                  [](const sim::ObstacleSpec& o) { return o.motion == sim::MotionKind::kChase; });
+  std::optional<bus::Reader<VehicleState>> vehicles;
+  if (needs_vehicles) {
+    vehicles.emplace(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
+                     bus::ReaderOptions{log_});
+  }
   bus::Writer<TruthState> truth_writer(participant);
   bus::Writer<Plot> plot_writer(participant);
   bus::StatusPublisher status(participant, options_.service_id, kTrafficKind);
-  status.Watch(vehicles);
+  if (vehicles) status.Watch(*vehicles);
   status.Watch(truth_writer);
   status.Watch(plot_writer);
   bus::WaitSet waitset(participant);
@@ -117,7 +128,8 @@ int TrafficSimApp::Run() {
     return Vec2(v.position + v.velocity * NsToSeconds(t - v.stamp_ns));
   };
   auto drain_vehicles = [&](StampNs now) {
-    const Result<std::size_t> taken = vehicles.TakeAll([&](VehicleState&& v) {
+    if (!vehicles) return;
+    const Result<std::size_t> taken = vehicles->TakeAll([&](VehicleState&& v) {
       auto it = live.find(v.vehicle_id);
       if (it == live.end() || v.stamp_ns >= it->second.stamp_ns) live[v.vehicle_id] = std::move(v);
     });
@@ -192,8 +204,12 @@ int TrafficSimApp::Run() {
       if (scan_ns > now) continue;
       // Scans missed by a long stall are skipped, not made up.
       while (r.model.ScanStampNs(t0, r.next_scan + 1) <= now) ++r.next_scan;
-      scan_ns = r.model.ScanStampNs(t0, r.next_scan);
       ++r.next_scan;
+      // The scan is taken now, when this loop got to it (its schedule's
+      // instant or a little after): the plots describe the world at the
+      // instant they are stamped with, and the time a plot takes to reach the
+      // tracker is the bus's, not this process's wake-up lag.
+      scan_ns = now;
       std::vector<sim::RadarTarget> targets;
       for (const Obstacle& o : obstacles) {
         targets.push_back({o.spec->id, o.PositionAt(motion_ns, scan_ns), o.spec->transponder_id,

@@ -180,7 +180,9 @@ TickResult AgentCore::Tick(const avoidance::Kinematics& own, StampNs now_ns) {
         if (!o.is_vehicle) moving_.push_back({o.position, o.velocity, o.radius_m});
       }
       avoidance::CombineParallelObstacles(
-          moving_, {vehicle.avoidance_radius_m, settings_.combine_velocity_tolerance_mps},
+          moving_,
+          {vehicle.avoidance_radius_m, settings_.combine_velocity_tolerance_mps,
+           settings_.combine_with_grid},
           combine_workspace_, combined_);
       for (const avoidance::MovingObstacle& g : combined_) {
         law_obstacles_.push_back(

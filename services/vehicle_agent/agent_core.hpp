@@ -32,6 +32,9 @@ struct AgentSettings {
   double uncertainty_kappa = 0.0;
   bool combine_parallel_obstacles = true;
   double combine_velocity_tolerance_mps = 0.5;
+  /// Benchmarks only: false groups by trying every pair of tracks (the same
+  /// groups as the grid, in O(n²)).
+  bool combine_with_grid = true;
   /// Wait in IDLE until a tracker heartbeat has been seen.
   bool require_surveillance = false;
   /// FAILSAFE: the radius of a last-known obstacle grows by this much per

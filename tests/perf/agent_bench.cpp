@@ -45,11 +45,13 @@ AgentSettings Settings() {
   return s;
 }
 
-// range(1): combining parallel obstacles on (1) or off (0).
+// range(1): how parallel obstacles are grouped: 1 with the grid, 0 by trying
+// every pair (the baseline), -1 not at all (combining off).
 void BM_AgentTick(benchmark::State& state) {
   const std::vector<Track> tracks = RandomTracks(static_cast<int>(state.range(0)));
   AgentSettings settings = Settings();
-  settings.combine_parallel_obstacles = state.range(1) != 0;
+  settings.combine_parallel_obstacles = state.range(1) >= 0;
+  settings.combine_with_grid = state.range(1) > 0;
   AgentCore core(settings);
   core.SetRoute({Vec2(1000.0, 0.0)});
   const avoidance::Kinematics own{Vec2::Zero(), Vec2(3.0, 0.0)};
@@ -63,8 +65,8 @@ void BM_AgentTick(benchmark::State& state) {
   state.counters["obstacles"] = static_cast<double>(core.obstacles_in_use().size());
 }
 BENCHMARK(BM_AgentTick)
-    ->ArgsProduct({{10, 100, 1000}, {1, 0}})
-    ->ArgNames({"tracks", "combine"})
+    ->ArgsProduct({{10, 100, 1000}, {1, 0, -1}})
+    ->ArgNames({"tracks", "grid"})
     ->Unit(benchmark::kMicrosecond);
 
 // The same with the samples coming through DDS: write N tracks, then time

@@ -57,6 +57,23 @@ void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0, ComputeComm
 void BM_ReferenceSparse(benchmark::State& state) { Run(state, 1000.0, reference::ComputeCommand); }
 void BM_ReferenceAllActive(benchmark::State& state) { Run(state, 15.0, reference::ComputeCommand); }
 
+// The cost of a command that is not per obstacle: the attraction's and the
+// command's saturations (a square root and a division each) and the checks,
+// with no obstacle at all.
+void BM_CommandFixedCost(benchmark::State& state) {
+  const LawParams law;
+  CommandResult out;
+  Vec2 xi(0.0, 0.0);
+  const Vec2 waypoint(300.0, 200.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(xi);
+    ComputeCommand(xi, waypoint, {}, kVehicle, law, out);
+    benchmark::DoNotOptimize(out.command);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_CommandFixedCost);
+
 BENCHMARK(BM_CommandSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK(BM_CommandAllActive)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK(BM_ReferenceSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);

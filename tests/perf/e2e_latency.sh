@@ -11,15 +11,19 @@
 # deploy/cyclonedds/loopback.xml and domain 61 (--domain):
 #   1. ddsperf ping/pong at 200 Hz for 10 s: one-way = round trip / 2.
 #   2. event-driven chain, >= 10,000 samples: a 200 Hz radar, the tracker
-#      cycles on each plot arrival (publish_on_plot), two agents tick on each
-#      track arrival (tick_on_track): 3 DDS hops plus the processing.
+#      cycles on each plot arrival (publish_on_plot), one agent ticks on each
+#      track arrival (tick_on_track): 3 DDS hops plus the processing; the
+#      probe reads the states only. Then, 3,000 samples each, the same with
+#      the probe also reading plots and tracks (the p50 by stage), and with a
+#      second agent (every track wakes two agents, every state one more
+#      process).
 #   3. periodic chain (the defaults: tracker 10 Hz, agents 20 Hz), 300
 #      samples, radar period 93.7 ms so that the scans sweep the cycles'
 #      phases: the same plus the waits for the tracker cycle and agent tick.
 # Appends Markdown rows | figure | value | baseline | ratio | target | met? |
 # command | to ROWS_FILE and the decomposition to ROWS_FILE.notes. Progress
 # on stderr; exits 1 when a measurement fails (the target missed is a "no"
-# in the table, not a failure). About 75 s; every process it started is
+# in the table, not a failure). About 90 s; every process it started is
 # stopped on exit.
 set -euo pipefail
 
@@ -30,7 +34,7 @@ domain=61
 source "$(dirname "$0")/e2e_lib.sh"
 parse_args "$@"
 command -v ddsperf >/dev/null || die "needs ddsperf (cyclonedds-tools)"
-readonly samples=10000 periodic_samples=300
+readonly samples=10000 side_samples=3000 periodic_samples=300
 cmd="tests/perf/e2e_latency.sh --bin $bin_dir --out $out"
 
 # 1. ddsperf: per-second lines "... 50% 121.500us 90% ... 99% 586.975us ...";
@@ -50,17 +54,19 @@ dds_p99=$(one_way_us "99%")
 [[ -n $dds_p50 && -n $dds_p99 ]] || die "no latency lines in ddsperf's output: $(tail -n 3 "$work/ping.out")"
 log "ddsperf one-way p50 $dds_p50 us, p99 $dds_p99 us"
 
-# run_chain LABEL RADAR_PERIOD_S TRACKER_EXTRA AGENT_EXTRA SAMPLES MAX_RUN_S:
-# probe, two hovering agents, tracker, traffic; the probe's JSON line in
-# $work/LABEL.json.
+# run_chain LABEL RADAR_PERIOD_S TRACKER_EXTRA AGENT_EXTRA SAMPLES MAX_RUN_S AGENTS [PROBE_ARGS]:
+# probe, AGENTS (1 or 2) hovering agents, tracker, traffic; the probe's JSON
+# line in $work/LABEL.json.
 run_chain() {
   write_configs "$2" "$3" "$4"
-  start probe "$bin_dir/e2e_probe" --domain "$domain" --samples "$5" --warmup 3 --max-run "$6"
+  start probe "$bin_dir/e2e_probe" --domain "$domain" --samples "$5" --warmup 3 --max-run "$6" ${8:-}
   local probe_pid=$started_pid
   start agent1 "$bin_dir/wellclear-agent" --config "$work/agent.textproto" --id uav1 \
     --start 0,0 --route 0,0 --domain "$domain" --log-level warn
-  start agent2 "$bin_dir/wellclear-agent" --config "$work/agent.textproto" --id uav2 \
-    --start 100,0 --route 100,0 --domain "$domain" --log-level warn
+  if [[ $7 -ge 2 ]]; then
+    start agent2 "$bin_dir/wellclear-agent" --config "$work/agent.textproto" --id uav2 \
+      --start 100,0 --route 100,0 --domain "$domain" --log-level warn
+  fi
   start tracker "$bin_dir/wellclear-tracker" --config "$work/tracker.textproto" \
     --domain "$domain" --log-level warn
   start traffic "$bin_dir/wellclear-traffic" --config "$work/traffic.textproto" \
@@ -74,21 +80,31 @@ run_chain() {
 }
 
 log "event-driven chain: 200 Hz radar, publish_on_plot, tick_on_track, $samples samples"
-run_chain event 0.005 "publish_on_plot: true" "tick_on_track: true" "$samples" 100
+run_chain event 0.005 "publish_on_plot: true" "tick_on_track: true" "$samples" 100 1 --no-stages
 event=$(cat "$work/event.json")
 log "event-driven: $event"
+log "event-driven chain, the probe reading plots and tracks too, $side_samples samples"
+run_chain stages 0.005 "publish_on_plot: true" "tick_on_track: true" "$side_samples" 60 1
+stages=$(cat "$work/stages.json")
+log "event-driven with stages: $stages"
+log "event-driven chain with a second agent, $side_samples samples"
+run_chain event2 0.005 "publish_on_plot: true" "tick_on_track: true" "$side_samples" 60 2 --no-stages
+event2=$(cat "$work/event2.json")
+log "event-driven, two agents: $event2"
 log "periodic chain: tracker 10 Hz, agents 20 Hz, $periodic_samples samples"
-run_chain periodic 0.0937 "" "" "$periodic_samples" 60
+run_chain periodic 0.0937 "" "" "$periodic_samples" 60 1 --no-stages
 periodic=$(cat "$work/periodic.json")
 log "periodic: $periodic"
 
 field() { jq -r ".$2" <<<"$1"; }
 ev_p50=$(field "$event" p50_us) ev_p99=$(field "$event" p99_us) ev_max=$(field "$event" max_us)
 ev_mean=$(field "$event" mean_us) ev_n=$(field "$event" samples)
-ev_plot=$(field "$event" plot.p50_us) ev_track=$(field "$event" track.p50_us)
+st_plot=$(field "$stages" plot.p50_us) st_track=$(field "$stages" track.p50_us)
+st_p50=$(field "$stages" p50_us) st_n=$(field "$stages" samples)
 pe_p50=$(field "$periodic" p50_us) pe_p99=$(field "$periodic" p99_us)
 pe_max=$(field "$periodic" max_us) pe_mean=$(field "$periodic" mean_us)
 pe_n=$(field "$periodic" samples)
+e2_p50=$(field "$event2" p50_us) e2_p99=$(field "$event2" p99_us) e2_n=$(field "$event2" samples)
 hops_p50=$(awk -v x="$dds_p50" 'BEGIN { printf "%.1f", 3 * x }')
 hops_p99=$(awk -v x="$dds_p99" 'BEGIN { printf "%.1f", 3 * x }')
 p50_ratio=$(ratio "$ev_p50" "$hops_p50")
@@ -101,9 +117,11 @@ row "End-to-end latency p50, plot stamp → agent command → probe (event-drive
   "$(f1 "$ev_p50") µs" "3 hops of ddsperf p50: $hops_p50 µs" "$p50_ratio" "≤ 1.3" "$met" "$cmd"
 row "End-to-end latency p99 / max (event-driven)" "$(f1 "$ev_p99") / $(f1 "$ev_max") µs" \
   "3 hops of ddsperf p99: $hops_p99 µs" "$(ratio "$ev_p99" "$hops_p99")" "—" "—" "$cmd"
-row "Event-driven p50 by stage, from the plot stamp: plot at the probe / track / command (one more hop each)" \
-  "$(f1 "$ev_plot") / $(f1 "$ev_track") / $(f1 "$ev_p50") µs" "1 / 2 / 3 hops of ddsperf p50: $(f1 "$dds_p50") / $(awk -v x="$dds_p50" 'BEGIN { printf "%.1f", 2 * x }') / $hops_p50 µs" \
-  "$(ratio "$ev_plot" "$dds_p50") / $(ratio "$ev_track" "$(awk -v x="$dds_p50" 'BEGIN { print 2 * x }')") / $p50_ratio" "—" "—" "$cmd"
+row "Event-driven p50 by stage, the probe also reading plots and tracks ($st_n samples): plot at the probe / track / command (one more hop each)" \
+  "$(f1 "$st_plot") / $(f1 "$st_track") / $(f1 "$st_p50") µs" "1 / 2 / 3 hops of ddsperf p50: $(f1 "$dds_p50") / $(awk -v x="$dds_p50" 'BEGIN { printf "%.1f", 2 * x }') / $hops_p50 µs" \
+  "$(ratio "$st_plot" "$dds_p50") / $(ratio "$st_track" "$(awk -v x="$dds_p50" 'BEGIN { print 2 * x }')") / $(ratio "$st_p50" "$hops_p50")" "—" "—" "$cmd"
+row "End-to-end latency p50 / p99 with a second agent (event-driven, $e2_n samples)" \
+  "$(f1 "$e2_p50") / $(f1 "$e2_p99") µs" "3 hops of ddsperf p50: $hops_p50 µs" "$(ratio "$e2_p50" "$hops_p50")" "—" "—" "$cmd"
 row "End-to-end latency p50 / p99 / max with the periodic tracker (10 Hz) and agents (20 Hz), $pe_n samples" \
   "$(us_to_ms "$pe_p50") / $(us_to_ms "$pe_p99") / $(us_to_ms "$pe_max") ms" \
   "event-driven p50 $(f1 "$ev_p50") µs" "$(ratio "$pe_p50" "$ev_p50")" "reported separately" "—" "$cmd"
@@ -118,16 +136,22 @@ used it, through wellclear-traffic → wellclear-tracker → wellclear-agent →
 probe: three DDS hops on loopback.xml. ddsperf ping/pong at 200 Hz in the same
 run gives $dds_p50 µs one way at p50 ($dds_p99 µs at p99), so three hops take
 $hops_p50 µs. With the tracker cycling on each plot arrival (publish_on_plot)
-and the agents ticking on each track arrival (tick_on_track), the chain's p50
+and the agent ticking on each track arrival (tick_on_track), the chain's p50
 is $(f1 "$ev_p50") µs: $p50_ratio × the three hops (target ≤ 1.3: $met); p99 $(f1 "$ev_p99") µs,
-max $(f1 "$ev_max") µs over $ev_n commands. The probe also reads the plots and the tracks,
-which decomposes the p50 by stage: the plot reaches the probe $(f1 "$ev_plot") µs after its
-stamp (traffic waking at the scheduled scan instant, which is the stamp, and
-one hop), the track $(stage "$ev_track" "$ev_plot") µs later (the tracker's wake-up, take, one
-Kalman update, publication and a hop) and the command $(stage "$ev_p50" "$ev_track") µs after the track
+max $(f1 "$ev_max") µs over $ev_n commands, the probe reading the states only. In a second
+run the probe also reads the plots and the tracks ($st_n samples, p50 $(f1 "$st_p50") µs: two
+more readers), which decomposes the p50 by stage: the plot reaches the probe $(f1 "$st_plot") µs after its
+stamp (the traffic simulator stamps a scan when it takes it, just before
+writing: one hop), the track $(stage "$st_track" "$st_plot") µs later (the tracker's wake-up, take, one
+Kalman update, publication and a hop) and the command $(stage "$st_p50" "$st_track") µs after the track
 (the agent's wake-up, take, one control step and a hop). Each stage costs a
-process wake-up on a 2-core machine shared with other work, which is what the
-excess over ddsperf's bare hop is made of.
+process wake-up on a 2-core machine; every write also goes to more readers
+than ddsperf's one (the tracker reads the states too; in the stage run the
+probe reads everything), and their processes wake on the same two cores; in
+this virtual machine each wake-up is mostly kernel time (perf: pvm_irq_enable
+in the receive and main threads), not our code. With a
+second agent the p50 is $(f1 "$e2_p50") µs: each track then wakes two agents
+and each of their states two more processes.
 With the default periodic loops (tracker 10 Hz, agents 20 Hz; radar period
 93.7 ms so that plots arrive at every phase of the cycles) the p50 is
 $(us_to_ms "$pe_p50") ms and the mean $(us_to_ms "$pe_mean") ms over $pe_n commands: $waits_ms ms more than the

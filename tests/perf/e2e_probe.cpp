@@ -4,7 +4,8 @@
 // vehicle — takes now − source_stamp_ns: the time from the plot's
 // measurement stamp, through traffic → tracker → agent, to this reader.
 // Beside it the stages: plots (now − stamp_ns) and tracks (now −
-// source_stamp_ns, per new source stamp of a track), read the same way.
+// source_stamp_ns, per new source stamp of a track), read the same way
+// (not with --no-stages: then it has no plot and track readers at all).
 // With --agents N it also watches wellclear/status and notes when every one
 // of N agents has its vehicle_state reader matched with N writers (every
 // agent discovered every other). Prints one JSON line on stdout; exits 0
@@ -38,6 +39,7 @@ struct ProbeOptions {
   double max_run_s = 120.0;
   double warmup_s = 2.0;  ///< samples in the first seconds are not counted
   std::uint32_t agents = 0;
+  bool stages = true;  ///< also read plots and tracks (two more readers in the chain)
 };
 
 /// Nearest-rank percentile of sorted values, q in [0, 1].
@@ -96,13 +98,19 @@ std::int64_t MatchedVehicleStateWriters(const ServiceStatus& s) {
 int Run(const ProbeOptions& o) {
   const bus::Participant participant(static_cast<dds_domainid_t>(o.domain));
   bus::Reader<VehicleState> states(participant);
-  bus::Reader<Track> tracks(participant);
-  bus::Reader<Plot> plots(participant);
+  // Without stages there are no plot and track readers at all: each is one
+  // more process that the traffic's and the tracker's writes wake.
+  std::optional<bus::Reader<Track>> tracks;
+  std::optional<bus::Reader<Plot>> plots;
   bus::Reader<ServiceStatus> statuses(participant);
   bus::WaitSet waitset(participant);
   waitset.Attach(states.condition());
-  waitset.Attach(tracks.condition());
-  waitset.Attach(plots.condition());
+  if (o.stages) {
+    tracks.emplace(participant);
+    plots.emplace(participant);
+    waitset.Attach(tracks->condition());
+    waitset.Attach(plots->condition());
+  }
   if (o.agents > 0) waitset.Attach(statuses.condition());
   const bus::ShutdownSignals signals(waitset);
 
@@ -131,9 +139,11 @@ int Run(const ProbeOptions& o) {
         MonotonicNowNs() - start >= SecondsToNs(o.warmup_s) && to_command.size() < o.samples;
     (void)states.TakeAll(
         [&](VehicleState&& s) { to_command.Add(s.vehicle_id, s.source_stamp_ns, now, counting); });
-    (void)tracks.TakeAll(
-        [&](Track&& t) { to_track.Add(t.track_id, t.source_stamp_ns, now, counting); });
-    (void)plots.TakeAll([&](Plot&& p) { to_plot.Add(p.stamp_ns, now, counting); });
+    if (o.stages) {
+      (void)tracks->TakeAll(
+          [&](Track&& t) { to_track.Add(t.track_id, t.source_stamp_ns, now, counting); });
+      (void)plots->TakeAll([&](Plot&& p) { to_plot.Add(p.stamp_ns, now, counting); });
+    }
     if (o.agents > 0) {
       (void)statuses.TakeAll([&](ServiceStatus&& s) {
         if (s.kind != "agent" || all_matched_ns) return;
@@ -145,8 +155,10 @@ int Run(const ProbeOptions& o) {
 
   nlohmann::ordered_json out = to_command.Summary();
   out["vehicles"] = to_command.keys();
-  out["plot"] = to_plot.Summary();
-  out["track"] = to_track.Summary();
+  if (o.stages) {
+    out["plot"] = to_plot.Summary();
+    out["track"] = to_track.Summary();
+  }
   if (o.agents > 0) {
     out["agents_seen"] = matched.size();
     out["agents_matched"] = agents_matched();
@@ -184,8 +196,12 @@ int main(int argc, char** argv) {
   app.add_option("--agents", o.agents,
                  "also wait until this many agents each match this many vehicle_state writers")
       ->capture_default_str();
+  bool no_stages = false;
+  app.add_flag("--no-stages", no_stages,
+               "read vehicle_state only: no plot and track readers, so no stage figures");
   try {
     app.parse(argc, argv);
+    o.stages = !no_stages;
   } catch (const CLI::ParseError& e) {
     // --help prints and exits 0; a usage error prints why and exits 2.
     return app.exit(e) == 0 ? 0 : 2;

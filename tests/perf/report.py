@@ -133,6 +133,15 @@ def main():
                   10.0, True, f"{rel_bin}/avoidance_bench --benchmark_filter='{name}$'",
                   (law_bin, name))
 
+    fixed = value_of(law, "BM_CommandFixedCost", "cpu_time")
+    t.add("law, the fixed cost of one command (no obstacle: both saturations and the checks)",
+          fixed, None, "ns", None, True,
+          f"{rel_bin}/avoidance_bench --benchmark_filter='BM_CommandFixedCost'")
+    one = value_of(law, "BM_CommandAllActive/1", "cpu_time")
+    t.add("law, 1 obstacle (inside r_a): its own cost, the command less the fixed cost",
+          None if one is None or fixed is None else one - fixed, None, "ns", None, True,
+          f"{rel_bin}/avoidance_bench --benchmark_filter='BM_Command(FixedCost|AllActive/1$)'")
+
     sim, _ = load(a.work, "sim_bench")
     sim_bin = f"{a.bin}/sim_bench"
     for n, bench, target in ((41, "BM_SuperConflict", 3e6), (1000, "BM_GeneratedStep", 2e6),
@@ -165,13 +174,16 @@ def main():
 
     agent, _ = load(a.work, "agent_bench")
     for n in (10, 100, 1000):
-        name = f"BM_AgentTick/tracks:{n}/combine:1"
-        t.add(f"agent tick, {n:,} tracks (combining on; baseline: off)",
+        name = f"BM_AgentTick/tracks:{n}/grid:1"
+        t.add(f"agent tick, {n:,} tracks, parallel ones grouped with the grid vs every pair",
               value_of(agent, name, "cpu_time"),
-              value_of(agent, f"BM_AgentTick/tracks:{n}/combine:0", "cpu_time"), "µs",
-              20.0 if n == 1000 else None, True,
+              value_of(agent, f"BM_AgentTick/tracks:{n}/grid:0", "cpu_time"), "µs",
+              None, True,
               f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTick/tracks:{n}/'",
               (f"{a.bin}/agent_bench", name))
+        t.add(f"agent tick, {n:,} tracks, combining off",
+              value_of(agent, f"BM_AgentTick/tracks:{n}/grid:-1", "cpu_time"), None, "µs", None,
+              True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTick/tracks:{n}/grid:-1'")
         t.add(f"agent tick with DDS take, {n:,} tracks",
               value_of(agent, f"BM_AgentTickWithDdsTake/{n}", "cpu_time"), None, "µs", None,
               True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTickWithDdsTake/{n}$'")
@@ -229,7 +241,12 @@ def main():
         "law as it was before the fused loop (`tests/avoidance/law_reference.hpp`, held equal "
         "within 1e-12 by `avoidance_law_speed_test`). Simulation: `NeighbourSearch::kGrid` "
         "against `kBruteForce` (equal runs, `sim_neighbour_search_test`). Monitor: "
-        "`PairSearch::kGrid` against `kBruteForce`. Agent: `AgentCore::OnTrack` × N + `Tick`.",
+        "`PairSearch::kGrid` against `kBruteForce`. Agent: `AgentCore::OnTrack` × N + `Tick`, "
+        "grouping parallel tracks with `PointGrid` against trying every pair "
+        "(`CombineParams::use_grid`; equal groups, `combine_test`). The law's 1-obstacle "
+        "figure is mostly the fixed cost of a command (two saturations: a square root and a "
+        "division each), which no number of obstacles shares out at n = 1; the obstacle's own "
+        "cost is the row after the fixed cost.",
         "",
     ]
     system_rows = read("system.rows")

@@ -159,7 +159,7 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
     finite = finite && std::isfinite(o.position.x()) && std::isfinite(o.position.y());
   }
   const double cell = 2.0 * params.avoidance_radius_m + 2.0 * largest_radius;
-  if (n < kGridThreshold || !(cell > 0.0) || !std::isfinite(cell) || !finite) {
+  if (!params.use_grid || n < kGridThreshold || !(cell > 0.0) || !std::isfinite(cell) || !finite) {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) link_if_close(i, j);
     }

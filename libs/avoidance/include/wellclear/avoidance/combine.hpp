@@ -41,6 +41,9 @@ struct CombinedObstacle {
 struct CombineParams {
   double avoidance_radius_m = 0.0;      ///< r_a of the vehicle doing the grouping
   double velocity_tolerance_mps = 0.5;  ///< "parallel": ‖v_i − v_j‖ ≤ this
+  /// Find the pairs with the grid (the same groups as trying every pair,
+  /// which `false` does: the baseline of benchmarks).
+  bool use_grid = true;
 };
 
 /// Groups obstacles transitively: i and j are linked when ‖v_i − v_j‖ ≤ the
