@@ -2,7 +2,7 @@
 # measurements, not pass/fail checks (run them from build/<preset>/bin).
 find_package(benchmark REQUIRED)
 
-add_executable(avoidance_bench avoidance_bench.cpp)
+add_executable(avoidance_bench avoidance_bench.cpp law_reference_call.cpp)
 target_link_libraries(avoidance_bench PRIVATE wellclear::avoidance benchmark::benchmark)
 target_include_directories(avoidance_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/avoidance)
 

@@ -7,11 +7,16 @@
 #include <random>
 #include <vector>
 
-#include "law_reference.hpp"
-
 #include "wellclear/avoidance/law.hpp"
 
 namespace wellclear::avoidance {
+namespace reference {
+// law_reference_call.cpp: the reference out of line, like the library's.
+void ComputeCommandOutOfLine(const Vec2& filtered_position, const Vec2& waypoint,
+                             std::span<const FilteredObstacle> obstacles,
+                             const VehicleParams& vehicle, const LawParams& law,
+                             CommandResult& out);
+}  // namespace reference
 namespace {
 
 const VehicleParams kVehicle{6.0, 5.0, 5.0, 7.5};
@@ -54,8 +59,12 @@ void Run(benchmark::State& state, double spread_m, CommandFunction command) {
 
 void BM_CommandSparse(benchmark::State& state) { Run(state, 1000.0, ComputeCommand); }
 void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0, ComputeCommand); }
-void BM_ReferenceSparse(benchmark::State& state) { Run(state, 1000.0, reference::ComputeCommand); }
-void BM_ReferenceAllActive(benchmark::State& state) { Run(state, 15.0, reference::ComputeCommand); }
+void BM_ReferenceSparse(benchmark::State& state) {
+  Run(state, 1000.0, reference::ComputeCommandOutOfLine);
+}
+void BM_ReferenceAllActive(benchmark::State& state) {
+  Run(state, 15.0, reference::ComputeCommandOutOfLine);
+}
 
 // The cost of a command that is not per obstacle: the attraction's and the
 // command's saturations (a square root and a division each) and the checks,

@@ -239,7 +239,9 @@ def main():
         "",
         "Law: `BM_Command*` is `avoidance::ComputeCommand`; the baseline `BM_Reference*` is the "
         "law as it was before the fused loop (`tests/avoidance/law_reference.hpp`, held equal "
-        "within 1e-12 by `avoidance_law_speed_test`). Simulation: `NeighbourSearch::kGrid` "
+        "within 1e-12 by `avoidance_law_speed_test`), compiled out of line like the library "
+        "(`tests/perf/law_reference_call.cpp`). Repetitions ran in random order, each value "
+        "interleaved with its baseline. Simulation: `NeighbourSearch::kGrid` "
         "against `kBruteForce` (equal runs, `sim_neighbour_search_test`). Monitor: "
         "`PairSearch::kGrid` against `kBruteForce`. Agent: `AgentCore::OnTrack` × N + `Tick`, "
         "grouping parallel tracks with `PointGrid` against trying every pair "

@@ -69,8 +69,11 @@ fi
 if [[ $quick -eq 1 ]]; then
   bench_args=(--benchmark_repetitions=1 --benchmark_min_time=0.05)
 else
+  # Repetitions in random order: a value and its baseline are measured
+  # interleaved, so a change in the machine's speed during the run (it does
+  # change, by up to 1.5× here) falls on both.
   bench_args=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-              --benchmark_min_time=0.5)
+              --benchmark_min_time=0.5 --benchmark_enable_random_interleaving=true)
 fi
 failed=0
 for b in "${benches[@]}"; do
