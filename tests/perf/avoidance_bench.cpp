@@ -45,15 +45,17 @@ void Run(benchmark::State& state, double spread_m, CommandFunction command) {
   const Vec2 waypoint(300.0, 200.0);
   for (auto _ : state) {
     // The position is opaque to the optimiser: the attraction term cannot be
-    // hoisted out of the loop when the reference is inlined here.
+    // hoisted out of the loop.
     benchmark::DoNotOptimize(xi);
     command(xi, waypoint, obstacles, kVehicle, law, out);
     benchmark::DoNotOptimize(out.command);
     benchmark::ClobberMemory();
   }
-  state.counters["per_obstacle"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  if (n > 0) {
+    state.counters["per_obstacle"] =
+        benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                       benchmark::Counter::kInvert);
+  }
   state.counters["active"] = out.active_count;
 }
 
@@ -69,19 +71,8 @@ void BM_ReferenceAllActive(benchmark::State& state) {
 // The cost of a command that is not per obstacle: the attraction's and the
 // command's saturations (a square root and a division each) and the checks,
 // with no obstacle at all.
-void BM_CommandFixedCost(benchmark::State& state) {
-  const LawParams law;
-  CommandResult out;
-  Vec2 xi(0.0, 0.0);
-  const Vec2 waypoint(300.0, 200.0);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(xi);
-    ComputeCommand(xi, waypoint, {}, kVehicle, law, out);
-    benchmark::DoNotOptimize(out.command);
-    benchmark::ClobberMemory();
-  }
-}
-BENCHMARK(BM_CommandFixedCost);
+void BM_CommandFixedCost(benchmark::State& state) { Run(state, 0.0, ComputeCommand); }
+BENCHMARK(BM_CommandFixedCost)->Arg(0);
 
 BENCHMARK(BM_CommandSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK(BM_CommandAllActive)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);

@@ -133,14 +133,14 @@ def main():
                   10.0, True, f"{rel_bin}/avoidance_bench --benchmark_filter='{name}$'",
                   (law_bin, name))
 
-    fixed = value_of(law, "BM_CommandFixedCost", "cpu_time")
+    fixed = value_of(law, "BM_CommandFixedCost/0", "cpu_time")
     t.add("law, the fixed cost of one command (no obstacle: both saturations and the checks)",
           fixed, None, "ns", None, True,
           f"{rel_bin}/avoidance_bench --benchmark_filter='BM_CommandFixedCost'")
     one = value_of(law, "BM_CommandAllActive/1", "cpu_time")
     t.add("law, 1 obstacle (inside r_a): its own cost, the command less the fixed cost",
           None if one is None or fixed is None else one - fixed, None, "ns", None, True,
-          f"{rel_bin}/avoidance_bench --benchmark_filter='BM_Command(FixedCost|AllActive/1$)'")
+          f"{rel_bin}/avoidance_bench --benchmark_filter='BM_Command[FA]'")
 
     sim, _ = load(a.work, "sim_bench")
     sim_bin = f"{a.bin}/sim_bench"
