@@ -144,38 +144,33 @@ void Simulator::FillLawObstacles(std::size_t i, const ObstacleSet& set) {
   const Vec2& xi = snapshot_.vehicles[i].filtered_position;
   const double l = spec.params.gain_l;
   law_obstacles_.clear();
-  auto add = [&](const avoidance::MovingObstacle& o) {
-    law_obstacles_.push_back({avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
-  };
-  if (search_ == NeighbourSearch::kBruteForce) {
-    for (const avoidance::MovingObstacle& o : set.obstacles) add(o);
-  } else {
-    candidates_.clear();
-    set.grid.ForEachCandidate(
-        xi, spec.params.avoidance_radius_m + set.max_radius_m + set.max_speed_mps / l,
-        [&](std::uint32_t k) { candidates_.push_back(k); });
-    std::sort(candidates_.begin(), candidates_.end());
-    for (const std::uint32_t k : candidates_) add(set.obstacles[k]);
-  }
-  if (!scenario_.vehicles_avoid_each_other) return;
-  if (search_ == NeighbourSearch::kBruteForce) {
-    for (std::size_t j = 0; j < nv; ++j) {
-      if (j == i) continue;
-      law_obstacles_.push_back(
-          {snapshot_.vehicles[j].filtered_position, scenario_.vehicles[j].params.safety_radius_m});
+  // Calls visit(k) for k in 0..count in ascending order: every k (brute
+  // force), or those the grid finds within `radius_m` of ξ.
+  auto for_each_in_order = [&](const PointGrid& grid, std::size_t count, double radius_m,
+                               auto&& visit) {
+    if (search_ == NeighbourSearch::kBruteForce) {
+      for (std::size_t k = 0; k < count; ++k) visit(k);
+      return;
     }
-    return;
-  }
-  candidates_.clear();
-  vehicle_grid_.ForEachCandidate(xi, spec.params.avoidance_radius_m + max_safety_radius_m_,
-                                 [&](std::uint32_t j) {
-                                   if (j != i) candidates_.push_back(j);
-                                 });
-  std::sort(candidates_.begin(), candidates_.end());
-  for (const std::uint32_t j : candidates_) {
-    law_obstacles_.push_back(
-        {snapshot_.vehicles[j].filtered_position, scenario_.vehicles[j].params.safety_radius_m});
-  }
+    candidates_.clear();
+    grid.ForEachCandidate(xi, radius_m, [&](std::uint32_t k) { candidates_.push_back(k); });
+    std::sort(candidates_.begin(), candidates_.end());
+    for (const std::uint32_t k : candidates_) visit(k);
+  };
+  for_each_in_order(set.grid, set.obstacles.size(),
+                    spec.params.avoidance_radius_m + set.max_radius_m + set.max_speed_mps / l,
+                    [&](std::size_t k) {
+                      const avoidance::MovingObstacle& o = set.obstacles[k];
+                      law_obstacles_.push_back(
+                          {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+                    });
+  if (!scenario_.vehicles_avoid_each_other) return;
+  for_each_in_order(vehicle_grid_, nv, spec.params.avoidance_radius_m + max_safety_radius_m_,
+                    [&](std::size_t j) {
+                      if (j == i) return;
+                      law_obstacles_.push_back({snapshot_.vehicles[j].filtered_position,
+                                                scenario_.vehicles[j].params.safety_radius_m});
+                    });
 }
 
 std::uint64_t Simulator::ObstaclePairId(std::size_t i, std::size_t k) const {
