@@ -1,7 +1,8 @@
 # Dependency direction (DESIGN.md §5): services -> bus/config/record/web ->
-# monitor/tracking/sim/feeds/geo -> avoidance -> core.
+# guidance/monitor/tracking/sim/feeds/geo -> avoidance -> core (sim flies guidance).
 add_subdirectory(core)
 add_subdirectory(avoidance)
+add_subdirectory(guidance)
 add_subdirectory(sim)
 add_subdirectory(geo)
 add_subdirectory(feeds)

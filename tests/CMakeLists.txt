@@ -19,6 +19,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(avoidance)
+add_subdirectory(guidance)
 add_subdirectory(sim)
 add_subdirectory(geo)
 add_subdirectory(feeds)

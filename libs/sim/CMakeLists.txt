@@ -4,4 +4,4 @@ add_library(wellclear_sim src/scenario.cpp src/obstacle_motion.cpp src/simulator
 add_library(wellclear::sim ALIAS wellclear_sim)
 target_include_directories(wellclear_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)  # the batch runs encounters on std::threads
-target_link_libraries(wellclear_sim PUBLIC wellclear::avoidance PRIVATE Threads::Threads)
+target_link_libraries(wellclear_sim PUBLIC wellclear::guidance wellclear::avoidance PRIVATE Threads::Threads)

@@ -7,8 +7,6 @@
 #include <optional>
 #include <sstream>
 
-#include "wellclear/avoidance/combine.hpp"
-
 namespace wellclear::sim_app {
 namespace {
 
@@ -247,20 +245,17 @@ std::string TrajectorySvg(const sim::Scenario& scenario,
     const double opacity =
         0.25 + 0.6 * static_cast<double>(n + 1) / static_cast<double>(instants.size());
     const std::string t = "t=" + NumText(std::round(s.time_s * 10.0) / 10.0) + "s";
-    std::vector<avoidance::MovingObstacle> moving;
     for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
       const sim::ObstacleState& o = s.obstacles[k];
-      moving.push_back({o.position, o.velocity, o.radius_m});
       canvas.Circle(o.position, o.radius_m,
                     "fill=\"#777\" fill-opacity=\"" + Fmt(0.12 * opacity) +
                         "\" stroke=\"#444\" stroke-opacity=\"" + Fmt(opacity) + "\"");
       if (k == 0) canvas.Label(o.position + Vec2(0.0, o.radius_m), t, "#444");
     }
-    if (scenario.combine_parallel_obstacles && !scenario.vehicles.empty() && moving.size() > 1) {
-      for (const auto& g : avoidance::CombineParallelObstacles(
-               moving, {scenario.vehicles[0].params.avoidance_radius_m,
-                        scenario.combine_velocity_tolerance_mps})) {
-        if (g.members.size() < 2) continue;
+    // The combined obstacles the first vehicle's law avoided (as the
+    // simulator's guidance formed them).
+    for (const sim::CombinedGroup& g : s.combined) {
+      if (g.avoidance_radius_m == scenario.vehicles[0].params.avoidance_radius_m) {
         canvas.Circle(
             g.obstacle.position, g.obstacle.radius_m,
             "fill=\"none\" stroke=\"#b8860b\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\" "

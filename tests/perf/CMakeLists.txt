@@ -11,7 +11,7 @@ target_link_libraries(sim_bench PRIVATE wellclear_sim_app benchmark::benchmark)
 target_compile_definitions(sim_bench PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(agent_bench agent_bench.cpp)
-target_link_libraries(agent_bench PRIVATE wellclear_agent_app benchmark::benchmark)
+target_link_libraries(agent_bench PRIVATE wellclear::guidance wellclear::bus benchmark::benchmark)
 target_compile_definitions(agent_bench PRIVATE
   WELLCLEAR_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
 

@@ -8,13 +8,12 @@
 #include <random>
 #include <vector>
 
-#include "agent_core.hpp"
-
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/writer.hpp"
+#include "wellclear/guidance/agent_core.hpp"
 
-namespace wellclear::agent {
+namespace wellclear::guidance {
 namespace {
 
 constexpr StampNs kT0 = 1'800'000'000'000'000'000;
@@ -102,6 +101,6 @@ void BM_AgentTickWithDdsTake(benchmark::State& state) {
 BENCHMARK(BM_AgentTickWithDdsTake)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace wellclear::agent
+}  // namespace wellclear::guidance
 
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 
 #include "wellclear/avoidance/functions.hpp"
 #include "wellclear/avoidance/traditional.hpp"
+#include "wellclear/guidance/step.hpp"
 #include "wellclear/sim/random.hpp"
 
 namespace wellclear::sim {
@@ -107,12 +108,15 @@ EncounterOutcome RunEncounter(const Encounter& e, LawKind law, const EncounterSe
   Random noise(e.noise_seed);
   avoidance::Kinematics state = e.start;
   std::vector<avoidance::MovingObstacle> seen(e.obstacles.size());
-  std::vector<avoidance::MovingObstacle> combined;
-  std::vector<avoidance::FilteredObstacle> filtered;
   std::vector<avoidance::Circle> circles(e.obstacles.size());
-  avoidance::CombineWorkspace workspace;
-  avoidance::CommandResult command;
-  const avoidance::CombineParams combine{vehicle.avoidance_radius_m, 0.5};
+  avoidance::CommandResult traditional;
+  // The paper's law flies the agents' guidance step on what the sensor shows.
+  guidance::World world;
+  guidance::Guidance guidance;
+  guidance::WorldOptions world_options;
+  world_options.combine_parallel_obstacles = settings.combine_parallel_obstacles;
+  const double r_a = vehicle.avoidance_radius_m;
+  const guidance::Goal goal{std::span(&e.waypoint, 1), 0, settings.arrival_tolerance_m};
 
   const long steps = std::lround(e.time_limit_s / h);
   double path_m = 0.0;
@@ -146,25 +150,21 @@ EncounterOutcome RunEncounter(const Encounter& e, LawKind law, const EncounterSe
       seen[k] = {o.position + o.velocity * (t - lag_s) + sensor.noise_sigma_m * w, o.velocity,
                  o.radius_m};
     }
+    Vec2 command;
     if (law == LawKind::kPaper) {
-      const std::vector<avoidance::MovingObstacle>* avoided = &seen;
-      if (settings.combine_parallel_obstacles && seen.size() > 1) {
-        avoidance::CombineParallelObstacles(seen, combine, workspace, combined);
-        avoided = &combined;
-      }
-      filtered.resize(avoided->size());
-      for (std::size_t k = 0; k < avoided->size(); ++k) {
-        const avoidance::MovingObstacle& o = (*avoided)[k];
-        filtered[k] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
-      }
-      avoidance::ComputeCommand(xi, e.waypoint, filtered, vehicle, settings.law, command);
+      world.Begin(0, world_options);
+      for (const avoidance::MovingObstacle& o : seen)
+        world.AddObstacle({o.position, o.velocity, o.radius_m});
+      world.Finish({std::span(&r_a, 1)});
+      command = guidance.Step(world, {state, vehicle, settings.law, goal}).command;
     } else {
       for (std::size_t k = 0; k < seen.size(); ++k)
         circles[k] = {seen[k].position, seen[k].radius_m};
       avoidance::ComputeTraditionalCommand(state.position, e.waypoint, circles, vehicle,
-                                           settings.law, command);
+                                           settings.law, traditional);
+      command = traditional.command;
     }
-    const avoidance::Kinematics next = avoidance::StepExact(state, command.command, l, h);
+    const avoidance::Kinematics next = avoidance::StepExact(state, command, l, h);
     path_m += (next.position - state.position).norm();
     state = next;
   }

@@ -26,6 +26,10 @@ Simulator::Simulator(Scenario scenario, NeighbourSearch search)
     max_safety_radius_m_ = std::max(max_safety_radius_m_, v.params.safety_radius_m);
     max_avoidance_radius_m_ = std::max(max_avoidance_radius_m_, v.params.avoidance_radius_m);
     min_gain_l_ = std::min(min_gain_l_, v.params.gain_l);
+    if (std::find(avoidance_radii_.begin(), avoidance_radii_.end(), v.params.avoidance_radius_m) ==
+        avoidance_radii_.end()) {
+      avoidance_radii_.push_back(v.params.avoidance_radius_m);
+    }
     kinematics_.push_back({v.position, v.velocity});
     positions.push_back(v.position);
     VehicleSummary summary;
@@ -49,128 +53,58 @@ Simulator::Simulator(Scenario scenario, NeighbourSearch search)
   Observe();
 }
 
+// The World of this instant: the obstacles as they are (truth: stamped now,
+// nothing to propagate or inflate), the vehicles at their ξ, combined sets
+// for each distinct r_a and, for the grid search, their grids.
+void Simulator::BuildWorld() {
+  guidance::WorldOptions options;
+  options.combine_parallel_obstacles = scenario_.combine_parallel_obstacles;
+  options.combine_velocity_tolerance_mps = scenario_.combine_velocity_tolerance_mps;
+  options.vehicles_are_obstacles = scenario_.vehicles_avoid_each_other;
+  options.index = search_ == NeighbourSearch::kGrid;
+  world_.Begin(0, options);
+  for (const ObstacleState& o : snapshot_.obstacles) {
+    world_.AddObstacle({o.position, o.velocity, o.radius_m});
+  }
+  for (std::size_t i = 0; i < scenario_.vehicles.size(); ++i) {
+    const VehicleSpec& spec = scenario_.vehicles[i];
+    world_.AddVehicle({kinematics_[i].position, kinematics_[i].velocity, spec.params.gain_l,
+                       spec.params.safety_radius_m});
+  }
+  world_.Finish({avoidance_radii_, max_avoidance_radius_m_, min_gain_l_});
+  snapshot_.combined.clear();
+  for (const double r_a : avoidance_radii_) {
+    const guidance::ObstacleSet& set = world_.ForAvoidanceRadius(r_a);
+    if (!set.combined) break;  // none is combined
+    for (std::size_t g = 0; g < set.obstacles.size(); ++g) {
+      if (set.members(g) > 1) snapshot_.combined.push_back({r_a, set.obstacles[g], set.members(g)});
+    }
+  }
+}
+
 void Simulator::ComputeCommands() {
   const std::size_t nv = scenario_.vehicles.size();
-  const auto& obstacles = snapshot_.obstacles;
-
-  // Filtered positions of every vehicle at this instant, each with its own l.
+  BuildWorld();
+  const auto vehicles = world_.vehicles();
   for (std::size_t i = 0; i < nv; ++i) {
     const VehicleSpec& spec = scenario_.vehicles[i];
     VehicleSample& s = snapshot_.vehicles[i];
     s.position = kinematics_[i].position;
     s.velocity = kinematics_[i].velocity;
-    s.filtered_position = avoidance::FilteredPosition(s.position, s.velocity, spec.params.gain_l);
+    s.filtered_position = vehicles[i].filtered_position;
+    const guidance::StepResult& r = guidance_.Step(
+        world_,
+        {kinematics_[i],
+         spec.params,
+         spec.law,
+         {spec.waypoints, static_cast<std::uint32_t>(waypoint_index_[i]), spec.arrival_tolerance_m},
+         static_cast<int>(i)});
+    waypoint_index_[i] = static_cast<int>(r.waypoint_index);
+    s.waypoint_index = waypoint_index_[i];
+    s.waypoint_distance_m = (s.filtered_position - r.target).norm();
+    s.command = r.command;
+    s.mode = r.mode;
   }
-  const bool grid = search_ == NeighbourSearch::kGrid;
-  if (grid) {
-    // Vehicles by ξ, in cells that hold every other vehicle a law can see
-    // (r_a + r_s,j) within the 3 × 3 around it.
-    grid_points_.clear();
-    for (const VehicleSample& v : snapshot_.vehicles) grid_points_.push_back(v.filtered_position);
-    vehicle_grid_.Build(grid_points_, max_avoidance_radius_m_ + max_safety_radius_m_);
-  }
-  plain_.obstacles.clear();
-  for (const ObstacleState& o : obstacles)
-    plain_.obstacles.push_back({o.position, o.velocity, o.radius_m});
-  if (grid) plain_.Index(max_avoidance_radius_m_, min_gain_l_, grid_points_);
-  // Combined obstacles depend only on the grouping vehicle's r_a: formed
-  // (and indexed) once per distinct r_a at this instant.
-  combined_sets_used_ = 0;
-  auto combined_for = [&](double r_a) -> const ObstacleSet& {
-    for (std::size_t k = 0; k < combined_sets_used_; ++k) {
-      if (combined_sets_[k].avoidance_radius_m == r_a) return combined_sets_[k];
-    }
-    if (combined_sets_used_ == combined_sets_.size()) combined_sets_.emplace_back();
-    ObstacleSet& set = combined_sets_[combined_sets_used_++];
-    set.avoidance_radius_m = r_a;
-    avoidance::CombineParallelObstacles(plain_.obstacles,
-                                        {r_a, scenario_.combine_velocity_tolerance_mps},
-                                        combine_workspace_, set.obstacles);
-    if (grid) set.Index(max_avoidance_radius_m_, min_gain_l_, grid_points_);
-    return set;
-  };
-  const bool combine = scenario_.combine_parallel_obstacles && !obstacles.empty();
-
-  for (std::size_t i = 0; i < nv; ++i) {
-    const VehicleSpec& spec = scenario_.vehicles[i];
-    VehicleSample& s = snapshot_.vehicles[i];
-
-    // Move on to the next waypoint once ξ is within tolerance of this one.
-    int& wp_index = waypoint_index_[i];
-    if (wp_index + 1 < static_cast<int>(spec.waypoints.size()) &&
-        (s.filtered_position - spec.waypoints[static_cast<std::size_t>(wp_index)]).norm() <=
-            spec.arrival_tolerance_m) {
-      ++wp_index;
-    }
-    const Vec2& waypoint = spec.waypoints[static_cast<std::size_t>(wp_index)];
-    s.waypoint_index = wp_index;
-    s.waypoint_distance_m = (s.filtered_position - waypoint).norm();
-
-    FillLawObstacles(i, combine ? combined_for(spec.params.avoidance_radius_m) : plain_);
-    avoidance::ComputeCommand(s.filtered_position, waypoint, law_obstacles_, spec.params, spec.law,
-                              command_);
-    s.command = command_.command;
-    const bool at_last = wp_index + 1 == static_cast<int>(spec.waypoints.size());
-    if (command_.active_count > 0) {
-      s.mode = VehicleMode::kAvoiding;
-    } else if (at_last && (s.position - waypoint).norm() <= spec.arrival_tolerance_m) {
-      s.mode = VehicleMode::kArrived;
-    } else {
-      s.mode = VehicleMode::kEnRoute;
-    }
-  }
-}
-
-void Simulator::ObstacleSet::Index(double max_avoidance_radius_m, double min_gain_l,
-                                   std::vector<Vec2>& scratch) {
-  scratch.clear();
-  max_radius_m = 0.0;
-  max_speed_mps = 0.0;
-  for (const avoidance::MovingObstacle& o : obstacles) {
-    scratch.push_back(o.position);
-    max_radius_m = std::max(max_radius_m, o.radius_m);
-    max_speed_mps = std::max(max_speed_mps, o.velocity.norm());
-  }
-  grid.Build(scratch, max_avoidance_radius_m + max_radius_m + max_speed_mps / min_gain_l);
-}
-
-// The law's obstacles for vehicle i: the obstacles of `set` (as they are or
-// combined), then the other vehicles, each in scenario order. The grid leaves
-// out only what is beyond the avoidance area (inactive: the law adds nothing
-// for it), so the command is the same.
-void Simulator::FillLawObstacles(std::size_t i, const ObstacleSet& set) {
-  const std::size_t nv = scenario_.vehicles.size();
-  const VehicleSpec& spec = scenario_.vehicles[i];
-  const Vec2& xi = snapshot_.vehicles[i].filtered_position;
-  const double l = spec.params.gain_l;
-  law_obstacles_.clear();
-  // Calls visit(k) for k in 0..count in ascending order: every k (brute
-  // force), or those the grid finds within `radius_m` of ξ.
-  auto for_each_in_order = [&](const PointGrid& grid, std::size_t count, double radius_m,
-                               auto&& visit) {
-    if (search_ == NeighbourSearch::kBruteForce) {
-      for (std::size_t k = 0; k < count; ++k) visit(k);
-      return;
-    }
-    candidates_.clear();
-    grid.ForEachCandidate(xi, radius_m, [&](std::uint32_t k) { candidates_.push_back(k); });
-    std::sort(candidates_.begin(), candidates_.end());
-    for (const std::uint32_t k : candidates_) visit(k);
-  };
-  for_each_in_order(set.grid, set.obstacles.size(),
-                    spec.params.avoidance_radius_m + set.max_radius_m + set.max_speed_mps / l,
-                    [&](std::size_t k) {
-                      const avoidance::MovingObstacle& o = set.obstacles[k];
-                      law_obstacles_.push_back(
-                          {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
-                    });
-  if (!scenario_.vehicles_avoid_each_other) return;
-  for_each_in_order(vehicle_grid_, nv, spec.params.avoidance_radius_m + max_safety_radius_m_,
-                    [&](std::size_t j) {
-                      if (j == i) return;
-                      law_obstacles_.push_back({snapshot_.vehicles[j].filtered_position,
-                                                scenario_.vehicles[j].params.safety_radius_m});
-                    });
 }
 
 std::uint64_t Simulator::ObstaclePairId(std::size_t i, std::size_t k) const {
@@ -245,9 +179,10 @@ void Simulator::ObserveGrid() {
       // more of ξ than of p) and the conflicts ‖ξ − ξ_k‖ ≤ r_s + r_k. It
       // stops once nothing unseen can lower either minimum or be in conflict.
       double filtered_clearance = kNone, true_clearance = kNone;
-      const double slack = plain_.max_speed_mps / l + plain_.max_radius_m;
-      const double true_slack = (s.filtered_position - s.position).norm() + plain_.max_radius_m;
-      plain_.grid.ForEachByRing(
+      const guidance::ObstacleSet& plain = world_.plain();
+      const double slack = plain.max_speed_mps / l + plain.max_radius_m;
+      const double true_slack = (s.filtered_position - s.position).norm() + plain.max_radius_m;
+      plain.grid.ForEachByRing(
           s.filtered_position,
           [&](std::uint32_t k) {
             const ObstacleState& o = obstacles[k];
@@ -271,7 +206,7 @@ void Simulator::ObserveGrid() {
     // ‖ξ − ξ_j‖ − r_s,j; and, in the same walk, the pairs in conflict
     // (‖ξ − ξ_j‖ ≤ r_s + r_s,j, each pair once).
     double separation = kNone, clearance = kNone;
-    vehicle_grid_.ForEachByRing(
+    world_.vehicle_grid().ForEachByRing(
         s.filtered_position,
         [&](std::uint32_t j) {
           if (j == i) return;

@@ -38,9 +38,14 @@ struct CombinedObstacle {
   std::vector<int> members;  ///< indices into the input, ascending
 };
 
+/// The one default of "parallel" (DESIGN.md §4): ‖v_i − v_j‖ ≤ 0.5 m/s. The
+/// scenario and agent configuration fields of the same name default to it.
+inline constexpr double kDefaultCombineVelocityToleranceMps = 0.5;
+
 struct CombineParams {
-  double avoidance_radius_m = 0.0;      ///< r_a of the vehicle doing the grouping
-  double velocity_tolerance_mps = 0.5;  ///< "parallel": ‖v_i − v_j‖ ≤ this
+  double avoidance_radius_m = 0.0;  ///< r_a of the vehicle doing the grouping
+  double velocity_tolerance_mps =
+      kDefaultCombineVelocityToleranceMps;  ///< "parallel": ‖v_i − v_j‖ ≤ this
   /// Find the pairs with the grid (the same groups as trying every pair,
   /// which `false` does: the baseline of benchmarks).
   bool use_grid = true;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "wellclear/avoidance/combine.hpp"
 #include "wellclear/avoidance/law.hpp"
 #include "wellclear/core/field_path.hpp"
 #include "wellclear/core/vec2.hpp"
@@ -51,7 +52,7 @@ struct Scenario {
   std::vector<ObstacleSpec> obstacles;
   bool combine_parallel_obstacles = true;
   bool vehicles_avoid_each_other = true;
-  double combine_velocity_tolerance_mps = 0.5;
+  double combine_velocity_tolerance_mps = avoidance::kDefaultCombineVelocityToleranceMps;
 };
 
 /// A problem found in a scenario, with where it is (libs/config maps the

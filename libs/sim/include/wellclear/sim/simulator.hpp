@@ -13,7 +13,8 @@
 #include "wellclear/avoidance/law.hpp"
 #include "wellclear/avoidance/vehicle_model.hpp"
 #include "wellclear/core/messages.hpp"
-#include "wellclear/core/point_grid.hpp"
+#include "wellclear/guidance/step.hpp"
+#include "wellclear/guidance/world.hpp"
 #include "wellclear/sim/obstacle_motion.hpp"
 #include "wellclear/sim/scenario.hpp"
 
@@ -34,11 +35,21 @@ struct VehicleSample {
   std::optional<double> vehicle_clearance_m;
 };
 
+/// A combined obstacle (paper §IV-E) as the vehicles' laws saw it.
+struct CombinedGroup {
+  double avoidance_radius_m = 0.0;     ///< the r_a it was formed for
+  avoidance::MovingObstacle obstacle;  ///< the enclosing circle, moving with the mean velocity
+  int members = 0;                     ///< obstacles in the group, ≥ 2
+};
+
 /// The whole state at one instant.
 struct Snapshot {
   double time_s = 0.0;
   std::vector<VehicleSample> vehicles;   ///< in scenario order
   std::vector<ObstacleState> obstacles;  ///< in scenario order
+  /// Groups of two or more obstacles, for each distinct r_a in the order the
+  /// vehicles first have it (empty when obstacles are not combined).
+  std::vector<CombinedGroup> combined;
 };
 
 struct VehicleSummary {
@@ -92,19 +103,7 @@ class Simulator {
 
  private:
   void ComputeCommands();
-  // Obstacles as the law of some vehicles sees them (as they are, or
-  // combined for one r_a), indexed by position, with the largest radius and
-  // speed among them: a law's ξ_k = p_k + v_k/l lies within max |v_k| / l of
-  // p_k.
-  struct ObstacleSet {
-    double avoidance_radius_m = 0.0;  // the grouping's r_a (combined sets)
-    std::vector<avoidance::MovingObstacle> obstacles;
-    PointGrid grid;
-    double max_radius_m = 0.0;
-    double max_speed_mps = 0.0;
-    void Index(double max_avoidance_radius_m, double min_gain_l, std::vector<Vec2>& scratch);
-  };
-  void FillLawObstacles(std::size_t i, const ObstacleSet& set);
+  void BuildWorld();
   void Observe();
   void ObserveBruteForce();
   void ObserveGrid();
@@ -127,22 +126,15 @@ class Simulator {
   std::vector<std::uint64_t> was_in_conflict_;
   int conflicts_ = 0;
   std::optional<double> last_conflict_end_s_;
-  // Reused buffers so a step does not allocate.
-  std::vector<avoidance::FilteredObstacle> law_obstacles_;
-  ObstacleSet plain_;                       // the obstacles as they are
-  std::vector<ObstacleSet> combined_sets_;  // one per distinct r_a at this instant
-  std::size_t combined_sets_used_ = 0;
-  avoidance::CombineWorkspace combine_workspace_;
+  // The guidance of every vehicle at this instant: one World read by all.
+  guidance::World world_;
+  guidance::Guidance guidance_;
+  std::vector<double> avoidance_radii_;  // distinct r_a, in scenario order
   std::vector<double> separation_scratch_;
   std::vector<double> clearance_scratch_;
-  // Grid search: ξ of the vehicles and p of the obstacles at this instant.
-  PointGrid vehicle_grid_;
-  std::vector<Vec2> grid_points_;
-  std::vector<std::uint32_t> candidates_;
   double max_safety_radius_m_ = 0.0;
   double max_avoidance_radius_m_ = 0.0;
   double min_gain_l_ = 0.0;
-  avoidance::CommandResult command_;
 };
 
 /// Runs a scenario to its end. `on_sample` (optional) sees a Snapshot every

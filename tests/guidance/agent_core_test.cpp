@@ -1,14 +1,12 @@
 // AgentCore: mode transitions, waypoint sequencing, which tracks are
 // obstacles and how they are propagated, FAILSAFE entry and exit.
-#include "agent_core.hpp"
+#include "wellclear/guidance/agent_core.hpp"
 
 #include <algorithm>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "backend.hpp"
-
-namespace wellclear::agent {
+namespace wellclear::guidance {
 namespace {
 
 constexpr StampNs kT0 = 1'800'000'000'000'000'000;  // an epoch time, ns
@@ -61,13 +59,14 @@ TEST(AgentCore, WithoutARouteItIsIdleAndHolds) {
 TEST(AgentCore, FliesTheRouteWaypointByWaypointAndArrives) {
   AgentCore core(Settings());
   core.SetRoute({Vec2(20.0, 0.0), Vec2(20.0, 20.0)});
-  SimulatedBackend vehicle(kAtOrigin, 5.0, kT0);
+  // The vehicle holds each command over the tick (the model of DESIGN.md §4).
+  avoidance::Kinematics vehicle = kAtOrigin;
   std::vector<std::uint32_t> indices;
   bool passed = false, arrived = false;
   TickResult r;
   for (StampNs t = kT0; t < kT0 + 20 * kNsPerSecond; t += kTick) {
-    r = core.Tick(vehicle.Read(t), t);
-    vehicle.Command(r.command, t);
+    r = core.Tick(vehicle, t);
+    vehicle = avoidance::StepExact(vehicle, r.command, 5.0, NsToSeconds(kTick));
     passed = passed || HasEvent(r, AgentEvent::Kind::kWaypointPassed);
     arrived = arrived || HasEvent(r, AgentEvent::Kind::kArrived);
     if (indices.empty() || indices.back() != r.waypoint_index) indices.push_back(r.waypoint_index);
@@ -76,7 +75,7 @@ TEST(AgentCore, FliesTheRouteWaypointByWaypointAndArrives) {
   EXPECT_TRUE(passed);
   EXPECT_TRUE(arrived);
   EXPECT_EQ(r.mode, VehicleMode::kArrived);
-  EXPECT_LT((vehicle.Read(kT0 + 20 * kNsPerSecond).position - Vec2(20.0, 20.0)).norm(), 1.0);
+  EXPECT_LT((vehicle.position - Vec2(20.0, 20.0)).norm(), 1.0);
 }
 
 TEST(AgentCore, AMissionReplacesTheRouteOnceperRevision) {
@@ -279,17 +278,5 @@ TEST(AgentCore, RequireSurveillanceWaitsIdleUntilATrackerIsHeard) {
   EXPECT_EQ(core.Tick(kAtOrigin, kT0 + 3 * kNsPerSecond + kTick).mode, VehicleMode::kEnRoute);
 }
 
-TEST(SimulatedBackend, HoldsTheCommandAndIntegratesExactly) {
-  SimulatedBackend b({Vec2::Zero(), Vec2::Zero()}, 5.0, kT0);
-  b.Command(Vec2(6.0, 0.0), kT0);
-  const avoidance::Kinematics after = b.Read(kT0 + 2 * kNsPerSecond);
-  const avoidance::Kinematics expected =
-      avoidance::StepExact({Vec2::Zero(), Vec2::Zero()}, Vec2(6.0, 0.0), 5.0, 2.0);
-  EXPECT_NEAR((after.position - expected.position).norm(), 0.0, 1e-9);
-  EXPECT_NEAR((after.velocity - expected.velocity).norm(), 0.0, 1e-9);
-  // Time running backwards changes nothing.
-  EXPECT_EQ(b.Read(kT0).position, after.position);
-}
-
 }  // namespace
-}  // namespace wellclear::agent
+}  // namespace wellclear::guidance

@@ -1,0 +1,150 @@
+#pragma once
+
+// What a vehicle's guidance knows at one control instant: the obstacles
+// (tracks, truths, a sensor's view) and the other vehicles, propagated to
+// the instant and inflated, the combined obstacles for each avoidance radius
+// in use (paper §IV-E), and, when many vehicles read the same view, grids
+// over them. One World serves every vehicle stepped at that instant, so
+// combining is done once per distinct r_a, not once per vehicle.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "wellclear/avoidance/combine.hpp"
+#include "wellclear/core/point_grid.hpp"
+#include "wellclear/core/time.hpp"
+#include "wellclear/core/vec2.hpp"
+
+namespace wellclear::guidance {
+
+/// An obstacle as it is known: its state at `stamp_ns` (the measurement
+/// instant, DESIGN.md §2) and the uncertainty of its position.
+struct KnownObstacle {
+  Vec2 position = Vec2::Zero();  ///< p_k at stamp_ns, m
+  Vec2 velocity = Vec2::Zero();  ///< v_k, m/s
+  double radius_m = 0.0;         ///< r_k before inflation
+  StampNs stamp_ns = 0;
+  Mat2 position_covariance = Mat2::Zero();  ///< P_pos, m²; for the κ margin
+};
+
+/// Another vehicle as it is known (a VehicleState).
+struct KnownVehicle {
+  Vec2 position = Vec2::Zero();  ///< p_j at stamp_ns
+  Vec2 velocity = Vec2::Zero();  ///< v_j
+  double gain_l = 0.0;           ///< its l_j; ≤ 0 when unknown (then the reader's own l)
+  double safety_radius_m = 0.0;  ///< r_s,j: its radius as an obstacle
+  StampNs stamp_ns = 0;
+};
+
+/// How a World turns what is known into the law's obstacles.
+struct WorldOptions {
+  /// Paper §IV-E: obstacles moving in parallel that are too close to pass
+  /// between form one obstacle, for each reader's r_a.
+  bool combine_parallel_obstacles = true;
+  double combine_velocity_tolerance_mps = avoidance::kDefaultCombineVelocityToleranceMps;
+  /// Benchmarks only: false groups by trying every pair (the same groups).
+  bool combine_with_grid = true;
+  /// Uncertainty margin (DESIGN.md §4): r_k grows by κ · sqrt(λmax(P_pos)); 0 = off.
+  double uncertainty_kappa = 0.0;
+  /// FAILSAFE: r_k grows by this much per second of the obstacle's age
+  /// (how far it may have strayed from its propagation); 0 = off.
+  double radius_growth_mps = 0.0;
+  /// Whether the other vehicles are obstacles of the law (they are always
+  /// kept, for observers).
+  bool vehicles_are_obstacles = true;
+  /// Index obstacles and vehicles in grids so that each reader's step looks
+  /// only at what is near it: for views that many vehicles read. The law
+  /// sees the same active obstacles in the same order either way.
+  bool index = false;
+};
+
+/// The readers a World is prepared for: the combined sets and the grids'
+/// reach depend on them.
+struct Readers {
+  std::span<const double> avoidance_radii_m;  ///< every distinct r_a that will step
+  double max_avoidance_radius_m = 0.0;        ///< max r_a over the readers (index only)
+  double min_gain_l = 0.0;                    ///< min l over the readers (index only)
+};
+
+/// An obstacle at the instant: propagated and inflated.
+using Obstacle = avoidance::MovingObstacle;
+
+/// Another vehicle at the instant.
+struct Vehicle {
+  Vec2 position = Vec2::Zero();  ///< propagated to the instant
+  Vec2 velocity = Vec2::Zero();
+  Vec2 filtered_position = Vec2::Zero();  ///< ξ_j = p_j + v_j/l_j (valid when gain_l > 0)
+  double gain_l = 0.0;                    ///< ≤ 0: unknown, ξ_j with the reader's l
+  double radius_m = 0.0;                  ///< r_s,j
+};
+
+/// The obstacles as the law of some readers sees them: as they are, or
+/// combined for one r_a; with a grid and the bounds its searches need (a
+/// reader's ξ_k = p_k + v_k/l lies within max |v_k| / l of the indexed p_k).
+struct ObstacleSet {
+  double avoidance_radius_m = 0.0;  ///< the grouping's r_a (combined sets)
+  bool combined = false;
+  std::vector<Obstacle> obstacles;        ///< one per group, ordered by smallest member
+  avoidance::CombineWorkspace workspace;  ///< labels/group_size of the grouping when combined
+  PointGrid grid;                         ///< over the positions (World with index)
+  double max_radius_m = 0.0;
+  double max_speed_mps = 0.0;
+
+  /// Members of group g (1 for a set that is not combined).
+  [[nodiscard]] int members(std::size_t g) const { return combined ? workspace.group_size[g] : 1; }
+};
+
+class World {
+ public:
+  /// Starts a view of the instant `now_ns`, forgetting the one before
+  /// (buffers are kept: a control loop reuses one World).
+  void Begin(StampNs now_ns, const WorldOptions& options);
+  /// An obstacle, propagated from its stamp to the instant with its velocity
+  /// (latency compensation; a stamp after the instant counts as now) and
+  /// inflated by the options' margins. Returns its index.
+  std::size_t AddObstacle(const KnownObstacle& obstacle);
+  /// Another vehicle, propagated the same way. Returns its index.
+  std::size_t AddVehicle(const KnownVehicle& vehicle);
+  /// Forms the combined sets for the readers' radii and, with index, the
+  /// grids. Call once after the last Add and before any reader steps.
+  /// Preconditions (std::invalid_argument): with index, every vehicle's l
+  /// is known and the readers' bounds are > 0.
+  void Finish(const Readers& readers);
+
+  [[nodiscard]] StampNs now_ns() const { return now_ns_; }
+  [[nodiscard]] const WorldOptions& options() const { return options_; }
+  /// The obstacles at the instant, uncombined, in the order added.
+  [[nodiscard]] std::span<const Obstacle> obstacles() const { return plain_.obstacles; }
+  [[nodiscard]] std::span<const Vehicle> vehicles() const { return vehicles_; }
+  /// The obstacles as they are (with their grid when indexed).
+  [[nodiscard]] const ObstacleSet& plain() const { return plain_; }
+  /// The set the law of a reader with this r_a uses: combined for it, or
+  /// the plain one. Precondition: r_a was among Finish's radii (when combining).
+  [[nodiscard]] const ObstacleSet& ForAvoidanceRadius(double avoidance_radius_m) const;
+  /// Grid over the vehicles' ξ_j in cells that hold every vehicle a reader
+  /// can see (r_a + r_s,j) within the 3 × 3 around it (index only).
+  [[nodiscard]] const PointGrid& vehicle_grid() const { return vehicle_grid_; }
+  [[nodiscard]] double max_vehicle_radius_m() const { return max_vehicle_radius_m_; }
+
+ private:
+  void Index(ObstacleSet& set, const Readers& readers);
+  [[nodiscard]] bool CombinesAny() const {
+    return options_.combine_parallel_obstacles && plain_.obstacles.size() > 1;
+  }
+
+  StampNs now_ns_ = 0;
+  WorldOptions options_;
+  ObstacleSet plain_;
+  std::vector<ObstacleSet> combined_;  // one per distinct r_a; only the first combined_used_
+  std::size_t combined_used_ = 0;
+  std::vector<Vehicle> vehicles_;
+  PointGrid vehicle_grid_;
+  double max_vehicle_radius_m_ = 0.0;
+  std::vector<Vec2> points_;  // scratch for the grids
+};
+
+/// λmax of a symmetric 2×2 covariance (its largest variance), ≥ 0.
+double LargestEigenvalue(const Mat2& covariance);
+
+}  // namespace wellclear::guidance

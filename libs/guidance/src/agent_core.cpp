@@ -1,0 +1,201 @@
+#include "wellclear/guidance/agent_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "wellclear/avoidance/functions.hpp"
+
+namespace wellclear::guidance {
+
+AgentCore::AgentCore(AgentSettings settings) : settings_(std::move(settings)) {}
+
+void AgentCore::SetRoute(std::vector<Vec2> route) {
+  route_ = std::move(route);
+  waypoint_index_ = 0;
+  arrived_reported_ = false;
+}
+
+bool AgentCore::OnMission(const Mission& mission) {
+  if (mission.vehicle_id != settings_.id) return false;
+  if (has_mission_ && mission.revision == mission_revision_) return false;
+  has_mission_ = true;
+  mission_revision_ = mission.revision;
+  speed_limit_mps_ = mission.speed_limit_mps;
+  SetRoute(mission.waypoints);
+  pending_events_.push_back({AgentEvent::Kind::kMissionApplied,
+                             "revision " + std::to_string(mission.revision) + ", " +
+                                 std::to_string(mission.waypoints.size()) + " waypoint(s)"});
+  return true;
+}
+
+void AgentCore::OnTrack(const Track& track, StampNs received_ns) {
+  TrackEntry& entry = tracks_[track.track_id];
+  entry.track = track;  // assignment reuses the entry's string buffers
+  entry.received_ns = received_ns;
+}
+
+void AgentCore::OnVehicleState(const VehicleState& state, StampNs received_ns) {
+  cooperative_ids_[state.vehicle_id] = true;
+  if (state.vehicle_id == settings_.id) return;  // its own state is not an obstacle
+  vehicles_[state.vehicle_id] = {state, received_ns};
+}
+
+void AgentCore::OnTrackerHeartbeat(StampNs received_ns) {
+  if (!last_tracker_heartbeat_ns_ || received_ns > *last_tracker_heartbeat_ns_) {
+    last_tracker_heartbeat_ns_ = received_ns;
+  }
+}
+
+bool AgentCore::SurveillanceLost(StampNs now_ns) const {
+  return last_tracker_heartbeat_ns_ &&
+         NsToSeconds(now_ns - *last_tracker_heartbeat_ns_) > settings_.staleness_timeout_s;
+}
+
+// The World of this tick: the tracks that are obstacles (not deleted, not
+// stale, not a cooperative vehicle), then the other vehicles, propagated to
+// now and inflated (FAILSAFE: by their age too).
+void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out) {
+  WorldOptions options;
+  options.combine_parallel_obstacles = settings_.combine_parallel_obstacles;
+  options.combine_velocity_tolerance_mps = settings_.combine_velocity_tolerance_mps;
+  options.combine_with_grid = settings_.combine_with_grid;
+  options.uncertainty_kappa = settings_.uncertainty_kappa;
+  options.radius_growth_mps = failsafe ? settings_.failsafe_radius_growth_mps : 0.0;
+  world_.Begin(now_ns, options);
+  obstacle_ids_.clear();
+  vehicle_ids_.clear();
+  source_stamps_.clear();
+  in_use_current_ = false;
+  const double limit_s =
+      failsafe ? settings_.failsafe_max_track_age_s : settings_.staleness_timeout_s;
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    const Track& t = it->second.track;
+    if (t.status == TrackStatus::kDeleted ||
+        NsToSeconds(now_ns - it->second.received_ns) > limit_s) {
+      it = tracks_.erase(it);
+      continue;
+    }
+    ++it;
+    // A track of a cooperative vehicle is that vehicle, which is avoided
+    // through its own VehicleState (or is this vehicle itself).
+    if (!t.external_id.empty() && cooperative_ids_.count(t.external_id) != 0) continue;
+    world_.AddObstacle({t.position, t.velocity, t.radius_m, t.stamp_ns, t.position_covariance});
+    obstacle_ids_.emplace_back(t.track_id);
+    source_stamps_.push_back(t.source_stamp_ns);
+    out.newest_source_stamp_ns = std::max(out.newest_source_stamp_ns, t.source_stamp_ns);
+  }
+  for (auto it = vehicles_.begin(); it != vehicles_.end();) {
+    const VehicleState& v = it->second.state;
+    if (NsToSeconds(now_ns - it->second.received_ns) > settings_.staleness_timeout_s) {
+      it = vehicles_.erase(it);
+      continue;
+    }
+    ++it;
+    world_.AddVehicle({v.position, v.velocity, v.gain_l, v.safety_radius_m, v.stamp_ns});
+    vehicle_ids_.emplace_back(v.vehicle_id);
+  }
+  const double r_a = settings_.vehicle.avoidance_radius_m;
+  world_.Finish({std::span(&r_a, 1)});
+}
+
+void AgentCore::UpdateFailsafe(const Vec2& xi, StampNs now_ns, TickResult& out) {
+  const bool lost = SurveillanceLost(now_ns);
+  if (lost && !failsafe_) {
+    failsafe_ = true;
+    hold_point_ = xi;
+    out.events.push_back({AgentEvent::Kind::kFailsafeEntered,
+                          "no tracker heartbeat for more than " +
+                              std::to_string(settings_.staleness_timeout_s) + " s"});
+  } else if (!lost && failsafe_) {
+    failsafe_ = false;
+    hold_point_.reset();
+    out.events.push_back({AgentEvent::Kind::kFailsafeCleared, "tracker heartbeat back"});
+  }
+  if (!last_tracker_heartbeat_ns_ && !said_no_tracker_ && !settings_.require_surveillance &&
+      NsToSeconds(now_ns - *first_tick_ns_) > settings_.staleness_timeout_s) {
+    said_no_tracker_ = true;
+    out.events.push_back({AgentEvent::Kind::kFlyingWithoutTracker,
+                          "no tracker heartbeat seen: flying on the tracks received alone"});
+  }
+}
+
+// Where to go: the route, or hold where it is while IDLE or in FAILSAFE.
+Goal AgentCore::ChooseGoal(const Vec2& xi) {
+  Goal goal(route_, waypoint_index_, settings_.arrival_tolerance_m);
+  const bool waiting_for_surveillance =
+      settings_.require_surveillance && !last_tracker_heartbeat_ns_;
+  if (failsafe_ || waiting_for_surveillance || route_.empty()) {
+    if (!hold_point_) hold_point_ = xi;
+    goal.hold_point = *hold_point_;
+    goal.hold_mode = failsafe_ ? VehicleMode::kFailsafe : VehicleMode::kIdle;
+  } else {
+    hold_point_.reset();
+  }
+  return goal;
+}
+
+TickResult AgentCore::Tick(const avoidance::Kinematics& own, StampNs now_ns) {
+  TickResult out;
+  out.events = std::move(pending_events_);
+  pending_events_.clear();
+  if (!first_tick_ns_) first_tick_ns_ = now_ns;
+  const avoidance::VehicleParams& vehicle = settings_.vehicle;
+  const Vec2 xi = avoidance::FilteredPosition(own.position, own.velocity, vehicle.gain_l);
+  UpdateFailsafe(xi, now_ns, out);
+  const Goal goal = ChooseGoal(xi);
+  CollectObstacles(now_ns, failsafe_, out);
+
+  avoidance::VehicleParams limited = vehicle;
+  if (speed_limit_mps_ > 0.0)
+    limited.max_speed_mps = std::min(vehicle.max_speed_mps, speed_limit_mps_);
+  const StepResult& step =
+      guidance_.Step(world_, {own, limited, settings_.law, goal, -1, settings_.avoidance_enabled});
+  waypoint_index_ = step.waypoint_index;
+  if (step.waypoint_passed) {
+    out.events.push_back({AgentEvent::Kind::kWaypointPassed,
+                          "waypoint " + std::to_string(waypoint_index_ - 1) + " passed"});
+  }
+  if (step.arrived && !arrived_reported_) {
+    arrived_reported_ = true;
+    out.events.push_back({AgentEvent::Kind::kArrived, "at the last waypoint"});
+  }
+  out.mode = step.mode;
+  out.waypoint_index = waypoint_index_;
+  out.command = step.command;
+  out.active_obstacles = step.law->active_count;
+
+  // Nearest real obstacle (not the combined ones), by filtered clearance.
+  const Nearest nearest = FindNearest(world_, xi, vehicle.gain_l);
+  if (nearest.index >= 0) {
+    const auto k = static_cast<std::size_t>(nearest.index);
+    out.nearest_obstacle_id.assign(nearest.is_vehicle ? vehicle_ids_[k] : obstacle_ids_[k]);
+    out.nearest_clearance_m = std::isfinite(nearest.clearance_m) ? nearest.clearance_m : 0.0;
+  }
+  return out;
+}
+
+const std::vector<ObstacleInUse>& AgentCore::obstacles_in_use() const {
+  if (in_use_current_) return in_use_;
+  in_use_.clear();
+  const double l = settings_.vehicle.gain_l;
+  const auto obstacles = world_.obstacles();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const Obstacle& o = obstacles[k];
+    in_use_.push_back({obstacle_ids_[k], o.position, o.velocity,
+                       avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m, false,
+                       source_stamps_[k]});
+  }
+  const auto vehicles = world_.vehicles();
+  for (std::size_t j = 0; j < vehicles.size(); ++j) {
+    const Vehicle& v = vehicles[j];
+    in_use_.push_back({vehicle_ids_[j], v.position, v.velocity,
+                       v.gain_l > 0.0 ? v.filtered_position
+                                      : avoidance::FilteredPosition(v.position, v.velocity, l),
+                       v.radius_m, true, 0});
+  }
+  in_use_current_ = true;
+  return in_use_;
+}
+
+}  // namespace wellclear::guidance

@@ -1,0 +1,151 @@
+#include "wellclear/guidance/step.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "wellclear/avoidance/functions.hpp"
+
+namespace wellclear::guidance {
+namespace {
+
+// Route progress: move on to the next waypoint once ξ is within tolerance of
+// this one; arrived at the last one by the true position.
+void FollowRoute(const Goal& goal, const avoidance::Kinematics& own, const Vec2& xi,
+                 StepResult& out) {
+  if (goal.route.empty()) throw std::invalid_argument("Guidance: no route to fly");
+  std::uint32_t index = std::min<std::uint32_t>(goal.waypoint_index,
+                                                static_cast<std::uint32_t>(goal.route.size() - 1));
+  out.waypoint_passed = false;
+  if (index + 1 < goal.route.size() &&
+      (xi - goal.route[index]).norm() <= goal.arrival_tolerance_m) {
+    ++index;
+    out.waypoint_passed = true;
+  }
+  out.waypoint_index = index;
+  out.target = goal.route[index];
+  out.arrived = index + 1 == goal.route.size() &&
+                (own.position - out.target).norm() <= goal.arrival_tolerance_m;
+  out.mode = out.arrived ? VehicleMode::kArrived : VehicleMode::kEnRoute;
+}
+
+// Calls visit(k) for k in 0..count in ascending order: every k, or (indexed
+// world) those the grid finds within `radius_m` of ξ — all that can be
+// active, so the law sees the same active obstacles in the same order.
+template <typename Visit>
+void ForEachInOrder(const World& world, const PointGrid& grid, std::size_t count, const Vec2& xi,
+                    double radius_m, std::vector<std::uint32_t>& candidates, Visit&& visit) {
+  if (!world.options().index) {
+    for (std::size_t k = 0; k < count; ++k) visit(k);
+    return;
+  }
+  candidates.clear();
+  grid.ForEachCandidate(xi, radius_m, [&](std::uint32_t k) { candidates.push_back(k); });
+  std::sort(candidates.begin(), candidates.end());
+  for (const std::uint32_t k : candidates) visit(k);
+}
+
+}  // namespace
+
+Nearest FindNearest(const World& world, const Vec2& xi, double gain_l, int self_index) {
+  Nearest out;
+  double nearest = std::numeric_limits<double>::infinity();
+  const auto obstacles = world.obstacles();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const Obstacle& o = obstacles[k];
+    const double clearance =
+        (xi - avoidance::FilteredPosition(o.position, o.velocity, gain_l)).norm() - o.radius_m;
+    if (clearance < nearest) {
+      nearest = clearance;
+      out = {false, static_cast<int>(k), clearance};
+    }
+  }
+  const auto vehicles = world.vehicles();
+  for (std::size_t j = 0; j < vehicles.size(); ++j) {
+    if (static_cast<int>(j) == self_index) continue;
+    const Vehicle& v = vehicles[j];
+    const Vec2 xi_j = v.gain_l > 0.0 ? v.filtered_position
+                                     : avoidance::FilteredPosition(v.position, v.velocity, gain_l);
+    const double clearance = (xi - xi_j).norm() - v.radius_m;
+    if (clearance < nearest) {
+      nearest = clearance;
+      out = {true, static_cast<int>(j), clearance};
+    }
+  }
+  return out;
+}
+
+const StepResult& Guidance::Step(const World& world, const VehicleInput& in) {
+  StepResult& out = result_;
+  // ξ = p + v/l; the World holds it already when this vehicle is among its
+  // vehicles in the same state (the same operations on the same values).
+  const Vehicle* self = nullptr;
+  if (in.self_index >= 0 && static_cast<std::size_t>(in.self_index) < world.vehicles().size()) {
+    self = &world.vehicles()[static_cast<std::size_t>(in.self_index)];
+    if (self->gain_l != in.vehicle.gain_l || self->position != in.own.position ||
+        self->velocity != in.own.velocity) {
+      self = nullptr;
+    }
+  }
+  out.filtered_position =
+      self != nullptr
+          ? self->filtered_position
+          : avoidance::FilteredPosition(in.own.position, in.own.velocity, in.vehicle.gain_l);
+  const Vec2& xi = out.filtered_position;
+  if (in.goal.hold_point) {
+    out.target = *in.goal.hold_point;
+    out.mode = in.goal.hold_mode;
+    out.waypoint_index = in.goal.waypoint_index;
+    out.waypoint_passed = false;
+    out.arrived = false;
+  } else {
+    FollowRoute(in.goal, in.own, xi, out);
+  }
+
+  law_obstacles_.clear();
+  out.obstacle_set = nullptr;
+  if (in.avoid) {
+    const ObstacleSet& set = world.ForAvoidanceRadius(in.vehicle.avoidance_radius_m);
+    FillLawObstacles(world, in, xi, set);
+    out.obstacle_set = &set;
+  }
+  avoidance::ComputeCommand(xi, out.target, law_obstacles_, in.vehicle, in.law, command_);
+  out.command = command_.command;
+  out.law = &command_;
+  out.law_obstacles = law_obstacles_;
+  // Avoiding only interrupts flying the route (IDLE and FAILSAFE stay).
+  if (command_.active_count > 0 &&
+      (out.mode == VehicleMode::kEnRoute || out.mode == VehicleMode::kArrived)) {
+    out.mode = VehicleMode::kAvoiding;
+  }
+  return out;
+}
+
+// The law's obstacles: those of `set` (as they are, or combined for this
+// r_a), then the other vehicles, each in the World's order. An indexed World
+// leaves out only what is beyond the avoidance area (inactive: the law adds
+// nothing for it), so the command is the same.
+void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, const Vec2& xi,
+                                const ObstacleSet& set) {
+  const double l = in.vehicle.gain_l;
+  const double r_a = in.vehicle.avoidance_radius_m;
+  ForEachInOrder(world, set.grid, set.obstacles.size(), xi,
+                 r_a + set.max_radius_m + set.max_speed_mps / l, candidates_, [&](std::size_t k) {
+                   const Obstacle& o = set.obstacles[k];
+                   law_obstacles_.push_back(
+                       {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+                 });
+  if (!world.options().vehicles_are_obstacles) return;
+  const auto vehicles = world.vehicles();
+  ForEachInOrder(world, world.vehicle_grid(), vehicles.size(), xi,
+                 r_a + world.max_vehicle_radius_m(), candidates_, [&](std::size_t j) {
+                   if (static_cast<int>(j) == in.self_index) return;
+                   const Vehicle& v = vehicles[j];
+                   law_obstacles_.push_back(
+                       {v.gain_l > 0.0 ? v.filtered_position
+                                       : avoidance::FilteredPosition(v.position, v.velocity, l),
+                        v.radius_m});
+                 });
+}
+
+}  // namespace wellclear::guidance

@@ -1,0 +1,113 @@
+#include "wellclear/guidance/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "wellclear/avoidance/functions.hpp"
+
+namespace wellclear::guidance {
+
+double LargestEigenvalue(const Mat2& p) {
+  const double mean = 0.5 * (p(0, 0) + p(1, 1));
+  const double half_diff = 0.5 * (p(0, 0) - p(1, 1));
+  const double off = 0.5 * (p(0, 1) + p(1, 0));
+  return std::max(0.0, mean + std::sqrt(half_diff * half_diff + off * off));
+}
+
+void World::Begin(StampNs now_ns, const WorldOptions& options) {
+  now_ns_ = now_ns;
+  options_ = options;
+  plain_.obstacles.clear();
+  vehicles_.clear();
+  combined_used_ = 0;
+  max_vehicle_radius_m_ = 0.0;
+}
+
+std::size_t World::AddObstacle(const KnownObstacle& o) {
+  // Latency compensation (DESIGN.md §4): from the measurement instant to now.
+  const double age_s = std::max(0.0, NsToSeconds(now_ns_ - o.stamp_ns));
+  Obstacle out{age_s > 0.0 ? Vec2(o.position + o.velocity * age_s) : o.position, o.velocity,
+               o.radius_m};
+  if (options_.uncertainty_kappa > 0.0) {
+    out.radius_m +=
+        options_.uncertainty_kappa * std::sqrt(LargestEigenvalue(o.position_covariance));
+  }
+  if (options_.radius_growth_mps > 0.0) out.radius_m += options_.radius_growth_mps * age_s;
+  plain_.obstacles.push_back(out);
+  return plain_.obstacles.size() - 1;
+}
+
+std::size_t World::AddVehicle(const KnownVehicle& v) {
+  const double age_s = std::max(0.0, NsToSeconds(now_ns_ - v.stamp_ns));
+  Vehicle out;
+  out.position = age_s > 0.0 ? Vec2(v.position + v.velocity * age_s) : v.position;
+  out.velocity = v.velocity;
+  out.gain_l = v.gain_l;
+  out.radius_m = v.safety_radius_m;
+  // Another vehicle sits at ξ_j = p_j + v_j/l_j with its own l (DESIGN.md §4).
+  if (v.gain_l > 0.0) {
+    out.filtered_position = avoidance::FilteredPosition(out.position, out.velocity, v.gain_l);
+  }
+  max_vehicle_radius_m_ = std::max(max_vehicle_radius_m_, out.radius_m);
+  vehicles_.push_back(out);
+  return vehicles_.size() - 1;
+}
+
+void World::Finish(const Readers& readers) {
+  plain_.combined = false;
+  if (options_.index) {
+    if (!(readers.max_avoidance_radius_m > 0.0) || !(readers.min_gain_l > 0.0)) {
+      throw std::invalid_argument("World: an indexed view needs the readers' r_a and l (> 0)");
+    }
+    points_.clear();
+    for (const Vehicle& v : vehicles_) {
+      if (!(v.gain_l > 0.0)) throw std::invalid_argument("World: an indexed vehicle needs its l");
+      points_.push_back(v.filtered_position);
+    }
+    vehicle_grid_.Build(points_, readers.max_avoidance_radius_m + max_vehicle_radius_m_);
+    Index(plain_, readers);
+  }
+  // Combined obstacles depend only on the grouping reader's r_a; one
+  // obstacle is a group of one, itself.
+  if (!CombinesAny()) return;
+  for (const double r_a : readers.avoidance_radii_m) {
+    const auto formed = combined_.begin() + static_cast<std::ptrdiff_t>(combined_used_);
+    if (std::find_if(combined_.begin(), formed,
+                     [&](const ObstacleSet& s) { return s.avoidance_radius_m == r_a; }) != formed) {
+      continue;
+    }
+    if (combined_used_ == combined_.size()) combined_.emplace_back();
+    ObstacleSet& set = combined_[combined_used_++];
+    set.avoidance_radius_m = r_a;
+    set.combined = true;
+    avoidance::CombineParallelObstacles(
+        plain_.obstacles,
+        {r_a, options_.combine_velocity_tolerance_mps, options_.combine_with_grid}, set.workspace,
+        set.obstacles);
+    if (options_.index) Index(set, readers);
+  }
+}
+
+void World::Index(ObstacleSet& set, const Readers& readers) {
+  points_.clear();
+  set.max_radius_m = 0.0;
+  set.max_speed_mps = 0.0;
+  for (const Obstacle& o : set.obstacles) {
+    points_.push_back(o.position);
+    set.max_radius_m = std::max(set.max_radius_m, o.radius_m);
+    set.max_speed_mps = std::max(set.max_speed_mps, o.velocity.norm());
+  }
+  set.grid.Build(points_, readers.max_avoidance_radius_m + set.max_radius_m +
+                              set.max_speed_mps / readers.min_gain_l);
+}
+
+const ObstacleSet& World::ForAvoidanceRadius(double avoidance_radius_m) const {
+  if (!CombinesAny()) return plain_;
+  for (std::size_t k = 0; k < combined_used_; ++k) {
+    if (combined_[k].avoidance_radius_m == avoidance_radius_m) return combined_[k];
+  }
+  throw std::invalid_argument("World: no combined set was formed for this r_a");
+}
+
+}  // namespace wellclear::guidance
