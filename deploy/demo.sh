@@ -18,6 +18,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+# shellcheck source=deploy/lib.sh
+source deploy/lib.sh
 
 scenario=deploy/scenarios/demo.textproto
 agents=0 headless=0 secure=0 duration=0 http_port=8080 domain=0 run_dir=""
@@ -120,16 +122,9 @@ stopping=0
 stop_all() {
   [[ $stopping -eq 1 ]] && return
   stopping=1
-  local alive=()
+  local alive=() pid
   for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive+=("$pid"); done
-  [[ ${#alive[@]} -gt 0 ]] && kill -TERM "${alive[@]}" 2>/dev/null || true
-  for _ in $(seq 100); do
-    local any=0
-    for pid in "${alive[@]}"; do kill -0 "$pid" 2>/dev/null && any=1; done
-    [[ $any -eq 0 ]] && break
-    sleep 0.1
-  done
-  for pid in "${alive[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  terminate_all 100 "${alive[@]}"
   wait "${pids[@]}" 2>/dev/null || true
 }
 trap 'stop_all' EXIT

@@ -22,6 +22,8 @@
 #   netns_test.sh --agent EXE --traffic EXE --tracker EXE --monitor EXE
 #                 --topic EXE [--source-dir DIR]
 set -euo pipefail
+# shellcheck source=deploy/lib.sh
+source "$(dirname "$0")/../../deploy/lib.sh"
 
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 agent_exe="" traffic_exe="" tracker_exe="" monitor_exe="" topic_exe=""
@@ -60,14 +62,7 @@ log() { echo "netns_test: $*"; }
 cleanup() {
   local rc=$?
   trap - EXIT
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for _ in $(seq 50); do
-    local alive=0
-    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
-    [[ $alive -eq 0 ]] && break
-    sleep 0.1
-  done
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  terminate_all 50 "${pids[@]}"
   wait 2>/dev/null || true
   # Deleting a namespace deletes the veth ends and the bridge inside it.
   for n in "${ns[@]}" "$ns_sw"; do ip netns delete "$n" 2>/dev/null || true; done

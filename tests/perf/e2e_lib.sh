@@ -9,6 +9,8 @@
 
 source_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 loopback_xml=$source_dir/deploy/cyclonedds/loopback.xml
+# shellcheck source=deploy/lib.sh
+source "$source_dir/deploy/lib.sh"
 # Network rule (DESIGN.md §3): every participant of these scripts, ddsperf
 # included, runs on the loopback configuration.
 export CYCLONEDDS_URI=file://$loopback_xml
@@ -40,15 +42,7 @@ pids=() names=()
 
 # Every process started, SIGTERM then SIGKILL after 5 s; the work folder.
 cleanup() {
-  local pid
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for _ in $(seq 50); do
-    local alive=0
-    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
-    [[ $alive -eq 0 ]] && break
-    sleep 0.1
-  done
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  terminate_all 50 "${pids[@]}"
   wait 2>/dev/null || true
   rm -rf "$work"
 }
