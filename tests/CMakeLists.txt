@@ -17,24 +17,43 @@ function(wellclear_add_test name)
   endif()
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(avoidance)
-add_subdirectory(sim)
-add_subdirectory(geo)
-add_subdirectory(feeds)
-add_subdirectory(tracking)
-add_subdirectory(monitor)
-add_subdirectory(config)
-add_subdirectory(bus)
-add_subdirectory(integration)
-add_subdirectory(vehicle_agent)
-add_subdirectory(surveillance)
-add_subdirectory(browser)
-add_subdirectory(docker)
-add_subdirectory(record)
-add_subdirectory(security)
-add_subdirectory(faults)
-add_subdirectory(soak)
+# A test of real wellclear processes (DESIGN.md §3, network rule): every
+# process on the loopback configuration, on a DDS domain of this test's own
+# so that concurrent test binaries stay apart. SERVICES are the executables
+# it starts (wellclear-agent → WELLCLEAR_AGENT_EXE, built before the test);
+# SOURCE_DIR defines WELLCLEAR_SOURCE_DIR for the shipped configs and
+# scenarios; DEFINITIONS are any further compile definitions.
+function(wellclear_add_process_test name)
+  cmake_parse_arguments(ARG "SOURCE_DIR" "DOMAIN;TIMEOUT"
+    "SOURCES;LIBRARIES;LABELS;SERVICES;DEFINITIONS" ${ARGN})
+  wellclear_add_test(${name} SOURCES ${ARG_SOURCES}
+    LIBRARIES wellclear_integration_support ${ARG_LIBRARIES} LABELS ${ARG_LABELS})
+  set(definitions ${ARG_DEFINITIONS})
+  if(ARG_SOURCE_DIR)
+    list(APPEND definitions WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+  foreach(service IN LISTS ARG_SERVICES)
+    string(REPLACE "wellclear-" "" short ${service})
+    string(TOUPPER ${short} short)
+    list(APPEND definitions WELLCLEAR_${short}_EXE="$<TARGET_FILE:${service}>")
+  endforeach()
+  if(definitions)
+    target_compile_definitions(${name} PRIVATE ${definitions})
+  endif()
+  if(ARG_SERVICES)
+    add_dependencies(${name} ${ARG_SERVICES})
+  endif()
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml;WELLCLEAR_TEST_DOMAIN=${ARG_DOMAIN}"
+    TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+# Libraries first, in dependency order (libs/CMakeLists.txt), then the
+# process-level tests and the deployment checks.
+foreach(dir core avoidance sim geo feeds tracking monitor config bus integration vehicle_agent
+    surveillance browser docker record security faults soak)
+  add_subdirectory(${dir})
+endforeach()
 
 if(WELLCLEAR_BUILD_BENCHMARKS)
   add_subdirectory(perf)

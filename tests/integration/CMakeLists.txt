@@ -1,7 +1,6 @@
 # Process-level tests of the bus and wellclear-topic (DESIGN.md §3): real
 # processes on the loopback configuration, each test binary on its own domain.
 set(loopback_xml "${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
-set(loopback_env "CYCLONEDDS_URI=file://${loopback_xml}")
 
 add_library(wellclear_integration_support STATIC subprocess.cpp ../bus/loopback_env.cpp)
 target_compile_definitions(wellclear_integration_support PUBLIC WELLCLEAR_LOOPBACK_XML="${loopback_xml}")
@@ -13,23 +12,13 @@ find_package(CLI11 REQUIRED)
 add_executable(bus_peer bus_peer.cpp)
 target_link_libraries(bus_peer PRIVATE wellclear::bus CLI11::CLI11)
 
-wellclear_add_test(topic_tool_integration_test
-  SOURCES topic_tool_test.cpp
-  LIBRARIES wellclear_integration_support LABELS integration)
-target_compile_definitions(topic_tool_integration_test PRIVATE
-  WELLCLEAR_TOPIC_EXE="$<TARGET_FILE:wellclear-topic>")
-add_dependencies(topic_tool_integration_test wellclear-topic)
-set_tests_properties(topic_tool_integration_test PROPERTIES
-  ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=44" TIMEOUT 180)
+wellclear_add_process_test(topic_tool_integration_test SOURCES topic_tool_test.cpp
+  LABELS integration SERVICES wellclear-topic DOMAIN 44 TIMEOUT 180)
 
-wellclear_add_test(discovery_integration_test
-  SOURCES discovery_test.cpp
-  LIBRARIES wellclear_integration_support LABELS integration)
-target_compile_definitions(discovery_integration_test PRIVATE
-  WELLCLEAR_TOPIC_EXE="$<TARGET_FILE:wellclear-topic>" BUS_PEER_EXE="$<TARGET_FILE:bus_peer>")
-add_dependencies(discovery_integration_test wellclear-topic bus_peer)
-set_tests_properties(discovery_integration_test PROPERTIES
-  ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=45" TIMEOUT 120)
+wellclear_add_process_test(discovery_integration_test SOURCES discovery_test.cpp
+  LABELS integration SERVICES wellclear-topic
+  DEFINITIONS BUS_PEER_EXE="$<TARGET_FILE:bus_peer>" DOMAIN 45 TIMEOUT 120)
+add_dependencies(discovery_integration_test bus_peer)
 
 # Hosts that are really separate (issue 9): traffic + tracker, an agent and
 # the monitor in three network namespaces on one bridge, DDS over
@@ -45,13 +34,6 @@ set_tests_properties(netns_integration_test PROPERTIES LABELS netns TIMEOUT 120)
 
 # The end-to-end latency's source stamp through traffic -> tracker -> agent
 # (issue 11, item 5; the measurement itself is tests/perf/e2e_latency.sh).
-wellclear_add_test(source_stamp_integration_test
-  SOURCES source_stamp_test.cpp
-  LIBRARIES wellclear_integration_support LABELS integration)
-target_compile_definitions(source_stamp_integration_test PRIVATE
-  WELLCLEAR_AGENT_EXE="$<TARGET_FILE:wellclear-agent>"
-  WELLCLEAR_TRAFFIC_EXE="$<TARGET_FILE:wellclear-traffic>"
-  WELLCLEAR_TRACKER_EXE="$<TARGET_FILE:wellclear-tracker>")
-add_dependencies(source_stamp_integration_test wellclear-agent wellclear-traffic wellclear-tracker)
-set_tests_properties(source_stamp_integration_test PROPERTIES
-  ENVIRONMENT "${loopback_env};WELLCLEAR_TEST_DOMAIN=60" TIMEOUT 60)
+wellclear_add_process_test(source_stamp_integration_test SOURCES source_stamp_test.cpp
+  LABELS integration SERVICES wellclear-agent wellclear-traffic wellclear-tracker
+  DOMAIN 60 TIMEOUT 60)

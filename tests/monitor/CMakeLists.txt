@@ -8,23 +8,14 @@ target_compile_definitions(monitor_service_test PRIVATE WELLCLEAR_SOURCE_DIR="${
 
 # Real processes on the loopback configuration (issue 8): the encounter with
 # and without avoidance, /metrics; the HTTP API, late start, errors.
-set(monitor_it_env
-  "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
-foreach(it encounter http)
-  wellclear_add_test(monitor_${it}_integration_test SOURCES ${it}_integration_test.cpp
-    LIBRARIES wellclear_integration_support wellclear::avoidance PkgConfig::HTTPLIB
-    LABELS integration)
-  target_compile_definitions(monitor_${it}_integration_test PRIVATE
-    WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    WELLCLEAR_MONITOR_EXE="$<TARGET_FILE:wellclear-monitor>"
-    WELLCLEAR_AGENT_EXE="$<TARGET_FILE:wellclear-agent>"
-    WELLCLEAR_TRAFFIC_EXE="$<TARGET_FILE:wellclear-traffic>"
-    WELLCLEAR_TRACKER_EXE="$<TARGET_FILE:wellclear-tracker>"
-    WELLCLEAR_TOPIC_EXE="$<TARGET_FILE:wellclear-topic>")
-  add_dependencies(monitor_${it}_integration_test
-    wellclear-monitor wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic)
+foreach(it encounter:50:180 http:51:120)
+  string(REPLACE ":" ";" parts ${it})
+  list(GET parts 0 name)
+  list(GET parts 1 domain)
+  list(GET parts 2 timeout)
+  wellclear_add_process_test(monitor_${name}_integration_test
+    SOURCES ${name}_integration_test.cpp SOURCE_DIR
+    LIBRARIES wellclear::avoidance PkgConfig::HTTPLIB LABELS integration
+    SERVICES wellclear-monitor wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic
+    DOMAIN ${domain} TIMEOUT ${timeout})
 endforeach()
-set_tests_properties(monitor_encounter_integration_test PROPERTIES
-  ENVIRONMENT "${monitor_it_env};WELLCLEAR_TEST_DOMAIN=50" TIMEOUT 180)
-set_tests_properties(monitor_http_integration_test PROPERTIES
-  ENVIRONMENT "${monitor_it_env};WELLCLEAR_TEST_DOMAIN=51" TIMEOUT 120)

@@ -5,17 +5,7 @@ add_test(NAME security_pki_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pki_tes
   --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(security_pki_test PROPERTIES LABELS security TIMEOUT 180)
 
-wellclear_add_test(security_integration_test SOURCES security_integration_test.cpp
-  LIBRARIES wellclear_integration_support PkgConfig::HTTPLIB LABELS security)
-target_compile_definitions(security_integration_test PRIVATE
-  WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  WELLCLEAR_MONITOR_EXE="$<TARGET_FILE:wellclear-monitor>"
-  WELLCLEAR_AGENT_EXE="$<TARGET_FILE:wellclear-agent>"
-  WELLCLEAR_TRAFFIC_EXE="$<TARGET_FILE:wellclear-traffic>"
-  WELLCLEAR_TRACKER_EXE="$<TARGET_FILE:wellclear-tracker>"
-  WELLCLEAR_TOPIC_EXE="$<TARGET_FILE:wellclear-topic>")
-add_dependencies(security_integration_test
-  wellclear-monitor wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic)
-set_tests_properties(security_integration_test PROPERTIES
-  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml;WELLCLEAR_TEST_DOMAIN=54"
-  TIMEOUT 240)
+wellclear_add_process_test(security_integration_test SOURCES security_integration_test.cpp
+  SOURCE_DIR LIBRARIES PkgConfig::HTTPLIB LABELS security
+  SERVICES wellclear-monitor wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic
+  DOMAIN 54 TIMEOUT 240)
