@@ -4,13 +4,12 @@
 // processes on the loopback configuration (or its lossy variant), started
 // and killed by the test, observed over DDS and through the monitor's HTTP
 // API (tests/monitor/monitor_processes.hpp: StartMonitor, Get, GetJson,
-// PollUntil).
+// PollUntil; tests/integration/fixtures.hpp: AgentSpec).
 
 #include <csignal>
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,45 +19,25 @@
 
 namespace wellclear::faults {
 
-using namespace std::chrono_literals;
-namespace fs = std::filesystem;
-using bus::testing::Domain;
+// The monitor tests' processes and HTTP helpers, with what they use
+// (Domain, Logs, Subprocess, TempDir, fs, the chrono literals).
+using namespace monitor::testing;
+using integration::AgentSpec;
 using integration::Completed;
-using integration::Logs;
 using integration::RunToCompletion;
-using integration::Subprocess;
-using integration::TempDir;
-using monitor::testing::Get;
-using monitor::testing::GetJson;
-using monitor::testing::HttpReply;
-using monitor::testing::MonitorProcess;
-using monitor::testing::PollUntil;
-using monitor::testing::StartMonitor;
 
 /// Seconds between two wall-clock stamps.
 inline double SecondsBetween(StampNs from, StampNs to) { return NsToSeconds(to - from); }
 
-/// One agent of a fault test: paper parameters (v_m 6 m/s, l 5, r_s 5 m,
-/// r_a 7.5 m), waiting for the tracker's heartbeat before it flies.
-struct AgentSpec {
-  std::string id;
-  Vec2 start;
-  std::vector<Vec2> route;  ///< empty: IDLE until a Mission arrives
-};
-
-/// Writes the agent's config into `dir` and starts it; `start` overrides the
-/// configured start (a restarted process resumes from where the vehicle is).
+/// Writes the agent's config into `dir` and starts it, waiting for the
+/// tracker's heartbeat before it flies; `start` overrides the configured
+/// start (a restarted process resumes from where the vehicle is).
 inline std::unique_ptr<Subprocess> StartAgent(const TempDir& dir, const AgentSpec& spec,
                                               std::optional<Vec2> start = std::nullopt) {
-  std::ostringstream config;
-  config << "id: \"" << spec.id << "\"\n"
-         << "position { x: " << spec.start.x() << " y: " << spec.start.y() << " }\n";
-  for (const Vec2& w : spec.route) config << "route { x: " << w.x() << " y: " << w.y() << " }\n";
-  config << "max_speed_mps: 6\ngain_l: 5\nsafety_radius_m: 5\navoidance_radius_m: 7.5\n"
-         << "require_surveillance: true\n";
+  const std::string config = integration::AgentConfigText(spec, "require_surveillance: true\n");
   std::vector<std::string> argv = {WELLCLEAR_AGENT_EXE, "--config",
-                                   dir.File(spec.id + ".textproto", config.str()).string(),
-                                   "--domain", Domain()};
+                                   dir.File(spec.id + ".textproto", config).string(), "--domain",
+                                   Domain()};
   if (start) {
     argv.push_back("--start");
     argv.push_back(std::to_string(start->x()) + "," + std::to_string(start->y()));
@@ -90,10 +69,11 @@ obstacles {
 /// Everything the test hears: vehicle states per vehicle, service statuses
 /// (the newest per service, and when the newest of each kind arrived),
 /// conflict alerts and tracks in arrival order.
-class BusLog {
+class BusLog : public integration::BusObserver {
  public:
   BusLog()
-      : participant_(bus::testing::TestDomain()),
+      : BusObserver(20ms),
+        participant_(bus::testing::TestDomain()),
         states_(participant_),
         statuses_(participant_),
         conflicts_(participant_),
@@ -101,7 +81,7 @@ class BusLog {
         missions_(participant_) {}
 
   /// Takes what arrived.
-  void Poll() {
+  void Poll() override {
     (void)states_.TakeAll([&](VehicleState&& s) { states[s.vehicle_id].push_back(std::move(s)); });
     (void)statuses_.TakeAll([&](ServiceStatus&& s) {
       last_heard_ns[s.kind] = s.stamp_ns;
@@ -109,13 +89,6 @@ class BusLog {
     });
     (void)conflicts_.TakeAll([&](ConflictAlert&& a) { conflicts.push_back(std::move(a)); });
     (void)tracks_.TakeAll([&](Track&& t) { tracks.push_back(std::move(t)); });
-  }
-  /// Polls every 10 ms until `done()` or the timeout; returns whether it held.
-  bool RunUntil(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
-    return PollUntil(timeout, [&] {
-      Poll();
-      return done();
-    });
   }
   [[nodiscard]] std::optional<VehicleState> Latest(const std::string& id) const {
     const auto it = states.find(id);
@@ -138,12 +111,7 @@ class BusLog {
   }
   /// A counter of a service's newest status; -1 when not (yet) there.
   [[nodiscard]] std::int64_t Counter(const std::string& service, const std::string& name) const {
-    const auto it = status.find(service);
-    if (it == status.end()) return -1;
-    for (const StatusCounter& c : it->second.counters) {
-      if (c.name == name) return c.value;
-    }
-    return -1;
+    return integration::Counter(status, service, name);
   }
   /// Publishes missions (reliable, transient local: the writer lives as
   /// long as this log, so agents started later still get them).
@@ -165,22 +133,22 @@ class BusLog {
 };
 
 /// The monitor's view of one peer (by kind) or vehicle: its `alive` flag,
-/// nothing when it is not in the snapshot.
-inline std::optional<bool> PeerAlive(int port, const std::string& service_id) {
+/// nothing when it is not in the snapshot. `list` is the snapshot's array
+/// and `key` the field that names its entries.
+inline std::optional<bool> SnapshotAlive(int port, const char* list, const char* key,
+                                         const std::string& id) {
   const nlohmann::json s = GetJson(port, "/api/snapshot");
   if (!s.is_object()) return std::nullopt;
-  for (const nlohmann::json& p : s["peers"]) {
-    if (p.value("service_id", "") == service_id) return p.value("alive", false);
+  for (const nlohmann::json& entry : s[list]) {
+    if (entry.value(key, "") == id) return entry.value("alive", false);
   }
   return std::nullopt;
 }
+inline std::optional<bool> PeerAlive(int port, const std::string& service_id) {
+  return SnapshotAlive(port, "peers", "service_id", service_id);
+}
 inline std::optional<bool> VehicleAlive(int port, const std::string& vehicle_id) {
-  const nlohmann::json s = GetJson(port, "/api/snapshot");
-  if (!s.is_object()) return std::nullopt;
-  for (const nlohmann::json& v : s["vehicles"]) {
-    if (v.value("vehicle_id", "") == vehicle_id) return v.value("alive", false);
-  }
-  return std::nullopt;
+  return SnapshotAlive(port, "vehicles", "vehicle_id", vehicle_id);
 }
 
 /// The value of one sample of the monitor's /metrics (name and labels, as

@@ -50,18 +50,7 @@ std::optional<Track> LatestOf(const BusLog& bus, const std::string& icao, std::s
 
 TEST(Faults, SbsServerDiesAndReturnsTracksCoastAreDeletedAndComeBack) {
   TempDir dir("wellclear_faults");
-  dir.File("scenario.textproto", R"(name: "one aircraft"
-duration_s: 600
-obstacles {
-  id: "cessna"
-  radius_m: 30
-  kind: "aircraft"
-  constant_velocity { position { x: -800 y: 100 } velocity { x: 20 y: 0 } }
-  transponder_id: "4CA2D6"
-  callsign: "EIN42"
-  altitude_m: 120
-}
-)");
+  dir.File("scenario.textproto", integration::OneAircraftScenario(20));
   const std::uint16_t port = FreePort();
   const fs::path traffic_config = dir.File(
       "traffic.textproto", std::string("scenario: \"scenario.textproto\"\n") + kOriginText +

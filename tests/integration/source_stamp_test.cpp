@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "../bus/loopback_env.hpp"
+#include "fixtures.hpp"
 #include "subprocess.hpp"
 #include "temp_dir.hpp"
 
@@ -42,14 +43,8 @@ radars { sensor_id: "radar1" site { x: 0 y: 0 } update_period_s: 0.1 position_si
 
 constexpr const char* kTracker = "publish_rate_hz: 10\n";
 
-constexpr const char* kAgent = R"(id: "uav1"
-position { x: 0 y: 0 }
-route { x: 120 y: 0 }
-max_speed_mps: 2
-gain_l: 5
-safety_radius_m: 5
-avoidance_radius_m: 7.5
-)";
+// At 2 m/s its 120 m route lasts a minute: en route for the whole test.
+std::string AgentConfig() { return AgentConfigText({"uav1", Vec2(0, 0), {Vec2(120, 0)}, 2}); }
 
 TEST(SourceStampIntegration, PlotStampSurvivesTrafficTrackerAgent) {
   TempDir dir;
@@ -59,8 +54,8 @@ TEST(SourceStampIntegration, PlotStampSurvivesTrafficTrackerAgent) {
   bus::Reader<VehicleState> states(participant);
 
   dir.File("scenario.textproto", kScenario);
-  Subprocess agent({WELLCLEAR_AGENT_EXE, "--config", dir.File("agent.textproto", kAgent).string(),
-                    "--domain", Domain()});
+  Subprocess agent({WELLCLEAR_AGENT_EXE, "--config",
+                    dir.File("agent.textproto", AgentConfig()).string(), "--domain", Domain()});
   Subprocess tracker({WELLCLEAR_TRACKER_EXE, "--config",
                       dir.File("tracker.textproto", kTracker).string(), "--domain", Domain()});
   // The plots reader must match traffic's writer before the first plot

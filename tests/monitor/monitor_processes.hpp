@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../bus/loopback_env.hpp"
+#include "../integration/fixtures.hpp"
 #include "../integration/subprocess.hpp"
 #include "../integration/temp_dir.hpp"
 
@@ -35,6 +36,7 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 using bus::testing::Domain;
 using integration::Logs;
+using integration::PollUntil;
 using integration::Subprocess;
 using integration::TempDir;
 
@@ -44,25 +46,15 @@ using integration::TempDir;
 /// σ = 2 m radar tracks the paper's 1.3 m margin over r_s is otherwise
 /// within the noise of what the monitor sees.
 inline std::string AgentConfig(bool avoidance) {
-  return std::string(R"(id: "uav1"
-position { x: -30 y: 0 }
-route { x: 30 y: 0 }
-max_speed_mps: 6
-gain_l: 5
-safety_radius_m: 5
-avoidance_radius_m: 7.5
-require_surveillance: true
-)") + (avoidance ? "uncertainty_kappa: 1\n" : "avoidance_enabled: false\n");
+  return integration::AgentConfigText(
+      integration::ConvergingAgent(),
+      std::string("require_surveillance: true\n") +
+          (avoidance ? "uncertainty_kappa: 1\n" : "avoidance_enabled: false\n"));
 }
 
 /// The converging scenario under one σ = 2 m radar.
 inline std::string TrafficConfig() {
-  return std::string("scenario: \"") + WELLCLEAR_SOURCE_DIR +
-         "/deploy/scenarios/paper_converging.textproto\"\n"
-         "seed: 6\n"
-         "radars { sensor_id: \"radar1\" site { x: 0 y: 0 } range_m: 2000 update_period_s: 0.1\n"
-         "  position_sigma_m: 2 detection_probability: 0.9 false_plots_per_scan: 3\n"
-         "  latency_s: 0.05 }\n";
+  return integration::ConvergingTrafficConfig(WELLCLEAR_SOURCE_DIR);
 }
 
 inline std::string TrackerConfig() {
@@ -115,16 +107,6 @@ inline nlohmann::json GetJson(int port, const std::string& path) {
   const HttpReply r = Get(port, path);
   if (r.status != 200) return nlohmann::json();
   return nlohmann::json::parse(r.body, nullptr, false);
-}
-
-/// Polls `done` every 20 ms until it holds or `timeout` passes.
-inline bool PollUntil(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (done()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return done();
 }
 
 /// Vehicle states and tracks as they go over the bus: what the monitor sees.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../bus/loopback_env.hpp"
+#include "../integration/fixtures.hpp"
 #include "../integration/subprocess.hpp"
 #include "../integration/temp_dir.hpp"
 
@@ -167,22 +168,13 @@ class CaptureServer {
 };
 
 // Tracks and tracker statuses over DDS.
-class Observer {
+class Observer : public BusObserver {
  public:
   Observer()
       : participant_(bus::testing::TestDomain()), tracks_(participant_), statuses_(participant_) {}
-  void Poll() {
+  void Poll() override {
     (void)tracks_.TakeAll([&](Track&& t) { tracks.push_back(std::move(t)); });
     (void)statuses_.TakeAll([&](ServiceStatus&& s) { status[s.service_id] = std::move(s); });
-  }
-  bool RunUntil(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      Poll();
-      if (done()) return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
   }
   /// The newest track sample carrying `icao`, if any, received after `index`.
   [[nodiscard]] std::optional<Track> Latest(const std::string& icao, std::size_t from = 0) const {
@@ -192,12 +184,7 @@ class Observer {
     return std::nullopt;
   }
   [[nodiscard]] std::int64_t Counter(const std::string& service, const std::string& name) const {
-    const auto it = status.find(service);
-    if (it == status.end()) return -1;
-    for (const StatusCounter& c : it->second.counters) {
-      if (c.name == name) return c.value;
-    }
-    return -1;
+    return integration::Counter(status, service, name);
   }
   std::vector<Track> tracks;
   std::map<std::string, ServiceStatus> status;
@@ -397,18 +384,7 @@ TEST(FeedsIntegration, AircraftJsonIsPolledOverHttp) {
 
 TEST(FeedsIntegration, TrafficServesItsTransponderObstaclesAsSbs1) {
   TempDir dir("wellclear_feeds_it");
-  dir.File("scenario.textproto", R"(name: "one aircraft"
-duration_s: 600
-obstacles {
-  id: "cessna"
-  radius_m: 30
-  kind: "aircraft"
-  constant_velocity { position { x: -800 y: 100 } velocity { x: 45 y: 0 } }
-  transponder_id: "4CA2D6"
-  callsign: "EIN42"
-  altitude_m: 120
-}
-)");
+  dir.File("scenario.textproto", OneAircraftScenario(45));
   // Free port for the traffic's server: bind one, release it, hand it over.
   std::uint16_t port = 0;
   {

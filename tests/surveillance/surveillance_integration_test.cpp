@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../bus/loopback_env.hpp"
+#include "../integration/fixtures.hpp"
 #include "../integration/subprocess.hpp"
 #include "../integration/temp_dir.hpp"
 
@@ -38,26 +39,13 @@ namespace fs = std::filesystem;
 
 // The agent of the paper's converging scenario. It waits (IDLE) until it
 // hears the tracker, so that it starts with the obstacle as in the paper.
-constexpr const char* kAgentConfig = R"(id: "uav1"
-position { x: -30 y: 0 }
-route { x: 30 y: 0 }
-max_speed_mps: 6
-gain_l: 5
-safety_radius_m: 5
-avoidance_radius_m: 7.5
-require_surveillance: true
-)";
-
-std::string TrafficConfig() {
-  return std::string("scenario: \"") + WELLCLEAR_SOURCE_DIR +
-         "/deploy/scenarios/paper_converging.textproto\"\n"
-         "seed: 6\n"
-         "radars { sensor_id: \"radar1\" site { x: 0 y: 0 } range_m: 2000 update_period_s: 0.1\n"
-         "  position_sigma_m: 2 detection_probability: 0.9 false_plots_per_scan: 3\n"
-         "  latency_s: 0.05 }\n";
+std::string AgentConfig() {
+  return AgentConfigText(ConvergingAgent(), "require_surveillance: true\n");
 }
 
-class Observer {
+std::string TrafficConfig() { return ConvergingTrafficConfig(WELLCLEAR_SOURCE_DIR); }
+
+class Observer : public BusObserver {
  public:
   Observer()
       : participant_(bus::testing::TestDomain()),
@@ -65,19 +53,10 @@ class Observer {
         truths_(participant_),
         statuses_(participant_) {}
 
-  void Poll() {
+  void Poll() override {
     Drain(states_, [&](VehicleState& s) { states[s.vehicle_id].push_back(s); });
     Drain(truths_, [&](TruthState& t) { truths[t.object_id].push_back(t); });
     Drain(statuses_, [&](ServiceStatus& s) { last_status[s.kind] = s; });
-  }
-  bool RunUntil(std::chrono::milliseconds timeout, const std::function<bool()>& done) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      Poll();
-      if (done()) return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
   }
   [[nodiscard]] bool InMode(const std::string& id, VehicleMode mode) const {
     const auto it = states.find(id);
@@ -103,13 +82,6 @@ class Observer {
   bus::Reader<ServiceStatus> statuses_;
 };
 
-std::int64_t Counter(const ServiceStatus& s, const std::string& name) {
-  for (const StatusCounter& c : s.counters) {
-    if (c.name == name) return c.value;
-  }
-  return -1;
-}
-
 // The vehicle's position at `t`, interpolated between its states (nothing
 // outside them).
 std::optional<Vec2> PositionAt(const std::vector<VehicleState>& states, StampNs t) {
@@ -130,7 +102,7 @@ TEST(SurveillanceIntegration, AgentFliesTheConvergingEncounterOnRadarTracks) {
   Subprocess echo({WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "echo", "track", "--count", "150",
                    "--timeout", "40"});
   auto agent = std::make_unique<Subprocess>(std::vector<std::string>{
-      WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto", kAgentConfig).string(),
+      WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto", AgentConfig()).string(),
       "--domain", Domain()});
   ASSERT_TRUE(bus.RunUntil(20s, [&] { return bus.InMode("uav1", VehicleMode::kIdle); }))
       << Logs(*agent);
