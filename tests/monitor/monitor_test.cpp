@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <vector>
 
+#include "test_objects.hpp"
+
 namespace wellclear::monitor {
 namespace {
 
@@ -13,29 +15,16 @@ constexpr StampNs kT0 = 1'800'000'000'000'000'000;
 
 StampNs At(double seconds) { return kT0 + SecondsToNs(seconds); }
 
+// An EN_ROUTE vehicle with the paper's parameters (v_m 6 m/s).
 VehicleState Uav(const std::string& id, Vec2 p, StampNs stamp, Vec2 v = Vec2::Zero()) {
-  VehicleState s;
-  s.vehicle_id = id;
-  s.stamp_ns = stamp;
-  s.position = p;
-  s.velocity = v;
+  VehicleState s = fixtures::MakeVehicleState(id, p, v, stamp);
   s.max_speed_mps = 6;
-  s.gain_l = 5;
-  s.safety_radius_m = 5;
-  s.avoidance_radius_m = 7.5;
   s.mode = VehicleMode::kEnRoute;
   return s;
 }
 
 Track Obstacle(const std::string& id, Vec2 p, StampNs stamp, Vec2 v = Vec2::Zero()) {
-  Track t;
-  t.track_id = id;
-  t.stamp_ns = stamp;
-  t.position = p;
-  t.velocity = v;
-  t.radius_m = 10;
-  t.status = TrackStatus::kConfirmed;
-  return t;
+  return fixtures::MakeConfirmedTrack(id, p, v, stamp, 10);
 }
 
 // uav1 at rest at the origin and track trk-1 (r 10) on the x axis at

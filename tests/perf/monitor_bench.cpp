@@ -7,6 +7,8 @@
 #include <random>
 #include <string>
 
+#include "../monitor/test_objects.hpp"
+
 #include "wellclear/monitor/monitor.hpp"
 
 namespace wellclear::monitor {
@@ -28,24 +30,9 @@ Monitor Loaded(std::size_t n, PairSearch search) {
     const double heading = 2 * M_PI * unit(rng), speed = kMaxSpeed * unit(rng);
     const Vec2 v(speed * std::cos(heading), speed * std::sin(heading));
     if (i % 2 == 0) {
-      VehicleState s;
-      s.vehicle_id = "uav" + std::to_string(i);
-      s.stamp_ns = kNow;
-      s.position = p;
-      s.velocity = v;
-      s.gain_l = 5;
-      s.safety_radius_m = 5;
-      s.avoidance_radius_m = 7.5;
-      m.OnVehicleState(s);
+      m.OnVehicleState(fixtures::MakeVehicleState("uav" + std::to_string(i), p, v, kNow));
     } else {
-      Track t;
-      t.track_id = "trk" + std::to_string(i);
-      t.stamp_ns = kNow;
-      t.position = p;
-      t.velocity = v;
-      t.radius_m = 10;
-      t.status = TrackStatus::kConfirmed;
-      m.OnTrack(t);
+      m.OnTrack(fixtures::MakeConfirmedTrack("trk" + std::to_string(i), p, v, kNow, 10));
     }
   }
   return m;
