@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "parsed.hpp"
+
 #include "wellclear/feeds/backoff.hpp"
 #include "wellclear/feeds/capture.hpp"
 #include "wellclear/feeds/sbs.hpp"
@@ -19,15 +21,6 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr StampNs kNoon = 1'797'336'000'123'000'000;  // 2026-12-15 12:00:00.123 UTC
-
-SbsMessage Parsed(const std::string& line) {
-  auto r = ParseSbsLine(line);
-  if (auto* e = std::get_if<SbsError>(&r)) {
-    ADD_FAILURE() << line << "\n  refused: " << e->message;
-    return {};
-  }
-  return std::get<SbsMessage>(r);
-}
 
 TEST(FormatSbsLine, EveryTransmissionTypeParsesBackToItsFields) {
   SbsMessage all;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "parsed.hpp"
+
 namespace wellclear::feeds {
 namespace {
 
@@ -16,15 +18,6 @@ std::string Msg(int type, const std::string& tail, const std::string& address = 
   head.replace(head.find('%'), 1, std::to_string(type));
   head.replace(head.find("4CA2D6"), 6, address);
   return head + tail;
-}
-
-SbsMessage Parsed(const std::string& line) {
-  auto r = ParseSbsLine(line);
-  if (auto* e = std::get_if<SbsError>(&r)) {
-    ADD_FAILURE() << line << "\n  refused: " << e->message;
-    return {};
-  }
-  return std::get<SbsMessage>(r);
 }
 
 SbsReject Refused(const std::string& line) {
