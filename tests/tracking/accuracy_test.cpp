@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "test_radar.hpp"
+
 #include "wellclear/sim/obstacle_motion.hpp"
 #include "wellclear/sim/radar.hpp"
 #include "wellclear/tracking/ospa.hpp"
@@ -86,12 +88,7 @@ struct RunResult {
 };
 
 RunResult RunCrossing(std::uint64_t seed) {
-  sim::RadarParams radar_params;
-  radar_params.sensor_id = "radar1";
-  radar_params.site_position = Vec2(0.0, -500.0);
-  radar_params.range_m = 2500.0;
-  radar_params.update_period_s = 0.1;
-  radar_params.position_sigma_m = 2.0;
+  sim::RadarParams radar_params = sim::Sigma2Radar("radar1", Vec2(0.0, -500.0), 2500.0);
   radar_params.detection_probability = 0.9;
   radar_params.false_plots_per_scan = 5.0;
   radar_params.latency_s = 0.05;

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "test_radar.hpp"
+
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/sim/radar.hpp"
 #include "wellclear/sim/simulator.hpp"
@@ -41,11 +43,7 @@ EchoRun FlyDemo(std::uint64_t seed) {
   sim::Simulator simulator(loaded.value().scenario);
   const sim::Scenario& scenario = simulator.scenario();
 
-  sim::RadarParams params;
-  params.sensor_id = "radar1";
-  params.range_m = 800.0;
-  params.update_period_s = 0.1;
-  params.position_sigma_m = 2.0;
+  sim::RadarParams params = sim::Sigma2Radar("radar1", Vec2::Zero(), 800.0);
   params.detection_probability = 0.95;
   params.false_plots_per_scan = 1.0;
   params.latency_s = 0.05;

@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "test_radar.hpp"
+
 namespace wellclear::sim {
 namespace {
 
@@ -17,11 +19,7 @@ using ::testing::HasSubstr;
 constexpr StampNs kT0 = 1'700'000'000 * kNsPerSecond;
 
 RadarParams Radar() {
-  RadarParams p;
-  p.sensor_id = "r1";
-  p.site_position = Vec2(100.0, -200.0);
-  p.range_m = 3000.0;
-  p.position_sigma_m = 2.0;
+  RadarParams p = Sigma2Radar("r1", Vec2(100.0, -200.0), 3000.0);
   p.detection_probability = 0.9;
   p.false_plots_per_scan = 5.0;
   p.latency_s = 0.25;
