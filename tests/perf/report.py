@@ -121,6 +121,13 @@ def main():
     rel_bin = os.path.relpath(a.bin, a.root)
     t = Table()
 
+    def versus(runs, binary, name, baseline, figure, unit, target, lower_is_better, bench_filter,
+               key="cpu_time"):
+        """One row: benchmark `name` of `binary` against `baseline` beside it, profiled on a miss."""
+        t.add(figure, value_of(runs, name, key), value_of(runs, baseline, key), unit, target,
+              lower_is_better, f"{rel_bin}/{binary} --benchmark_filter='{bench_filter}'",
+              (f"{a.bin}/{binary}", name))
+
     law, context = load(a.work, "avoidance_bench")
     law_bin = f"{a.bin}/avoidance_bench"
     for layout, label in (("AllActive", "all inside r_a"), ("Sparse", "most outside r_a")):
@@ -143,26 +150,18 @@ def main():
           f"{rel_bin}/avoidance_bench --benchmark_filter='BM_Command[FA]'")
 
     sim, _ = load(a.work, "sim_bench")
-    sim_bin = f"{a.bin}/sim_bench"
     for n, bench, target in ((41, "BM_SuperConflict", 3e6), (1000, "BM_GeneratedStep", 2e6),
                              (10000, "BM_GeneratedStep", None)):
-        name = f"{bench}/vehicles:{n}/grid:1"
         what = "super conflict" if n == 41 else "generated, 1 per ha, +10% obstacles"
-        t.add(f"simulation, {n:,} vehicles ({what}), grid vs brute force",
-              value_of(sim, name, "agent_steps"),
-              value_of(sim, f"{bench}/vehicles:{n}/grid:0", "agent_steps"), "agent-steps/s",
-              target, False, f"{rel_bin}/sim_bench --benchmark_filter='{bench}/vehicles:{n}/'",
-              (sim_bin, name))
+        versus(sim, "sim_bench", f"{bench}/vehicles:{n}/grid:1", f"{bench}/vehicles:{n}/grid:0",
+               f"simulation, {n:,} vehicles ({what}), grid vs brute force", "agent-steps/s",
+               target, False, f"{bench}/vehicles:{n}/", key="agent_steps")
 
     mon, _ = load(a.work, "monitor_bench")
     for n in (1000, 10000, 20000):
-        name = f"BM_MonitorCycleGrid/{n}"
-        t.add(f"monitor cycle, {n:,} objects, grid vs brute force",
-              value_of(mon, name, "cpu_time"),
-              value_of(mon, f"BM_MonitorCycleBruteForce/{n}", "cpu_time"), "ms",
-              25.0 if n == 20000 else None, True,
-              f"{rel_bin}/monitor_bench --benchmark_filter='/{n}$'",
-              (f"{a.bin}/monitor_bench", name))
+        versus(mon, "monitor_bench", f"BM_MonitorCycleGrid/{n}", f"BM_MonitorCycleBruteForce/{n}",
+               f"monitor cycle, {n:,} objects, grid vs brute force", "ms",
+               25.0 if n == 20000 else None, True, f"/{n}$")
 
     trk, _ = load(a.work, "tracking_bench")
     for n, side, target in ((100, 6000, None), (1000, 19000, 1e5), (1000, 1900, None)):
@@ -174,13 +173,10 @@ def main():
 
     agent, _ = load(a.work, "agent_bench")
     for n in (10, 100, 1000):
-        name = f"BM_AgentTick/tracks:{n}/grid:1"
-        t.add(f"agent tick, {n:,} tracks, parallel ones grouped with the grid vs every pair",
-              value_of(agent, name, "cpu_time"),
-              value_of(agent, f"BM_AgentTick/tracks:{n}/grid:0", "cpu_time"), "µs",
-              None, True,
-              f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTick/tracks:{n}/'",
-              (f"{a.bin}/agent_bench", name))
+        versus(agent, "agent_bench", f"BM_AgentTick/tracks:{n}/grid:1",
+               f"BM_AgentTick/tracks:{n}/grid:0",
+               f"agent tick, {n:,} tracks, parallel ones grouped with the grid vs every pair", "µs",
+               None, True, f"BM_AgentTick/tracks:{n}/")
         t.add(f"agent tick, {n:,} tracks, combining off",
               value_of(agent, f"BM_AgentTick/tracks:{n}/grid:-1", "cpu_time"), None, "µs", None,
               True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTick/tracks:{n}/grid:-1'")
