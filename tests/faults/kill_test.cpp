@@ -27,12 +27,22 @@ std::unique_ptr<Subprocess> StartTraffic(const TempDir& dir) {
 
 bool StillRunning(Subprocess& p) { return !p.Wait(0ms).has_value(); }
 
-TEST(Faults, TrackerKilledAgentsFailsafeThenResumeAndArrive) {
-  TempDir dir("wellclear_faults");
+// Both tests start the same way: a work folder, the bus log, the monitor.
+class Faults : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    monitor = StartMonitor();
+    ASSERT_TRUE(monitor) << "the monitor did not start";
+    port = monitor->port;
+  }
+
+  TempDir dir{"wellclear_faults"};
   BusLog bus;
-  std::optional<MonitorProcess> monitor = StartMonitor();
-  ASSERT_TRUE(monitor) << "the monitor did not start";
-  const int port = monitor->port;
+  std::optional<MonitorProcess> monitor;
+  int port = 0;
+};
+
+TEST_F(Faults, TrackerKilledAgentsFailsafeThenResumeAndArrive) {
   const std::vector<AgentSpec> specs = {{"uav1", Vec2(-40, 0), {Vec2(40, 0)}},
                                         {"uav2", Vec2(-40, -40), {Vec2(40, -40)}},
                                         {"uav3", Vec2(-40, -80), {Vec2(40, -80)}}};
@@ -117,12 +127,7 @@ TEST(Faults, TrackerKilledAgentsFailsafeThenResumeAndArrive) {
   StopAll(all);
 }
 
-TEST(Faults, AgentKilledAndRestartedResumesItsMissionWithoutPhantomConflict) {
-  TempDir dir("wellclear_faults");
-  BusLog bus;
-  std::optional<MonitorProcess> monitor = StartMonitor();
-  ASSERT_TRUE(monitor) << "the monitor did not start";
-  const int port = monitor->port;
+TEST_F(Faults, AgentKilledAndRestartedResumesItsMissionWithoutPhantomConflict) {
   // Routes come from Missions only (transient local, this test's writer).
   const AgentSpec uav1{"uav1", Vec2(-40, 0), {}};
   const AgentSpec uav2{"uav2", Vec2(-40, -40), {}};
