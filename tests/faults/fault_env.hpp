@@ -29,6 +29,11 @@ using integration::RunToCompletion;
 /// Seconds between two wall-clock stamps.
 inline double SecondsBetween(StampNs from, StampNs to) { return NsToSeconds(to - from); }
 
+/// Seconds of the steady clock since `from`.
+inline double SecondsSince(std::chrono::steady_clock::time_point from) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+}
+
 /// Writes the agent's config into `dir` and starts it, waiting for the
 /// tracker's heartbeat before it flies; `start` overrides the configured
 /// start (a restarted process resumes from where the vehicle is).

@@ -353,8 +353,7 @@ TEST(Faults, HttpGarbageGets400Or404AndTheMonitorKeepsServing) {
   }
   const auto asked = std::chrono::steady_clock::now();
   const HttpReply snapshot = Get(port, "/api/snapshot");
-  const double answer_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  const double answer_s = SecondsSince(asked);
   for (int fd : idle) ::close(fd);
   std::cout << "with 16 idle connections open, /api/snapshot answered in " << answer_s << " s\n";
   EXPECT_EQ(snapshot.status, 200);

@@ -82,8 +82,7 @@ TEST_F(Faults, TrackerKilledAgentsFailsafeThenResumeAndArrive) {
   // The monitor marks the tracker not alive (peer_timeout_s 2 s).
   ASSERT_TRUE(PollUntil(6s, [&] { return PeerAlive(port, "tracker") == false; }))
       << GetJson(port, "/api/snapshot").dump();
-  const double dead_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  const double dead_s = SecondsSince(killed);
   std::cout << "monitor: tracker not alive " << dead_s << " s after the kill (peer_timeout 2 s)\n";
   EXPECT_LE(dead_s, 2.0 + 0.5);
   const HttpReply metrics = Get(port, "/metrics");
@@ -158,8 +157,7 @@ TEST_F(Faults, AgentKilledAndRestartedResumesItsMissionWithoutPhantomConflict) {
   const Vec2 where = bus.Latest("uav2")->position;
   ASSERT_TRUE(PollUntil(6s, [&] { return VehicleAlive(port, "uav2") == false; }))
       << GetJson(port, "/api/snapshot").dump();
-  const double stale_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  const double stale_s = SecondsSince(killed);
   std::cout << "monitor: uav2 not alive " << stale_s << " s after the kill (staleness 2 s)\n";
   EXPECT_LE(stale_s, 2.0 + 0.5);
   EXPECT_TRUE(StillRunning(*agent1)) << Logs(*agent1);
@@ -170,8 +168,7 @@ TEST_F(Faults, AgentKilledAndRestartedResumesItsMissionWithoutPhantomConflict) {
   agent2 = StartAgent(dir, uav2, where);
   ASSERT_TRUE(agent2->WaitForStderr("mission applied: revision 4", 15s)) << Logs(*agent2);
   ASSERT_TRUE(PollUntil(10s, [&] { return VehicleAlive(port, "uav2") == true; }));
-  const double live_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - restarted).count();
+  const double live_s = SecondsSince(restarted);
   std::cout << "monitor: uav2 alive again " << live_s << " s after the restart\n";
   const std::size_t before_restart = bus.states["uav2"].size();
   ASSERT_TRUE(bus.RunUntil(40s, [&] {
