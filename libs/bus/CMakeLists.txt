@@ -16,8 +16,10 @@ target_include_directories(wellclear_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DI
 
 add_library(wellclear_bus
   src/error.cpp src/participant.cpp src/qos.cpp src/validation.cpp src/waitset.cpp
-  src/status.cpp src/json.cpp)
+  src/status.cpp src/json.cpp src/domain.cpp)
 add_library(wellclear::bus ALIAS wellclear_bus)
 target_include_directories(wellclear_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(wellclear_bus
-  PUBLIC wellclear::core wellclear::idl nlohmann_json::nlohmann_json spdlog::spdlog)
+  PUBLIC wellclear::core wellclear::idl nlohmann_json::nlohmann_json spdlog::spdlog
+  # domain.hpp maps their plot and track types to the wire messages
+         wellclear::sim wellclear::tracking)

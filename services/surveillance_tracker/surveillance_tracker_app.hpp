@@ -13,6 +13,7 @@
 
 #include "tracker_config.hpp"
 
+#include "wellclear/bus/domain.hpp"
 #include "wellclear/core/messages.hpp"
 #include "wellclear/tracking/types.hpp"
 
@@ -21,11 +22,9 @@ namespace wellclear::surveillance {
 /// ServiceStatus.kind of this service (agent::kTrackerKind).
 inline constexpr const char* kTrackerKind = "tracker";
 
-/// Bus Plot → tracker plot: ADSB when it carries an external_id, else RADAR;
-/// no radius (the tracker's defaults by source apply).
-tracking::Plot FromBusPlot(const Plot& plot);
-/// Tracker track → bus Track.
-Track ToBusTrack(const tracking::Track& track);
+// The plot and track mapping lives with the bus's message model.
+using bus::FromBusPlot;
+using bus::ToBusTrack;
 
 class SurveillanceTrackerApp {
  public:

@@ -12,6 +12,7 @@
 
 #include "sbs_emitter.hpp"
 
+#include "wellclear/bus/domain.hpp"
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/status.hpp"
@@ -41,17 +42,7 @@ struct Radar {
   std::int64_t next_scan = 0;  // index k of the next scan
 };
 
-Plot ToBusPlot(const sim::RadarPlot& p) {
-  Plot out;
-  out.sensor_id = p.sensor_id;
-  out.stamp_ns = p.stamp_ns;
-  out.position = p.position;
-  out.covariance = p.covariance;
-  out.external_id = p.external_id;
-  out.has_altitude = p.altitude_m.has_value();
-  out.altitude_m = p.altitude_m.value_or(0.0);
-  return out;
-}
+using bus::ToBusPlot;
 
 }  // namespace
 

@@ -4,11 +4,13 @@
 
 #include <cstring>
 #include <gtest/gtest.h>
+#include <optional>
 #include <string>
 #include <type_traits>
 
 #include "test_messages.hpp"
 
+#include "wellclear/bus/domain.hpp"
 #include "wellclear/bus/fields.hpp"
 #include "wellclear/bus/json.hpp"
 #include "wellclear/bus/samples.hpp"
@@ -88,6 +90,37 @@ TEST(SampleConversion, NullStringsInAReceivedSampleBecomeEmpty) {
 TEST(SampleConversion, EnumeratorsKeepTheirIdlValues) {
   const OwnedSample<VehicleState> s(FullVehicleState());
   EXPECT_EQ(s.get().mode, wellclear_AVOIDING);
+}
+
+TEST(DomainConversion, RadarPlotKeepsItsMeasurementAndDropsTheTruthLabel) {
+  // Given a simulated, identified radar plot with an altitude
+  sim::RadarPlot r;
+  r.sensor_id = "radar-1";
+  r.stamp_ns = 42;
+  r.position = Vec2(10.5, -3.25);
+  r.covariance = Mat2::Identity() * 9.0;
+  r.external_id = "abc123";
+  r.callsign = "BIRD1";
+  r.altitude_m = 120.0;
+  r.object_id = "obstacle-3";
+  // When it becomes a bus Plot
+  const Plot p = ToBusPlot(r);
+  // Then the measurement carries over and the altitude is flagged
+  EXPECT_EQ(p.sensor_id, "radar-1");
+  EXPECT_EQ(p.stamp_ns, 42);
+  EXPECT_EQ(p.position, r.position);
+  EXPECT_EQ(p.covariance, r.covariance);
+  EXPECT_EQ(p.external_id, "abc123");
+  EXPECT_TRUE(p.has_altitude);
+  EXPECT_DOUBLE_EQ(p.altitude_m, 120.0);
+  // and an unknown altitude is "none", not 0 m
+  r.altitude_m.reset();
+  EXPECT_FALSE(ToBusPlot(r).has_altitude);
+  EXPECT_DOUBLE_EQ(ToBusPlot(r).altitude_m, 0.0);
+  // and a bus plot read back by the tracker is the same measurement
+  const tracking::Plot q = FromBusPlot(p);
+  EXPECT_EQ(q.position, r.position);
+  EXPECT_EQ(q.altitude_m, std::optional<double>(120.0));
 }
 
 }  // namespace
