@@ -4,6 +4,7 @@
 // from its default, so that a conversion that drops or swaps a field fails.
 
 #include <gtest/gtest.h>
+#include <tuple>
 
 #include "wellclear/core/messages.hpp"
 
@@ -104,36 +105,13 @@ inline ServiceStatus FullServiceStatus() {
   return m;
 }
 
-/// Full<T>(): the message above of type T, for typed tests.
+/// Full<T>(): the message above of type T, for typed tests (each FullX is
+/// the one function above that returns an X).
 template <typename T>
-T Full();
-template <>
-inline VehicleState Full<VehicleState>() {
-  return FullVehicleState();
-}
-template <>
-inline Mission Full<Mission>() {
-  return FullMission();
-}
-template <>
-inline Plot Full<Plot>() {
-  return FullPlot();
-}
-template <>
-inline Track Full<Track>() {
-  return FullTrack();
-}
-template <>
-inline ConflictAlert Full<ConflictAlert>() {
-  return FullConflictAlert();
-}
-template <>
-inline TruthState Full<TruthState>() {
-  return FullTruthState();
-}
-template <>
-inline ServiceStatus Full<ServiceStatus>() {
-  return FullServiceStatus();
+T Full() {
+  constexpr auto kMakers = std::make_tuple(&FullVehicleState, &FullMission, &FullPlot, &FullTrack,
+                                           &FullConflictAlert, &FullTruthState, &FullServiceStatus);
+  return std::get<T (*)()>(kMakers)();
 }
 
 /// The seven topic message types, for TYPED_TEST_SUITE.

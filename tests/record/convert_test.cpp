@@ -28,47 +28,24 @@ T RoundTrip(const T& message) {
   return std::move(back).value();
 }
 
+template <typename T>
+class ConvertEachType : public ::testing::Test {};
+
+TYPED_TEST_SUITE(ConvertEachType, bus::testing::AllTopicTypes);
+
 // Every field of every sample message differs from its default, so equality
 // after the round trip means each field was carried.
-TEST(Convert, VehicleStateRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullVehicleState()), bus::testing::FullVehicleState());
-}
-TEST(Convert, MissionRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullMission()), bus::testing::FullMission());
-}
-TEST(Convert, PlotRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullPlot()), bus::testing::FullPlot());
-}
-TEST(Convert, TrackRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullTrack()), bus::testing::FullTrack());
-}
-TEST(Convert, ConflictAlertRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullConflictAlert()), bus::testing::FullConflictAlert());
-}
-TEST(Convert, TruthStateRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullTruthState()), bus::testing::FullTruthState());
-}
-TEST(Convert, ServiceStatusRoundTripsEveryField) {
-  EXPECT_EQ(RoundTrip(bus::testing::FullServiceStatus()), bus::testing::FullServiceStatus());
+TYPED_TEST(ConvertEachType, RoundTripsEveryField) {
+  EXPECT_EQ(RoundTrip(bus::testing::Full<TypeParam>()), bus::testing::Full<TypeParam>());
 }
 
-TEST(Convert, SampleMessagesSetEveryFieldOffItsDefault) {
-  // Guards the round-trip tests above: a default-valued field would pass
-  // them even if the conversion dropped it.
-  const auto count_set = [](const google::protobuf::Message& m) {
-    std::vector<const google::protobuf::FieldDescriptor*> set;
-    m.GetReflection()->ListFields(m, &set);  // proto3: only fields not at their default
-    return std::make_pair(set.size(), static_cast<std::size_t>(m.GetDescriptor()->field_count()));
-  };
-  for (const auto& [set, total] :
-       {count_set(ToProto(bus::testing::FullVehicleState())),
-        count_set(ToProto(bus::testing::FullMission())),
-        count_set(ToProto(bus::testing::FullPlot())), count_set(ToProto(bus::testing::FullTrack())),
-        count_set(ToProto(bus::testing::FullConflictAlert())),
-        count_set(ToProto(bus::testing::FullTruthState())),
-        count_set(ToProto(bus::testing::FullServiceStatus()))}) {
-    EXPECT_EQ(set, total);
-  }
+TYPED_TEST(ConvertEachType, SampleMessageSetsEveryFieldOffItsDefault) {
+  // Guards the round-trip test above: a default-valued field would pass it
+  // even if the conversion dropped it.
+  const auto proto = ToProto(bus::testing::Full<TypeParam>());
+  std::vector<const google::protobuf::FieldDescriptor*> set;
+  proto.GetReflection()->ListFields(proto, &set);  // proto3: only fields not at their default
+  EXPECT_EQ(set.size(), static_cast<std::size_t>(proto.GetDescriptor()->field_count()));
 }
 
 TEST(Convert, EntriesRoundTripWithTopicAndReceiveTime) {

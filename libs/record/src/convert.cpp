@@ -1,261 +1,240 @@
 #include "wellclear/record/convert.hpp"
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
 #include <string>
-#include <string_view>
-#include <type_traits>
 #include <utility>
+#include <vector>
+
+#include "wellclear/bus/fields.hpp"
 
 namespace wellclear::record {
 namespace {
 
-void Set(pb::Vec2& out, const Vec2& v) {
-  out.set_x(v.x());
-  out.set_y(v.y());
+namespace gp = google::protobuf;
+using gp::FieldDescriptor;
+
+template <typename M>
+struct IsVector : std::false_type {};
+template <typename M>
+struct IsVector<std::vector<M>> : std::true_type {
+  using Element = M;
+};
+
+// The Protobuf type of a field holding a domain member of type M (an
+// element's type for a vector), checked once per field when its table is
+// built: a record.proto field of another type is a bug.
+template <typename M>
+constexpr FieldDescriptor::CppType CppTypeOf() {
+  using T = FieldDescriptor;
+  if constexpr (IsVector<M>::value) return CppTypeOf<typename IsVector<M>::Element>();
+  if constexpr (bus::NamedEnum<M>) return T::CPPTYPE_ENUM;
+  if constexpr (std::is_same_v<M, std::string>) return T::CPPTYPE_STRING;
+  if constexpr (std::is_same_v<M, double>) return T::CPPTYPE_DOUBLE;
+  if constexpr (std::is_same_v<M, std::int64_t>) return T::CPPTYPE_INT64;
+  if constexpr (std::is_same_v<M, std::uint32_t>) return T::CPPTYPE_UINT32;
+  if constexpr (std::is_same_v<M, bool>) return T::CPPTYPE_BOOL;
+  return T::CPPTYPE_MESSAGE;  // Vec2, Mat2 and the field-table structs
 }
 
-Vec2 Get(const pb::Vec2& v) { return {v.x(), v.y()}; }
+template <bus::HasFields T>
+constexpr std::size_t kFieldCount = std::tuple_size_v<decltype(bus::Fields<T>::kAll)>;
 
-void Set(pb::Mat2& out, const Mat2& m) {
-  out.set_xx(m(0, 0));
-  out.set_xy(m(0, 1));
-  out.set_yx(m(1, 0));
-  out.set_yy(m(1, 1));
+// The Protobuf fields of T's field table, in table order, looked up by IDL
+// name in T's Protobuf message the first time T is converted; with the
+// message's reflection, so that a conversion asks for neither again (each
+// request costs a descriptor-table check, a tenth of the conversion).
+template <bus::HasFields T>
+struct FieldTable {
+  std::array<const FieldDescriptor*, kFieldCount<T>> fields{};
+  const gp::Reflection* reflection = nullptr;
+};
+
+template <bus::HasFields T>
+const FieldTable<T>& TableOf(const gp::Message& message) {
+  static const FieldTable<T> kTable = [&message] {
+    const gp::Descriptor& type = *message.GetDescriptor();
+    FieldTable<T> table;
+    table.reflection = message.GetReflection();
+    std::size_t i = 0;
+    bus::ForEachField<T>([&](const auto& field) {
+      using Member = std::remove_cvref_t<decltype(std::declval<T>().*field.domain)>;
+      const FieldDescriptor* fd = type.FindFieldByName(std::string(field.name));
+      if (fd == nullptr || fd->cpp_type() != CppTypeOf<Member>() ||
+          fd->is_repeated() != IsVector<Member>::value) {
+        throw std::logic_error("record.proto: " + type.full_name() + "." + std::string(field.name) +
+                               " is missing or not the IDL's type");
+      }
+      table.fields[i++] = fd;
+    });
+    return table;
+  }();
+  return kTable;
 }
 
-Mat2 Get(const pb::Mat2& m) {
-  Mat2 out;
-  out << m.xx(), m.xy(), m.yx(), m.yy();
-  return out;
+// Domain -> Protobuf: one member into field `fd` of `out`.
+template <bus::HasFields T>
+void PutMessage(const T& value, gp::Message& out);
+
+void PutMessage(const Vec2& v, gp::Message& out) {
+  auto& p = static_cast<pb::Vec2&>(out);
+  p.set_x(v.x());
+  p.set_y(v.y());
 }
 
-/// The domain enumerator of a Protobuf enum value; both have the IDL's
-/// values, so only the range needs checking.
-template <typename E, std::size_t N>
-Result<E> Enum(int value, const std::array<std::string_view, N>& names, const char* field) {
-  if (value < 0 || static_cast<std::size_t>(value) >= names.size()) {
-    return Error{std::string(field) + ": unknown enumerator " + std::to_string(value)};
+void PutMessage(const Mat2& m, gp::Message& out) {
+  auto& p = static_cast<pb::Mat2&>(out);
+  p.set_xx(m(0, 0));
+  p.set_xy(m(0, 1));
+  p.set_yx(m(1, 0));
+  p.set_yy(m(1, 1));
+}
+
+template <typename M>
+void PutField(const M& value, gp::Message& out, const FieldDescriptor* fd,
+              const gp::Reflection* r) {
+  if constexpr (std::is_same_v<M, std::string>) {
+    r->SetString(&out, fd, value);
+  } else if constexpr (std::is_same_v<M, double>) {
+    r->SetDouble(&out, fd, value);
+  } else if constexpr (std::is_same_v<M, std::int64_t>) {
+    r->SetInt64(&out, fd, value);
+  } else if constexpr (std::is_same_v<M, std::uint32_t>) {
+    r->SetUInt32(&out, fd, value);
+  } else if constexpr (std::is_same_v<M, bool>) {
+    r->SetBool(&out, fd, value);
+  } else if constexpr (bus::NamedEnum<M>) {
+    // Both enums have the IDL's values.
+    r->SetEnumValue(&out, fd, static_cast<int>(value));
+  } else if constexpr (IsVector<M>::value) {
+    for (const auto& element : value) PutMessage(element, *r->AddMessage(&out, fd));
+  } else {
+    PutMessage(value, *r->MutableMessage(&out, fd));
   }
-  return static_cast<E>(value);
 }
 
-template <typename P, typename E>
-P ToEnum(E value) {
-  return static_cast<P>(static_cast<std::underlying_type_t<E>>(value));
+template <bus::HasFields T>
+void PutMessage(const T& value, gp::Message& out) {
+  const FieldTable<T>& table = TableOf<T>(out);
+  std::size_t i = 0;
+  bus::ForEachField<T>([&](const auto& field) {
+    PutField(value.*field.domain, out, table.fields[i++], table.reflection);
+  });
+}
+
+// Protobuf -> domain. `error` keeps the first problem; `owner` names the
+// message in it ("track" for "track.status: unknown enumerator 9").
+struct Reading {
+  std::string_view owner;
+  std::optional<Error> error;
+};
+
+template <bus::HasFields T>
+void GetMessage(const gp::Message& in, T& value, Reading& reading);
+
+void GetMessage(const gp::Message& in, Vec2& v, Reading& /*reading*/) {
+  const auto& p = static_cast<const pb::Vec2&>(in);
+  v = Vec2(p.x(), p.y());
+}
+
+void GetMessage(const gp::Message& in, Mat2& m, Reading& /*reading*/) {
+  const auto& p = static_cast<const pb::Mat2&>(in);
+  m << p.xx(), p.xy(), p.yx(), p.yy();
+}
+
+template <typename M>
+void GetField(const gp::Message& in, const FieldDescriptor* fd, const gp::Reflection* r, M& value,
+              Reading& reading) {
+  if constexpr (std::is_same_v<M, std::string>) {
+    std::string scratch;
+    value = r->GetStringReference(in, fd, &scratch);
+  } else if constexpr (std::is_same_v<M, double>) {
+    value = r->GetDouble(in, fd);
+  } else if constexpr (std::is_same_v<M, std::int64_t>) {
+    value = r->GetInt64(in, fd);
+  } else if constexpr (std::is_same_v<M, std::uint32_t>) {
+    value = r->GetUInt32(in, fd);
+  } else if constexpr (std::is_same_v<M, bool>) {
+    value = r->GetBool(in, fd);
+  } else if constexpr (bus::NamedEnum<M>) {
+    const int number = r->GetEnumValue(in, fd);
+    value = static_cast<M>(number);
+    if (!bus::IsKnown(value) && !reading.error) {
+      reading.error = Error{std::string(reading.owner) + "." + fd->name() +
+                            ": unknown enumerator " + std::to_string(number)};
+    }
+  } else if constexpr (IsVector<M>::value) {
+    const int n = r->FieldSize(in, fd);
+    value.resize(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+      GetMessage(r->GetRepeatedMessage(in, fd, k), value[static_cast<std::size_t>(k)], reading);
+  } else {
+    GetMessage(r->GetMessage(in, fd), value, reading);
+  }
+}
+
+template <bus::HasFields T>
+void GetMessage(const gp::Message& in, T& value, Reading& reading) {
+  const FieldTable<T>& table = TableOf<T>(in);
+  std::size_t i = 0;
+  bus::ForEachField<T>([&](const auto& field) {
+    GetField(in, table.fields[i++], table.reflection, value.*field.domain, reading);
+  });
+}
+
+// Entry's reflection and its `sample` oneof, asked for once.
+const gp::Reflection& EntryReflection() {
+  static const gp::Reflection* const kReflection = pb::Entry::default_instance().GetReflection();
+  return *kReflection;
+}
+const gp::OneofDescriptor* SampleOneof() {
+  static const gp::OneofDescriptor* const kOneof =
+      pb::Entry::descriptor()->FindOneofByName("sample");
+  return kOneof;
+}
+
+// The field of Entry's `sample` oneof that holds a T.
+template <RecordedDomain T>
+const FieldDescriptor* EntryField() {
+  static const FieldDescriptor* const kField = [] {
+    const gp::OneofDescriptor* oneof = SampleOneof();
+    for (int k = 0; oneof != nullptr && k < oneof->field_count(); ++k) {
+      if (oneof->field(k)->message_type() == ProtoOf<T>::descriptor()) return oneof->field(k);
+    }
+    throw std::logic_error("record.proto: Entry.sample has no " +
+                           ProtoOf<T>::descriptor()->full_name());
+  }();
+  return kField;
 }
 
 }  // namespace
 
-pb::VehicleState ToProto(const VehicleState& m) {
-  pb::VehicleState p;
-  p.set_vehicle_id(m.vehicle_id);
-  p.set_stamp_ns(m.stamp_ns);
-  Set(*p.mutable_position(), m.position);
-  Set(*p.mutable_velocity(), m.velocity);
-  Set(*p.mutable_command(), m.command);
-  p.set_max_speed_mps(m.max_speed_mps);
-  p.set_gain_l(m.gain_l);
-  p.set_safety_radius_m(m.safety_radius_m);
-  p.set_avoidance_radius_m(m.avoidance_radius_m);
-  p.set_mode(ToEnum<pb::VehicleMode>(m.mode));
-  p.set_waypoint_index(m.waypoint_index);
-  p.set_nearest_obstacle_id(m.nearest_obstacle_id);
-  p.set_nearest_clearance_m(m.nearest_clearance_m);
-  p.set_source_stamp_ns(m.source_stamp_ns);
-  return p;
+namespace detail {
+
+void PutSample(typename RefVariant<RecordedTypes, ConstPtr>::type sample, gp::Message& out) {
+  std::visit([&out](const auto* m) { PutMessage(*m, out); }, sample);
 }
 
-Result<VehicleState> FromProto(const pb::VehicleState& p) {
-  const Result<VehicleMode> mode =
-      Enum<VehicleMode>(p.mode(), kVehicleModeNames, "vehicle_state.mode");
-  if (!mode) return mode.error();
-  VehicleState m;
-  m.vehicle_id = p.vehicle_id();
-  m.stamp_ns = p.stamp_ns();
-  m.position = Get(p.position());
-  m.velocity = Get(p.velocity());
-  m.command = Get(p.command());
-  m.max_speed_mps = p.max_speed_mps();
-  m.gain_l = p.gain_l();
-  m.safety_radius_m = p.safety_radius_m();
-  m.avoidance_radius_m = p.avoidance_radius_m();
-  m.mode = mode.value();
-  m.waypoint_index = p.waypoint_index();
-  m.nearest_obstacle_id = p.nearest_obstacle_id();
-  m.nearest_clearance_m = p.nearest_clearance_m();
-  m.source_stamp_ns = p.source_stamp_ns();
-  return m;
+Result<void> GetSample(const gp::Message& in,
+                       typename RefVariant<RecordedTypes, Ptr>::type sample) {
+  return std::visit(
+      [&in](auto* m) -> Result<void> {
+        using T = std::remove_pointer_t<decltype(m)>;
+        Reading reading{EntryField<T>()->name(), std::nullopt};
+        GetMessage(in, *m, reading);
+        if (reading.error) return *reading.error;
+        return {};
+      },
+      sample);
 }
 
-pb::Mission ToProto(const Mission& m) {
-  pb::Mission p;
-  p.set_vehicle_id(m.vehicle_id);
-  p.set_stamp_ns(m.stamp_ns);
-  for (const Vec2& w : m.waypoints) Set(*p.add_waypoints(), w);
-  p.set_speed_limit_mps(m.speed_limit_mps);
-  p.set_revision(m.revision);
-  return p;
-}
-
-Result<Mission> FromProto(const pb::Mission& p) {
-  Mission m;
-  m.vehicle_id = p.vehicle_id();
-  m.stamp_ns = p.stamp_ns();
-  m.waypoints.reserve(static_cast<std::size_t>(p.waypoints_size()));
-  for (const pb::Vec2& w : p.waypoints()) m.waypoints.push_back(Get(w));
-  m.speed_limit_mps = p.speed_limit_mps();
-  m.revision = p.revision();
-  return m;
-}
-
-pb::Plot ToProto(const Plot& m) {
-  pb::Plot p;
-  p.set_sensor_id(m.sensor_id);
-  p.set_stamp_ns(m.stamp_ns);
-  Set(*p.mutable_position(), m.position);
-  Set(*p.mutable_covariance(), m.covariance);
-  p.set_external_id(m.external_id);
-  p.set_has_altitude(m.has_altitude);
-  p.set_altitude_m(m.altitude_m);
-  return p;
-}
-
-Result<Plot> FromProto(const pb::Plot& p) {
-  Plot m;
-  m.sensor_id = p.sensor_id();
-  m.stamp_ns = p.stamp_ns();
-  m.position = Get(p.position());
-  m.covariance = Get(p.covariance());
-  m.external_id = p.external_id();
-  m.has_altitude = p.has_altitude();
-  m.altitude_m = p.altitude_m();
-  return m;
-}
-
-pb::Track ToProto(const Track& m) {
-  pb::Track p;
-  p.set_track_id(m.track_id);
-  p.set_stamp_ns(m.stamp_ns);
-  p.set_source(ToEnum<pb::TrackSource>(m.source));
-  p.set_external_id(m.external_id);
-  p.set_callsign(m.callsign);
-  Set(*p.mutable_position(), m.position);
-  Set(*p.mutable_velocity(), m.velocity);
-  Set(*p.mutable_position_covariance(), m.position_covariance);
-  p.set_radius_m(m.radius_m);
-  p.set_altitude_m(m.altitude_m);
-  p.set_status(ToEnum<pb::TrackStatus>(m.status));
-  p.set_quality(m.quality);
-  p.set_source_stamp_ns(m.source_stamp_ns);
-  return p;
-}
-
-Result<Track> FromProto(const pb::Track& p) {
-  const Result<TrackSource> source =
-      Enum<TrackSource>(p.source(), kTrackSourceNames, "track.source");
-  if (!source) return source.error();
-  const Result<TrackStatus> status =
-      Enum<TrackStatus>(p.status(), kTrackStatusNames, "track.status");
-  if (!status) return status.error();
-  Track m;
-  m.track_id = p.track_id();
-  m.stamp_ns = p.stamp_ns();
-  m.source = source.value();
-  m.external_id = p.external_id();
-  m.callsign = p.callsign();
-  m.position = Get(p.position());
-  m.velocity = Get(p.velocity());
-  m.position_covariance = Get(p.position_covariance());
-  m.radius_m = p.radius_m();
-  m.altitude_m = p.altitude_m();
-  m.status = status.value();
-  m.quality = p.quality();
-  m.source_stamp_ns = p.source_stamp_ns();
-  return m;
-}
-
-pb::ConflictAlert ToProto(const ConflictAlert& m) {
-  pb::ConflictAlert p;
-  p.set_first_id(m.first_id);
-  p.set_second_id(m.second_id);
-  p.set_level(ToEnum<pb::AlertLevel>(m.level));
-  p.set_distance_m(m.distance_m);
-  p.set_filtered_distance_m(m.filtered_distance_m);
-  p.set_time_to_cpa_s(m.time_to_cpa_s);
-  p.set_distance_at_cpa_m(m.distance_at_cpa_m);
-  p.set_since_ns(m.since_ns);
-  p.set_stamp_ns(m.stamp_ns);
-  return p;
-}
-
-Result<ConflictAlert> FromProto(const pb::ConflictAlert& p) {
-  const Result<AlertLevel> level = Enum<AlertLevel>(p.level(), kAlertLevelNames, "conflict.level");
-  if (!level) return level.error();
-  ConflictAlert m;
-  m.first_id = p.first_id();
-  m.second_id = p.second_id();
-  m.level = level.value();
-  m.distance_m = p.distance_m();
-  m.filtered_distance_m = p.filtered_distance_m();
-  m.time_to_cpa_s = p.time_to_cpa_s();
-  m.distance_at_cpa_m = p.distance_at_cpa_m();
-  m.since_ns = p.since_ns();
-  m.stamp_ns = p.stamp_ns();
-  return m;
-}
-
-pb::TruthState ToProto(const TruthState& m) {
-  pb::TruthState p;
-  p.set_object_id(m.object_id);
-  p.set_stamp_ns(m.stamp_ns);
-  Set(*p.mutable_position(), m.position);
-  Set(*p.mutable_velocity(), m.velocity);
-  p.set_radius_m(m.radius_m);
-  return p;
-}
-
-Result<TruthState> FromProto(const pb::TruthState& p) {
-  TruthState m;
-  m.object_id = p.object_id();
-  m.stamp_ns = p.stamp_ns();
-  m.position = Get(p.position());
-  m.velocity = Get(p.velocity());
-  m.radius_m = p.radius_m();
-  return m;
-}
-
-pb::ServiceStatus ToProto(const ServiceStatus& m) {
-  pb::ServiceStatus p;
-  p.set_service_id(m.service_id);
-  p.set_kind(m.kind);
-  p.set_state(ToEnum<pb::ServiceState>(m.state));
-  p.set_detail(m.detail);
-  p.set_start_stamp_ns(m.start_stamp_ns);
-  p.set_stamp_ns(m.stamp_ns);
-  for (const StatusCounter& c : m.counters) {
-    pb::Counter* counter = p.add_counters();
-    counter->set_name(c.name);
-    counter->set_value(c.value);
-  }
-  return p;
-}
-
-Result<ServiceStatus> FromProto(const pb::ServiceStatus& p) {
-  const Result<ServiceState> state =
-      Enum<ServiceState>(p.state(), kServiceStateNames, "status.state");
-  if (!state) return state.error();
-  ServiceStatus m;
-  m.service_id = p.service_id();
-  m.kind = p.kind();
-  m.state = state.value();
-  m.detail = p.detail();
-  m.start_stamp_ns = p.start_stamp_ns();
-  m.stamp_ns = p.stamp_ns();
-  m.counters.reserve(static_cast<std::size_t>(p.counters_size()));
-  for (const pb::Counter& c : p.counters()) m.counters.push_back({c.name(), c.value()});
-  return m;
-}
+}  // namespace detail
 
 pb::Entry ToProto(const RecordedEntry& entry) {
   pb::Entry p;
@@ -264,48 +243,25 @@ pb::Entry ToProto(const RecordedEntry& entry) {
   std::visit(
       [&p](const auto& m) {
         using T = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, VehicleState>) *p.mutable_vehicle_state() = ToProto(m);
-        if constexpr (std::is_same_v<T, Mission>) *p.mutable_mission() = ToProto(m);
-        if constexpr (std::is_same_v<T, Plot>) *p.mutable_plot() = ToProto(m);
-        if constexpr (std::is_same_v<T, Track>) *p.mutable_track() = ToProto(m);
-        if constexpr (std::is_same_v<T, ConflictAlert>) *p.mutable_conflict() = ToProto(m);
-        if constexpr (std::is_same_v<T, TruthState>) *p.mutable_truth() = ToProto(m);
-        if constexpr (std::is_same_v<T, ServiceStatus>) *p.mutable_status() = ToProto(m);
+        PutMessage(m, *EntryReflection().MutableMessage(&p, EntryField<T>()));
       },
       entry.sample);
   return p;
 }
 
-namespace {
-
-/// The entry with `sample`, or the sample's conversion error.
-template <typename T>
-Result<RecordedEntry> WithSample(const pb::Entry& p, Result<T> sample) {
-  if (!sample) return sample.error();
-  return RecordedEntry{p.topic(), p.receive_time_ns(), std::move(sample).value()};
-}
-
-}  // namespace
-
 Result<RecordedEntry> FromProto(const pb::Entry& p) {
-  switch (p.sample_case()) {
-    case pb::Entry::kVehicleState:
-      return WithSample(p, FromProto(p.vehicle_state()));
-    case pb::Entry::kMission:
-      return WithSample(p, FromProto(p.mission()));
-    case pb::Entry::kPlot:
-      return WithSample(p, FromProto(p.plot()));
-    case pb::Entry::kTrack:
-      return WithSample(p, FromProto(p.track()));
-    case pb::Entry::kConflict:
-      return WithSample(p, FromProto(p.conflict()));
-    case pb::Entry::kTruth:
-      return WithSample(p, FromProto(p.truth()));
-    case pb::Entry::kStatus:
-      return WithSample(p, FromProto(p.status()));
-    case pb::Entry::SAMPLE_NOT_SET:
-      break;
-  }
+  const FieldDescriptor* held = EntryReflection().GetOneofFieldDescriptor(p, SampleOneof());
+  std::optional<Result<RecordedEntry>> out;
+  auto read_as = [&](auto recorded) {
+    using T = typename decltype(recorded)::Domain;
+    if (out || held != EntryField<T>()) return;
+    RecordedEntry entry{p.topic(), p.receive_time_ns(), T{}};
+    Result<void> read =
+        detail::GetSample(EntryReflection().GetMessage(p, held), &std::get<T>(entry.sample));
+    out = read ? Result<RecordedEntry>(std::move(entry)) : Result<RecordedEntry>(read.error());
+  };
+  std::apply([&](auto... recorded) { (read_as(recorded), ...); }, RecordedTypes{});
+  if (out) return std::move(*out);
   return Error{"entry on '" + p.topic() + "' holds no sample"};
 }
 
