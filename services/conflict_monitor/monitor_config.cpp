@@ -1,28 +1,18 @@
 #include "monitor_config.hpp"
 
-#include <cmath>
+#include <utility>
 
 #include "wellclear/config/text_proto.hpp"
-#include "wellclear/core/format.hpp"
+#include "wellclear/core/checks.hpp"
 #include "wellclear/monitor.pb.h"
 
 namespace wellclear::conflict_monitor {
 
 Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::string& source) {
   config::MonitorConfigFile proto;
-  Result<config::TextLocations> parsed = config::ParseTextProto(text, source, proto);
+  Result<config::FileIssues> parsed = config::ParseConfigText(text, source, proto);
   if (!parsed) return parsed.error();
-  const config::TextLocations& where = parsed.value();
-
-  std::string errors;
-  auto error = [&](const FieldPath& field, const std::string& message) {
-    if (!errors.empty()) errors += '\n';
-    errors += where.Prefix(field) + message;
-  };
-  auto positive = [&](const char* field, double value) {
-    if (!(value > 0.0 && std::isfinite(value)))
-      error({{field}}, std::string(field) + " = " + FormatNumber(value) + ": must be > 0");
-  };
+  config::FileIssues& issues = parsed.value();
 
   MonitorOptions out;
   monitor::MonitorConfig& m = out.monitor;
@@ -45,29 +35,25 @@ Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::st
   if (proto.has_peer_timeout_s()) out.peer_timeout_s = proto.peer_timeout_s();
   if (proto.has_domain_id()) out.domain_id = proto.domain_id();
 
-  if (out.service_id.empty()) error({{"service_id"}}, "service_id: must not be empty");
-  positive("cycle_rate_hz", out.cycle_rate_hz);
-  positive("stream_rate_hz", out.stream_rate_hz);
-  positive("alert_refresh_s", out.alert_refresh_s);
-  positive("peer_timeout_s", out.peer_timeout_s);
-  if (out.http_host.empty()) error({{"http"}, {"host"}}, "http.host: must not be empty");
+  issues.Add(CheckNotEmpty("service_id", out.service_id));
+  issues.Add(CheckPositive("cycle_rate_hz", out.cycle_rate_hz));
+  issues.Add(CheckPositive("stream_rate_hz", out.stream_rate_hz));
+  issues.Add(CheckPositive("alert_refresh_s", out.alert_refresh_s));
+  issues.Add(CheckPositive("peer_timeout_s", out.peer_timeout_s));
+  issues.Add(CheckNotEmpty("http.host", out.http_host), {{"http"}, {"host"}});
   if (out.http_port > 65535) {
-    error({{"http"}, {"port"}},
-          "http.port = " + std::to_string(out.http_port) + ": must be at most 65535");
+    issues.Add({{"http"}, {"port"}},
+               "http.port = " + std::to_string(out.http_port) + ": must be at most 65535");
   }
-  if (out.recent_encounters == 0) error({{"recent_encounters"}}, "recent_encounters: must be ≥ 1");
-  if (out.event_history == 0) error({{"event_history"}}, "event_history: must be ≥ 1");
-  for (const monitor::ConfigIssue& issue : monitor::CheckMonitorConfig(m)) {
-    error({{issue.field}}, issue.message);
-  }
-  if (!errors.empty()) return Error{errors};
-  return out;
+  if (out.recent_encounters == 0)
+    issues.Add({{"recent_encounters"}}, "recent_encounters: must be ≥ 1");
+  if (out.event_history == 0) issues.Add({{"event_history"}}, "event_history: must be ≥ 1");
+  issues.AddUnder({}, monitor::CheckMonitorConfig(m));
+  return issues.Finish(std::move(out));
 }
 
 Result<MonitorOptions> LoadMonitorConfig(const std::string& path) {
-  Result<std::string> text = config::ReadTextFile(path);
-  if (!text) return text.error();
-  return ParseMonitorConfig(text.value(), path);
+  return config::LoadConfigFile(path, ParseMonitorConfig);
 }
 
 }  // namespace wellclear::conflict_monitor

@@ -1,13 +1,14 @@
 #include "tracker_config.hpp"
 
-#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "wellclear/config/origin.hpp"
 #include "wellclear/config/text_proto.hpp"
-#include "wellclear/core/format.hpp"
+#include "wellclear/core/checks.hpp"
 #include "wellclear/tracker.pb.h"
 
 namespace wellclear::surveillance {
@@ -26,22 +27,13 @@ std::string FileField(const std::string& field) {
   return it != kNames.end() ? it->second : field;
 }
 
-// A finite number > 0.
-bool Positive(double value) { return value > 0.0 && std::isfinite(value); }
-
 }  // namespace
 
 Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::string& source) {
   config::TrackerConfigFile proto;
-  Result<config::TextLocations> parsed = config::ParseTextProto(text, source, proto);
+  Result<config::FileIssues> parsed = config::ParseConfigText(text, source, proto);
   if (!parsed) return parsed.error();
-  const config::TextLocations& where = parsed.value();
-
-  std::string errors;
-  auto error = [&](const FieldPath& field, const std::string& message) {
-    if (!errors.empty()) errors += '\n';
-    errors += where.Prefix(field) + message;
-  };
+  config::FileIssues& issues = parsed.value();
 
   TrackerOptions out;
   tracking::TrackerConfig& c = out.tracker;
@@ -67,22 +59,15 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
   if (proto.has_publish_tentative()) out.publish_tentative = proto.publish_tentative();
   if (proto.has_domain_id()) out.domain_id = proto.domain_id();
 
-  if (out.service_id.empty()) error({{"service_id"}}, "service_id: must not be empty");
-  if (!(out.publish_rate_hz > 0.0 && std::isfinite(out.publish_rate_hz)))
-    error({{"publish_rate_hz"}},
-          "publish_rate_hz = " + FormatNumber(out.publish_rate_hz) + ": must be > 0");
-  if (!(out.vehicle_report_max_age_s > 0.0 && std::isfinite(out.vehicle_report_max_age_s))) {
-    error({{"vehicle_report_max_age_s"}},
-          "vehicle_report_max_age_s = " + FormatNumber(out.vehicle_report_max_age_s) +
-              ": must be > 0");
-  }
-  for (const tracking::ConfigIssue& issue : tracking::CheckTrackerConfig(c)) {
-    error({{FileField(issue.field)}}, issue.message);
-  }
+  issues.Add(CheckNotEmpty("service_id", out.service_id));
+  issues.Add(CheckPositive("publish_rate_hz", out.publish_rate_hz));
+  issues.Add(CheckPositive("vehicle_report_max_age_s", out.vehicle_report_max_age_s));
+  for (const Issue& issue : tracking::CheckTrackerConfig(c))
+    issues.Add(issue, {{FileField(issue.field)}});
   if (proto.has_dds_plots()) out.dds_plots = proto.dds_plots();
   if (proto.has_publish_on_plot()) out.publish_on_plot = proto.publish_on_plot();
   if (out.publish_on_plot && !out.dds_plots)
-    error({{"publish_on_plot"}}, "publish_on_plot = true needs dds_plots = true");
+    issues.Add({{"publish_on_plot"}}, "publish_on_plot = true needs dds_plots = true");
 
   // Feeds. Names are unique: they key the counters.
   FeedOptions& feeds = out.feeds;
@@ -92,7 +77,8 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
     if (!names.insert(chosen).second) {
       FieldPath field = at;
       field.push_back({"name"});
-      error(field, "name '" + chosen + "': two feeds with one name (set name to tell them apart)");
+      issues.Add(field,
+                 "name '" + chosen + "': two feeds with one name (set name to tell them apart)");
     }
     return chosen;
   };
@@ -100,22 +86,19 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
     const config::SbsFeed& f = proto.sbs(i);
     SbsFeedOptions o;
     o.host = f.host();
-    if (o.host.empty()) error({{"sbs", i}, {"host"}}, "host: missing");
+    if (o.host.empty()) issues.Add({{"sbs", i}, {"host"}}, "host: missing");
     if (f.port() < 1 || f.port() > 65535) {
-      error({{"sbs", i}, {"port"}}, "port = " + std::to_string(f.port()) + ": must be 1 to 65535");
+      issues.Add({{"sbs", i}, {"port"}},
+                 "port = " + std::to_string(f.port()) + ": must be 1 to 65535");
     }
     o.port = static_cast<std::uint16_t>(f.port());
     if (f.has_reconnect_initial_s()) o.reconnect_initial_s = f.reconnect_initial_s();
     if (f.has_reconnect_max_s()) o.reconnect_max_s = f.reconnect_max_s();
-    if (!Positive(o.reconnect_initial_s)) {
-      error({{"sbs", i}, {"reconnect_initial_s"}},
-            "reconnect_initial_s = " + FormatNumber(o.reconnect_initial_s) + ": must be > 0");
-    }
-    if (!(std::isfinite(o.reconnect_max_s) && o.reconnect_max_s >= o.reconnect_initial_s)) {
-      error({{"sbs", i}, {"reconnect_max_s"}},
-            "reconnect_max_s = " + FormatNumber(o.reconnect_max_s) +
-                ": must be >= reconnect_initial_s");
-    }
+    issues.Add(CheckPositive("reconnect_initial_s", o.reconnect_initial_s),
+               {{"sbs", i}, {"reconnect_initial_s"}});
+    issues.Add(CheckRange("reconnect_max_s", o.reconnect_max_s, o.reconnect_initial_s,
+                          std::numeric_limits<double>::max(), "must be >= reconnect_initial_s"),
+               {{"sbs", i}, {"reconnect_max_s"}});
     o.name = name({{"sbs", i}}, f.name(), "sbs-" + o.host + ":" + std::to_string(f.port()));
     feeds.sbs.push_back(std::move(o));
   }
@@ -124,13 +107,11 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
     JsonFeedOptions o;
     o.url = f.url();
     if (o.url.rfind("http://", 0) != 0 && o.url.rfind("https://", 0) != 0) {
-      error({{"json", i}, {"url"}}, "url '" + o.url + "': must start with http:// or https://");
+      issues.Add({{"json", i}, {"url"}},
+                 "url '" + o.url + "': must start with http:// or https://");
     }
     if (f.has_period_s()) o.period_s = f.period_s();
-    if (!Positive(o.period_s)) {
-      error({{"json", i}, {"period_s"}},
-            "period_s = " + FormatNumber(o.period_s) + ": must be > 0");
-    }
+    issues.Add(CheckPositive("period_s", o.period_s), {{"json", i}, {"period_s"}});
     o.name = name({{"json", i}}, f.name(), "json-" + o.url);
     feeds.json.push_back(std::move(o));
   }
@@ -140,55 +121,41 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
     CaptureFeedOptions o;
     const fs::path given(f.file());
     if (f.file().empty()) {
-      error({{"capture", i}, {"file"}}, "file: missing");
+      issues.Add({{"capture", i}, {"file"}}, "file: missing");
     } else {
       o.file =
           given.is_absolute() ? given.string() : (fs::path(source).parent_path() / given).string();
       std::error_code ec;
       if (!fs::is_regular_file(o.file, ec))
-        error({{"capture", i}, {"file"}}, "file '" + o.file + "': no such file");
+        issues.Add({{"capture", i}, {"file"}}, "file '" + o.file + "': no such file");
     }
     if (f.has_speed()) o.speed = f.speed();
-    if (!Positive(o.speed))
-      error({{"capture", i}, {"speed"}}, "speed = " + FormatNumber(o.speed) + ": must be > 0");
+    issues.Add(CheckPositive("speed", o.speed), {{"capture", i}, {"speed"}});
     o.loop = f.loop();
     o.name = name({{"capture", i}}, f.name(), "capture-" + given.filename().string());
     feeds.capture.push_back(std::move(o));
   }
   if (!feeds.empty() && !proto.has_origin()) {
-    error({{"origin"}},
-          "origin: missing (the feeds' latitude/longitude need the local frame's origin)");
+    issues.Add({{"origin"}},
+               "origin: missing (the feeds' latitude/longitude need the local frame's origin)");
   }
   if (proto.has_origin()) {
-    for (const config::OriginIssue& issue : config::CheckOrigin(proto.origin()))
-      error({{"origin"}, {issue.field}}, issue.message);
+    issues.AddUnder({{"origin"}}, config::CheckOrigin(proto.origin()));
     feeds.origin = config::ToGeodetic(proto.origin());
   }
   if (proto.has_altitude_layer()) {
     const config::AltitudeLayer& layer = proto.altitude_layer();
-    if (!Positive(layer.band_m())) {
-      error({{"altitude_layer"}, {"band_m"}},
-            "band_m = " + FormatNumber(layer.band_m()) + ": must be > 0");
-    }
-    if (!std::isfinite(layer.altitude_m())) {
-      error({{"altitude_layer"}, {"altitude_m"}},
-            "altitude_m = " + FormatNumber(layer.altitude_m()) + ": must be finite");
-    }
+    issues.Add(CheckPositive("band_m", layer.band_m()), {{"altitude_layer"}, {"band_m"}});
+    issues.Add(CheckFinite("altitude_m", layer.altitude_m()), {{"altitude_layer"}, {"altitude_m"}});
     feeds.altitude_layer = AltitudeLayer{layer.altitude_m(), layer.band_m()};
   }
   if (proto.has_feed_position_sigma_m()) feeds.position_sigma_m = proto.feed_position_sigma_m();
-  if (!Positive(feeds.position_sigma_m)) {
-    error({{"feed_position_sigma_m"}},
-          "feed_position_sigma_m = " + FormatNumber(feeds.position_sigma_m) + ": must be > 0");
-  }
-  if (!errors.empty()) return Error{errors};
-  return out;
+  issues.Add(CheckPositive("feed_position_sigma_m", feeds.position_sigma_m));
+  return issues.Finish(std::move(out));
 }
 
 Result<TrackerOptions> LoadTrackerConfig(const std::string& path) {
-  Result<std::string> text = config::ReadTextFile(path);
-  if (!text) return text.error();
-  return ParseTrackerConfig(text.value(), path);
+  return config::LoadConfigFile(path, ParseTrackerConfig);
 }
 
 }  // namespace wellclear::surveillance

@@ -1,13 +1,13 @@
 #include "traffic_config.hpp"
 
-#include <cmath>
 #include <filesystem>
 #include <set>
+#include <utility>
 
 #include "wellclear/config/origin.hpp"
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/config/text_proto.hpp"
-#include "wellclear/core/format.hpp"
+#include "wellclear/core/checks.hpp"
 #include "wellclear/traffic.pb.h"
 
 namespace wellclear::traffic {
@@ -15,15 +15,9 @@ namespace wellclear::traffic {
 Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficOverrides& overrides,
                                          std::vector<std::string>* warnings) {
   config::TrafficConfig proto;
-  Result<config::TextLocations> parsed = config::ParseTextProtoFile(path, proto);
+  Result<config::FileIssues> parsed = config::ParseConfigFile(path, proto);
   if (!parsed) return parsed.error();
-  const config::TextLocations& where = parsed.value();
-
-  std::string errors;
-  auto error = [&](const FieldPath& field, const std::string& message) {
-    if (!errors.empty()) errors += '\n';
-    errors += where.Prefix(field) + message;
-  };
+  config::FileIssues& issues = parsed.value();
 
   TrafficOptions out;
   if (proto.has_service_id()) out.service_id = proto.service_id();
@@ -33,13 +27,9 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
   if (proto.has_domain_id()) out.domain_id = proto.domain_id();
   if (overrides.seed) out.seed = *overrides.seed;
 
-  if (out.service_id.empty()) error({{"service_id"}}, "service_id: must not be empty");
-  if (!(out.truth_rate_hz > 0.0 && std::isfinite(out.truth_rate_hz)))
-    error({{"truth_rate_hz"}},
-          "truth_rate_hz = " + FormatNumber(out.truth_rate_hz) + ": must be > 0");
-  if (!(out.motion_step_s > 0.0 && std::isfinite(out.motion_step_s)))
-    error({{"motion_step_s"}},
-          "motion_step_s = " + FormatNumber(out.motion_step_s) + ": must be > 0");
+  issues.Add(CheckNotEmpty("service_id", out.service_id));
+  issues.Add(CheckPositive("truth_rate_hz", out.truth_rate_hz));
+  issues.Add(CheckPositive("motion_step_s", out.motion_step_s));
 
   std::set<std::string> ids;
   for (int i = 0; i < proto.radars_size(); ++i) {
@@ -58,9 +48,9 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
     if (r.has_transponder_sigma_m()) p.transponder_sigma_m = r.transponder_sigma_m();
     if (r.has_sees_vehicles()) radar.sees_vehicles = r.sees_vehicles();
     if (p.sensor_id.empty()) {
-      error({{"radars", i}, {"sensor_id"}}, "sensor_id: missing");
+      issues.Add({{"radars", i}, {"sensor_id"}}, "sensor_id: missing");
     } else if (!ids.insert(p.sensor_id).second) {
-      error({{"radars", i}, {"sensor_id"}}, "sensor_id '" + p.sensor_id + "': used twice");
+      issues.Add({{"radars", i}, {"sensor_id"}}, "sensor_id '" + p.sensor_id + "': used twice");
     }
     for (const sim::Finding& f : sim::CheckRadarParams(p)) {
       FieldPath field = f.path;
@@ -68,7 +58,7 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
         if (step.field == "site_position") step.field = "site";
       }
       field.insert(field.begin(), FieldStep{"radars", i});
-      error(field, f.message);
+      issues.Add(field, f.message);
     }
     out.radars.push_back(std::move(radar));
   }
@@ -79,20 +69,19 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
     if (c.has_host()) server.host = c.host();
     if (c.has_port()) {
       if (c.port() > 65535)
-        error({{"sbs_server"}, {"port"}},
-              "port = " + std::to_string(c.port()) + ": must be 0 to 65535");
+        issues.Add({{"sbs_server"}, {"port"}},
+                   "port = " + std::to_string(c.port()) + ": must be 0 to 65535");
       server.port = static_cast<std::uint16_t>(c.port());
     }
-    if (server.host.empty()) error({{"sbs_server"}, {"host"}}, "host: must not be empty");
+    issues.Add(CheckNotEmpty("host", server.host), {{"sbs_server"}, {"host"}});
     if (!proto.has_origin()) {
-      error({{"origin"}},
-            "origin: missing (the SBS-1 server needs the local frame's geodetic origin)");
+      issues.Add({{"origin"}},
+                 "origin: missing (the SBS-1 server needs the local frame's geodetic origin)");
     }
     out.sbs_server = server;
   }
   if (proto.has_origin()) {
-    for (const config::OriginIssue& issue : config::CheckOrigin(proto.origin()))
-      error({{"origin"}, {issue.field}}, issue.message);
+    issues.AddUnder({{"origin"}}, config::CheckOrigin(proto.origin()));
     out.origin = config::ToGeodetic(proto.origin());
   }
 
@@ -100,18 +89,18 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
   if (overrides.scenario) {
     out.scenario_path = *overrides.scenario;
   } else if (proto.scenario().empty()) {
-    error({{"scenario"}}, "scenario: missing (set it in the file or with --scenario)");
+    issues.Add({{"scenario"}}, "scenario: missing (set it in the file or with --scenario)");
   } else {
     const fs::path given(proto.scenario());
     out.scenario_path =
         given.is_absolute() ? given.string() : (fs::path(path).parent_path() / given).string();
   }
-  if (!errors.empty()) return Error{errors};
+  if (!issues.empty()) return issues.Finish(std::move(out));
 
   Result<config::LoadedScenario> scenario = config::LoadScenarioFile(out.scenario_path);
   if (!scenario) {
     const std::string origin =
-        overrides.scenario ? std::string("--scenario: ") : where.Prefix({{"scenario"}});
+        overrides.scenario ? std::string("--scenario: ") : issues.where().Prefix({{"scenario"}});
     return Error{origin + "cannot load the scenario:\n" + scenario.error().message};
   }
   if (warnings != nullptr) {

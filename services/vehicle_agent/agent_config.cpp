@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 #include "wellclear/agent.pb.h"
 #include "wellclear/config/law_params.hpp"
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/config/text_proto.hpp"
+#include "wellclear/core/checks.hpp"
 #include "wellclear/core/format.hpp"
 
 namespace wellclear::agent {
@@ -53,15 +55,9 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
                                       const AgentOverrides& overrides,
                                       std::vector<std::string>* warnings) {
   config::AgentConfig proto;
-  Result<config::TextLocations> parsed = config::ParseTextProto(text, source, proto);
+  Result<config::FileIssues> parsed = config::ParseConfigText(text, source, proto);
   if (!parsed) return parsed.error();
-  const config::TextLocations& where = parsed.value();
-
-  std::string errors;
-  auto error = [&](const FieldPath& path, const std::string& message) {
-    if (!errors.empty()) errors += '\n';
-    errors += where.Prefix(path) + message;
-  };
+  config::FileIssues& issues = parsed.value();
 
   AgentOptions out;
   AgentSettings& s = out.settings;
@@ -120,56 +116,45 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
     out.route = route.value();
   }
 
-  if (s.id.empty()) error({{"id"}}, "id: missing (set it in the file or with --id)");
-  auto positive = [&](const char* field, double value) {
-    if (!(value > 0.0))
-      error({{field}}, std::string(field) + " = " + FormatNumber(value) + ": missing or not > 0");
-  };
-  positive("max_speed_mps", s.vehicle.max_speed_mps);
-  positive("gain_l", s.vehicle.gain_l);
-  positive("safety_radius_m", s.vehicle.safety_radius_m);
-  positive("avoidance_radius_m", s.vehicle.avoidance_radius_m);
-  positive("arrival_tolerance_m", s.arrival_tolerance_m);
-  positive("control_rate_hz", out.control_rate_hz);
-  positive("state_rate_hz", out.state_rate_hz);
-  positive("track_staleness_s", s.staleness_timeout_s);
-  positive("failsafe_max_track_age_s", s.failsafe_max_track_age_s);
-  if (!(s.uncertainty_kappa >= 0.0))
-    error({{"uncertainty_kappa"}},
-          "uncertainty_kappa = " + FormatNumber(s.uncertainty_kappa) + ": must be >= 0");
-  if (!(s.failsafe_radius_growth_mps >= 0.0)) {
-    error({{"failsafe_radius_growth_mps"}},
-          "failsafe_radius_growth_mps = " + FormatNumber(s.failsafe_radius_growth_mps) +
-              ": must be >= 0");
-  }
-  if (!(s.combine_velocity_tolerance_mps >= 0.0)) {
-    error({{"combine_velocity_tolerance_mps"}},
-          "combine_velocity_tolerance_mps = " + FormatNumber(s.combine_velocity_tolerance_mps) +
-              ": must be >= 0");
-  }
-  if (errors.empty()) {
+  issues.Add(CheckNotEmpty("id", s.id, "missing (set it in the file or with --id)"));
+  const std::pair<const char*, double> positive[] = {
+      {"max_speed_mps", s.vehicle.max_speed_mps},
+      {"gain_l", s.vehicle.gain_l},
+      {"safety_radius_m", s.vehicle.safety_radius_m},
+      {"avoidance_radius_m", s.vehicle.avoidance_radius_m},
+      {"arrival_tolerance_m", s.arrival_tolerance_m},
+      {"control_rate_hz", out.control_rate_hz},
+      {"state_rate_hz", out.state_rate_hz},
+      {"track_staleness_s", s.staleness_timeout_s},
+      {"failsafe_max_track_age_s", s.failsafe_max_track_age_s}};
+  for (const auto& [field, value] : positive)
+    issues.Add(CheckPositive(field, value, "missing or not > 0"));
+  issues.Add(CheckNonNegative("uncertainty_kappa", s.uncertainty_kappa));
+  issues.Add(CheckNonNegative("failsafe_radius_growth_mps", s.failsafe_radius_growth_mps));
+  issues.Add(CheckNonNegative("combine_velocity_tolerance_mps", s.combine_velocity_tolerance_mps));
+  if (issues.empty()) {
     const avoidance::Validation law = avoidance::Validate(s.law, s.vehicle);
-    for (const auto& issue : law.errors) error(config::IssueFieldPath(issue, {}), issue.message);
+    for (const Issue& issue : law.errors) issues.Add(issue, avoidance::IssueFieldPath(issue, {}));
     if (warnings != nullptr) {
-      for (const auto& issue : law.warnings) {
-        warnings->push_back(where.Prefix(config::IssueFieldPath(issue, {})) + issue.message);
+      for (const Issue& issue : law.warnings) {
+        warnings->push_back(issues.where().Prefix(avoidance::IssueFieldPath(issue, {})) +
+                            issue.message);
       }
     }
     if (out.initial.velocity.norm() > s.vehicle.max_speed_mps) {
-      error({{"velocity"}},
-            "velocity: initial speed " + FormatNumber(out.initial.velocity.norm()) +
-                " m/s exceeds max_speed_mps = " + FormatNumber(s.vehicle.max_speed_mps));
+      issues.Add({{"velocity"}},
+                 "velocity: initial speed " + FormatNumber(out.initial.velocity.norm()) +
+                     " m/s exceeds max_speed_mps = " + FormatNumber(s.vehicle.max_speed_mps));
     }
   }
-  if (!errors.empty()) return Error{errors};
-  return out;
+  return issues.Finish(std::move(out));
 }
 
 Result<AgentOptions> LoadAgentConfig(const std::string& path, const AgentOverrides& overrides,
                                      std::vector<std::string>* warnings) {
-  Result<std::string> text = config::ReadTextFile(path);
-  if (!text) return text.error();
-  return ParseAgentConfig(text.value(), path, overrides, warnings);
+  return config::LoadConfigFile(path, [&](const std::string& text, const std::string& source) {
+    return ParseAgentConfig(text, source, overrides, warnings);
+  });
 }
 
 }  // namespace wellclear::agent

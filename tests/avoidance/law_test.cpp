@@ -163,7 +163,7 @@ TEST(Validate, RejectsEachViolatedConstraintNamingParameterAndValue) {
     const Validation result = Validate(v.law, v.vehicle);
     ASSERT_EQ(result.errors.size(), 1u) << v.what;
     EXPECT_THAT(result.errors.front().message, HasSubstr(v.message)) << v.what;
-    EXPECT_EQ(result.errors.front().parameter,
+    EXPECT_EQ(result.errors.front().field,
               std::string(v.message).substr(0, std::string(v.message).find(' ')));
     EXPECT_THROW(ComputeCommand(Vec2::Zero(), Vec2::Zero(), {}, v.vehicle, v.law),
                  std::invalid_argument)
@@ -172,6 +172,22 @@ TEST(Validate, RejectsEachViolatedConstraintNamingParameterAndValue) {
   EXPECT_TRUE(Validate({}, good).ok());
   // Small obstacles: k2/(eps R^2) = 1e4/6^2 = 278 m/s > 10 v_m, no warning.
   EXPECT_TRUE(Validate({}, good, 0.0).warnings.empty());
+}
+
+// Infinity is not a gain, speed or radius (issue 17: every check of
+// wellclear/core/checks.hpp rejects it); `> 0` alone used to let it through.
+TEST(Validate, RejectsInfinityInEveryPositiveParameter) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const VehicleParams good{6.0, 5.0, 5.0, 7.5};
+  LawParams k1_inf;
+  k1_inf.k1 = inf;
+  VehicleParams v_m_inf = good;
+  v_m_inf.max_speed_mps = inf;
+  VehicleParams r_a_inf = good;
+  r_a_inf.avoidance_radius_m = inf;
+  EXPECT_EQ(Validate(k1_inf, good).errors.at(0).message, "k1 = inf: must be > 0");
+  EXPECT_EQ(Validate({}, v_m_inf).errors.at(0).message, "max_speed_mps = inf: must be > 0");
+  EXPECT_EQ(Validate({}, r_a_inf).errors.at(0).field, "avoidance_radius_m");
 }
 
 // The ε warning of DESIGN.md §4: with ε = 1e-2 and r_k = 40 m the push at
@@ -183,7 +199,7 @@ TEST(Validate, WarnsWhenEpsilonIsTooLargeForTheObstacles) {
   EXPECT_TRUE(result.ok());
   ASSERT_EQ(result.warnings.size(), 1u);
   EXPECT_THAT(result.warnings.front().message, HasSubstr("epsilon = 0.01 is large"));
-  EXPECT_EQ(result.warnings.front().parameter, "epsilon");
+  EXPECT_EQ(result.warnings.front().field, "epsilon");
   EXPECT_TRUE(IsLawParameter("epsilon"));
   EXPECT_FALSE(IsLawParameter("gain_l"));
 }

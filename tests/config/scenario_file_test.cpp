@@ -91,6 +91,22 @@ TEST(ScenarioFile, MissingRequiredValuesNameTheBlockThatShouldHoldThem) {
               HasSubstr("s.textproto:12: obstacles[0]: obstacle 'o': no motion"));
 }
 
+// Infinity is not a positive value (issue 17: every check of
+// wellclear/core/checks.hpp rejects it); `> 0` alone used to accept it.
+TEST(ScenarioFile, InfinityIsNotAPositiveValue) {
+  EXPECT_THAT(ErrorOf(std::string("duration_s: inf\n") + kVehicle),
+              HasSubstr("s.textproto:1: duration_s: duration_s = inf: missing or not > 0"));
+  std::string fast = kVehicle;
+  fast.replace(fast.find("max_speed_mps: 6"), 16, "max_speed_mps: inf");
+  EXPECT_THAT(ErrorOf(std::string("duration_s: 10\n") + fast),
+              HasSubstr("vehicles[0].max_speed_mps: vehicle 'uav1': max_speed_mps = inf: "
+                        "missing or not > 0"));
+  EXPECT_THAT(ErrorOf(std::string("duration_s: 10\n") + kVehicle +
+                      "obstacles {\n  id: \"o\"\n  radius_m: inf\n"
+                      "  constant_velocity { position { x: 0 y: 90 } }\n}\n"),
+              HasSubstr("obstacles[0].radius_m: obstacle 'o': radius_m = inf: missing or not > 0"));
+}
+
 TEST(ScenarioFile, LawConstraintPointsAtTheLineThatSetIt) {
   // In the scenario's law block...
   EXPECT_THAT(ErrorOf(std::string("duration_s: 10\nlaw {\n  gamma: 0.9\n}\n") + kVehicle),

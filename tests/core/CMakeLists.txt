@@ -1,2 +1,3 @@
-wellclear_add_test(core_test SOURCES result_test.cpp time_test.cpp point_grid_test.cpp
+wellclear_add_test(core_test
+  SOURCES result_test.cpp time_test.cpp point_grid_test.cpp checks_test.cpp
   LIBRARIES wellclear::core LABELS unit)

@@ -70,6 +70,26 @@ TEST(TrackerConfig, ErrorsNameFileLineAndField) {
   EXPECT_NE(m.find("t.txt:4: radar_radius_m: "), std::string::npos) << m;
 }
 
+// Infinity is not a positive value (issue 17: every check of
+// wellclear/core/checks.hpp rejects it); the identified coast time and the
+// cooperative sigmas used to accept it.
+TEST(TrackerConfig, InfinityIsNotAPositiveValue) {
+  auto bad = surveillance::ParseTrackerConfig(
+      "identified_coast_after_s: inf\ncooperative_position_sigma_m: inf\n"
+      "cooperative_velocity_sigma_mps: inf\n",
+      "t.txt");
+  ASSERT_FALSE(bad.ok());
+  const std::string& m = bad.error().message;
+  EXPECT_NE(
+      m.find("t.txt:1: identified_coast_after_s: identified_coast_after_s = inf: must be > 0"),
+      std::string::npos)
+      << m;
+  EXPECT_NE(m.find("t.txt:2: cooperative_position_sigma_m: cooperative.position_sigma_m = inf"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("t.txt:3: cooperative_velocity_sigma_mps: "), std::string::npos) << m;
+}
+
 TEST(TrackerConfig, PublishOnPlotNeedsTheDdsPlots) {
   auto on = surveillance::ParseTrackerConfig("publish_on_plot: true\n", "t.txt");
   ASSERT_TRUE(on.ok()) << on.error().message;

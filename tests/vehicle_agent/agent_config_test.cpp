@@ -66,6 +66,19 @@ TEST(AgentConfig, BadOverridesAreClearErrors) {
   EXPECT_EQ(ErrorOf(kGood, o), "--route route: 'x,4': expected X,Y in metres");
 }
 
+// Infinity is not a positive or non-negative value (issue 17: every check
+// of wellclear/core/checks.hpp rejects it); `> 0` alone used to accept it.
+TEST(AgentConfig, InfinityIsRejectedLikeAnyBadNumber) {
+  std::string fast = kGood;
+  fast.replace(fast.find("max_speed_mps: 6"), 16, "max_speed_mps: inf");
+  EXPECT_THAT(ErrorOf(fast),
+              HasSubstr("a.textproto:4: max_speed_mps: max_speed_mps = inf: missing or not > 0"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "uncertainty_kappa: inf\n"),
+              HasSubstr("uncertainty_kappa: uncertainty_kappa = inf: must be >= 0"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "track_staleness_s: inf\n"),
+              HasSubstr("track_staleness_s = inf: missing or not > 0"));
+}
+
 TEST(AgentConfig, ErrorsNameFileLineAndField) {
   EXPECT_THAT(ErrorOf(std::string(kGood) + "speed: 3\n"),
               HasSubstr("a.textproto:8:6: Message type \"wellclear.config.AgentConfig\" has no "

@@ -2,19 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "wellclear/avoidance/functions.hpp"
+#include "wellclear/core/format.hpp"
 
 namespace wellclear::avoidance {
 namespace {
-
-std::string Describe(const char* name, double value) {
-  std::ostringstream out;
-  out << name << " = " << value;
-  return out.str();
-}
 
 // Denominator of eq. (17), g(d) = (1 + ε) d − R s(d/R, ε_s), and its
 // derivative. Below the first knot s(x) = x, so g = ε d exactly: written that
@@ -31,6 +28,11 @@ Denominator BarrierDenominator(double d, double inner, const LawParams& law) {
           (1.0 + law.epsilon) - SmoothSatDerivative(x, law.epsilon_s)};
 }
 
+// A guard on the command's path against parameters that were never
+// validated: the comparisons of Validate, which NaN fails. It does not test
+// for infinity (Validate does, and every configuration, scenario and agent
+// is validated on loading): that would add a tenth to the fixed cost of a
+// command (callgrind: +16 of ~150 instructions).
 bool PreconditionsHold(const VehicleParams& v, const LawParams& law) {
   return v.max_speed_mps > 0.0 && v.gain_l > 0.0 && v.safety_radius_m > 0.0 && law.gamma > 1.0 &&
          law.gamma * v.safety_radius_m < v.avoidance_radius_m && law.epsilon > 0.0 &&
@@ -44,32 +46,34 @@ bool IsLawParameter(std::string_view name) {
          name == "gamma";
 }
 
+FieldPath IssueFieldPath(const Validation::Issue& issue, FieldPath owner) {
+  if (IsLawParameter(issue.field)) owner.push_back({"law"});
+  owner.push_back({issue.field});
+  return owner;
+}
+
 Validation Validate(const LawParams& law, const VehicleParams& vehicle,
                     double largest_obstacle_radius_m) {
   Validation result;
-  auto require = [&](bool ok, std::string message) {
-    // Every message starts with the parameter it is about ("gamma = 0.9: ...").
-    if (!ok) result.errors.push_back({message.substr(0, message.find(' ')), std::move(message)});
+  auto require = [&](std::optional<Issue> issue) {
+    if (issue) result.errors.push_back(std::move(*issue));
   };
-  // Written as !(x > 0) style checks so NaN fails every one of them.
-  require(law.k1 > 0.0, Describe("k1", law.k1) + ": must be > 0");
-  require(law.k2 > 0.0, Describe("k2", law.k2) + ": must be > 0");
-  require(law.epsilon > 0.0, Describe("epsilon", law.epsilon) + ": must be > 0");
-  require(law.epsilon_s > 0.0 && law.epsilon_s <= kMaxEpsilonS,
-          Describe("epsilon_s", law.epsilon_s) + ": must be in (0, " +
-              std::to_string(kMaxEpsilonS) + "] (tan67.5°/(tan67.5° sin45° − 1))");
-  require(law.gamma > 1.0, Describe("gamma", law.gamma) + ": must be > 1");
-  require(vehicle.max_speed_mps > 0.0,
-          Describe("max_speed_mps", vehicle.max_speed_mps) + ": must be > 0");
-  require(vehicle.gain_l > 0.0, Describe("gain_l", vehicle.gain_l) + ": must be > 0");
-  require(vehicle.safety_radius_m > 0.0,
-          Describe("safety_radius_m", vehicle.safety_radius_m) + ": must be > 0");
-  if (law.gamma > 1.0 && vehicle.safety_radius_m > 0.0) {
-    std::ostringstream out;
-    out << "avoidance_radius_m = " << vehicle.avoidance_radius_m
-        << ": must be > gamma * safety_radius_m = " << law.gamma << " * " << vehicle.safety_radius_m
-        << " = " << law.gamma * vehicle.safety_radius_m;
-    require(law.gamma * vehicle.safety_radius_m < vehicle.avoidance_radius_m, out.str());
+  require(CheckPositive("k1", law.k1));
+  require(CheckPositive("k2", law.k2));
+  require(CheckPositive("epsilon", law.epsilon));
+  require(CheckRange(
+      "epsilon_s", law.epsilon_s, 0.0, kMaxEpsilonS,
+      "must be in (0, " + std::to_string(kMaxEpsilonS) + "] (tan67.5°/(tan67.5° sin45° − 1))",
+      /*lo_open=*/true));
+  require(CheckAbove("gamma", law.gamma, 1.0));
+  require(CheckPositive("max_speed_mps", vehicle.max_speed_mps));
+  require(CheckPositive("gain_l", vehicle.gain_l));
+  require(CheckPositive("safety_radius_m", vehicle.safety_radius_m));
+  if (IsAbove(law.gamma, 1.0) && IsPositive(vehicle.safety_radius_m)) {
+    const double inner = law.gamma * vehicle.safety_radius_m;
+    require(CheckAbove("avoidance_radius_m", vehicle.avoidance_radius_m, inner,
+                       "must be > gamma * safety_radius_m = " + FormatNumber(law.gamma) + " * " +
+                           FormatNumber(vehicle.safety_radius_m) + " = " + FormatNumber(inner)));
   }
   if (result.ok()) {
     const double inner = law.gamma * vehicle.safety_radius_m + largest_obstacle_radius_m;
@@ -81,7 +85,7 @@ Validation Validate(const LawParams& law, const VehicleParams& vehicle,
           << " m/s with R = gamma r_s + r_k = " << inner
           << " m, is below 10 v_m = " << 10.0 * vehicle.max_speed_mps
           << " m/s: inside the safety area the push may not dominate the attraction";
-      result.warnings.push_back({"epsilon", out.str()});
+      result.warnings.push_back({"epsilon", FormatNumber(law.epsilon), out.str()});
     }
   }
   return result;

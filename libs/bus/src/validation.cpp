@@ -3,11 +3,13 @@
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
-#include <cmath>
+#include <array>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "wellclear/bus/fields.hpp"
+#include "wellclear/core/checks.hpp"
 
 namespace wellclear::bus {
 
@@ -27,6 +29,10 @@ class Checker {
   void Fail(RejectReason reason, std::string message) {
     if (!problem_) problem_ = Rejection{reason, std::move(message)};
   }
+  /// A failed check of wellclear/core/checks.hpp, rejected for `reason`.
+  void Fail(RejectReason reason, std::optional<Issue> issue) {
+    if (issue) Fail(reason, std::move(issue->message));
+  }
   [[nodiscard]] std::optional<Rejection> Result() && { return std::move(problem_); }
 
  private:
@@ -36,8 +42,7 @@ class Checker {
 // Generic checks that every field gets, by type: numbers are finite and
 // enumerators known, through vectors, matrices, sequences and nested structs.
 void CheckMember(const std::string& path, double v, Checker& c) {
-  if (!std::isfinite(v))
-    c.Fail(RejectReason::kNonFinite, fmt::format("{} = {}: not a finite number", path, v));
+  c.Fail(RejectReason::kNonFinite, CheckFinite(path, v, "not a finite number"));
 }
 void CheckMember(const std::string& path, const Vec2& v, Checker& c) {
   CheckMember(path + ".x", v.x(), c);
@@ -101,98 +106,128 @@ void Velocity(Checker& c, std::string_view name, const Vec2& v) {
                        v.norm(), kMaxSpeedMps));
   }
 }
+// NaN and infinity fail the generic finiteness check first, so the negative
+// checks below only ever report a finite negative value.
 void Speed(Checker& c, std::string_view name, double s) {
-  if (s < 0.0)
-    c.Fail(RejectReason::kNegativeSpeed, fmt::format("{} = {}: negative speed", name, s));
+  c.Fail(RejectReason::kNegativeSpeed, CheckNonNegative(name, s, "negative speed"));
   if (s > kMaxSpeedMps) {
     c.Fail(RejectReason::kSpeedOutOfRange,
            fmt::format("{} = {}: more than {} m/s", name, s, kMaxSpeedMps));
   }
 }
 void Radius(Checker& c, std::string_view name, double r) {
-  if (r < 0.0)
-    c.Fail(RejectReason::kNegativeRadius, fmt::format("{} = {}: negative radius", name, r));
+  c.Fail(RejectReason::kNegativeRadius, CheckNonNegative(name, r, "negative radius"));
 }
 void Distance(Checker& c, std::string_view name, double d) {
-  if (d < 0.0) {
-    c.Fail(RejectReason::kNegativeDistance, fmt::format("{} = {}: negative distance", name, d));
-  }
+  c.Fail(RejectReason::kNegativeDistance, CheckNonNegative(name, d, "negative distance"));
 }
 void Covariance(Checker& c, std::string_view name, const Mat2& m) {
   for (int i = 0; i < 2; ++i) {
-    if (m(i, i) < 0.0) {
+    if (!IsNonNegative(m(i, i))) {  // the name is formatted only for a rejection
       c.Fail(RejectReason::kNegativeVariance,
-             fmt::format("{}[{}][{}] = {}: negative variance", name, i, i, m(i, i)));
+             MakeIssue(fmt::format("{}[{}][{}]", name, i, i), m(i, i), "negative variance"));
     }
   }
 }
 
+// What a top-level field means, by its IDL name (names are the contract,
+// DESIGN.md §3, so one table serves every message): which check beyond the
+// generic ones it gets. A field not listed gets none.
+enum class Meaning {
+  kNone,
+  kRequiredId,
+  kPosition,
+  kVelocity,
+  kSpeed,
+  kRadius,
+  kDistance,
+  kCovariance
+};
+
+constexpr Meaning MeaningOf(std::string_view name) {
+  constexpr std::pair<std::string_view, Meaning> kTable[] = {
+      {"vehicle_id", Meaning::kRequiredId},
+      {"sensor_id", Meaning::kRequiredId},
+      {"track_id", Meaning::kRequiredId},
+      {"first_id", Meaning::kRequiredId},
+      {"second_id", Meaning::kRequiredId},
+      {"object_id", Meaning::kRequiredId},
+      {"service_id", Meaning::kRequiredId},
+      {"position", Meaning::kPosition},
+      {"waypoints", Meaning::kPosition},
+      {"velocity", Meaning::kVelocity},
+      {"command", Meaning::kVelocity},
+      {"max_speed_mps", Meaning::kSpeed},
+      {"speed_limit_mps", Meaning::kSpeed},
+      {"safety_radius_m", Meaning::kRadius},
+      {"avoidance_radius_m", Meaning::kRadius},
+      {"radius_m", Meaning::kRadius},
+      {"distance_m", Meaning::kDistance},
+      {"filtered_distance_m", Meaning::kDistance},
+      {"distance_at_cpa_m", Meaning::kDistance},
+      {"covariance", Meaning::kCovariance},
+      {"position_covariance", Meaning::kCovariance},
+  };
+  for (const auto& [field, meaning] : kTable) {
+    if (field == name) return meaning;
+  }
+  return Meaning::kNone;
+}
+
+// The meaning of each field of T, in field-table order, found at compile time.
+template <HasFields T>
+constexpr auto kMeanings = std::apply(
+    [](const auto&... field) {
+      return std::array<Meaning, sizeof...(field)>{MeaningOf(field.name)...};
+    },
+    Fields<T>::kAll);
+
+void CheckMeaning(Checker& c, Meaning meaning, std::string_view name, const std::string& v) {
+  if (meaning == Meaning::kRequiredId) NotEmpty(c, name, v);
+}
+void CheckMeaning(Checker& c, Meaning meaning, std::string_view name, const Vec2& v) {
+  if (meaning == Meaning::kPosition) Position(c, name, v);
+  if (meaning == Meaning::kVelocity) Velocity(c, name, v);
+}
+void CheckMeaning(Checker& c, Meaning meaning, std::string_view name, double v) {
+  if (meaning == Meaning::kSpeed) Speed(c, name, v);
+  if (meaning == Meaning::kRadius) Radius(c, name, v);
+  if (meaning == Meaning::kDistance) Distance(c, name, v);
+}
+void CheckMeaning(Checker& c, Meaning meaning, std::string_view name, const Mat2& v) {
+  if (meaning == Meaning::kCovariance) Covariance(c, name, v);
+}
+void CheckMeaning(Checker& c, Meaning meaning, std::string_view name,
+                  const std::vector<Vec2>& points) {
+  if (meaning != Meaning::kPosition) return;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].norm() > kMaxPositionM) Position(c, fmt::format("{}[{}]", name, i), points[i]);
+  }
+}
+template <typename Other>
+void CheckMeaning(Checker& /*c*/, Meaning /*meaning*/, std::string_view /*name*/,
+                  const Other& /*v*/) {}
+
+// The generic checks of every field first, then those of the fields'
+// meanings in field order; the first problem found is the rejection.
+template <HasFields T>
+std::optional<Rejection> ValidateFields(const T& m) {
+  Checker c = CheckFields(m);
+  std::size_t i = 0;
+  ForEachField<T>(
+      [&](const auto& field) { CheckMeaning(c, kMeanings<T>[i++], field.name, m.*field.domain); });
+  return std::move(c).Result();
+}
+
 }  // namespace
 
-std::optional<Rejection> Validate(const VehicleState& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "vehicle_id", m.vehicle_id);
-  Position(c, "position", m.position);
-  Velocity(c, "velocity", m.velocity);
-  Velocity(c, "command", m.command);
-  Speed(c, "max_speed_mps", m.max_speed_mps);
-  Radius(c, "safety_radius_m", m.safety_radius_m);
-  Radius(c, "avoidance_radius_m", m.avoidance_radius_m);
-  return std::move(c).Result();
-}
-
-std::optional<Rejection> Validate(const Mission& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "vehicle_id", m.vehicle_id);
-  for (std::size_t i = 0; i < m.waypoints.size(); ++i) {
-    Position(c, fmt::format("waypoints[{}]", i), m.waypoints[i]);
-  }
-  Speed(c, "speed_limit_mps", m.speed_limit_mps);
-  return std::move(c).Result();
-}
-
-std::optional<Rejection> Validate(const Plot& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "sensor_id", m.sensor_id);
-  Position(c, "position", m.position);
-  Covariance(c, "covariance", m.covariance);
-  return std::move(c).Result();
-}
-
-std::optional<Rejection> Validate(const Track& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "track_id", m.track_id);
-  Position(c, "position", m.position);
-  Velocity(c, "velocity", m.velocity);
-  Covariance(c, "position_covariance", m.position_covariance);
-  Radius(c, "radius_m", m.radius_m);
-  return std::move(c).Result();
-}
-
-std::optional<Rejection> Validate(const ConflictAlert& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "first_id", m.first_id);
-  NotEmpty(c, "second_id", m.second_id);
-  Distance(c, "distance_m", m.distance_m);
-  Distance(c, "filtered_distance_m", m.filtered_distance_m);
-  Distance(c, "distance_at_cpa_m", m.distance_at_cpa_m);
-  return std::move(c).Result();
-}
-
-std::optional<Rejection> Validate(const TruthState& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "object_id", m.object_id);
-  Position(c, "position", m.position);
-  Velocity(c, "velocity", m.velocity);
-  Radius(c, "radius_m", m.radius_m);
-  return std::move(c).Result();
-}
-
-std::optional<Rejection> Validate(const ServiceStatus& m) {
-  Checker c = CheckFields(m);
-  NotEmpty(c, "service_id", m.service_id);
-  return std::move(c).Result();
-}
+std::optional<Rejection> Validate(const VehicleState& m) { return ValidateFields(m); }
+std::optional<Rejection> Validate(const Mission& m) { return ValidateFields(m); }
+std::optional<Rejection> Validate(const Plot& m) { return ValidateFields(m); }
+std::optional<Rejection> Validate(const Track& m) { return ValidateFields(m); }
+std::optional<Rejection> Validate(const ConflictAlert& m) { return ValidateFields(m); }
+std::optional<Rejection> Validate(const TruthState& m) { return ValidateFields(m); }
+std::optional<Rejection> Validate(const ServiceStatus& m) { return ValidateFields(m); }
 
 RejectionLog::RejectionLog(std::string topic, std::shared_ptr<spdlog::logger> logger,
                            std::chrono::nanoseconds interval)

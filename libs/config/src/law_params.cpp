@@ -17,10 +17,4 @@ avoidance::LawParams MergeLaw(std::initializer_list<const LawParams*> layers) {
   return out;
 }
 
-FieldPath IssueFieldPath(const avoidance::Validation::Issue& issue, FieldPath owner) {
-  if (avoidance::IsLawParameter(issue.parameter)) owner.push_back({"law"});
-  owner.push_back({issue.parameter});
-  return owner;
-}
-
 }  // namespace wellclear::config

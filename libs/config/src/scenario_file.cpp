@@ -3,6 +3,8 @@
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/message.h>
 
+#include <utility>
+
 #include "wellclear/config/law_params.hpp"
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/scenario.pb.h"
@@ -93,37 +95,29 @@ FieldPath WhereLawFieldIsSet(const Scenario& in, FieldPath path) {
 
 Result<LoadedScenario> ParseScenario(const std::string& text, const std::string& source) {
   Scenario proto;
-  Result<TextLocations> parsed = ParseTextProto(text, source, proto);
+  Result<FileIssues> parsed = ParseConfigText(text, source, proto);
   if (!parsed) return parsed.error();
-  const TextLocations& where = parsed.value();
+  FileIssues& issues = parsed.value();
 
   LoadedScenario out{ToDomain(proto), {}};
-  std::string errors;
-  auto add_error = [&](const std::string& line) {
-    if (!errors.empty()) errors += '\n';
-    errors += line;
-  };
   for (int k = 0; k < proto.obstacles_size(); ++k) {
     if (proto.obstacles(k).motion_case() == ObstacleSpec::MOTION_NOT_SET) {
-      add_error(where.Prefix({{"obstacles", k}}) + "obstacle '" + proto.obstacles(k).id() +
-                "': no motion (constant_velocity, path or chase)");
+      issues.Add({{"obstacles", k}}, "obstacle '" + proto.obstacles(k).id() +
+                                         "': no motion (constant_velocity, path or chase)");
     }
   }
   for (const sim::Finding& f : sim::CheckScenario(out.scenario)) {
-    const std::string line = where.Prefix(WhereLawFieldIsSet(proto, f.path)) + f.message;
+    const FieldPath at = WhereLawFieldIsSet(proto, f.path);
     if (f.severity == sim::Finding::Severity::kError)
-      add_error(line);
+      issues.Add(at, f.message);
     else
-      out.warnings.push_back(line);
+      out.warnings.push_back(issues.where().Prefix(at) + f.message);
   }
-  if (!errors.empty()) return Error{errors};
-  return out;
+  return issues.Finish(std::move(out));
 }
 
 Result<LoadedScenario> LoadScenarioFile(const std::string& path) {
-  Result<std::string> text = ReadTextFile(path);
-  if (!text) return text.error();
-  return ParseScenario(text.value(), path);
+  return LoadConfigFile(path, ParseScenario);
 }
 
 }  // namespace wellclear::config

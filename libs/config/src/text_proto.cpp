@@ -94,4 +94,34 @@ Result<TextLocations> ParseTextProtoFile(const std::string& path, pb::Message& m
   return ParseTextProto(text.value(), path, message);
 }
 
+void FileIssues::Add(const FieldPath& field, const std::string& message) {
+  if (!text_.empty()) text_ += '\n';
+  text_ += where_.Prefix(field) + message;
+}
+
+void FileIssues::Add(const std::optional<Issue>& issue, const FieldPath& field) {
+  if (issue) Add(field.empty() ? FieldPath{{issue->field}} : field, issue->message);
+}
+
+void FileIssues::AddUnder(const FieldPath& owner, const std::vector<Issue>& found) {
+  for (const Issue& issue : found) {
+    FieldPath field = owner;
+    field.push_back({issue.field});
+    Add(field, issue.message);
+  }
+}
+
+Result<FileIssues> ParseConfigText(const std::string& text, const std::string& source,
+                                   pb::Message& message) {
+  Result<TextLocations> parsed = ParseTextProto(text, source, message);
+  if (!parsed) return parsed.error();
+  return FileIssues(std::move(parsed).value());
+}
+
+Result<FileIssues> ParseConfigFile(const std::string& path, pb::Message& message) {
+  return LoadConfigFile(path, [&](const std::string& text, const std::string& source) {
+    return ParseConfigText(text, source, message);
+  });
+}
+
 }  // namespace wellclear::config

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
-#include "wellclear/core/format.hpp"
+#include "wellclear/core/checks.hpp"
 
 namespace wellclear::monitor {
 namespace {
@@ -24,16 +26,15 @@ Vec2 Propagate(const Vec2& position, const Vec2& velocity, StampNs stamp_ns, Sta
 
 std::vector<ConfigIssue> CheckMonitorConfig(const MonitorConfig& c) {
   std::vector<ConfigIssue> issues;
-  auto need = [&](bool ok, const char* field, double value, const char* what) {
-    if (!ok || !std::isfinite(value))
-      issues.push_back({field, std::string(field) + " = " + FormatNumber(value) + ": " + what});
+  auto need = [&](std::optional<ConfigIssue> issue) {
+    if (issue) issues.push_back(std::move(*issue));
   };
-  need(c.vehicle_radius_m >= 0.0, "vehicle_radius_m", c.vehicle_radius_m, "must be ≥ 0");
-  need(c.look_ahead_s > 0.0, "look_ahead_s", c.look_ahead_s, "must be > 0");
-  need(c.hysteresis_margin_m >= 0.0, "hysteresis_margin_m", c.hysteresis_margin_m, "must be ≥ 0");
-  need(c.hysteresis_hold_s >= 0.0, "hysteresis_hold_s", c.hysteresis_hold_s, "must be ≥ 0");
-  need(c.hysteresis_time_s >= 0.0, "hysteresis_time_s", c.hysteresis_time_s, "must be ≥ 0");
-  need(c.staleness_s > 0.0, "staleness_s", c.staleness_s, "must be > 0");
+  need(CheckNonNegative("vehicle_radius_m", c.vehicle_radius_m, "must be ≥ 0"));
+  need(CheckPositive("look_ahead_s", c.look_ahead_s));
+  need(CheckNonNegative("hysteresis_margin_m", c.hysteresis_margin_m, "must be ≥ 0"));
+  need(CheckNonNegative("hysteresis_hold_s", c.hysteresis_hold_s, "must be ≥ 0"));
+  need(CheckNonNegative("hysteresis_time_s", c.hysteresis_time_s, "must be ≥ 0"));
+  need(CheckPositive("staleness_s", c.staleness_s));
   return issues;
 }
 

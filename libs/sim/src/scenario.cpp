@@ -5,8 +5,10 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "wellclear/avoidance/functions.hpp"
+#include "wellclear/core/checks.hpp"
 #include "wellclear/core/format.hpp"
 
 namespace wellclear::sim {
@@ -55,26 +57,22 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
   auto warning = [&](FieldPath path, std::string message) {
     out.push_back({Finding::Severity::kWarning, std::move(path), std::move(message)});
   };
+  // A failed check (wellclear/core/checks.hpp) as an error at `path`, its
+  // message after `who`; returns whether the value passed.
+  auto check = [&](FieldPath path, const std::optional<Issue>& issue, const std::string& who) {
+    if (issue) error(std::move(path), who + issue->message);
+    return !issue;
+  };
 
-  if (!(s.duration_s > 0.0)) {
-    error({{"duration_s"}}, "duration_s = " + FormatNumber(s.duration_s) + ": missing or not > 0");
-  }
-  if (!(s.control_period_s > 0.0)) {
-    error({{"control_period_s"}},
-          "control_period_s = " + FormatNumber(s.control_period_s) + ": must be > 0");
-  } else if (s.duration_s > 0.0 && s.control_period_s > s.duration_s) {
+  check({{"duration_s"}}, CheckPositive("duration_s", s.duration_s, "missing or not > 0"), "");
+  if (check({{"control_period_s"}}, CheckPositive("control_period_s", s.control_period_s), "") &&
+      IsPositive(s.duration_s) && s.control_period_s > s.duration_s) {
     error({{"control_period_s"}}, "control_period_s = " + FormatNumber(s.control_period_s) +
                                       ": longer than duration_s = " + FormatNumber(s.duration_s));
   }
-  if (!(s.output_period_s > 0.0)) {
-    error({{"output_period_s"}},
-          "output_period_s = " + FormatNumber(s.output_period_s) + ": must be > 0");
-  }
-  if (!(s.combine_velocity_tolerance_mps >= 0.0)) {
-    error({{"combine_velocity_tolerance_mps"}},
-          "combine_velocity_tolerance_mps = " + FormatNumber(s.combine_velocity_tolerance_mps) +
-              ": must be >= 0");
-  }
+  check({{"output_period_s"}}, CheckPositive("output_period_s", s.output_period_s), "");
+  check({{"combine_velocity_tolerance_mps"}},
+        CheckNonNegative("combine_velocity_tolerance_mps", s.combine_velocity_tolerance_mps), "");
 
   std::set<std::string> ids;
   double largest_obstacle_radius = 0.0;
@@ -99,29 +97,25 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
     else if (!ids.insert(v.id).second)
       error({{"vehicles", i}, {"id"}}, "id '" + v.id + "': used twice");
     bool basics = true;
-    auto positive = [&](const char* field, double value) {
-      if (!(value > 0.0)) {
-        error({{"vehicles", i}, {field}},
-              who + field + " = " + FormatNumber(value) + ": missing or not > 0");
+    const std::pair<const char*, double> positive[] = {
+        {"max_speed_mps", v.params.max_speed_mps},
+        {"gain_l", v.params.gain_l},
+        {"safety_radius_m", v.params.safety_radius_m},
+        {"avoidance_radius_m", v.params.avoidance_radius_m},
+        {"arrival_tolerance_m", v.arrival_tolerance_m}};
+    for (const auto& [field, value] : positive) {
+      if (!check({{"vehicles", i}, {field}}, CheckPositive(field, value, "missing or not > 0"),
+                 who)) {
         basics = false;
       }
-    };
-    positive("max_speed_mps", v.params.max_speed_mps);
-    positive("gain_l", v.params.gain_l);
-    positive("safety_radius_m", v.params.safety_radius_m);
-    positive("avoidance_radius_m", v.params.avoidance_radius_m);
-    positive("arrival_tolerance_m", v.arrival_tolerance_m);
+    }
     if (v.waypoints.empty()) {
       error({{"vehicles", i}, {"waypoints"}}, who + "waypoints: missing (at least one)");
     }
     if (!basics) continue;
     const avoidance::Validation law = avoidance::Validate(v.law, v.params, largest_obstacle_radius);
-    for (const avoidance::Validation::Issue& e : law.errors) {
-      error(avoidance::IsLawParameter(e.parameter)
-                ? FieldPath{{"vehicles", i}, {"law"}, {e.parameter}}
-                : FieldPath{{"vehicles", i}, {e.parameter}},
-            who + e.message);
-    }
+    for (const Issue& e : law.errors)
+      error(avoidance::IssueFieldPath(e, {{"vehicles", i}}), who + e.message);
     if (!law.warnings.empty()) {
       if (law_warning_at) {
         ++law_warning_others;
@@ -151,10 +145,8 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
       error({{"obstacles", k}, {"id"}}, "obstacles[" + std::to_string(k) + "].id: missing");
     else if (!ids.insert(o.id).second)
       error({{"obstacles", k}, {"id"}}, "id '" + o.id + "': used twice");
-    if (!(o.radius_m > 0.0)) {
-      error({{"obstacles", k}, {"radius_m"}},
-            who + "radius_m = " + FormatNumber(o.radius_m) + ": missing or not > 0");
-    }
+    check({{"obstacles", k}, {"radius_m"}},
+          CheckPositive("radius_m", o.radius_m, "missing or not > 0"), who);
     if (!o.transponder_id.empty() &&
         (o.transponder_id.size() != 6 ||
          !std::all_of(o.transponder_id.begin(), o.transponder_id.end(),
@@ -170,15 +162,13 @@ std::vector<Finding> CheckScenario(const Scenario& s) {
       error({{"obstacles", k}, {"callsign"}},
             who + "callsign '" + o.callsign + "': at most 8 characters of A-Z, 0-9 and space");
     }
-    if (o.motion == MotionKind::kPath && !o.path.empty() && !(o.speed_mps > 0.0)) {
-      error({{"obstacles", k}, {"path"}, {"speed_mps"}},
-            who + "path.speed_mps = " + FormatNumber(o.speed_mps) + ": missing or not > 0");
+    if (o.motion == MotionKind::kPath && !o.path.empty()) {
+      check({{"obstacles", k}, {"path"}, {"speed_mps"}},
+            CheckPositive("path.speed_mps", o.speed_mps, "missing or not > 0"), who);
     }
     if (o.motion == MotionKind::kChase) {
-      if (!(o.speed_mps > 0.0)) {
-        error({{"obstacles", k}, {"chase"}, {"speed_mps"}},
-              who + "chase.speed_mps = " + FormatNumber(o.speed_mps) + ": missing or not > 0");
-      }
+      check({{"obstacles", k}, {"chase"}, {"speed_mps"}},
+            CheckPositive("chase.speed_mps", o.speed_mps, "missing or not > 0"), who);
       const bool found =
           std::any_of(s.vehicles.begin(), s.vehicles.end(),
                       [&](const VehicleSpec& v) { return v.id == o.target_vehicle_id; });

@@ -3,18 +3,24 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
+#include "wellclear/core/checks.hpp"
 #include "wellclear/core/format.hpp"
 #include "wellclear/tracking/assignment.hpp"
 
 namespace wellclear::tracking {
 namespace {
 
+void Require(std::vector<ConfigIssue>& issues, std::optional<ConfigIssue> issue) {
+  if (issue) issues.push_back(std::move(*issue));
+}
+// The integer counts, which the number checks do not cover.
 void Require(std::vector<ConfigIssue>& issues, bool ok, const std::string& field, double value,
              const char* why) {
-  if (!ok) issues.push_back({field, field + " = " + FormatNumber(value) + ": " + why});
+  if (!ok) issues.push_back(MakeIssue(field, value, why));
 }
 
 // Why a plot cannot be used, or empty.
@@ -58,44 +64,35 @@ double DefaultRadii::For(TrackSource source) const {
 
 std::vector<ConfigIssue> CheckTrackerConfig(const TrackerConfig& c) {
   std::vector<ConfigIssue> issues;
-  Require(issues, c.process_noise_q >= 0.0 && std::isfinite(c.process_noise_q), "process_noise_q",
-          c.process_noise_q, "must be a finite value >= 0 (m²/s³)");
-  Require(issues, c.gate > 0.0 && std::isfinite(c.gate), "gate", c.gate,
-          "must be a finite chi-square value > 0");
-  Require(issues, c.ambiguity_margin >= 0.0 && std::isfinite(c.ambiguity_margin),
-          "ambiguity_margin", c.ambiguity_margin, "must be a finite value >= 0 (0 = off)");
-  Require(issues, c.initiation_exclusion_gate >= 0.0 && std::isfinite(c.initiation_exclusion_gate),
-          "initiation_exclusion_gate", c.initiation_exclusion_gate,
-          "must be a finite value >= 0 (0 = off)");
-  Require(issues, c.initial_velocity_sigma_mps > 0.0 && std::isfinite(c.initial_velocity_sigma_mps),
-          "initial_velocity_sigma_mps", c.initial_velocity_sigma_mps, "must be > 0");
+  Require(issues, CheckNonNegative("process_noise_q", c.process_noise_q,
+                                   "must be a finite value >= 0 (m²/s³)"));
+  Require(issues, CheckPositive("gate", c.gate, "must be a finite chi-square value > 0"));
+  Require(issues, CheckNonNegative("ambiguity_margin", c.ambiguity_margin,
+                                   "must be a finite value >= 0 (0 = off)"));
+  Require(issues, CheckNonNegative("initiation_exclusion_gate", c.initiation_exclusion_gate,
+                                   "must be a finite value >= 0 (0 = off)"));
+  Require(issues, CheckPositive("initial_velocity_sigma_mps", c.initial_velocity_sigma_mps));
   Require(issues, c.confirm_window >= 1 && c.confirm_window <= 32, "confirm_window",
           c.confirm_window, "must be in 1..32");
   Require(issues, c.confirm_hits >= 1 && c.confirm_hits <= c.confirm_window, "confirm_hits",
           c.confirm_hits, "must be in 1..confirm_window");
   Require(issues, c.coast_after_misses >= 1, "coast_after_misses", c.coast_after_misses,
           "must be >= 1");
-  Require(issues, c.identified_coast_after_s > 0.0, "identified_coast_after_s",
-          c.identified_coast_after_s, "must be > 0");
-  Require(issues, c.coast_time_s > 0.0 && std::isfinite(c.coast_time_s), "coast_time_s",
-          c.coast_time_s, "must be a finite value > 0");
+  Require(issues, CheckPositive("identified_coast_after_s", c.identified_coast_after_s));
+  Require(issues, CheckPositive("coast_time_s", c.coast_time_s, "must be a finite value > 0"));
   const std::pair<const char*, double> radii[] = {
       {"default_radius.radar_m", c.default_radius.radar_m},
       {"default_radius.adsb_m", c.default_radius.adsb_m},
       {"default_radius.remote_id_m", c.default_radius.remote_id_m},
       {"default_radius.fused_m", c.default_radius.fused_m},
       {"default_radius.simulated_m", c.default_radius.simulated_m}};
-  for (const auto& [field, value] : radii) {
-    Require(issues, value >= 0.0 && std::isfinite(value), field, value, "must be >= 0");
-  }
-  Require(issues, c.grid_cell_m >= 0.0 && std::isfinite(c.grid_cell_m), "grid_cell_m",
-          c.grid_cell_m, "must be >= 0 (0 = automatic)");
-  Require(issues, c.cooperative.position_sigma_m > 0.0, "cooperative.position_sigma_m",
-          c.cooperative.position_sigma_m, "must be > 0");
-  Require(issues, c.cooperative.velocity_sigma_mps > 0.0, "cooperative.velocity_sigma_mps",
-          c.cooperative.velocity_sigma_mps, "must be > 0");
-  Require(issues, c.cooperative.gate > 0.0 && std::isfinite(c.cooperative.gate), "cooperative.gate",
-          c.cooperative.gate, "must be a finite chi-square value > 0");
+  for (const auto& [field, value] : radii) Require(issues, CheckNonNegative(field, value));
+  Require(issues, CheckNonNegative("grid_cell_m", c.grid_cell_m, "must be >= 0 (0 = automatic)"));
+  Require(issues, CheckPositive("cooperative.position_sigma_m", c.cooperative.position_sigma_m));
+  Require(issues,
+          CheckPositive("cooperative.velocity_sigma_mps", c.cooperative.velocity_sigma_mps));
+  Require(issues, CheckPositive("cooperative.gate", c.cooperative.gate,
+                                "must be a finite chi-square value > 0"));
   return issues;
 }
 

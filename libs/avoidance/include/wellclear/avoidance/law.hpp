@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "wellclear/core/checks.hpp"
+#include "wellclear/core/field_path.hpp"
 #include "wellclear/core/vec2.hpp"
 
 namespace wellclear::avoidance {
@@ -33,10 +35,9 @@ struct VehicleParams {
 /// Outcome of checking parameters: every violated constraint of DESIGN.md §4
 /// is one error naming the parameter and its value; warnings do not stop.
 struct Validation {
-  struct Issue {
-    std::string parameter;  ///< field name: a LawParams or VehicleParams member
-    std::string message;    ///< starts with "parameter = value: "
-  };
+  /// field: a LawParams or VehicleParams member; message starts with
+  /// "field = value: " (wellclear/core/checks.hpp).
+  using Issue = wellclear::Issue;
   std::vector<Issue> errors;
   std::vector<Issue> warnings;
   [[nodiscard]] bool ok() const { return errors.empty(); }
@@ -46,8 +47,14 @@ struct Validation {
 /// rather than a VehicleParams one.
 bool IsLawParameter(std::string_view name);
 
+/// Where a Validate() issue lives under `owner` (the message holding both the
+/// vehicle fields and its `law` block): owner.law.<field> for a law gain,
+/// owner.<field> otherwise.
+FieldPath IssueFieldPath(const Validation::Issue& issue, FieldPath owner);
+
 /// Checks 1 < γ, γ r_s < r_a, ε > 0, 0 < ε_s ≤ tan67.5°/(tan67.5° sin45° − 1),
-/// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0; and warns when
+/// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0, every value finite (the checks of
+/// wellclear/core/checks.hpp); and warns when
 /// k2/(ε R²) < 10 v_m with R = γ r_s + r_k for the largest expected obstacle
 /// radius r_k (then the push inside the safety area may not dominate v_m).
 Validation Validate(const LawParams& law, const VehicleParams& vehicle,

@@ -6,7 +6,6 @@
 #include <initializer_list>
 
 #include "wellclear/avoidance/law.hpp"
-#include "wellclear/core/field_path.hpp"
 #include "wellclear/scenario.pb.h"
 
 namespace wellclear::config {
@@ -14,10 +13,5 @@ namespace wellclear::config {
 /// Layers applied in order, each overriding the fields it sets; unset fields
 /// keep the defaults of DESIGN.md §4.
 avoidance::LawParams MergeLaw(std::initializer_list<const LawParams*> layers);
-
-/// Where a Validate() issue lives under `owner` (the message holding both the
-/// vehicle fields and its `law` block): owner.law.<parameter> for a law gain,
-/// owner.<parameter> otherwise.
-FieldPath IssueFieldPath(const avoidance::Validation::Issue& issue, FieldPath owner);
 
 }  // namespace wellclear::config

@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "wellclear/core/checks.hpp"
 #include "wellclear/core/messages.hpp"
 #include "wellclear/monitor/pairs.hpp"
 
@@ -49,11 +50,9 @@ struct MonitorConfig {
   PairSearch search = PairSearch::kGrid;
 };
 
-/// One violated constraint of a MonitorConfig.
-struct ConfigIssue {
-  std::string field;
-  std::string message;
-};
+/// One violated constraint of a MonitorConfig (the one issue type of
+/// wellclear/core/checks.hpp).
+using ConfigIssue = Issue;
 
 /// Every violated constraint: radius, margin, hold ≥ 0; look-ahead and
 /// staleness > 0; all finite.

@@ -65,6 +65,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "wellclear/core/checks.hpp"
 #include "wellclear/core/result.hpp"
 #include "wellclear/tracking/cooperative.hpp"
 #include "wellclear/tracking/gating.hpp"
@@ -105,12 +106,9 @@ struct TrackerConfig {
   CooperativeGate cooperative;        ///< its process_noise_q is set from process_noise_q
 };
 
-/// One problem of a configuration: the field and a message
-/// "field = value: why".
-struct ConfigIssue {
-  std::string field;
-  std::string message;
-};
+/// One problem of a configuration: the field, its value and a message
+/// "field = value: why" (the one issue type of wellclear/core/checks.hpp).
+using ConfigIssue = Issue;
 
 /// Every violated constraint: q ≥ 0, gate > 0, ambiguity margin ≥ 0,
 /// exclusion gate ≥ 0, initial velocity σ > 0,
