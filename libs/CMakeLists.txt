@@ -1,4 +1,4 @@
-# Dependency direction (DESIGN.md §5): services -> bus/config/record/web ->
+# Dependency direction (DESIGN.md §5): services -> service/bus/config/record/web ->
 # monitor/tracking/sim/feeds/geo -> avoidance -> core.
 add_subdirectory(core)
 add_subdirectory(avoidance)
@@ -10,3 +10,4 @@ add_subdirectory(monitor)
 add_subdirectory(config)
 add_subdirectory(bus)
 add_subdirectory(record)
+add_subdirectory(service)

@@ -1,0 +1,150 @@
+#pragma once
+
+// The runtime of a DDS service (issue 17 item 3): it owns the participant,
+// the waitset, the SIGINT/SIGTERM guard, the readers and writers with their
+// status counters, the 4 Hz ServiceStatus heartbeat and the loop's period
+// policy (Schedule), and calls the app's handlers: one plain callable per
+// reader for data, one for the tick, one to fill the heartbeat's counters.
+//
+// Dispatch() (take every reader, hand each valid sample to its handler) is
+// the one way data reaches an app; the loop in Run() is one caller of it, a
+// DDS listener could be another. An app that keeps its logic in handlers
+// and a tick is testable without the loop: call them with samples and
+// instants.
+
+#include <spdlog/logger.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
+#include "wellclear/bus/status.hpp"
+#include "wellclear/bus/waitset.hpp"
+#include "wellclear/bus/writer.hpp"
+#include "wellclear/core/time.hpp"
+#include "wellclear/service/schedule.hpp"
+
+namespace wellclear::service {
+
+/// Every service heartbeat: 4 Hz, well inside the 1 s liveliness lease.
+inline constexpr std::int64_t kStatusPeriodNs = 250'000'000;
+
+/// One pass of the loop.
+struct Cycle {
+  StampNs now = 0;           ///< wall clock at the wake-up (stamps)
+  std::int64_t mono_ns = 0;  ///< monotonic clock at the wake-up (scheduling)
+  /// Woken by samples on a reader subscribed with Wake::kOnData before the
+  /// tick was due (tick_on_track, publish_on_plot): the tick runs early and
+  /// the schedule does not move.
+  bool data_woke = false;
+};
+
+/// Whether a reader's samples wake the loop at once or wait for the tick.
+enum class Wake { kAtTick, kOnData };
+
+/// What an app plugs into Runtime::Run.
+struct LoopHandlers {
+  /// The tick period on the monotonic clock; 0: no periodic tick, the app
+  /// schedules itself through next_deadline and ticks at every wake-up.
+  std::int64_t period_ns = 0;
+  /// Runs after the data of a wake-up was dispatched: when the tick is due,
+  /// early on data (Cycle::data_woke), or at every wake-up when period_ns is 0.
+  std::function<void(const Cycle&)> on_tick;
+  /// Sets the state and service counters just before each heartbeat.
+  std::function<void(bus::StatusPublisher&, const Cycle&)> on_status;
+  /// The app's own earliest deadline (monotonic ns), if it keeps any.
+  std::function<std::int64_t()> next_deadline;
+  /// After the loop ended (SIGINT/SIGTERM), before the final STOPPING status:
+  /// dispose own instances, flush.
+  std::function<void()> on_stop;
+};
+
+/// The handlers of an app object with Tick(const Cycle&),
+/// FillStatus(bus::StatusPublisher&) and Stop(), and NextDeadline() when it
+/// keeps deadlines of its own; `app` must outlive the loop.
+template <typename App>
+LoopHandlers HandlersOf(App& app, std::int64_t period_ns) {
+  LoopHandlers h;
+  h.period_ns = period_ns;
+  h.on_tick = [&app](const Cycle& cycle) { app.Tick(cycle); };
+  h.on_status = [&app](bus::StatusPublisher& status, const Cycle&) { app.FillStatus(status); };
+  h.on_stop = [&app] { app.Stop(); };
+  if constexpr (requires { app.NextDeadline(); }) {
+    h.next_deadline = [&app] { return app.NextDeadline(); };
+  }
+  return h;
+}
+
+class Runtime {
+ public:
+  /// Throws bus::DdsError when DDS cannot start.
+  Runtime(std::uint32_t domain_id, std::string service_id, std::string kind,
+          std::shared_ptr<spdlog::logger> logger);
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  /// A reader of T whose valid samples go to `handler(T&&)` at each
+  /// Dispatch, in subscription order; its counters join the status. The
+  /// reader lives as long as the runtime.
+  template <typename T, typename Handler>
+  bus::Reader<T>& Subscribe(Handler handler, Wake wake = Wake::kAtTick) {
+    auto reader = std::make_shared<bus::Reader<T>>(participant_, bus::TopicTraits<T>::ReaderQos(),
+                                                   bus::ReaderOptions{log_});
+    bus::Reader<T>& ref = *reader;
+    status_.Watch(ref);
+    if (wake == Wake::kOnData) waitset_.Attach(ref.condition());
+    dispatchers_.push_back(
+        [this, &ref, h = std::move(handler)]() mutable { bus::TakeAllOrWarn(ref, *log_, h); });
+    entities_.push_back(std::move(reader));
+    return ref;
+  }
+
+  /// A writer of T (its counters join the status), living as long as the
+  /// runtime.
+  template <typename T>
+  bus::Writer<T>& Publish() {
+    auto writer = std::make_shared<bus::Writer<T>>(participant_);
+    bus::Writer<T>& ref = *writer;
+    status_.Watch(ref);
+    entities_.push_back(std::move(writer));
+    return ref;
+  }
+
+  /// Takes every reader's waiting samples into its handler.
+  void Dispatch();
+
+  /// Loops until SIGINT or SIGTERM: waits for the tick, the heartbeat, the
+  /// app's deadline or data; dispatches; ticks; publishes the heartbeat.
+  /// Then on_stop and a last STOPPING status.
+  void Run(const LoopHandlers& handlers);
+
+  /// The wake-up Run is dispatching or ticking (handlers stamp receipt with
+  /// it); before the first, the construction instant.
+  [[nodiscard]] const Cycle& cycle() const { return cycle_; }
+  [[nodiscard]] const bus::Participant& participant() const { return participant_; }
+  [[nodiscard]] bus::StatusPublisher& status() { return status_; }
+  [[nodiscard]] spdlog::logger& log() const { return *log_; }
+  [[nodiscard]] const std::shared_ptr<spdlog::logger>& logger() const { return log_; }
+
+ private:
+  void Heartbeat(const LoopHandlers& handlers, const Cycle& cycle);
+
+  // Declaration order is destruction order reversed: the status disposes
+  // its instance and stops reading the entities' counters before they go,
+  // and they before the participant.
+  std::shared_ptr<spdlog::logger> log_;
+  bus::Participant participant_;
+  bus::WaitSet waitset_;
+  bus::ShutdownSignals signals_;
+  std::vector<std::shared_ptr<void>> entities_;
+  std::vector<std::function<void()>> dispatchers_;
+  bus::StatusPublisher status_;
+  Cycle cycle_;
+};
+
+}  // namespace wellclear::service
