@@ -1,4 +1,4 @@
-wellclear_add_test(sim_test SOURCES sim_test.cpp LIBRARIES wellclear::sim LABELS unit)
+wellclear_add_test(sim_test SOURCES sim_test.cpp traffic_world_test.cpp LIBRARIES wellclear::sim LABELS unit)
 
 # The paper's outcomes and the golden summaries run the shipped scenario files.
 wellclear_add_test(sim_paper_test SOURCES paper_test.cpp golden_test.cpp

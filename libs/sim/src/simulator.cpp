@@ -348,19 +348,15 @@ void Simulator::Step() {
     per_vehicle_[i].path_length_m += (next.position - kinematics_[i].position).norm();
     kinematics_[i] = next;
   }
-  for (std::size_t k = 0; k < snapshot_.obstacles.size(); ++k) {
-    AdvanceObstacle(scenario_.obstacles[k], h, snapshot_.obstacles[k]);
-  }
-  ++step_;
-  // Aim obstacles at this new instant: chase targets are the vehicles' new
+  // Obstacles aim at this new instant: chase targets are the vehicles' new
   // positions.
-  for (std::size_t k = 0; k < snapshot_.obstacles.size(); ++k) {
-    const int target = chase_target_[k];
-    const Vec2 target_position = target >= 0
-                                     ? kinematics_[static_cast<std::size_t>(target)].position
-                                     : snapshot_.obstacles[k].position;
-    AimObstacle(scenario_.obstacles[k], target_position, snapshot_.obstacles[k]);
-  }
+  StepObstacles(scenario_.obstacles, h, snapshot_.obstacles,
+                [this](std::size_t k) -> std::optional<Vec2> {
+                  const int target = chase_target_[k];
+                  if (target < 0) return std::nullopt;
+                  return kinematics_[static_cast<std::size_t>(target)].position;
+                });
+  ++step_;
   ComputeCommands();
   Observe();
 }

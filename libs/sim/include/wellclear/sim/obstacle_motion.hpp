@@ -3,6 +3,8 @@
 // Motion of simulated obstacles. Velocities are taken at each control instant
 // and held over the period (the paper's Assumption 1 holds within a step).
 
+#include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,5 +38,21 @@ void AimObstacle(const ObstacleSpec& spec, const Vec2& target_position, Obstacle
 /// p += v h; a path obstacle moves its speed × h along the polyline, turning
 /// at waypoints within the step, and stops at the last (or loops).
 void AdvanceObstacle(const ObstacleSpec& spec, double step_s, ObstacleState& state);
+
+/// One period for every obstacle, the order both the offline Simulator and
+/// the live traffic use: each advances by `step_s` with the velocity it held,
+/// then aims at the new instant. `chase_target(k)` is the position obstacle
+/// k chases at that instant, or nullopt (no target: it aims at its own
+/// position, i.e. holds it). Inline so the simulator's per-step loop pays
+/// no call through a function object.
+template <typename ChaseTarget>
+void StepObstacles(std::span<const ObstacleSpec> specs, double step_s,
+                   std::span<ObstacleState> states, ChaseTarget&& chase_target) {
+  for (std::size_t k = 0; k < states.size(); ++k) AdvanceObstacle(specs[k], step_s, states[k]);
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const std::optional<Vec2> target = chase_target(k);
+    AimObstacle(specs[k], target ? *target : states[k].position, states[k]);
+  }
+}
 
 }  // namespace wellclear::sim
