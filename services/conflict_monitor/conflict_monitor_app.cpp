@@ -2,24 +2,20 @@
 
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <map>
 #include <utility>
 
+#include "dashboard_server.hpp"
 #include "dashboard_state.hpp"
-#include "http_server.hpp"
 #include "metrics.hpp"
 #include "snapshot.hpp"
 
-#include "wellclear/bus/participant.hpp"
-#include "wellclear/bus/reader.hpp"
-#include "wellclear/bus/status.hpp"
-#include "wellclear/bus/waitset.hpp"
-#include "wellclear/bus/writer.hpp"
 #include "wellclear/core/format.hpp"
 #include "wellclear/monitor/monitor.hpp"
+#include "wellclear/service/runtime.hpp"
+#include "wellclear/web/http_server.hpp"
 
 namespace wellclear::conflict_monitor {
 namespace {
@@ -57,6 +53,207 @@ struct PeerEntry {
   std::int64_t heard_mono_ns = 0;
 };
 
+using PairKey = std::pair<std::string, std::string>;
+
+PairKey KeyOf(const ConflictAlert& a) { return {a.first_id, a.second_id}; }
+
+// The monitor's handlers: data in, one evaluation per tick, alerts and the
+// dashboard out. The runtime owns the loop.
+class MonitorLoop {
+ public:
+  MonitorLoop(const MonitorOptions& options, service::Runtime& runtime, DashboardState& dashboard)
+      : options_(options),
+        runtime_(runtime),
+        log_(runtime.log()),
+        dashboard_(dashboard),
+        monitor_(options.monitor),
+        vehicles_(runtime.Subscribe<VehicleState>(
+            [this](VehicleState&& v) { monitor_.OnVehicleState(v); })),
+        missions_(runtime.Subscribe<Mission>(
+            [this](Mission&& m) { missions_by_vehicle_[m.vehicle_id] = std::move(m); })),
+        tracks_(runtime.Subscribe<Track>([this](Track&& t) { monitor_.OnTrack(t); })),
+        truths_(runtime.Subscribe<TruthState>([this](TruthState&& t) { monitor_.OnTruth(t); })),
+        statuses_(runtime.Subscribe<ServiceStatus>(
+            [this](ServiceStatus&& s) { OnStatus(std::move(s)); })),
+        alert_writer_(runtime.Publish<ConflictAlert>()),
+        refresh_ns_(SecondsToNs(options.alert_refresh_s)) {}
+
+  void Tick(const service::Cycle& cycle) {
+    now_ = cycle.now;
+    started_ = cycle.mono_ns;
+    const monitor::CycleReport report = monitor_.Evaluate(now_);
+    std::vector<StoredEvent> stored;
+    for (const monitor::AlertEvent& event : report.events) stored.push_back(OnEvent(event));
+    DisposeEnded();
+    RefreshActive();
+    std::string snapshot = SnapshotJson(Inputs(report)).dump();
+    UpdateMetrics(report);
+    metrics_.cycle_seconds.Observe(NsToSeconds(MonotonicNowNs() - started_));
+    dashboard_.Publish(now_, std::move(snapshot), std::move(stored), metrics_);
+  }
+
+  /// The dashboard's server, stopped with the loop, and its port.
+  void AttachHttp(web::HttpServer& http, int port) {
+    http_ = &http;
+    http_port_ = port;
+  }
+
+  void FillStatus(bus::StatusPublisher& status) const {
+    status.SetState(ServiceState::kRunning);
+    status.SetCounter("cycles", static_cast<std::int64_t>(metrics_.cycles));
+    status.SetCounter("alerts_active", alerts_active_);
+    status.SetCounter("pairs_checked", static_cast<std::int64_t>(metrics_.pairs_checked));
+    status.SetCounter("vehicles_alive", metrics_.vehicles_alive);
+    status.SetCounter("tracks", metrics_.tracks);
+    status.SetCounter("http_port", http_port_);
+  }
+
+  // Ends every active alert with CLEAR and disposes it and the pending ones.
+  void Stop() {
+    const std::vector<monitor::Encounter> active = monitor_.ActiveEncounters();
+    log_.info("shutting down: end and dispose {} alert(s)", active.size());
+    for (monitor::Encounter e : active) {
+      e.alert.level = AlertLevel::kClear;
+      e.alert.stamp_ns = WallClockNowNs();
+      WriteAlert(e.alert);
+      DisposeAlert(e.alert);
+    }
+    for (const auto& [key, pending] : ended_) DisposeAlert(pending.first);
+    if (http_ != nullptr) http_->Stop();
+  }
+
+ private:
+  void OnStatus(ServiceStatus&& s) {
+    if (s.service_id == options_.service_id) return;
+    PeerEntry& p = peers_[s.service_id];
+    p.peer.service_id = s.service_id;
+    p.peer.kind = s.kind;
+    p.peer.state = s.state;
+    p.heard_mono_ns = runtime_.cycle().mono_ns;
+  }
+
+  void WriteAlert(const ConflictAlert& alert) {
+    if (auto w = alert_writer_.Write(alert); !w) log_.warn("{}", w.error().message);
+    ++metrics_.alerts_published;
+  }
+  void DisposeAlert(const ConflictAlert& alert) {
+    if (auto d = alert_writer_.Dispose(alert); !d) log_.warn("{}", d.error().message);
+  }
+
+  StoredEvent OnEvent(const monitor::AlertEvent& event) {
+    const monitor::Encounter& e = event.encounter;
+    const PairKey key = KeyOf(e.alert);
+    LogEvent(log_, event);
+    WriteAlert(e.alert);
+    const auto level = static_cast<std::size_t>(e.alert.level);
+    unsigned& seen = levels_seen_[key];
+    if ((seen & (1U << level)) == 0 && e.alert.level != AlertLevel::kClear) {
+      seen |= 1U << level;
+      ++metrics_.reached_by_level[level];
+    }
+    if (event.kind == monitor::AlertEventKind::kEnd) {
+      ended_[key] = {e.alert, started_ + refresh_ns_};
+      published_mono_.erase(key);
+      levels_seen_.erase(key);
+      recent_.push_front(e);
+      if (recent_.size() > options_.recent_encounters) recent_.pop_back();
+    } else {
+      published_mono_[key] = started_;
+      ended_.erase(key);  // the pair is back: new data, no dispose
+    }
+    return {e.alert.stamp_ns, EventJson(event).dump()};
+  }
+
+  void DisposeEnded() {
+    for (auto it = ended_.begin(); it != ended_.end();) {
+      if (started_ < it->second.second) {
+        ++it;
+        continue;
+      }
+      DisposeAlert(it->second.first);
+      it = ended_.erase(it);
+    }
+  }
+
+  void RefreshActive() {
+    const std::vector<monitor::Encounter> active = monitor_.ActiveEncounters();
+    alerts_active_ = static_cast<std::int64_t>(active.size());
+    metrics_.active_by_level.fill(0);
+    for (const monitor::Encounter& e : active) {
+      ++metrics_.active_by_level[static_cast<std::size_t>(e.alert.level)];
+      std::int64_t& last = published_mono_[KeyOf(e.alert)];
+      if (started_ - last >= refresh_ns_) {
+        WriteAlert(e.alert);
+        last = started_;
+      }
+    }
+  }
+
+  SnapshotInputs Inputs(const monitor::CycleReport& report) {
+    SnapshotInputs in;
+    in.stamp_ns = now_;
+    in.monitor = &monitor_;
+    in.missions = &missions_by_vehicle_;
+    recent_list_.assign(recent_.begin(), recent_.end());
+    in.recent = &recent_list_;
+    in.min_distance_m = report.min_distance_m;
+    in.min_clearance_m = report.min_clearance_m;
+    const std::int64_t peer_timeout_ns = SecondsToNs(options_.peer_timeout_s);
+    metrics_.peers_alive = 0;
+    for (auto& [id, p] : peers_) {
+      p.peer.alive =
+          p.peer.state != ServiceState::kStopping && started_ - p.heard_mono_ns <= peer_timeout_ns;
+      metrics_.peers_alive += p.peer.alive ? 1 : 0;
+      in.peers.push_back(p.peer);
+    }
+    return in;
+  }
+
+  void UpdateMetrics(const monitor::CycleReport& report) {
+    ++metrics_.cycles;
+    metrics_.pairs_checked += report.pairs_checked;
+    metrics_.samples = {Samples(vehicles_), Samples(missions_), Samples(tracks_), Samples(truths_),
+                        Samples(statuses_)};
+    metrics_.vehicles_alive = 0;
+    for (const auto& [id, v] : monitor_.vehicles()) metrics_.vehicles_alive += v.alive ? 1 : 0;
+    metrics_.tracks = static_cast<std::int64_t>(monitor_.Tracks().size());
+    metrics_.truth_objects = static_cast<std::int64_t>(monitor_.truths().size());
+    metrics_.true_min_clearance_m = monitor_.truth_summary().min_clearance_m;
+    metrics_.true_losses_of_separation = monitor_.truth_summary().losses_of_separation;
+  }
+
+  const MonitorOptions& options_;
+  const service::Runtime& runtime_;
+  spdlog::logger& log_;
+  DashboardState& dashboard_;
+  monitor::Monitor monitor_;
+  std::map<std::string, Mission> missions_by_vehicle_;
+  std::map<std::string, PeerEntry> peers_;
+  std::deque<monitor::Encounter> recent_;  // newest first
+  std::vector<monitor::Encounter> recent_list_;
+  std::map<PairKey, std::int64_t> published_mono_;  // active alerts
+  // Ended alerts and when to dispose them: one refresh period after their
+  // CLEAR. Disposed at once, the dispose replaced the CLEAR in the writer's
+  // history (keep last 1 per pair) before a lossy network had repaired it,
+  // and readers never saw the END (tests/faults, 20 % loss).
+  std::map<PairKey, std::pair<ConflictAlert, std::int64_t>> ended_;
+  // Levels each active encounter has been at, one bit per level.
+  std::map<PairKey, unsigned> levels_seen_;
+  MonitorMetrics metrics_;
+  bus::Reader<VehicleState>& vehicles_;
+  bus::Reader<Mission>& missions_;
+  bus::Reader<Track>& tracks_;
+  bus::Reader<TruthState>& truths_;
+  bus::Reader<ServiceStatus>& statuses_;
+  bus::Writer<ConflictAlert>& alert_writer_;
+  std::int64_t refresh_ns_;
+  StampNs now_ = 0;
+  std::int64_t started_ = 0;
+  std::int64_t alerts_active_ = 0;
+  web::HttpServer* http_ = nullptr;
+  int http_port_ = 0;
+};
+
 }  // namespace
 
 ConflictMonitorApp::ConflictMonitorApp(MonitorOptions options,
@@ -64,30 +261,11 @@ ConflictMonitorApp::ConflictMonitorApp(MonitorOptions options,
     : options_(std::move(options)), log_(std::move(logger)) {}
 
 int ConflictMonitorApp::Run() {
-  bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
-  const bus::ReaderOptions reader_options{log_};
-  bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
-                                     reader_options);
-  bus::Reader<Mission> missions(participant, bus::TopicTraits<Mission>::ReaderQos(),
-                                reader_options);
-  bus::Reader<Track> tracks(participant, bus::TopicTraits<Track>::ReaderQos(), reader_options);
-  bus::Reader<TruthState> truths(participant, bus::TopicTraits<TruthState>::ReaderQos(),
-                                 reader_options);
-  bus::Reader<ServiceStatus> statuses(participant, bus::TopicTraits<ServiceStatus>::ReaderQos(),
-                                      reader_options);
-  bus::Writer<ConflictAlert> alert_writer(participant);
-  bus::StatusPublisher status(participant, options_.service_id, kMonitorKind);
-  status.Watch(vehicles);
-  status.Watch(missions);
-  status.Watch(tracks);
-  status.Watch(truths);
-  status.Watch(statuses);
-  status.Watch(alert_writer);
-  bus::WaitSet waitset(participant);
-  bus::ShutdownSignals signals(waitset);
-
+  service::Runtime runtime(options_.domain_id, options_.service_id, kMonitorKind, log_);
   DashboardState dashboard(options_.event_history);
-  HttpServer http(dashboard, options_.stream_rate_hz, log_);
+  MonitorLoop loop(options_, runtime, dashboard);
+  web::HttpServer http(log_);
+  ServeDashboard(http, dashboard, options_.stream_rate_hz);
   const Result<int> port = http.Bind(options_.http_host, static_cast<int>(options_.http_port));
   if (!port) {
     log_->error("{}", port.error().message);
@@ -103,160 +281,8 @@ int ConflictMonitorApp::Run() {
       c.hysteresis_margin_m, c.hysteresis_hold_s, c.staleness_s, options_.stream_rate_hz);
   log_->info("dashboard: http://{}:{}/", options_.http_host, port.value());
 
-  monitor::Monitor monitor(options_.monitor);
-  std::map<std::string, Mission> latest_missions;
-  std::map<std::string, PeerEntry> peers;
-  std::deque<monitor::Encounter> recent;                                       // newest first
-  std::map<std::pair<std::string, std::string>, std::int64_t> published_mono;  // active alerts
-  // Ended alerts and when to dispose them: one refresh period after their
-  // CLEAR. Disposed at once, the dispose replaced the CLEAR in the writer's
-  // history (keep last 1 per pair) before a lossy network had repaired it,
-  // and readers never saw the END (tests/faults, 20 % loss).
-  std::map<std::pair<std::string, std::string>, std::pair<ConflictAlert, std::int64_t>> ended;
-  // Levels each active encounter has been at, one bit per level.
-  std::map<std::pair<std::string, std::string>, unsigned> levels_seen;
-  MonitorMetrics metrics;
-
-  auto write_alert = [&](const ConflictAlert& alert) {
-    if (auto w = alert_writer.Write(alert); !w) log_->warn("{}", w.error().message);
-    ++metrics.alerts_published;
-  };
-  auto dispose_alert = [&](const ConflictAlert& alert) {
-    if (auto d = alert_writer.Dispose(alert); !d) log_->warn("{}", d.error().message);
-  };
-
-  const auto period = static_cast<std::int64_t>(std::llround(1e9 / options_.cycle_rate_hz));
-  const auto refresh_ns = SecondsToNs(options_.alert_refresh_s);
-  const auto peer_timeout_ns = SecondsToNs(options_.peer_timeout_s);
-  const std::int64_t status_period = 250'000'000;  // 4 Hz
-  std::int64_t next_cycle = MonotonicNowNs();
-  std::int64_t next_status = next_cycle;
-
-  while (!bus::ShutdownSignals::requested()) {
-    const std::int64_t wait_ns = next_cycle - MonotonicNowNs();
-    if (wait_ns > 0) {
-      const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
-      if (!woke) log_->warn("{}", woke.error().message);
-      if (waitset.triggered()) break;
-    }
-    const StampNs now = WallClockNowNs();
-    const std::int64_t started = MonotonicNowNs();
-    bus::TakeAllOrWarn(vehicles, *log_, [&](VehicleState&& v) { monitor.OnVehicleState(v); });
-    bus::TakeAllOrWarn(tracks, *log_, [&](Track&& t) { monitor.OnTrack(t); });
-    bus::TakeAllOrWarn(truths, *log_, [&](TruthState&& t) { monitor.OnTruth(t); });
-    bus::TakeAllOrWarn(missions, *log_,
-                       [&](Mission&& m) { latest_missions[m.vehicle_id] = std::move(m); });
-    bus::TakeAllOrWarn(statuses, *log_, [&](ServiceStatus&& s) {
-      if (s.service_id == options_.service_id) return;
-      PeerEntry& p = peers[s.service_id];
-      p.peer.service_id = s.service_id;
-      p.peer.kind = s.kind;
-      p.peer.state = s.state;
-      p.heard_mono_ns = started;
-    });
-
-    const monitor::CycleReport report = monitor.Evaluate(now);
-    std::vector<StoredEvent> stored;
-    for (const monitor::AlertEvent& event : report.events) {
-      const monitor::Encounter& e = event.encounter;
-      const auto key = std::make_pair(e.alert.first_id, e.alert.second_id);
-      LogEvent(*log_, event);
-      write_alert(e.alert);
-      stored.push_back({e.alert.stamp_ns, EventJson(event).dump()});
-      const auto level = static_cast<std::size_t>(e.alert.level);
-      unsigned& seen = levels_seen[key];
-      if ((seen & (1U << level)) == 0 && e.alert.level != AlertLevel::kClear) {
-        seen |= 1U << level;
-        ++metrics.reached_by_level[level];
-      }
-      if (event.kind == monitor::AlertEventKind::kEnd) {
-        ended[key] = {e.alert, started + refresh_ns};
-        published_mono.erase(key);
-        levels_seen.erase(key);
-        recent.push_front(e);
-        if (recent.size() > options_.recent_encounters) recent.pop_back();
-      } else {
-        published_mono[key] = started;
-        ended.erase(key);  // the pair is back: new data, no dispose
-      }
-    }
-    for (auto it = ended.begin(); it != ended.end();) {
-      if (started < it->second.second) {
-        ++it;
-        continue;
-      }
-      dispose_alert(it->second.first);
-      it = ended.erase(it);
-    }
-    const std::vector<monitor::Encounter> active = monitor.ActiveEncounters();
-    metrics.active_by_level.fill(0);
-    for (const monitor::Encounter& e : active) {
-      ++metrics.active_by_level[static_cast<std::size_t>(e.alert.level)];
-      std::int64_t& last = published_mono[{e.alert.first_id, e.alert.second_id}];
-      if (started - last >= refresh_ns) {
-        write_alert(e.alert);
-        last = started;
-      }
-    }
-
-    SnapshotInputs in;
-    in.stamp_ns = now;
-    in.monitor = &monitor;
-    in.missions = &latest_missions;
-    const std::vector<monitor::Encounter> recent_list(recent.begin(), recent.end());
-    in.recent = &recent_list;
-    in.min_distance_m = report.min_distance_m;
-    in.min_clearance_m = report.min_clearance_m;
-    metrics.peers_alive = 0;
-    for (auto& [id, p] : peers) {
-      p.peer.alive =
-          p.peer.state != ServiceState::kStopping && started - p.heard_mono_ns <= peer_timeout_ns;
-      metrics.peers_alive += p.peer.alive ? 1 : 0;
-      in.peers.push_back(p.peer);
-    }
-    std::string snapshot = SnapshotJson(in).dump();
-
-    ++metrics.cycles;
-    metrics.pairs_checked += report.pairs_checked;
-    metrics.samples = {Samples(vehicles), Samples(missions), Samples(tracks), Samples(truths),
-                       Samples(statuses)};
-    metrics.vehicles_alive = 0;
-    for (const auto& [id, v] : monitor.vehicles()) metrics.vehicles_alive += v.alive ? 1 : 0;
-    metrics.tracks = static_cast<std::int64_t>(monitor.Tracks().size());
-    metrics.truth_objects = static_cast<std::int64_t>(monitor.truths().size());
-    metrics.true_min_clearance_m = monitor.truth_summary().min_clearance_m;
-    metrics.true_losses_of_separation = monitor.truth_summary().losses_of_separation;
-    const std::int64_t mono = MonotonicNowNs();
-    metrics.cycle_seconds.Observe(NsToSeconds(mono - started));
-    dashboard.Publish(now, std::move(snapshot), std::move(stored), metrics);
-
-    if (mono >= next_status) {
-      status.SetState(ServiceState::kRunning);
-      status.SetCounter("cycles", static_cast<std::int64_t>(metrics.cycles));
-      status.SetCounter("alerts_active", static_cast<std::int64_t>(active.size()));
-      status.SetCounter("pairs_checked", static_cast<std::int64_t>(metrics.pairs_checked));
-      status.SetCounter("vehicles_alive", metrics.vehicles_alive);
-      status.SetCounter("tracks", metrics.tracks);
-      status.SetCounter("http_port", port.value());
-      if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
-      next_status = mono + status_period;
-    }
-    next_cycle += period;
-    if (next_cycle < mono - period) next_cycle = mono;  // overran: do not burst
-  }
-
-  const std::vector<monitor::Encounter> active = monitor.ActiveEncounters();
-  log_->info("shutting down: end and dispose {} alert(s)", active.size());
-  for (monitor::Encounter e : active) {
-    e.alert.level = AlertLevel::kClear;
-    e.alert.stamp_ns = WallClockNowNs();
-    write_alert(e.alert);
-    dispose_alert(e.alert);
-  }
-  for (const auto& [key, pending] : ended) dispose_alert(pending.first);
-  http.Stop();
-  status.SetState(ServiceState::kStopping);
-  (void)status.Publish();
+  loop.AttachHttp(http, port.value());
+  runtime.Run(service::HandlersOf(loop, service::PeriodNs(options_.cycle_rate_hz)));
   return 0;
 }
 

@@ -52,18 +52,4 @@ void DashboardState::CountBadRequest() {
   ++bad_requests_;
 }
 
-bool DashboardState::SleepUntil(std::chrono::steady_clock::time_point deadline) const {
-  std::unique_lock lock(mutex_);
-  wake_.wait_until(lock, deadline, [&] { return stopped_; });
-  return !stopped_;
-}
-
-void DashboardState::Stop() {
-  {
-    const std::lock_guard lock(mutex_);
-    stopped_ = true;
-  }
-  wake_.notify_all();
-}
-
 }  // namespace wellclear::conflict_monitor

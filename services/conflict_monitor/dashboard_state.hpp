@@ -5,8 +5,6 @@
 // lifecycle events, and the metrics. Every access takes one mutex; the
 // loop publishes, request handlers copy out.
 
-#include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -44,15 +42,8 @@ class DashboardState {
   /// Counts a request answered with 400.
   void CountBadRequest();
 
-  /// Sleeps until `deadline` or Stop(); returns false once stopped.
-  bool SleepUntil(std::chrono::steady_clock::time_point deadline) const;
-  /// Wakes every sleeper for good (shutdown).
-  void Stop();
-
  private:
   mutable std::mutex mutex_;
-  mutable std::condition_variable wake_;
-  bool stopped_ = false;
   std::size_t event_history_;
   StampNs stamp_ns_ = 0;
   std::string snapshot_ = "{}";

@@ -84,6 +84,4 @@ Json SnapshotJson(const SnapshotInputs& in) {
   return j;
 }
 
-std::string ErrorJson(const std::string& message) { return Json{{"error", message}}.dump(); }
-
 }  // namespace wellclear::conflict_monitor

@@ -46,7 +46,4 @@ nlohmann::ordered_json EventJson(const monitor::AlertEvent& event);
 /// The /api/snapshot document.
 nlohmann::ordered_json SnapshotJson(const SnapshotInputs& in);
 
-/// {"error": message}.
-std::string ErrorJson(const std::string& message);
-
 }  // namespace wellclear::conflict_monitor

@@ -4,15 +4,12 @@
 // binary at build time by embed_web.cmake so the monitor serves them offline.
 
 #include <span>
-#include <string_view>
+
+#include "wellclear/web/http_server.hpp"
 
 namespace wellclear::conflict_monitor {
 
-struct WebAsset {
-  std::string_view name;          ///< file name, served at "/<name>"
-  std::string_view content_type;  ///< by extension
-  std::string_view data;
-};
+using WebAsset = web::Asset;
 
 /// Every embedded file, by name.
 std::span<const WebAsset> WebAssets();

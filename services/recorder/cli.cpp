@@ -1,13 +1,14 @@
 #include "cli.hpp"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <array>
-#include <ostream>
+#include <cmath>
+#include <memory>
 
 #include "topic_selection.hpp"
+
+#include "wellclear/service/service_main.hpp"
 
 namespace wellclear::recorder {
 
@@ -18,21 +19,59 @@ void AddTopicsOption(CLI::App& app, std::vector<std::string>& topics, const std:
       ->check(CLI::IsMember(AllTopicShortNames()));
 }
 
-int ExitForParseError(const CLI::App& app, const CLI::ParseError& error, const char* program,
-                      std::ostream& out, std::ostream& err) {
-  if (error.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
-    return app.exit(error, out, err);  // --help
-  }
-  err << program << ": " << error.what() << " (see --help)\n";
-  return 2;
+void DefineRecordCommandLine(CLI::App& app, RecordOptions& options, std::string& log_level) {
+  app.add_option("--out", options.out, "recording file to write (replaced if it exists)")
+      ->required();
+  AddTopicsOption(app, options.topics, "topics to record");
+  app.add_option("--duration", options.duration_s, "stop after S seconds (0 = at SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--domain", options.domain, "DDS domain id (default: Cyclone's default domain)")
+      ->check(CLI::Range(0, 230));
+  auto origin = std::make_shared<std::vector<double>>();
+  app.add_option("--origin", *origin,
+                 "geodetic origin of the local frame LAT,LON[,HEIGHT] (degrees, metres above the "
+                 "WGS-84 ellipsoid), stored in the header")
+      ->delimiter(',')
+      ->expected(2, 3);
+  service::AddLogLevelFlag(app, log_level);
+  // Runs inside parse: a bad origin is a usage error like any other.
+  app.callback([&options, origin] {
+    const std::vector<double>& o = *origin;
+    if (o.empty()) return;
+    const double height = o.size() == 3 ? o[2] : 0.0;
+    if (!(std::abs(o[0]) <= 90) || !(std::abs(o[1]) <= 180) || !std::isfinite(height)) {
+      throw CLI::ValidationError("--origin", "latitude must be -90..90, longitude -180..180");
+    }
+    options.origin = record::GeodeticOrigin{o[0], o[1], height};
+  });
 }
 
-std::shared_ptr<spdlog::logger> MakeLogger(const std::string& name, const std::string& level) {
-  auto logger = spdlog::stderr_color_mt(name);
-  logger->set_level(spdlog::level::from_str(level));
-  logger->flush_on(spdlog::level::info);
-  spdlog::set_default_logger(logger);
-  return logger;
+void DefineReplayCommandLine(CLI::App& app, ReplayCommandLine& line) {
+  ReplayOptions& options = line.options;
+  app.add_option("file", options.file, "recording file")->required()->check(CLI::ExistingFile);
+  AddTopicsOption(app, options.topics, "topics to replay");
+  auto* print = app.add_flag(
+      "--print", line.print,
+      "print each entry as {\"topic\", \"receive_time_ns\", \"sample\"} JSON (the sample "
+      "as wellclear-topic echo prints it) and exit; no DDS");
+  auto* rate = app.add_option("--rate", options.rate, "speed factor: 2 = twice as fast")
+                   ->check(CLI::PositiveNumber)
+                   ->capture_default_str();
+  auto* loop = app.add_flag("--loop", options.loop, "start again at the end, until SIGINT/SIGTERM");
+  auto* restamp = app.add_flag(
+      "--restamp", options.restamp,
+      "shift each sample's stamps by (now - its receive time), so that services with staleness "
+      "checks (agents, monitor) take replayed samples as fresh");
+  auto* wait = app.add_option("--wait-match", options.wait_match_s,
+                              "seconds to wait for a reader of every replayed topic first")
+                   ->check(CLI::NonNegativeNumber)
+                   ->capture_default_str();
+  auto* domain =
+      app.add_option("--domain", options.domain, "DDS domain id (default: Cyclone's default)")
+          ->check(CLI::Range(0, 230));
+  print->excludes(rate)->excludes(loop)->excludes(restamp)->excludes(wait)->excludes(domain);
+  service::AddLogLevelFlag(app, line.log_level);
 }
 
 std::string DescribeInvocation(int argc, const char* const* argv) {

@@ -2,27 +2,31 @@
 
 // Command-line pieces shared by wellclear-record and wellclear-replay.
 
-#include <spdlog/logger.h>
-
 #include <CLI/CLI.hpp>
-#include <iosfwd>
-#include <memory>
 #include <string>
 #include <vector>
+
+#include "record_app.hpp"
+#include "replay_app.hpp"
 
 namespace wellclear::recorder {
 
 /// Adds `--topics a,b,...`, checked against the seven short names.
 void AddTopicsOption(CLI::App& app, std::vector<std::string>& topics, const std::string& what);
 
-/// Exit code for a command-line error: 0 for --help (printed to `out`), 2
-/// otherwise (one message naming `program` on `err`).
-int ExitForParseError(const CLI::App& app, const CLI::ParseError& error, const char* program,
-                      std::ostream& out, std::ostream& err);
+/// wellclear-record's flags into `options` and `log_level`; --origin is
+/// checked (and stored) when the command line is parsed.
+void DefineRecordCommandLine(CLI::App& app, RecordOptions& options, std::string& log_level);
 
-/// The program's logger on stderr, also made spdlog's default (the bus
-/// readers log rejected samples there).
-std::shared_ptr<spdlog::logger> MakeLogger(const std::string& name, const std::string& level);
+/// --print: wellclear-replay prints JSON lines instead of publishing.
+struct ReplayCommandLine {
+  ReplayOptions options;
+  bool print = false;
+  std::string log_level = "info";
+};
+
+/// wellclear-replay's flags into `line`.
+void DefineReplayCommandLine(CLI::App& app, ReplayCommandLine& line);
 
 /// "host H, pid P: ARGV0 ARG1 ..." for a recording's header.
 std::string DescribeInvocation(int argc, const char* const* argv);

@@ -23,6 +23,7 @@
 #include "wellclear/bus/waitset.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/record/log_file.hpp"
+#include "wellclear/service/schedule.hpp"
 
 namespace wellclear::recorder {
 namespace {
@@ -86,23 +87,12 @@ std::string Counts(const std::vector<std::unique_ptr<TopicRecorder>>& topics) {
   return text;
 }
 
-}  // namespace
+using Topics = std::vector<std::unique_ptr<TopicRecorder>>;
 
-Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
-  record::RecordingHeader header;
-  header.origin = o.origin;
-  header.description = o.description;
-  header.start_time_ns = WallClockNowNs();
-  Result<record::LogWriter> created = record::LogWriter::Create(o.out, header);
-  if (!created) return created.error();
-  record::LogWriter& file = created.value();
-
-  const bus::Participant participant(o.domain < 0 ? DDS_DOMAIN_DEFAULT
-                                                  : static_cast<dds_domainid_t>(o.domain));
-  const std::string service_id = "recorder-" + std::to_string(::getpid());
-  bus::StatusPublisher status(participant, service_id, kRecorderKind);
-  const TopicSelection selection(o.topics);
-  std::vector<std::unique_ptr<TopicRecorder>> topics;
+// One reader per selected topic, watched by `status`.
+Topics SubscribeTopics(const bus::Participant& participant, bus::StatusPublisher& status,
+                       const TopicSelection& selection, const std::string& service_id) {
+  Topics topics;
   bus::ReaderOptions reader_options;
   reader_options.logger = spdlog::default_logger();
   bus::ForEachTopic([&](auto tag) {
@@ -116,10 +106,10 @@ Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
     topics.push_back(std::make_unique<TopicRecorderOf<T>>(participant, status, reader_options,
                                                           std::move(ignore)));
   });
-  bus::WaitSet waitset(participant);
-  for (const auto& t : topics) waitset.Attach(t->condition());
-  const bus::ShutdownSignals signals(waitset);
+  return topics;
+}
 
+void LogStart(const RecordOptions& o, const Topics& topics, spdlog::logger& log) {
   std::string names;
   for (const auto& t : topics) names += (names.empty() ? "" : ",") + std::string(t->short_name());
   std::string extra;
@@ -129,50 +119,92 @@ Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
                          o.origin->height_m);
   }
   log.info("recording {} to {}{}", names, o.out, extra);
-  status.SetState(ServiceState::kRunning);
+}
 
-  const std::int64_t start_ns = MonotonicNowNs();
-  const std::int64_t end_ns = o.duration_s > 0 ? start_ns + SecondsToNs(o.duration_s) : INT64_MAX;
-  const std::int64_t flush_ns = SecondsToNs(o.flush_interval_s);
-  const std::int64_t progress_ns = SecondsToNs(o.progress_interval_s);
-  std::int64_t next_flush_ns = start_ns + flush_ns;
-  std::int64_t next_progress_ns = start_ns + progress_ns;
-  std::int64_t next_status_ns = start_ns;
+// The recorder's bus side: participant, status, readers, waitset, signals.
+struct RecordSession {
+  explicit RecordSession(const RecordOptions& o)
+      : participant(o.domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(o.domain)),
+        service_id("recorder-" + std::to_string(::getpid())),
+        status(participant, service_id, kRecorderKind),
+        topics(SubscribeTopics(participant, status, TopicSelection(o.topics), service_id)),
+        waitset(participant),
+        signals(waitset) {
+    for (const auto& t : topics) waitset.Attach(t->condition());
+  }
+
+  const bus::Participant participant;
+  const std::string service_id;
+  bus::StatusPublisher status;
+  Topics topics;
+  bus::WaitSet waitset;
+  const bus::ShutdownSignals signals;
+};
+
+// Records until the end instant or SIGINT/SIGTERM, flushing, logging
+// progress and publishing the status each on its schedule.
+Result<void> RecordUntil(std::int64_t start_ns, std::int64_t end_ns, const RecordOptions& o,
+                         RecordSession& session, record::LogWriter& file, spdlog::logger& log) {
+  service::Schedule flush(SecondsToNs(o.flush_interval_s),
+                          start_ns + SecondsToNs(o.flush_interval_s));
+  service::Schedule progress(SecondsToNs(o.progress_interval_s),
+                             start_ns + SecondsToNs(o.progress_interval_s));
+  service::Schedule heartbeat(kNsPerSecond, start_ns);
   for (;;) {
     const std::int64_t now_ns = MonotonicNowNs();
-    if (now_ns >= end_ns || bus::ShutdownSignals::requested()) break;
-    const std::int64_t wake_ns = std::min({end_ns, next_flush_ns, next_status_ns});
+    if (now_ns >= end_ns || bus::ShutdownSignals::requested()) return {};
+    const std::int64_t wake_ns = std::min({end_ns, flush.next(), heartbeat.next()});
     if (const Result<int> r =
-            waitset.Wait(nanoseconds(std::max<std::int64_t>(wake_ns - now_ns, 0)));
+            session.waitset.Wait(nanoseconds(std::max<std::int64_t>(wake_ns - now_ns, 0)));
         !r) {
       return r.error();
     }
     const StampNs received_ns = WallClockNowNs();
-    for (const auto& t : topics) {
+    for (const auto& t : session.topics) {
       if (const Result<void> r = t->Drain(file, received_ns); !r) return r.error();
     }
     const std::int64_t after_ns = MonotonicNowNs();
-    if (after_ns >= next_flush_ns) {
+    if (flush.Due(after_ns)) {
       if (const Result<void> r = file.Flush(); !r) return r.error();
-      next_flush_ns = after_ns + flush_ns;
+      flush.Advance(after_ns);
     }
-    if (after_ns >= next_progress_ns) {
-      log.info("{} entries ({}), {} bytes", file.entries_written(), Counts(topics),
+    if (progress.Due(after_ns)) {
+      log.info("{} entries ({}), {} bytes", file.entries_written(), Counts(session.topics),
                file.bytes_written());
-      next_progress_ns = after_ns + progress_ns;
+      progress.Advance(after_ns);
     }
-    if (after_ns >= next_status_ns) {
-      status.SetCounter("entries", static_cast<std::int64_t>(file.entries_written()));
-      status.SetCounter("bytes", static_cast<std::int64_t>(file.bytes_written()));
-      if (const Result<void> w = status.Publish(); !w) log.warn("{}", w.error().message);
-      next_status_ns = after_ns + kNsPerSecond;
+    if (heartbeat.Due(after_ns)) {
+      session.status.SetCounter("entries", static_cast<std::int64_t>(file.entries_written()));
+      session.status.SetCounter("bytes", static_cast<std::int64_t>(file.bytes_written()));
+      if (const Result<void> w = session.status.Publish(); !w) log.warn("{}", w.error().message);
+      heartbeat.Advance(after_ns);
     }
   }
+}
+
+}  // namespace
+
+Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
+  record::RecordingHeader header;
+  header.origin = o.origin;
+  header.description = o.description;
+  header.start_time_ns = WallClockNowNs();
+  Result<record::LogWriter> created = record::LogWriter::Create(o.out, header);
+  if (!created) return created.error();
+  record::LogWriter& file = created.value();
+
+  RecordSession session(o);
+  LogStart(o, session.topics, log);
+  session.status.SetState(ServiceState::kRunning);
+  const std::int64_t start_ns = MonotonicNowNs();
+  const std::int64_t end_ns = o.duration_s > 0 ? start_ns + SecondsToNs(o.duration_s) : INT64_MAX;
+  if (const Result<void> r = RecordUntil(start_ns, end_ns, o, session, file, log); !r) return r;
   if (const Result<void> r = file.Flush(); !r) return r.error();
-  status.SetState(ServiceState::kStopping);
-  (void)status.Publish();
+  session.status.SetState(ServiceState::kStopping);
+  (void)session.status.Publish();
   log.info("recorded {} entries ({}) in {:.1f} s, {} bytes, to {}", file.entries_written(),
-           Counts(topics), NsToSeconds(MonotonicNowNs() - start_ns), file.bytes_written(), o.out);
+           Counts(session.topics), NsToSeconds(MonotonicNowNs() - start_ns), file.bytes_written(),
+           o.out);
   return {};
 }
 

@@ -23,6 +23,7 @@
 #include "wellclear/bus/writer.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/record/log_file.hpp"
+#include "wellclear/service/schedule.hpp"
 
 namespace wellclear::recorder {
 namespace {
@@ -119,104 +120,175 @@ Result<void> PrintRecording(const ReplayOptions& o, std::ostream& out, spdlog::l
   return {};
 }
 
-Result<void> RunReplay(const ReplayOptions& o, spdlog::logger& log) {
-  const TopicSelection selection(o.topics);
-  // First pass: the whole file parses, and which topics it holds.
+namespace {
+
+// What the first pass found: the whole file parses, and which topics it holds.
+struct FileSummary {
   std::map<std::string_view, std::uint64_t> per_topic;
   std::uint64_t total = 0;
   StampNs first_ns = 0;
   StampNs last_ns = 0;
+};
+
+Result<FileSummary> ScanFile(const ReplayOptions& o, const TopicSelection& selection,
+                             spdlog::logger& log) {
+  FileSummary f;
   const Result<record::LogReader> scanned =
       ForEachEntry(o.file, selection, [&](record::RecordedEntry&& entry) {
-        if (total++ == 0) first_ns = entry.receive_time_ns;
-        last_ns = entry.receive_time_ns;
-        ++per_topic[ShortName(entry.sample)];
+        if (f.total++ == 0) f.first_ns = entry.receive_time_ns;
+        f.last_ns = entry.receive_time_ns;
+        ++f.per_topic[ShortName(entry.sample)];
         return true;
       });
   if (!scanned) return scanned.error();
   ReportEnd(o.file, scanned.value(), log);
-  if (total == 0) {
-    log.warn("{}: nothing to replay on the selected topics", o.file);
-    return {};
+  return f;
+}
+
+// The replay's bus side: a writer per recorded topic, status, waitset, signals.
+struct ReplaySession {
+  ReplaySession(const ReplayOptions& o, const FileSummary& f)
+      : participant(o.domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(o.domain)),
+        status(participant, "replay-" + std::to_string(::getpid()), kReplayKind),
+        waitset(participant),
+        signals(waitset) {
+    bus::ForEachTopic([&](auto tag) {
+      using T = typename decltype(tag)::type;
+      const auto count = f.per_topic.find(bus::TopicTraits<T>::kShortName);
+      if (count == f.per_topic.end()) return;
+      auto& writer = std::get<std::optional<bus::Writer<T>>>(writers);
+      writer.emplace(participant, bus::TopicTraits<T>::WriterQos());
+      status.Watch(*writer);
+      topics += fmt::format("{}{} {}", topics.empty() ? "" : ", ", bus::TopicTraits<T>::kShortName,
+                            count->second);
+    });
   }
 
-  const bus::Participant participant(o.domain < 0 ? DDS_DOMAIN_DEFAULT
-                                                  : static_cast<dds_domainid_t>(o.domain));
-  bus::StatusPublisher status(participant, "replay-" + std::to_string(::getpid()), kReplayKind);
+  // Waits for a reader of every writer, then lets the readers match too.
+  void WaitForReaders(const ReplayOptions& o, spdlog::logger& log) const {
+    const std::int64_t match_deadline_ns = MonotonicNowNs() + SecondsToNs(o.wait_match_s);
+    std::apply([&](auto&... writer) { (WaitForReader(writer, match_deadline_ns, log), ...); },
+               writers);
+    // A writer matches a reader before the reader has matched the writer, and
+    // until it has, the reader drops what the writer sends (without this pause
+    // record_replay_integration_test lost the first sample in one run of six).
+    if (o.wait_match_s > 0) (void)waitset.Wait(kReaderMatchSettle);
+  }
+
+  const bus::Participant participant;
+  bus::StatusPublisher status;
   Writers writers;
-  std::string topics;
-  bus::ForEachTopic([&](auto tag) {
-    using T = typename decltype(tag)::type;
-    const auto count = per_topic.find(bus::TopicTraits<T>::kShortName);
-    if (count == per_topic.end()) return;
-    auto& writer = std::get<std::optional<bus::Writer<T>>>(writers);
-    writer.emplace(participant, bus::TopicTraits<T>::WriterQos());
-    status.Watch(*writer);
-    topics += fmt::format("{}{} {}", topics.empty() ? "" : ", ", bus::TopicTraits<T>::kShortName,
-                          count->second);
-  });
-  const bus::WaitSet waitset(participant);
-  const bus::ShutdownSignals signals(waitset);
-  log.info("replaying {} entries ({}) over {:.1f} s of recording at rate {}{}{}", total, topics,
-           NsToSeconds(last_ns - first_ns), o.rate, o.loop ? ", looping" : "",
-           o.restamp ? ", restamped" : "");
+  std::string topics;  ///< "short_name count, ..." for the log
+  const bus::WaitSet waitset;
+  const bus::ShutdownSignals signals;
+};
 
-  const std::int64_t match_deadline_ns = MonotonicNowNs() + SecondsToNs(o.wait_match_s);
-  std::apply([&](auto&... writer) { (WaitForReader(writer, match_deadline_ns, log), ...); },
-             writers);
-  // A writer matches a reader before the reader has matched the writer, and
-  // until it has, the reader drops what the writer sends (without this pause
-  // record_replay_integration_test lost the first sample in one run of six).
-  if (o.wait_match_s > 0) (void)waitset.Wait(kReaderMatchSettle);
-  status.SetState(ServiceState::kRunning);
-  (void)status.Publish();
+// Publishes the file's entries at their recorded pace, pass after pass.
+class Replayer {
+ public:
+  Replayer(const ReplayOptions& o, const FileSummary& f, ReplaySession& session,
+           spdlog::logger& log)
+      : o_(o),
+        f_(f),
+        session_(session),
+        log_(log),
+        progress_(SecondsToNs(o.progress_interval_s),
+                  MonotonicNowNs() + SecondsToNs(o.progress_interval_s)),
+        heartbeat_(kNsPerSecond, MonotonicNowNs() + kNsPerSecond) {}
 
-  std::uint64_t published = 0;
-  std::int64_t next_progress_ns = MonotonicNowNs() + SecondsToNs(o.progress_interval_s);
-  std::int64_t next_status_ns = MonotonicNowNs() + kNsPerSecond;
-  for (int pass = 0; pass == 0 || (o.loop && !bus::ShutdownSignals::requested()); ++pass) {
+  Result<void> Pass(const TopicSelection& selection, int pass) {
     const std::int64_t start_ns = MonotonicNowNs();
     Result<void> failed;
     const Result<record::LogReader> replayed =
-        ForEachEntry(o.file, selection, [&](record::RecordedEntry&& entry) {
-          const auto offset_ns = static_cast<std::int64_t>(
-              static_cast<double>(entry.receive_time_ns - first_ns) / o.rate);
-          const std::int64_t due_ns = start_ns + std::max<std::int64_t>(offset_ns, 0);
-          for (std::int64_t now = MonotonicNowNs(); now < due_ns; now = MonotonicNowNs()) {
-            (void)waitset.Wait(nanoseconds(due_ns - now));  // returns early on SIGINT/SIGTERM
-            if (bus::ShutdownSignals::requested()) return false;
-          }
-          if (o.restamp)
-            record::ShiftStamps(entry.sample, WallClockNowNs() - entry.receive_time_ns);
-          std::visit(
-              [&](const auto& m) {
-                using T = std::decay_t<decltype(m)>;
-                failed = std::get<std::optional<bus::Writer<T>>>(writers)->Write(m);
-              },
-              entry.sample);
+        ForEachEntry(o_.file, selection, [&](record::RecordedEntry&& entry) {
+          if (!WaitFor(entry, start_ns)) return false;
+          failed = Publish(std::move(entry));
           if (!failed) return false;
-          ++published;
-          const std::int64_t now_ns = MonotonicNowNs();
-          if (now_ns >= next_progress_ns) {
-            log.info("pass {}: {} of {} entries", pass + 1,
-                     published - static_cast<std::uint64_t>(pass) * total, total);
-            next_progress_ns = now_ns + SecondsToNs(o.progress_interval_s);
-          }
-          if (now_ns >= next_status_ns) {
-            status.SetCounter("entries", static_cast<std::int64_t>(published));
-            (void)status.Publish();
-            next_status_ns = now_ns + kNsPerSecond;
-          }
+          Report(pass);
           return true;
         });
     if (!replayed) return replayed.error();
-    if (!failed) return failed.error();
+    return failed;
   }
 
-  std::apply([&](auto&... writer) { (WaitForAcks(writer, log), ...); }, writers);
-  status.SetState(ServiceState::kStopping);
-  (void)status.Publish();
-  log.info("published {} entries{}", published,
+  [[nodiscard]] std::uint64_t published() const { return published_; }
+
+ private:
+  // Sleeps until the entry is due; false on SIGINT/SIGTERM.
+  bool WaitFor(const record::RecordedEntry& entry, std::int64_t start_ns) const {
+    const auto offset_ns = static_cast<std::int64_t>(
+        static_cast<double>(entry.receive_time_ns - f_.first_ns) / o_.rate);
+    const std::int64_t due_ns = start_ns + std::max<std::int64_t>(offset_ns, 0);
+    for (std::int64_t now = MonotonicNowNs(); now < due_ns; now = MonotonicNowNs()) {
+      (void)session_.waitset.Wait(nanoseconds(due_ns - now));  // returns early on SIGINT/SIGTERM
+      if (bus::ShutdownSignals::requested()) return false;
+    }
+    return true;
+  }
+
+  Result<void> Publish(record::RecordedEntry&& entry) {
+    if (o_.restamp) record::ShiftStamps(entry.sample, WallClockNowNs() - entry.receive_time_ns);
+    Result<void> written;
+    std::visit(
+        [&](const auto& m) {
+          using T = std::decay_t<decltype(m)>;
+          written = std::get<std::optional<bus::Writer<T>>>(session_.writers)->Write(m);
+        },
+        entry.sample);
+    if (written) ++published_;
+    return written;
+  }
+
+  void Report(int pass) {
+    const std::int64_t now_ns = MonotonicNowNs();
+    if (progress_.Due(now_ns)) {
+      log_.info("pass {}: {} of {} entries", pass + 1,
+                published_ - static_cast<std::uint64_t>(pass) * f_.total, f_.total);
+      progress_.Advance(now_ns);
+    }
+    if (heartbeat_.Due(now_ns)) {
+      session_.status.SetCounter("entries", static_cast<std::int64_t>(published_));
+      (void)session_.status.Publish();
+      heartbeat_.Advance(now_ns);
+    }
+  }
+
+  const ReplayOptions& o_;
+  const FileSummary& f_;
+  ReplaySession& session_;
+  spdlog::logger& log_;
+  service::Schedule progress_;
+  service::Schedule heartbeat_;
+  std::uint64_t published_ = 0;
+};
+
+}  // namespace
+
+Result<void> RunReplay(const ReplayOptions& o, spdlog::logger& log) {
+  const TopicSelection selection(o.topics);
+  const Result<FileSummary> scanned = ScanFile(o, selection, log);
+  if (!scanned) return scanned.error();
+  const FileSummary& f = scanned.value();
+  if (f.total == 0) {
+    log.warn("{}: nothing to replay on the selected topics", o.file);
+    return {};
+  }
+  ReplaySession session(o, f);
+  log.info("replaying {} entries ({}) over {:.1f} s of recording at rate {}{}{}", f.total,
+           session.topics, NsToSeconds(f.last_ns - f.first_ns), o.rate, o.loop ? ", looping" : "",
+           o.restamp ? ", restamped" : "");
+  session.WaitForReaders(o, log);
+  session.status.SetState(ServiceState::kRunning);
+  (void)session.status.Publish();
+
+  Replayer replayer(o, f, session, log);
+  for (int pass = 0; pass == 0 || (o.loop && !bus::ShutdownSignals::requested()); ++pass) {
+    if (const Result<void> r = replayer.Pass(selection, pass); !r) return r;
+  }
+  std::apply([&](auto&... writer) { (WaitForAcks(writer, log), ...); }, session.writers);
+  session.status.SetState(ServiceState::kStopping);
+  (void)session.status.Publish();
+  log.info("published {} entries{}", replayer.published(),
            bus::ShutdownSignals::requested() ? " (interrupted)" : "");
   return {};
 }

@@ -178,49 +178,55 @@ sim::Scenario GenerateScenario(const GenerateSpec& spec) {
   return s;
 }
 
-int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostream& log) {
-  sim::Scenario scenario;
+namespace {
+
+// The scenario to run (generated or from its file), or the exit code: 2 for
+// a bad --generate, 1 for a bad file. Warnings go to `log`.
+Result<sim::Scenario> ScenarioToRun(const RunOptions& options, std::ostream& log, int& code) {
   if (options.generate) {
     const Result<GenerateSpec> spec = ParseGenerateSpec(*options.generate);
     if (!spec) {
-      log << spec.error().message << "\n";
-      return 2;
+      code = 2;
+      return spec.error();
     }
-    scenario = GenerateScenario(spec.value());
-  } else {
-    Result<config::LoadedScenario> loaded = config::LoadScenarioFile(options.scenario_path);
-    if (!loaded) {
-      log << loaded.error().message << "\n";
-      return 1;
+    return GenerateScenario(spec.value());
+  }
+  Result<config::LoadedScenario> loaded = config::LoadScenarioFile(options.scenario_path);
+  if (!loaded) {
+    code = 1;
+    return loaded.error();
+  }
+  for (const std::string& w : loaded.value().warnings) log << "warning: " << w << "\n";
+  return std::move(loaded.value().scenario);
+}
+
+// A progress line per quarter, once a run has taken more than 2 s.
+class QuarterProgress {
+ public:
+  QuarterProgress(const sim::Scenario& scenario, std::ostream& log)
+      : scenario_(scenario), log_(log), started_(std::chrono::steady_clock::now()) {}
+  void operator()(double fraction) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (fraction >= 0.25 * next_quarter_) {
+      if (elapsed > 2.0 && next_quarter_ < 4) {
+        log_ << "wellclear-sim: " << static_cast<int>(100 * fraction) << "% of "
+             << scenario_.duration_s << " s simulated (" << FormatNumber(elapsed) << " s)\n";
+      }
+      ++next_quarter_;
     }
-    for (const std::string& w : loaded.value().warnings) log << "warning: " << w << "\n";
-    scenario = std::move(loaded.value().scenario);
   }
 
-  const bool keep_samples =
-      options.csv_path || options.trajectory_svg_path || options.distance_svg_path;
-  std::vector<sim::Snapshot> samples;
-  std::string csv = options.csv_path ? CsvHeader() : "";
-  const auto started = std::chrono::steady_clock::now();
-  int next_quarter = 1;
-  const sim::Summary summary = sim::Run(
-      scenario,
-      [&](const sim::Snapshot& snapshot) {
-        if (keep_samples) samples.push_back(snapshot);
-        if (options.csv_path) AppendCsvRows(scenario, snapshot, csv);
-      },
-      [&](double fraction) {
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (fraction >= 0.25 * next_quarter) {
-          if (elapsed > 2.0 && next_quarter < 4) {
-            log << "wellclear-sim: " << static_cast<int>(100 * fraction) << "% of "
-                << scenario.duration_s << " s simulated (" << FormatNumber(elapsed) << " s)\n";
-          }
-          ++next_quarter;
-        }
-      });
+ private:
+  const sim::Scenario& scenario_;
+  std::ostream& log_;
+  std::chrono::steady_clock::time_point started_;
+  int next_quarter_ = 1;
+};
 
+bool WriteOutputs(const RunOptions& options, const sim::Scenario& scenario,
+                  const sim::Summary& summary, const std::vector<sim::Snapshot>& samples,
+                  const std::string& csv, std::ostream& log) {
   bool written = true;
   if (options.summary_json_path) {
     written &= WriteFile(*options.summary_json_path, SummaryJson(summary).dump(2) + "\n", log);
@@ -232,7 +238,10 @@ int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostrea
   if (options.distance_svg_path) {
     written &= WriteFile(*options.distance_svg_path, DistanceSvg(scenario, samples), log);
   }
+  return written;
+}
 
+void PrintSummary(const sim::Scenario& scenario, const sim::Summary& summary, std::ostream& out) {
   out << scenario.name << ": " << FormatNumber(summary.duration_s) << " s, "
       << scenario.vehicles.size() << " vehicle(s), " << scenario.obstacles.size()
       << " obstacle(s), conflicts " << summary.conflicts << ", last conflict end "
@@ -246,6 +255,31 @@ int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostrea
         << OptionalNum(v.min_vehicle_separation_m) << " m, path " << FormatNumber(v.path_length_m)
         << " m\n";
   }
+}
+
+}  // namespace
+
+int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostream& log) {
+  int code = 0;
+  const Result<sim::Scenario> loaded = ScenarioToRun(options, log, code);
+  if (!loaded) {
+    log << loaded.error().message << "\n";
+    return code;
+  }
+  const sim::Scenario& scenario = loaded.value();
+  const bool keep_samples =
+      options.csv_path || options.trajectory_svg_path || options.distance_svg_path;
+  std::vector<sim::Snapshot> samples;
+  std::string csv = options.csv_path ? CsvHeader() : "";
+  const sim::Summary summary = sim::Run(
+      scenario,
+      [&](const sim::Snapshot& snapshot) {
+        if (keep_samples) samples.push_back(snapshot);
+        if (options.csv_path) AppendCsvRows(scenario, snapshot, csv);
+      },
+      QuarterProgress(scenario, log));
+  const bool written = WriteOutputs(options, scenario, summary, samples, csv, log);
+  PrintSummary(scenario, summary, out);
   return written ? 0 : 1;
 }
 

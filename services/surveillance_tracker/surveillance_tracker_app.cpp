@@ -3,8 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -13,12 +11,8 @@
 #include "feed_sources.hpp"
 
 #include "wellclear/bus/fields.hpp"
-#include "wellclear/bus/participant.hpp"
-#include "wellclear/bus/reader.hpp"
-#include "wellclear/bus/status.hpp"
-#include "wellclear/bus/waitset.hpp"
-#include "wellclear/bus/writer.hpp"
 #include "wellclear/core/format.hpp"
+#include "wellclear/service/runtime.hpp"
 #include "wellclear/tracking/tracker.hpp"
 
 namespace wellclear::surveillance {
@@ -40,6 +34,21 @@ void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
       status.SetCounter(
           prefix + "refused." + feeds::SbsRejectName(static_cast<feeds::SbsReject>(r)), n);
   }
+}
+
+// The tracker's status counters.
+void PublishTrackerCounters(const tracking::TrackerCounters& n, bus::StatusPublisher& status) {
+  status.SetCounter("scans", n.scans);
+  status.SetCounter("plots_in", n.plots_in);
+  status.SetCounter("plots_used", n.plots_used);
+  status.SetCounter("plots_initiated", n.plots_initiated);
+  status.SetCounter("plots_ambiguous", n.plots_ambiguous);
+  status.SetCounter("plots_excluded", n.plots_excluded);
+  status.SetCounter("plots_rejected", n.plots_rejected);
+  status.SetCounter("tracks_initiated", n.tracks_initiated);
+  status.SetCounter("tracks_confirmed", n.tracks_confirmed);
+  status.SetCounter("tracks_deleted", n.tracks_deleted);
+  status.SetCounter("vehicles_fused", n.vehicles_fused);
 }
 
 }  // namespace
@@ -74,162 +83,147 @@ Track ToBusTrack(const tracking::Track& track) {
   return out;
 }
 
-SurveillanceTrackerApp::SurveillanceTrackerApp(TrackerOptions options,
-                                               std::shared_ptr<spdlog::logger> logger)
-    : options_(std::move(options)), log_(std::move(logger)) {}
+namespace {
 
-int SurveillanceTrackerApp::Run() {
-  bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
-  const bus::ReaderOptions reader_options{log_};
-  std::optional<bus::Reader<Plot>> plots;
-  if (options_.dds_plots)
-    plots.emplace(participant, bus::TopicTraits<Plot>::ReaderQos(), reader_options);
-  bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
-                                     reader_options);
-  bus::Writer<Track> track_writer(participant);
-  bus::StatusPublisher status(participant, options_.service_id, kTrackerKind);
-  if (plots) status.Watch(*plots);
-  status.Watch(vehicles);
-  status.Watch(track_writer);
-  bus::WaitSet waitset(participant);
-  bus::ShutdownSignals signals(waitset);
-  if (options_.publish_on_plot) waitset.Attach(plots->condition());
+// The tracker's handlers: plots and vehicle reports in, one scan per tick,
+// tracks out. The runtime owns the loop.
+class TrackerLoop {
+ public:
+  TrackerLoop(const TrackerOptions& options, service::Runtime& runtime)
+      : options_(options), runtime_(runtime), log_(runtime.log()), tracker_(options.tracker) {
+    if (options.dds_plots) {
+      runtime.Subscribe<Plot>(
+          [this](Plot&& p) { batch_.push_back(FromBusPlot(p)); },
+          options.publish_on_plot ? service::Wake::kOnData : service::Wake::kAtTick);
+    }
+    runtime.Subscribe<VehicleState>([this](VehicleState&& v) {
+      auto it = latest_.find(v.vehicle_id);
+      if (it == latest_.end() || v.stamp_ns >= it->second.stamp_ns)
+        latest_[v.vehicle_id] = std::move(v);
+    });
+    track_writer_ = &runtime.Publish<Track>();
+  }
 
-  tracking::Tracker tracker(options_.tracker);
-  const tracking::TrackerConfig& c = options_.tracker;
-  log_->info("tracker {}: {} Hz, q {} m²/s³, gate {}, confirm {} of {}, coast {} s{}{}",
-             options_.service_id, options_.publish_rate_hz, c.process_noise_q, c.gate,
-             c.confirm_hits, c.confirm_window, c.coast_time_s,
-             options_.publish_tentative ? ", tentative tracks published" : "",
-             options_.publish_on_plot ? ", a cycle on each plot arrival too" : "");
-
-  std::optional<FeedSources> feeds;
-  if (!options_.feeds.empty()) {
+  void StartFeeds() {
+    if (options_.feeds.empty()) return;
     const FeedOptions& f = options_.feeds;
-    log_->info(
+    log_.info(
         "feeds: {} SBS-1, {} aircraft.json, {} capture; origin {}, {}, {} m; altitude layer {}",
         f.sbs.size(), f.json.size(), f.capture.size(), f.origin.latitude_deg,
         f.origin.longitude_deg, f.origin.height_m,
         f.altitude_layer ? FormatNumber(f.altitude_layer->altitude_m) + " ± " +
                                FormatNumber(f.altitude_layer->band_m) + " m"
                          : std::string("off"));
-    feeds.emplace(f, log_);
+    feeds_.emplace(f, runtime_.logger());
   }
 
-  const auto period = static_cast<std::int64_t>(std::llround(1e9 / options_.publish_rate_hz));
-  const std::int64_t status_period = 250'000'000;  // 4 Hz
-  std::int64_t next_cycle = MonotonicNowNs();
-  std::int64_t next_status = next_cycle;
-  std::vector<tracking::Plot> batch;
-  std::map<std::string, VehicleState> latest;  // per vehicle
-  std::vector<tracking::VehicleReport> reports;
-  std::set<std::string> published;  // live tracks on the bus
-  std::int64_t plots_rejected_logged = 0, tracks_published = 0;
-
-  while (!bus::ShutdownSignals::requested()) {
-    const std::int64_t wait_ns = next_cycle - MonotonicNowNs();
-    bool plots_arrived = false;  // a cycle before it is due (publish_on_plot)
-    if (wait_ns > 0) {
-      const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
-      if (!woke) log_->warn("{}", woke.error().message);
-      if (waitset.triggered()) break;
-      plots_arrived = woke && woke.value() > 0;
+  void Tick(const service::Cycle& cycle) {
+    if (feeds_) {
+      for (tracking::Plot& p : feeds_->TakePlots()) batch_.push_back(std::move(p));
     }
-    const StampNs now = WallClockNowNs();
-    batch.clear();
-    if (plots)
-      bus::TakeAllOrWarn(*plots, *log_, [&](Plot&& p) { batch.push_back(FromBusPlot(p)); });
-    if (feeds) {
-      for (tracking::Plot& p : feeds->TakePlots()) batch.push_back(std::move(p));
-    }
-    bus::TakeAllOrWarn(vehicles, *log_, [&](VehicleState&& v) {
-      auto it = latest.find(v.vehicle_id);
-      if (it == latest.end() || v.stamp_ns >= it->second.stamp_ns)
-        latest[v.vehicle_id] = std::move(v);
-    });
     std::stable_sort(
-        batch.begin(), batch.end(),
+        batch_.begin(), batch_.end(),
         [](const tracking::Plot& a, const tracking::Plot& b) { return a.stamp_ns < b.stamp_ns; });
-    const std::vector<Error> rejected = tracker.Update(batch, now);
-    for (const Error& e : rejected) {
+    for (const Error& e : tracker_.Update(batch_, cycle.now)) {
       // A misordered feed repeats itself.
-      if (ShouldLog(++plots_rejected_logged)) log_->warn("plot rejected: {}", e.message);
+      if (ShouldLog(++plots_rejected_logged_)) log_.warn("plot rejected: {}", e.message);
     }
+    batch_.clear();
+    FuseVehicles(cycle.now);
+    for (const tracking::Track& t : tracker_.Tracks()) PublishTrack(t);
+  }
 
-    reports.clear();
-    std::erase_if(latest, [&](const auto& kv) {
-      return NsToSeconds(now - kv.second.stamp_ns) > options_.vehicle_report_max_age_s;
-    });
-    for (const auto& [id, v] : latest) {
-      reports.push_back({id, v.stamp_ns, v.position, v.velocity});
-    }
-    if (const int fused = tracker.FuseCooperative(reports); fused > 0)
-      log_->debug("{} track(s) fused with a cooperative vehicle", fused);
-
-    for (const tracking::Track& t : tracker.Tracks()) {
-      const bool on_bus = published.count(t.track_id) != 0;
-      if (t.status == TrackStatus::kTentative && !options_.publish_tentative) continue;
-      if (t.status == TrackStatus::kDeleted && !on_bus) continue;  // never shown
-      const Track out = ToBusTrack(t);
-      if (auto w = track_writer.Write(out); !w) log_->warn("{}", w.error().message);
-      ++tracks_published;
-      if (t.status == TrackStatus::kDeleted) {
-        if (auto d = track_writer.Dispose(out); !d) log_->warn("{}", d.error().message);
-        published.erase(t.track_id);
-      } else if (!on_bus) {
-        published.insert(t.track_id);
-        log_->debug("track {} published ({}, {})", t.track_id, bus::EnumName(t.source),
-                    bus::EnumName(t.status));
-      }
-    }
-
-    const std::int64_t mono = MonotonicNowNs();
-    if (mono >= next_status) {
-      const tracking::TrackerCounters& n = tracker.counters();
-      std::string unhealthy;
-      if (feeds) {
-        for (const FeedStatus& f : feeds->Status()) {
-          PublishFeedCounters(f, status);
-          if (!f.healthy()) {
-            unhealthy += (unhealthy.empty() ? "feed " : "; feed ") + f.name + " " +
-                         FeedStateName(f.state) + (f.detail.empty() ? "" : ": " + f.detail);
-          }
+  void FillStatus(bus::StatusPublisher& status) const {
+    std::string unhealthy;
+    if (feeds_) {
+      for (const FeedStatus& f : feeds_->Status()) {
+        PublishFeedCounters(f, status);
+        if (!f.healthy()) {
+          unhealthy += (unhealthy.empty() ? "feed " : "; feed ") + f.name + " " +
+                       FeedStateName(f.state) + (f.detail.empty() ? "" : ": " + f.detail);
         }
       }
-      status.SetState(unhealthy.empty() ? ServiceState::kRunning : ServiceState::kDegraded,
-                      unhealthy);
-      status.SetCounter("scans", n.scans);
-      status.SetCounter("plots_in", n.plots_in);
-      status.SetCounter("plots_used", n.plots_used);
-      status.SetCounter("plots_initiated", n.plots_initiated);
-      status.SetCounter("plots_ambiguous", n.plots_ambiguous);
-      status.SetCounter("plots_excluded", n.plots_excluded);
-      status.SetCounter("plots_rejected", n.plots_rejected);
-      status.SetCounter("tracks_initiated", n.tracks_initiated);
-      status.SetCounter("tracks_confirmed", n.tracks_confirmed);
-      status.SetCounter("tracks_deleted", n.tracks_deleted);
-      status.SetCounter("vehicles_fused", n.vehicles_fused);
-      status.SetCounter("tracks_live", static_cast<std::int64_t>(tracker.Tracks().size()));
-      status.SetCounter("tracks_on_bus", static_cast<std::int64_t>(published.size()));
-      status.SetCounter("vehicles_reporting", static_cast<std::int64_t>(reports.size()));
-      if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
-      next_status = mono + status_period;
     }
-    if (!plots_arrived) {
-      next_cycle += period;
-      if (next_cycle < mono - period) next_cycle = mono;  // overran: do not burst
+    status.SetState(unhealthy.empty() ? ServiceState::kRunning : ServiceState::kDegraded,
+                    unhealthy);
+    PublishTrackerCounters(tracker_.counters(), status);
+    status.SetCounter("tracks_live", static_cast<std::int64_t>(tracker_.Tracks().size()));
+    status.SetCounter("tracks_on_bus", static_cast<std::int64_t>(published_.size()));
+    status.SetCounter("vehicles_reporting", static_cast<std::int64_t>(reports_.size()));
+  }
+
+  // Disposes every track on the bus.
+  void Stop() {
+    log_.info("shutting down: dispose {} track(s) ({} track samples published)", published_.size(),
+              tracks_published_);
+    for (const std::string& id : published_) {
+      Track t;
+      t.track_id = id;
+      if (auto d = track_writer_->Dispose(t); !d) log_.warn("{}", d.error().message);
     }
   }
 
-  log_->info("shutting down: dispose {} track(s) ({} track samples published)", published.size(),
-             tracks_published);
-  for (const std::string& id : published) {
-    Track t;
-    t.track_id = id;
-    if (auto d = track_writer.Dispose(t); !d) log_->warn("{}", d.error().message);
+ private:
+  void FuseVehicles(StampNs now) {
+    reports_.clear();
+    std::erase_if(latest_, [&](const auto& kv) {
+      return NsToSeconds(now - kv.second.stamp_ns) > options_.vehicle_report_max_age_s;
+    });
+    for (const auto& [id, v] : latest_)
+      reports_.push_back({id, v.stamp_ns, v.position, v.velocity});
+    if (const int fused = tracker_.FuseCooperative(reports_); fused > 0)
+      log_.debug("{} track(s) fused with a cooperative vehicle", fused);
   }
-  status.SetState(ServiceState::kStopping);
-  (void)status.Publish();
+
+  void PublishTrack(const tracking::Track& t) {
+    const bool on_bus = published_.count(t.track_id) != 0;
+    if (t.status == TrackStatus::kTentative && !options_.publish_tentative) return;
+    if (t.status == TrackStatus::kDeleted && !on_bus) return;  // never shown
+    const Track out = ToBusTrack(t);
+    if (auto w = track_writer_->Write(out); !w) log_.warn("{}", w.error().message);
+    ++tracks_published_;
+    if (t.status == TrackStatus::kDeleted) {
+      if (auto d = track_writer_->Dispose(out); !d) log_.warn("{}", d.error().message);
+      published_.erase(t.track_id);
+    } else if (!on_bus) {
+      published_.insert(t.track_id);
+      log_.debug("track {} published ({}, {})", t.track_id, bus::EnumName(t.source),
+                 bus::EnumName(t.status));
+    }
+  }
+
+  const TrackerOptions& options_;
+  const service::Runtime& runtime_;
+  spdlog::logger& log_;
+  tracking::Tracker tracker_;
+  std::optional<FeedSources> feeds_;
+  bus::Writer<Track>* track_writer_ = nullptr;
+  std::vector<tracking::Plot> batch_;
+  std::map<std::string, VehicleState> latest_;  // per vehicle
+  std::vector<tracking::VehicleReport> reports_;
+  std::set<std::string> published_;  // live tracks on the bus
+  std::int64_t plots_rejected_logged_ = 0;
+  std::int64_t tracks_published_ = 0;
+};
+
+}  // namespace
+
+SurveillanceTrackerApp::SurveillanceTrackerApp(TrackerOptions options,
+                                               std::shared_ptr<spdlog::logger> logger)
+    : options_(std::move(options)), log_(std::move(logger)) {}
+
+int SurveillanceTrackerApp::Run() {
+  service::Runtime runtime(options_.domain_id, options_.service_id, kTrackerKind, log_);
+  TrackerLoop loop(options_, runtime);
+  const tracking::TrackerConfig& c = options_.tracker;
+  log_->info("tracker {}: {} Hz, q {} m²/s³, gate {}, confirm {} of {}, coast {} s{}{}",
+             options_.service_id, options_.publish_rate_hz, c.process_noise_q, c.gate,
+             c.confirm_hits, c.confirm_window, c.coast_time_s,
+             options_.publish_tentative ? ", tentative tracks published" : "",
+             options_.publish_on_plot ? ", a cycle on each plot arrival too" : "");
+  loop.StartFeeds();
+
+  runtime.Run(service::HandlersOf(loop, service::PeriodNs(options_.publish_rate_hz)));
   return 0;
 }
 

@@ -1,6 +1,5 @@
 #include "topic_tool_app.hpp"
 
-#include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -24,6 +23,7 @@
 #include "wellclear/bus/waitset.hpp"
 #include "wellclear/bus/writer.hpp"
 #include "wellclear/core/time.hpp"
+#include "wellclear/service/service_main.hpp"
 
 namespace wellclear::topic_tool {
 namespace {
@@ -44,16 +44,6 @@ std::vector<std::string> ShortNames() {
 }
 
 nanoseconds Seconds(double s) { return nanoseconds(SecondsToNs(s)); }
-
-std::shared_ptr<spdlog::logger> MakeLogger(const std::string& level) {
-  auto logger = spdlog::get("wellclear-topic");
-  if (!logger) logger = spdlog::stderr_logger_mt("wellclear-topic");
-  logger->set_level(spdlog::level::from_str(level));
-  logger->flush_on(spdlog::level::trace);
-  // The readers' rejection lines go through the default logger.
-  spdlog::set_default_logger(logger);
-  return logger;
-}
 
 dds_domainid_t Domain(const Options& o) {
   return o.domain < 0 ? DDS_DOMAIN_DEFAULT : static_cast<dds_domainid_t>(o.domain);
@@ -256,9 +246,7 @@ void DefineCommandLine(CLI::App& app, Options& o) {
   app.require_subcommand(1);
   app.add_option("--domain", o.domain, "DDS domain id (default: Cyclone's default domain)")
       ->check(CLI::Range(0, 230));
-  app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
-      ->capture_default_str();
+  service::AddLogLevelFlag(app, o.log_level);
   const std::vector<std::string> topics = ShortNames();
   std::string topic_help = "topic short name:";
   for (const std::string& t : topics) topic_help += " " + t;
@@ -315,18 +303,10 @@ void DefineCommandLine(CLI::App& app, Options& o) {
   pub->callback([&o] { o.command = "pub"; });
 }
 
-int ExitForParseError(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
-                      std::ostream& err) {
-  if (error.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {
-    return app.exit(error, out, err);  // --help
-  }
-  err << "wellclear-topic: " << error.what() << " (see --help)\n";
-  return 2;
-}
-
 int Run(const Options& options, std::ostream& out, std::ostream& err) {
   try {
-    const std::shared_ptr<spdlog::logger> log = MakeLogger(options.log_level);
+    const std::shared_ptr<spdlog::logger> log =
+        service::MakeLogger("wellclear-topic", options.log_level);
     if (options.command == "list") return List(options, out, *log);
     int code = 2;
     const bool known = bus::VisitTopic(options.topic, [&](auto tag) {

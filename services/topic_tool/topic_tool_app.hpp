@@ -36,11 +36,6 @@ struct Options {
 /// Declares the command line (subcommands list, echo, pub) on `app`.
 void DefineCommandLine(CLI::App& app, Options& options);
 
-/// Exit code for a command-line error: 0 for --help (printed to `out`), 2
-/// otherwise (one message on `err`).
-int ExitForParseError(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
-                      std::ostream& err);
-
 /// Runs the command. Samples (echo) and the table (list) go to `out`;
 /// errors, one line, to `err`; progress through the "wellclear-topic"
 /// spdlog logger (stderr). Returns the exit code: 0 ok, 1 a DDS or runtime

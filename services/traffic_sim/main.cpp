@@ -1,49 +1,23 @@
 // wellclear-traffic: simulated obstacles and radars on the bus.
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
-
-#include <CLI/CLI.hpp>
-#include <exception>
-#include <iostream>
-#include <optional>
-
 #include "traffic_sim_app.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app{"wellclear-traffic: a scenario's obstacles in real time, seen by simulated radars"};
-  std::string config_path;
-  std::string log_level = "info";
-  wellclear::traffic::TrafficOverrides overrides;
-  app.add_option("--config", config_path, "traffic configuration (Protobuf text)")->required();
-  app.add_option("--scenario", overrides.scenario, "scenario file (overrides the file)");
-  app.add_option("--seed", overrides.seed, "random seed of the radars (overrides the file)");
-  std::optional<unsigned> domain;
-  app.add_option("--domain", domain, "DDS domain id (overrides the file)")
-      ->check(CLI::Range(0, 230));
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help prints and exits 0; a usage error prints why and exits 2.
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+#include "wellclear/service/service_main.hpp"
 
-  auto log = spdlog::stderr_color_mt("wellclear-traffic");
-  log->set_level(spdlog::level::from_str(log_level));
-  spdlog::set_default_logger(log);
-  try {
-    std::vector<std::string> warnings;
-    auto options = wellclear::traffic::LoadTrafficConfig(config_path, overrides, &warnings);
-    if (!options) {
-      std::cerr << options.error().message << "\n";
-      return 1;
-    }
-    for (const std::string& w : warnings) log->warn("{}", w);
-    if (domain) options.value().domain_id = *domain;
-    return wellclear::traffic::TrafficSimApp(std::move(options).value(), log).Run();
-  } catch (const std::exception& e) {
-    log->error("{}", e.what());
-    return 1;
-  }
+int main(int argc, char** argv) {
+  namespace tr = wellclear::traffic;
+  tr::TrafficOverrides overrides;
+  wellclear::service::ConfigService<tr::TrafficOptions> s;
+  s.program = "wellclear-traffic";
+  s.description =
+      "wellclear-traffic: a scenario's obstacles in real time, seen by simulated radars";
+  s.config_help = "traffic configuration (Protobuf text)";
+  s.add_flags = [&](CLI::App& app) {
+    app.add_option("--scenario", overrides.scenario, "scenario file (overrides the file)");
+    app.add_option("--seed", overrides.seed, "random seed of the radars (overrides the file)");
+  };
+  s.load = [&](const std::string& path, std::vector<std::string>& warnings) {
+    return tr::LoadTrafficConfig(path, overrides, &warnings);
+  };
+  s.run = wellclear::service::RunApp<tr::TrafficSimApp, tr::TrafficOptions>;
+  return wellclear::service::ServiceMain(argc, argv, s);
 }

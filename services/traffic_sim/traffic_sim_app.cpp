@@ -3,8 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -12,28 +10,15 @@
 
 #include "sbs_emitter.hpp"
 
-#include "wellclear/bus/participant.hpp"
-#include "wellclear/bus/reader.hpp"
-#include "wellclear/bus/status.hpp"
-#include "wellclear/bus/waitset.hpp"
-#include "wellclear/bus/writer.hpp"
 #include "wellclear/feeds/tcp.hpp"
-#include "wellclear/sim/obstacle_motion.hpp"
+#include "wellclear/service/runtime.hpp"
+#include "wellclear/sim/traffic_world.hpp"
 
 namespace wellclear::traffic {
 namespace {
 
 // Vehicles not heard from for this long are no longer seen by the radars.
 constexpr double kVehicleTimeoutS = 2.0;
-
-struct Obstacle {
-  const sim::ObstacleSpec* spec = nullptr;
-  sim::ObstacleState state;
-  // Position at `stamp_ns` (within a motion step of the state's time).
-  [[nodiscard]] Vec2 PositionAt(StampNs state_ns, StampNs stamp_ns) const {
-    return state.position + state.velocity * NsToSeconds(stamp_ns - state_ns);
-  }
-};
 
 struct Radar {
   RadarOptions options;
@@ -53,233 +38,229 @@ Plot ToBusPlot(const sim::RadarPlot& p) {
   return out;
 }
 
+// The vehicles' states matter only to a radar that sees them and to
+// obstacles that chase them; otherwise every state written would wake this
+// process for nothing.
+bool NeedsVehicles(const TrafficOptions& o) {
+  return std::any_of(o.radars.begin(), o.radars.end(),
+                     [](const auto& r) { return r.sees_vehicles; }) ||
+         std::any_of(
+             o.scenario.obstacles.begin(), o.scenario.obstacles.end(),
+             [](const sim::ObstacleSpec& s) { return s.motion == sim::MotionKind::kChase; });
+}
+
+Vec2 VehicleAt(const VehicleState& v, StampNs t) {
+  return v.position + v.velocity * NsToSeconds(t - v.stamp_ns);
+}
+
+// The traffic's handlers: live vehicles in; the world stepped, truths,
+// radar plots and SBS-1 lines out, each on its own schedule. The runtime
+// owns the loop; this class decides when it must wake.
+class TrafficLoop {
+ public:
+  TrafficLoop(const TrafficOptions& options, service::Runtime& runtime)
+      : options_(options),
+        log_(runtime.log()),
+        t0_(WallClockNowNs()),
+        mono0_(MonotonicNowNs()),
+        world_(options.scenario.obstacles, t0_, options.motion_step_s),
+        truth_schedule_(SecondsToNs(1.0 / options.truth_rate_hz), t0_) {
+    if (NeedsVehicles(options)) {
+      runtime.Subscribe<VehicleState>([this](VehicleState&& v) {
+        auto it = live_.find(v.vehicle_id);
+        if (it == live_.end() || v.stamp_ns >= it->second.stamp_ns)
+          live_[v.vehicle_id] = std::move(v);
+      });
+    }
+    truth_writer_ = &runtime.Publish<TruthState>();
+    plot_writer_ = &runtime.Publish<Plot>();
+    for (std::size_t i = 0; i < options.radars.size(); ++i) {
+      // One stream per radar, all from the one seed.
+      const std::uint64_t seed = options.seed + 0x9E3779B97F4A7C15ULL * i;
+      radars_.push_back({options.radars[i], sim::RadarModel(options.radars[i].params, seed), 0});
+    }
+  }
+
+  /// Opens the SBS-1 server when configured; false when it cannot listen.
+  bool StartSbs() {
+    if (!options_.sbs_server) return true;
+    Result<feeds::TcpLineServer> listening =
+        feeds::TcpLineServer::Listen(options_.sbs_server->host, options_.sbs_server->port);
+    if (!listening) {
+      log_.error("SBS-1 server: cannot listen on {}", listening.error().message);
+      return false;
+    }
+    sbs_server_.emplace(std::move(listening).value());
+    sbs_.emplace(options_.origin, options_.seed);
+    const auto equipped =
+        std::count_if(world_.specs().begin(), world_.specs().end(),
+                      [](const sim::ObstacleSpec& o) { return !o.transponder_id.empty(); });
+    log_.info("SBS-1 server on {}:{}: {} transponder-equipped obstacle(s)",
+              options_.sbs_server->host, sbs_server_->port(), equipped);
+    return true;
+  }
+
+  [[nodiscard]] std::size_t radar_count() const { return radars_.size(); }
+
+  /// The earliest instant something is due, on the monotonic clock.
+  [[nodiscard]] std::int64_t NextDeadline() const {
+    StampNs wake = truth_schedule_.next();
+    for (const Radar& r : radars_) wake = std::min(wake, r.model.ScanStampNs(t0_, r.next_scan));
+    if (!pending_.empty()) wake = std::min(wake, pending_.front().delivery_stamp_ns);
+    if (sbs_ && sbs_->NextDueNs() != 0) wake = std::min(wake, sbs_->NextDueNs());
+    return wake - t0_ + mono0_;
+  }
+
+  void Tick(const service::Cycle& cycle) {
+    // Wall-clock stamps that advance with the monotonic clock.
+    const StampNs now = t0_ + (cycle.mono_ns - mono0_);
+    std::erase_if(live_, [&](const auto& kv) {
+      return NsToSeconds(now - kv.second.stamp_ns) > kVehicleTimeoutS;
+    });
+    world_.AdvanceTo(now, [this](const std::string& id, StampNs at) -> std::optional<Vec2> {
+      const auto it = live_.find(id);
+      if (it == live_.end()) return std::nullopt;  // no live target: hold position
+      return VehicleAt(it->second, at);
+    });
+    if (truth_schedule_.Due(now)) {
+      PublishTruths(now);
+      truth_schedule_.Advance(now);
+    }
+    for (Radar& r : radars_) Scan(r, now);
+    DeliverPlots(now);
+    ServeSbs(now);
+  }
+
+  void FillStatus(bus::StatusPublisher& status) const {
+    status.SetState(ServiceState::kRunning);
+    if (sbs_server_) {
+      status.SetCounter("sbs.clients", static_cast<std::int64_t>(sbs_server_->clients()));
+      status.SetCounter("sbs.bytes", sbs_bytes_);
+    }
+    status.SetCounter("obstacles", static_cast<std::int64_t>(world_.states().size()));
+    status.SetCounter("vehicles_seen", static_cast<std::int64_t>(live_.size()));
+    status.SetCounter("scans", scans_);
+    status.SetCounter("plots", plots_published_);
+    status.SetCounter("false_plots", false_plots_);
+    status.SetCounter("truths", truths_published_);
+  }
+
+  // Disposes the truths.
+  void Stop() {
+    log_.info("shutting down: dispose the truths ({} plots, {} truths published)", plots_published_,
+              truths_published_);
+    for (const sim::ObstacleSpec& spec : world_.specs()) {
+      TruthState t;
+      t.object_id = spec.id;
+      if (auto d = truth_writer_->Dispose(t); !d) log_.warn("{}", d.error().message);
+    }
+  }
+
+ private:
+  void PublishTruths(StampNs now) {
+    for (std::size_t k = 0; k < world_.states().size(); ++k) {
+      TruthState t;
+      t.object_id = world_.specs()[k].id;
+      t.stamp_ns = now;
+      t.position = world_.PositionAt(k, now);
+      t.velocity = world_.states()[k].velocity;
+      t.radius_m = world_.states()[k].radius_m;
+      if (auto w = truth_writer_->Write(t); !w) {
+        log_.warn("{}", w.error().message);
+      } else {
+        ++truths_published_;
+      }
+    }
+  }
+
+  void Scan(Radar& r, StampNs now) {
+    if (r.model.ScanStampNs(t0_, r.next_scan) > now) return;
+    // Scans missed by a long stall are skipped, not made up.
+    while (r.model.ScanStampNs(t0_, r.next_scan + 1) <= now) ++r.next_scan;
+    ++r.next_scan;
+    // The scan is taken now, when this loop got to it (its schedule's
+    // instant or a little after): the plots describe the world at the
+    // instant they are stamped with, and the time a plot takes to reach the
+    // tracker is the bus's, not this process's wake-up lag.
+    std::vector<sim::RadarTarget> targets = world_.RadarTargets(now);
+    if (r.options.sees_vehicles) {
+      for (const auto& [id, v] : live_) targets.push_back({id, VehicleAt(v, now), {}, {}, {}});
+    }
+    sim::RadarScan scan = r.model.Scan(now, targets);
+    ++scans_;
+    for (const sim::RadarPlot& p : scan.plots) false_plots_ += p.object_id.empty() ? 1 : 0;
+    const auto at = std::upper_bound(
+        pending_.begin(), pending_.end(), scan.delivery_stamp_ns,
+        [](StampNs t, const sim::RadarScan& s) { return t < s.delivery_stamp_ns; });
+    pending_.insert(at, std::move(scan));
+  }
+
+  void DeliverPlots(StampNs now) {
+    while (!pending_.empty() && pending_.front().delivery_stamp_ns <= now) {
+      for (const sim::RadarPlot& p : pending_.front().plots) {
+        if (auto w = plot_writer_->Write(ToBusPlot(p)); !w) {
+          log_.warn("{}", w.error().message);
+        } else {
+          ++plots_published_;
+        }
+      }
+      pending_.pop_front();
+    }
+  }
+
+  void ServeSbs(StampNs now) {
+    if (!sbs_server_) return;
+    if (const int joined = sbs_server_->Accept(); joined > 0)
+      log_.info("SBS-1 server: {} client(s) connected", sbs_server_->clients());
+    std::vector<SbsTarget> targets;
+    for (std::size_t k = 0; k < world_.states().size(); ++k) {
+      const sim::ObstacleSpec& spec = world_.specs()[k];
+      if (spec.transponder_id.empty()) continue;
+      targets.push_back({spec.transponder_id, spec.callsign, world_.PositionAt(k, now),
+                         world_.states()[k].velocity, spec.altitude_m});
+    }
+    if (const std::string lines = sbs_->Due(now, targets); !lines.empty()) {
+      sbs_server_->Broadcast(lines);
+      sbs_bytes_ += static_cast<std::int64_t>(lines.size());
+    }
+  }
+
+  const TrafficOptions& options_;
+  spdlog::logger& log_;
+  StampNs t0_;
+  std::int64_t mono0_;
+  sim::TrafficWorld world_;
+  service::Schedule truth_schedule_;
+  std::vector<Radar> radars_;
+  bus::Writer<TruthState>* truth_writer_ = nullptr;
+  bus::Writer<Plot>* plot_writer_ = nullptr;
+  std::map<std::string, VehicleState> live_;  // latest state per vehicle
+  std::deque<sim::RadarScan> pending_;        // in delivery order per radar; sorted on insertion
+  std::optional<feeds::TcpLineServer> sbs_server_;
+  std::optional<SbsEmitter> sbs_;
+  std::int64_t sbs_bytes_ = 0;
+  std::int64_t plots_published_ = 0;
+  std::int64_t truths_published_ = 0;
+  std::int64_t scans_ = 0;
+  std::int64_t false_plots_ = 0;
+};
+
 }  // namespace
 
 TrafficSimApp::TrafficSimApp(TrafficOptions options, std::shared_ptr<spdlog::logger> logger)
     : options_(std::move(options)), log_(std::move(logger)) {}
 
 int TrafficSimApp::Run() {
-  bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
-  // The vehicles' states matter only to a radar that sees them and to
-  // obstacles that chase them; otherwise every state written would wake this
-  // process for nothing.
-  const bool needs_vehicles =
-      std::any_of(options_.radars.begin(), options_.radars.end(),
-                  [](const auto& r) { return r.sees_vehicles; }) ||
-      std::any_of(options_.scenario.obstacles.begin(), options_.scenario.obstacles.end(),
-                  [](const sim::ObstacleSpec& o) { return o.motion == sim::MotionKind::kChase; });
-  std::optional<bus::Reader<VehicleState>> vehicles;
-  if (needs_vehicles) {
-    vehicles.emplace(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
-                     bus::ReaderOptions{log_});
-  }
-  bus::Writer<TruthState> truth_writer(participant);
-  bus::Writer<Plot> plot_writer(participant);
-  bus::StatusPublisher status(participant, options_.service_id, kTrafficKind);
-  if (vehicles) status.Watch(*vehicles);
-  status.Watch(truth_writer);
-  status.Watch(plot_writer);
-  bus::WaitSet waitset(participant);
-  bus::ShutdownSignals signals(waitset);
-
-  // Time: wall-clock stamps that advance with the monotonic clock.
-  const StampNs t0 = WallClockNowNs();
-  const std::int64_t mono0 = MonotonicNowNs();
-  auto now_ns = [&] { return t0 + (MonotonicNowNs() - mono0); };
-
-  std::vector<Obstacle> obstacles;
-  for (const sim::ObstacleSpec& spec : options_.scenario.obstacles) {
-    obstacles.push_back({&spec, sim::InitialObstacleState(spec, {}, -1)});
-  }
-  std::vector<Radar> radars;
-  for (std::size_t i = 0; i < options_.radars.size(); ++i) {
-    // One stream per radar, all from the one seed.
-    const std::uint64_t seed = options_.seed + 0x9E3779B97F4A7C15ULL * i;
-    radars.push_back({options_.radars[i], sim::RadarModel(options_.radars[i].params, seed), 0});
-  }
+  service::Runtime runtime(options_.domain_id, options_.service_id, kTrafficKind, log_);
+  TrafficLoop loop(options_, runtime);
   log_->info(
       "scenario {}: {} obstacle(s) ({} vehicle(s) in the file left to the agents), "
       "{} radar(s), seed {}, truth {} Hz",
-      options_.scenario_path, obstacles.size(), options_.scenario.vehicles.size(), radars.size(),
-      options_.seed, options_.truth_rate_hz);
+      options_.scenario_path, options_.scenario.obstacles.size(), options_.scenario.vehicles.size(),
+      loop.radar_count(), options_.seed, options_.truth_rate_hz);
+  if (!loop.StartSbs()) return 1;
 
-  // The SBS-1 server: transponder-equipped obstacles as dump1090 serves them.
-  std::optional<feeds::TcpLineServer> sbs_server;
-  std::optional<SbsEmitter> sbs;
-  std::int64_t sbs_bytes = 0;
-  if (options_.sbs_server) {
-    Result<feeds::TcpLineServer> listening =
-        feeds::TcpLineServer::Listen(options_.sbs_server->host, options_.sbs_server->port);
-    if (!listening) {
-      log_->error("SBS-1 server: cannot listen on {}", listening.error().message);
-      return 1;
-    }
-    sbs_server.emplace(std::move(listening).value());
-    sbs.emplace(options_.origin, options_.seed);
-    const auto equipped = std::count_if(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {
-      return !o.spec->transponder_id.empty();
-    });
-    log_->info("SBS-1 server on {}:{}: {} transponder-equipped obstacle(s)",
-               options_.sbs_server->host, sbs_server->port(), equipped);
-  }
-
-  std::map<std::string, VehicleState> live;  // latest state per vehicle
-  auto vehicle_at = [&](const VehicleState& v, StampNs t) {
-    return Vec2(v.position + v.velocity * NsToSeconds(t - v.stamp_ns));
-  };
-  auto drain_vehicles = [&](StampNs now) {
-    if (!vehicles) return;
-    const Result<std::size_t> taken = vehicles->TakeAll([&](VehicleState&& v) {
-      auto it = live.find(v.vehicle_id);
-      if (it == live.end() || v.stamp_ns >= it->second.stamp_ns) live[v.vehicle_id] = std::move(v);
-    });
-    if (!taken) log_->warn("{}", taken.error().message);
-    std::erase_if(live, [&](const auto& kv) {
-      return NsToSeconds(now - kv.second.stamp_ns) > kVehicleTimeoutS;
-    });
-  };
-
-  const std::int64_t step_ns = SecondsToNs(options_.motion_step_s);
-  StampNs motion_ns = t0;  // time of the obstacles' states
-  auto advance_motion = [&](StampNs until) {
-    while (motion_ns + step_ns <= until) {
-      for (Obstacle& o : obstacles) {
-        if (o.spec->motion == sim::MotionKind::kChase) {
-          const auto it = live.find(o.spec->target_vehicle_id);
-          // No live target: hold position (aim at itself).
-          const Vec2 target =
-              it != live.end() ? vehicle_at(it->second, motion_ns) : o.state.position;
-          sim::AimObstacle(*o.spec, target, o.state);
-        } else {
-          sim::AimObstacle(*o.spec, Vec2::Zero(), o.state);
-        }
-        sim::AdvanceObstacle(*o.spec, options_.motion_step_s, o.state);
-      }
-      motion_ns += step_ns;
-    }
-  };
-
-  const std::int64_t truth_period = SecondsToNs(1.0 / options_.truth_rate_hz);
-  const std::int64_t status_period = 250'000'000;  // 4 Hz
-  StampNs next_truth = t0;
-  StampNs next_status = t0;
-  std::deque<sim::RadarScan> pending;  // in delivery order per radar; sorted on insertion
-  std::int64_t plots_published = 0, truths_published = 0, scans = 0, false_plots = 0;
-
-  while (!bus::ShutdownSignals::requested()) {
-    StampNs wake = std::min(next_truth, next_status);
-    for (const Radar& r : radars) wake = std::min(wake, r.model.ScanStampNs(t0, r.next_scan));
-    if (!pending.empty()) wake = std::min(wake, pending.front().delivery_stamp_ns);
-    if (sbs && sbs->NextDueNs() != 0) wake = std::min(wake, sbs->NextDueNs());
-    const std::int64_t wait_ns = wake - now_ns();
-    if (wait_ns > 0) {
-      const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
-      if (!woke) log_->warn("{}", woke.error().message);
-      if (waitset.triggered()) break;
-    }
-    const StampNs now = now_ns();
-    drain_vehicles(now);
-    advance_motion(now);
-
-    if (now >= next_truth) {
-      for (const Obstacle& o : obstacles) {
-        TruthState t;
-        t.object_id = o.spec->id;
-        t.stamp_ns = now;
-        t.position = o.PositionAt(motion_ns, now);
-        t.velocity = o.state.velocity;
-        t.radius_m = o.state.radius_m;
-        if (auto w = truth_writer.Write(t); !w) {
-          log_->warn("{}", w.error().message);
-        } else {
-          ++truths_published;
-        }
-      }
-      next_truth += truth_period;
-      if (next_truth <= now) next_truth = now + truth_period;  // overran: do not burst
-    }
-
-    for (Radar& r : radars) {
-      StampNs scan_ns = r.model.ScanStampNs(t0, r.next_scan);
-      if (scan_ns > now) continue;
-      // Scans missed by a long stall are skipped, not made up.
-      while (r.model.ScanStampNs(t0, r.next_scan + 1) <= now) ++r.next_scan;
-      ++r.next_scan;
-      // The scan is taken now, when this loop got to it (its schedule's
-      // instant or a little after): the plots describe the world at the
-      // instant they are stamped with, and the time a plot takes to reach the
-      // tracker is the bus's, not this process's wake-up lag.
-      scan_ns = now;
-      std::vector<sim::RadarTarget> targets;
-      for (const Obstacle& o : obstacles) {
-        targets.push_back({o.spec->id, o.PositionAt(motion_ns, scan_ns), o.spec->transponder_id,
-                           o.spec->callsign, o.spec->altitude_m});
-      }
-      if (r.options.sees_vehicles) {
-        for (const auto& [id, v] : live)
-          targets.push_back({id, vehicle_at(v, scan_ns), {}, {}, {}});
-      }
-      sim::RadarScan scan = r.model.Scan(scan_ns, targets);
-      ++scans;
-      for (const sim::RadarPlot& p : scan.plots) false_plots += p.object_id.empty() ? 1 : 0;
-      const auto at = std::upper_bound(
-          pending.begin(), pending.end(), scan.delivery_stamp_ns,
-          [](StampNs t, const sim::RadarScan& s) { return t < s.delivery_stamp_ns; });
-      pending.insert(at, std::move(scan));
-    }
-
-    while (!pending.empty() && pending.front().delivery_stamp_ns <= now) {
-      for (const sim::RadarPlot& p : pending.front().plots) {
-        if (auto w = plot_writer.Write(ToBusPlot(p)); !w) {
-          log_->warn("{}", w.error().message);
-        } else {
-          ++plots_published;
-        }
-      }
-      pending.pop_front();
-    }
-
-    if (sbs_server) {
-      if (const int joined = sbs_server->Accept(); joined > 0)
-        log_->info("SBS-1 server: {} client(s) connected", sbs_server->clients());
-      std::vector<SbsTarget> targets;
-      for (const Obstacle& o : obstacles) {
-        if (o.spec->transponder_id.empty()) continue;
-        targets.push_back({o.spec->transponder_id, o.spec->callsign, o.PositionAt(motion_ns, now),
-                           o.state.velocity, o.spec->altitude_m});
-      }
-      if (const std::string lines = sbs->Due(now, targets); !lines.empty()) {
-        sbs_server->Broadcast(lines);
-        sbs_bytes += static_cast<std::int64_t>(lines.size());
-      }
-    }
-
-    if (now >= next_status) {
-      status.SetState(ServiceState::kRunning);
-      if (sbs_server) {
-        status.SetCounter("sbs.clients", static_cast<std::int64_t>(sbs_server->clients()));
-        status.SetCounter("sbs.bytes", sbs_bytes);
-      }
-      status.SetCounter("obstacles", static_cast<std::int64_t>(obstacles.size()));
-      status.SetCounter("vehicles_seen", static_cast<std::int64_t>(live.size()));
-      status.SetCounter("scans", scans);
-      status.SetCounter("plots", plots_published);
-      status.SetCounter("false_plots", false_plots);
-      status.SetCounter("truths", truths_published);
-      if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
-      next_status = now + status_period;
-    }
-  }
-
-  log_->info("shutting down: dispose the truths ({} plots, {} truths published)", plots_published,
-             truths_published);
-  for (const Obstacle& o : obstacles) {
-    TruthState t;
-    t.object_id = o.spec->id;
-    if (auto d = truth_writer.Dispose(t); !d) log_->warn("{}", d.error().message);
-  }
-  status.SetState(ServiceState::kStopping);
-  (void)status.Publish();
+  runtime.Run(service::HandlersOf(loop, 0));  // no fixed period: the loop's own deadlines
   return 0;
 }
 

@@ -2,7 +2,7 @@ add_library(wellclear_agent_app agent_core.cpp agent_config.cpp backend.cpp vehi
 target_include_directories(wellclear_agent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wellclear_agent_app
   PUBLIC wellclear::avoidance wellclear::core wellclear::bus spdlog::spdlog
-  PRIVATE wellclear::config wellclear::proto)
+  PRIVATE wellclear::service wellclear::config wellclear::proto)
 
 add_executable(wellclear-agent main.cpp)
-target_link_libraries(wellclear-agent PRIVATE wellclear_agent_app CLI11::CLI11)
+target_link_libraries(wellclear-agent PRIVATE wellclear_agent_app wellclear::service)

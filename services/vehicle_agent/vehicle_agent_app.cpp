@@ -3,25 +3,15 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <utility>
 #include <vector>
 
 #include "backend.hpp"
 
-#include "wellclear/bus/participant.hpp"
-#include "wellclear/bus/reader.hpp"
-#include "wellclear/bus/status.hpp"
-#include "wellclear/bus/waitset.hpp"
-#include "wellclear/bus/writer.hpp"
+#include "wellclear/service/runtime.hpp"
 
 namespace wellclear::agent {
 namespace {
-
-std::chrono::nanoseconds Period(double rate_hz) {
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(1e9 / rate_hz)));
-}
 
 // VehicleState.source_stamp_ns: the newest source stamp of the obstacles a
 // tick used (vehicles carry none).
@@ -31,6 +21,118 @@ StampNs NewestSourceStamp(const std::vector<ObstacleInUse>& obstacles) {
   return newest;
 }
 
+void LogEvents(spdlog::logger& log, const std::vector<AgentEvent>& events) {
+  for (const AgentEvent& e : events) {
+    switch (e.kind) {
+      case AgentEvent::Kind::kFailsafeEntered:
+        log.warn("FAILSAFE: {}; holding position, avoiding the last known obstacles", e.detail);
+        break;
+      case AgentEvent::Kind::kFlyingWithoutTracker:
+        log.warn("{}", e.detail);
+        break;
+      case AgentEvent::Kind::kMissionApplied:
+        log.info("mission applied: {}", e.detail);
+        break;
+      default:
+        log.info("{}", e.detail);
+    }
+  }
+}
+
+// The agent's handlers: the bus feeds AgentCore, each tick drives the
+// backend and publishes the state. The runtime owns the loop.
+class AgentLoop {
+ public:
+  AgentLoop(const AgentOptions& options, service::Runtime& runtime)
+      : settings_(options.settings),
+        log_(runtime.log()),
+        core_(options.settings),
+        backend_(options.initial, options.settings.vehicle.gain_l, WallClockNowNs()),
+        state_schedule_(service::PeriodNs(options.state_rate_hz), MonotonicNowNs()) {
+    core_.SetRoute(options.route);
+    // Dispatch order: missions, tracker heartbeats, vehicles, then tracks.
+    runtime.Subscribe<Mission>([this](const Mission& m) { core_.OnMission(m); });
+    runtime.Subscribe<ServiceStatus>([this, &runtime](const ServiceStatus& s) {
+      if (s.kind == kTrackerKind && s.state != ServiceState::kStopping)
+        core_.OnTrackerHeartbeat(runtime.cycle().now);
+    });
+    runtime.Subscribe<VehicleState>(
+        [this, &runtime](const VehicleState& v) { core_.OnVehicleState(v, runtime.cycle().now); });
+    runtime.Subscribe<Track>(
+        [this, &runtime](const Track& t) { core_.OnTrack(t, runtime.cycle().now); },
+        options.tick_on_track ? service::Wake::kOnData : service::Wake::kAtTick);
+    state_writer_ = &runtime.Publish<VehicleState>();
+  }
+
+  [[nodiscard]] std::string backend_name() const { return backend_.name(); }
+
+  void Tick(const service::Cycle& cycle) {
+    const avoidance::Kinematics own = backend_.Read(cycle.now);
+    result_ = core_.Tick(own, cycle.now);
+    backend_.Command(result_.command, cycle.now);
+    LogEvents(log_, result_.events);
+    if (first_ || result_.mode != last_mode_) {
+      log_.info("mode {}", VehicleModeName(result_.mode));
+      last_mode_ = result_.mode;
+      first_ = false;
+    }
+    const std::int64_t mono = MonotonicNowNs();
+    state_ = MakeState(own, cycle.now);
+    const bool state_due = state_schedule_.Due(mono);
+    if (state_due || cycle.data_woke) WriteState();
+    if (state_due) state_schedule_.Advance(mono);
+  }
+
+  void FillStatus(bus::StatusPublisher& status) const {
+    status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result_.mode)));
+    status.SetCounter("obstacles_active", result_.active_obstacles);
+    status.SetCounter("waypoint_index", result_.waypoint_index);
+  }
+
+  // A last state, then the instance disposed.
+  void Stop() {
+    log_.info("shutting down: last state, then dispose");
+    state_.stamp_ns = WallClockNowNs();
+    WriteState();
+    if (auto d = state_writer_->Dispose(state_); !d) log_.warn("{}", d.error().message);
+  }
+
+ private:
+  void WriteState() {
+    if (auto w = state_writer_->Write(state_); !w) log_.warn("{}", w.error().message);
+  }
+
+  [[nodiscard]] VehicleState MakeState(const avoidance::Kinematics& own, StampNs stamp) const {
+    VehicleState s;
+    s.vehicle_id = settings_.id;
+    s.stamp_ns = stamp;
+    s.position = own.position;
+    s.velocity = own.velocity;
+    s.command = result_.command;
+    s.max_speed_mps = settings_.vehicle.max_speed_mps;
+    s.gain_l = settings_.vehicle.gain_l;
+    s.safety_radius_m = settings_.vehicle.safety_radius_m;
+    s.avoidance_radius_m = settings_.vehicle.avoidance_radius_m;
+    s.mode = result_.mode;
+    s.waypoint_index = result_.waypoint_index;
+    s.nearest_obstacle_id = result_.nearest_obstacle_id;
+    s.nearest_clearance_m = result_.nearest_clearance_m;
+    s.source_stamp_ns = NewestSourceStamp(core_.obstacles_in_use());
+    return s;
+  }
+
+  const AgentSettings& settings_;
+  spdlog::logger& log_;
+  AgentCore core_;
+  SimulatedBackend backend_;
+  service::Schedule state_schedule_;
+  bus::Writer<VehicleState>* state_writer_ = nullptr;
+  TickResult result_;
+  VehicleState state_;
+  VehicleMode last_mode_ = VehicleMode::kIdle;
+  bool first_ = true;
+};
+
 }  // namespace
 
 VehicleAgentApp::VehicleAgentApp(AgentOptions options, std::shared_ptr<spdlog::logger> logger)
@@ -38,139 +140,18 @@ VehicleAgentApp::VehicleAgentApp(AgentOptions options, std::shared_ptr<spdlog::l
 
 int VehicleAgentApp::Run() {
   const AgentSettings& settings = options_.settings;
-  bus::Participant participant(static_cast<dds_domainid_t>(options_.domain_id));
-  const bus::ReaderOptions reader_options{log_};
-  bus::Reader<Track> tracks(participant, bus::TopicTraits<Track>::ReaderQos(), reader_options);
-  bus::Reader<VehicleState> vehicles(participant, bus::TopicTraits<VehicleState>::ReaderQos(),
-                                     reader_options);
-  bus::Reader<Mission> missions(participant, bus::TopicTraits<Mission>::ReaderQos(),
-                                reader_options);
-  bus::Reader<ServiceStatus> statuses(participant, bus::TopicTraits<ServiceStatus>::ReaderQos(),
-                                      reader_options);
-  bus::Writer<VehicleState> state_writer(participant);
-  bus::StatusPublisher status(participant, settings.id, "agent");
-  status.Watch(tracks);
-  status.Watch(vehicles);
-  status.Watch(missions);
-  status.Watch(state_writer);
-  bus::WaitSet waitset(participant);
-  bus::ShutdownSignals signals(waitset);
-  if (options_.tick_on_track) waitset.Attach(tracks.condition());
-
-  AgentCore core(settings);
-  core.SetRoute(options_.route);
-  StampNs now = WallClockNowNs();
-  SimulatedBackend backend(options_.initial, settings.vehicle.gain_l, now);
+  service::Runtime runtime(options_.domain_id, settings.id, "agent", log_);
+  AgentLoop loop(options_, runtime);
   log_->info(
       "vehicle {}: backend {}, start ({:.1f}, {:.1f}) m, route of {} waypoint(s), control {} Hz, "
       "state {} Hz{}, v_m {} m/s, l {} 1/s, r_s {} m, r_a {} m{}",
-      settings.id, backend.name(), options_.initial.position.x(), options_.initial.position.y(),
-      options_.route.size(), options_.control_rate_hz, options_.state_rate_hz,
-      options_.tick_on_track ? " and on each track arrival" : "", settings.vehicle.max_speed_mps,
-      settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
+      settings.id, loop.backend_name(), options_.initial.position.x(),
+      options_.initial.position.y(), options_.route.size(), options_.control_rate_hz,
+      options_.state_rate_hz, options_.tick_on_track ? " and on each track arrival" : "",
+      settings.vehicle.max_speed_mps, settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
       settings.vehicle.avoidance_radius_m, settings.avoidance_enabled ? "" : ", AVOIDANCE OFF");
 
-  const auto control_period = Period(options_.control_rate_hz);
-  const auto state_period = Period(options_.state_rate_hz);
-  const auto status_period = std::chrono::milliseconds(250);  // heartbeat well inside 1 s
-  std::int64_t next_tick = MonotonicNowNs();
-  std::int64_t next_state = next_tick;
-  std::int64_t next_status = next_tick;
-  VehicleMode last_mode = VehicleMode::kIdle;
-  bool first = true;
-  VehicleState state;
-
-  auto make_state = [&](const avoidance::Kinematics& own, const TickResult& r, StampNs stamp) {
-    VehicleState s;
-    s.vehicle_id = settings.id;
-    s.stamp_ns = stamp;
-    s.position = own.position;
-    s.velocity = own.velocity;
-    s.command = r.command;
-    s.max_speed_mps = settings.vehicle.max_speed_mps;
-    s.gain_l = settings.vehicle.gain_l;
-    s.safety_radius_m = settings.vehicle.safety_radius_m;
-    s.avoidance_radius_m = settings.vehicle.avoidance_radius_m;
-    s.mode = r.mode;
-    s.waypoint_index = r.waypoint_index;
-    s.nearest_obstacle_id = r.nearest_obstacle_id;
-    s.nearest_clearance_m = r.nearest_clearance_m;
-    s.source_stamp_ns = NewestSourceStamp(core.obstacles_in_use());
-    return s;
-  };
-
-  while (!bus::ShutdownSignals::requested()) {
-    const std::int64_t wait_ns = next_tick - MonotonicNowNs();
-    bool tracks_arrived = false;  // a tick before it is due (tick_on_track)
-    if (wait_ns > 0) {
-      const Result<int> woke = waitset.Wait(std::chrono::nanoseconds(wait_ns));
-      if (!woke) log_->warn("{}", woke.error().message);
-      if (waitset.triggered()) break;
-      tracks_arrived = woke && woke.value() > 0;
-    }
-    now = WallClockNowNs();
-    bus::TakeAllOrWarn(missions, *log_, [&](const Mission& m) { core.OnMission(m); });
-    bus::TakeAllOrWarn(statuses, *log_, [&](const ServiceStatus& s) {
-      if (s.kind == kTrackerKind && s.state != ServiceState::kStopping)
-        core.OnTrackerHeartbeat(now);
-    });
-    bus::TakeAllOrWarn(vehicles, *log_,
-                       [&](const VehicleState& v) { core.OnVehicleState(v, now); });
-    bus::TakeAllOrWarn(tracks, *log_, [&](const Track& t) { core.OnTrack(t, now); });
-
-    const avoidance::Kinematics own = backend.Read(now);
-    const TickResult result = core.Tick(own, now);
-    backend.Command(result.command, now);
-    for (const AgentEvent& e : result.events) {
-      switch (e.kind) {
-        case AgentEvent::Kind::kFailsafeEntered:
-          log_->warn("FAILSAFE: {}; holding position, avoiding the last known obstacles", e.detail);
-          break;
-        case AgentEvent::Kind::kFlyingWithoutTracker:
-          log_->warn("{}", e.detail);
-          break;
-        case AgentEvent::Kind::kMissionApplied:
-          log_->info("mission applied: {}", e.detail);
-          break;
-        default:
-          log_->info("{}", e.detail);
-      }
-    }
-    if (first || result.mode != last_mode) {
-      log_->info("mode {}", VehicleModeName(result.mode));
-      last_mode = result.mode;
-      first = false;
-    }
-
-    const std::int64_t mono = MonotonicNowNs();
-    state = make_state(own, result, now);
-    const bool state_due = mono >= next_state;
-    if (state_due || tracks_arrived) {
-      if (auto w = state_writer.Write(state); !w) log_->warn("{}", w.error().message);
-    }
-    if (state_due) {
-      next_state += state_period.count();
-      if (next_state < mono) next_state = mono + state_period.count();
-    }
-    if (mono >= next_status) {
-      status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result.mode)));
-      status.SetCounter("obstacles_active", result.active_obstacles);
-      status.SetCounter("waypoint_index", result.waypoint_index);
-      if (auto w = status.Publish(now); !w) log_->warn("{}", w.error().message);
-      next_status = mono + status_period.count();
-    }
-    if (!tracks_arrived) {
-      next_tick += control_period.count();
-      if (next_tick < mono - control_period.count()) next_tick = mono;  // overran: do not burst
-    }
-  }
-
-  log_->info("shutting down: last state, then dispose");
-  state.stamp_ns = WallClockNowNs();
-  if (auto w = state_writer.Write(state); !w) log_->warn("{}", w.error().message);
-  if (auto d = state_writer.Dispose(state); !d) log_->warn("{}", d.error().message);
-  status.SetState(ServiceState::kStopping);
-  (void)status.Publish();
+  runtime.Run(service::HandlersOf(loop, service::PeriodNs(options_.control_rate_hz)));
   return 0;
 }
 

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dashboard_server.hpp"
 #include "dashboard_state.hpp"
-#include "http_server.hpp"
 #include "metrics.hpp"
 #include "monitor_config.hpp"
 #include "prometheus_check.hpp"

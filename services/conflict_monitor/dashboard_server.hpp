@@ -1,0 +1,26 @@
+#pragma once
+
+// The monitor's routes on a web::HttpServer: the embedded dashboard,
+// /api/snapshot, /api/stream (Server-Sent Events), /api/alerts, /metrics;
+// documents come from a DashboardState.
+
+#include <map>
+#include <string>
+
+#include "dashboard_state.hpp"
+
+#include "wellclear/core/result.hpp"
+#include "wellclear/web/http_server.hpp"
+
+namespace wellclear::conflict_monitor {
+
+/// The `since` of an /api/alerts query (0 when absent). Any other
+/// parameter, a repeated one, or a value that is not a non-negative integer
+/// is an Error whose message names it.
+Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& params);
+
+/// Registers the dashboard's routes; `state` must outlive `server`;
+/// `stream_rate_hz` paces /api/stream.
+void ServeDashboard(web::HttpServer& server, DashboardState& state, double stream_rate_hz);
+
+}  // namespace wellclear::conflict_monitor

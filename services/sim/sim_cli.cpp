@@ -1,0 +1,76 @@
+#include "sim_cli.hpp"
+
+#include <cstdint>
+
+namespace wellclear::sim_app {
+namespace {
+
+void DefineRun(CLI::App& app, RunOptions& options) {
+  CLI::App* run = app.add_subcommand("run", "Run SCENARIO (Protobuf text file) to its end");
+  CLI::Option* file =
+      run->add_option("SCENARIO", options.scenario_path, "scenario file (.textproto)");
+  CLI::Option* generate =
+      run->add_option("--generate", options.generate,
+                      "instead of a file, a dense random airspace: vehicles=N,area=SIDE_M[,seed=S]"
+                      "[,obstacles=M][,duration=S]");
+  file->excludes(generate);
+  run->callback([file, generate] {
+    if (file->count() == 0 && generate->count() == 0) {
+      throw CLI::RequiredError("SCENARIO or --generate");
+    }
+  });
+  run->add_option("--summary-json", options.summary_json_path, "write the summary JSON here");
+  run->add_option("--csv", options.csv_path, "write one row per vehicle per output sample here");
+  run->add_option("--trajectory-svg", options.trajectory_svg_path,
+                  "write the positions figure here");
+  run->add_option("--distance-svg", options.distance_svg_path, "write the distances figure here");
+}
+
+CLI::App* DefineBatch(CLI::App& app, BatchOptions& options) {
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Monte Carlo: N random encounters, the paper's law against the traditional barrier");
+  batch->add_option("--encounters", options.encounters, "number of encounters N")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{10'000'000}))
+      ->capture_default_str();
+  batch->add_option("--seed", options.seed, "encounter i depends only on (seed, i)")
+      ->capture_default_str();
+  batch->add_option("--latency-ms", options.latency_ms, "obstacles are seen this old (ms)")
+      ->check(CLI::Range(0.0, 10'000.0))
+      ->capture_default_str();
+  batch->add_flag("--latency-compensation", options.compensate_latency,
+                  "propagate what is seen to the control instant with its velocity");
+  batch
+      ->add_option("--noise-m", options.noise_m,
+                   "sigma of the Gaussian noise on seen obstacle positions, each step (m)")
+      ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch->add_option("--threads", options.threads, "worker threads, 0 = every core")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  batch->add_option("--json", options.json_path, "write the figures as JSON here");
+  return batch;
+}
+
+}  // namespace
+
+void DefineCommandLine(CLI::App& app, CommandLine& line) {
+  app.require_subcommand(1);
+  DefineRun(app, line.run);
+  line.vehicles_command =
+      app.add_subcommand("vehicles", "Print the vehicle ids of SCENARIO, one per line");
+  line.vehicles_command->add_option("SCENARIO", line.list_path, "scenario file (.textproto)")
+      ->required();
+  line.vehicles_command->add_flag(
+      "--missions", line.missions,
+      "print each vehicle's route as Mission JSON (for wellclear-topic pub)");
+  line.batch_command = DefineBatch(app, line.batch);
+}
+
+int RunCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
+  if (line.batch_command->parsed()) return BatchCommand(line.batch, out, err);
+  if (line.vehicles_command->parsed())
+    return ListVehiclesCommand(line.list_path, line.missions, out, err);
+  return RunScenarioCommand(line.run, out, err);
+}
+
+}  // namespace wellclear::sim_app
