@@ -10,12 +10,7 @@ add_custom_command(OUTPUT ${web_assets_cpp}
   COMMENT "Embedding the dashboard (${CMAKE_CURRENT_SOURCE_DIR}/web)"
   VERBATIM)
 
-add_library(wellclear_monitor_app monitor_config.cpp snapshot.cpp metrics.cpp
-  dashboard_state.cpp dashboard_server.cpp conflict_monitor_app.cpp ${web_assets_cpp})
-target_include_directories(wellclear_monitor_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wellclear_monitor_app
-  PUBLIC wellclear::monitor wellclear::core wellclear::bus wellclear::web spdlog::spdlog
-  PRIVATE wellclear::service wellclear::config wellclear::proto)
-
-add_executable(wellclear-monitor main.cpp)
-target_link_libraries(wellclear-monitor PRIVATE wellclear_monitor_app wellclear::service)
+wellclear_add_service(wellclear-monitor wellclear_monitor_app
+  SOURCES monitor_config.cpp snapshot.cpp metrics.cpp dashboard_state.cpp dashboard_server.cpp
+    conflict_monitor_app.cpp ${web_assets_cpp}
+  PUBLIC wellclear::monitor wellclear::web)

@@ -8,11 +8,9 @@
 int main(int argc, char** argv) {
   namespace cm = wellclear::conflict_monitor;
   std::optional<unsigned> http_port;
-  wellclear::service::ConfigService<cm::MonitorOptions> s;
-  s.program = "wellclear-monitor";
-  s.description =
-      "wellclear-monitor: conflicts between vehicles and tracks, alerts, live dashboard";
-  s.config_help = "monitor configuration (Protobuf text)";
+  wellclear::service::ConfigService<cm::MonitorOptions> s(
+      "wellclear-monitor", "conflicts between vehicles and tracks, alerts, live dashboard",
+      "monitor");
   s.add_flags = [&](CLI::App& app) {
     app.add_option("--http-port", http_port,
                    "dashboard TCP port, 0 = any free one (overrides the file)")
@@ -22,6 +20,5 @@ int main(int argc, char** argv) {
     return cm::LoadMonitorConfig(path);
   };
   s.override = [&](cm::MonitorOptions& o) { o.http_port = http_port.value_or(o.http_port); };
-  s.run = wellclear::service::RunApp<cm::ConflictMonitorApp, cm::MonitorOptions>;
-  return wellclear::service::ServiceMain(argc, argv, s);
+  return wellclear::service::ServiceMain<cm::ConflictMonitorApp>(argc, argv, s);
 }

@@ -8,12 +8,11 @@
 
 namespace wellclear::conflict_monitor {
 
-Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::string& source) {
-  config::MonitorConfigFile proto;
-  Result<config::FileIssues> parsed = config::ParseConfigText(text, source, proto);
-  if (!parsed) return parsed.error();
-  config::FileIssues& issues = parsed.value();
+namespace {
 
+// The file's fields (unset: the defaults) and their checks.
+Result<MonitorOptions> ReadMonitorConfig(const config::MonitorConfigFile& proto,
+                                         config::FileIssues& issues) {
   MonitorOptions out;
   monitor::MonitorConfig& m = out.monitor;
   if (proto.has_service_id()) out.service_id = proto.service_id();
@@ -49,7 +48,13 @@ Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::st
     issues.Add({{"recent_encounters"}}, "recent_encounters: must be ≥ 1");
   if (out.event_history == 0) issues.Add({{"event_history"}}, "event_history: must be ≥ 1");
   issues.AddUnder({}, monitor::CheckMonitorConfig(m));
-  return issues.Finish(std::move(out));
+  return out;
+}
+
+}  // namespace
+
+Result<MonitorOptions> ParseMonitorConfig(const std::string& text, const std::string& source) {
+  return config::ParseConfig<config::MonitorConfigFile>(text, source, ReadMonitorConfig);
 }
 
 Result<MonitorOptions> LoadMonitorConfig(const std::string& path) {

@@ -29,13 +29,11 @@ std::string FileField(const std::string& field) {
 
 }  // namespace
 
-Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::string& source) {
-  config::TrackerConfigFile proto;
-  Result<config::FileIssues> parsed = config::ParseConfigText(text, source, proto);
-  if (!parsed) return parsed.error();
-  config::FileIssues& issues = parsed.value();
+namespace {
 
-  TrackerOptions out;
+// The scalar fields (unset: the defaults) and their checks.
+void ReadTrackerFields(const config::TrackerConfigFile& proto, TrackerOptions& out,
+                       config::FileIssues& issues) {
   tracking::TrackerConfig& c = out.tracker;
   if (proto.has_service_id()) out.service_id = proto.service_id();
   if (proto.has_publish_rate_hz()) out.publish_rate_hz = proto.publish_rate_hz();
@@ -68,73 +66,88 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
   if (proto.has_publish_on_plot()) out.publish_on_plot = proto.publish_on_plot();
   if (out.publish_on_plot && !out.dds_plots)
     issues.Add({{"publish_on_plot"}}, "publish_on_plot = true needs dds_plots = true");
+}
 
-  // Feeds. Names are unique: they key the counters.
-  FeedOptions& feeds = out.feeds;
-  std::set<std::string> names;
-  auto name = [&](const FieldPath& at, const std::string& given, const std::string& fallback) {
+// Feed names are unique: they key the counters.
+class FeedNames {
+ public:
+  explicit FeedNames(config::FileIssues& issues) : issues_(issues) {}
+  std::string operator()(const FieldPath& at, const std::string& given,
+                         const std::string& fallback) {
     const std::string chosen = given.empty() ? fallback : given;
-    if (!names.insert(chosen).second) {
+    if (!names_.insert(chosen).second) {
       FieldPath field = at;
       field.push_back({"name"});
-      issues.Add(field,
-                 "name '" + chosen + "': two feeds with one name (set name to tell them apart)");
+      issues_.Add(field,
+                  "name '" + chosen + "': two feeds with one name (set name to tell them apart)");
     }
     return chosen;
-  };
-  for (int i = 0; i < proto.sbs_size(); ++i) {
-    const config::SbsFeed& f = proto.sbs(i);
-    SbsFeedOptions o;
-    o.host = f.host();
-    if (o.host.empty()) issues.Add({{"sbs", i}, {"host"}}, "host: missing");
-    if (f.port() < 1 || f.port() > 65535) {
-      issues.Add({{"sbs", i}, {"port"}},
-                 "port = " + std::to_string(f.port()) + ": must be 1 to 65535");
-    }
-    o.port = static_cast<std::uint16_t>(f.port());
-    if (f.has_reconnect_initial_s()) o.reconnect_initial_s = f.reconnect_initial_s();
-    if (f.has_reconnect_max_s()) o.reconnect_max_s = f.reconnect_max_s();
-    issues.Add(CheckPositive("reconnect_initial_s", o.reconnect_initial_s),
-               {{"sbs", i}, {"reconnect_initial_s"}});
-    issues.Add(CheckRange("reconnect_max_s", o.reconnect_max_s, o.reconnect_initial_s,
-                          std::numeric_limits<double>::max(), "must be >= reconnect_initial_s"),
-               {{"sbs", i}, {"reconnect_max_s"}});
-    o.name = name({{"sbs", i}}, f.name(), "sbs-" + o.host + ":" + std::to_string(f.port()));
-    feeds.sbs.push_back(std::move(o));
   }
-  for (int i = 0; i < proto.json_size(); ++i) {
-    const config::JsonFeed& f = proto.json(i);
-    JsonFeedOptions o;
-    o.url = f.url();
-    if (o.url.rfind("http://", 0) != 0 && o.url.rfind("https://", 0) != 0) {
-      issues.Add({{"json", i}, {"url"}},
-                 "url '" + o.url + "': must start with http:// or https://");
-    }
-    if (f.has_period_s()) o.period_s = f.period_s();
-    issues.Add(CheckPositive("period_s", o.period_s), {{"json", i}, {"period_s"}});
-    o.name = name({{"json", i}}, f.name(), "json-" + o.url);
-    feeds.json.push_back(std::move(o));
+
+ private:
+  config::FileIssues& issues_;
+  std::set<std::string> names_;
+};
+
+SbsFeedOptions ReadSbsFeed(const config::SbsFeed& f, int i, FeedNames& name,
+                           config::FileIssues& issues) {
+  SbsFeedOptions o;
+  o.host = f.host();
+  if (o.host.empty()) issues.Add({{"sbs", i}, {"host"}}, "host: missing");
+  if (f.port() < 1 || f.port() > 65535) {
+    issues.Add({{"sbs", i}, {"port"}},
+               "port = " + std::to_string(f.port()) + ": must be 1 to 65535");
   }
+  o.port = static_cast<std::uint16_t>(f.port());
+  if (f.has_reconnect_initial_s()) o.reconnect_initial_s = f.reconnect_initial_s();
+  if (f.has_reconnect_max_s()) o.reconnect_max_s = f.reconnect_max_s();
+  issues.Add(CheckPositive("reconnect_initial_s", o.reconnect_initial_s),
+             {{"sbs", i}, {"reconnect_initial_s"}});
+  issues.Add(CheckRange("reconnect_max_s", o.reconnect_max_s, o.reconnect_initial_s,
+                        std::numeric_limits<double>::max(), "must be >= reconnect_initial_s"),
+             {{"sbs", i}, {"reconnect_max_s"}});
+  o.name = name({{"sbs", i}}, f.name(), "sbs-" + o.host + ":" + std::to_string(f.port()));
+  return o;
+}
+
+JsonFeedOptions ReadJsonFeed(const config::JsonFeed& f, int i, FeedNames& name,
+                             config::FileIssues& issues) {
+  JsonFeedOptions o;
+  o.url = f.url();
+  if (o.url.rfind("http://", 0) != 0 && o.url.rfind("https://", 0) != 0) {
+    issues.Add({{"json", i}, {"url"}}, "url '" + o.url + "': must start with http:// or https://");
+  }
+  if (f.has_period_s()) o.period_s = f.period_s();
+  issues.Add(CheckPositive("period_s", o.period_s), {{"json", i}, {"period_s"}});
+  o.name = name({{"json", i}}, f.name(), "json-" + o.url);
+  return o;
+}
+
+// A capture's file is relative to the config file's folder.
+CaptureFeedOptions ReadCaptureFeed(const config::CaptureFeed& f, int i, const std::string& source,
+                                   FeedNames& name, config::FileIssues& issues) {
   namespace fs = std::filesystem;
-  for (int i = 0; i < proto.capture_size(); ++i) {
-    const config::CaptureFeed& f = proto.capture(i);
-    CaptureFeedOptions o;
-    const fs::path given(f.file());
-    if (f.file().empty()) {
-      issues.Add({{"capture", i}, {"file"}}, "file: missing");
-    } else {
-      o.file =
-          given.is_absolute() ? given.string() : (fs::path(source).parent_path() / given).string();
-      std::error_code ec;
-      if (!fs::is_regular_file(o.file, ec))
-        issues.Add({{"capture", i}, {"file"}}, "file '" + o.file + "': no such file");
-    }
-    if (f.has_speed()) o.speed = f.speed();
-    issues.Add(CheckPositive("speed", o.speed), {{"capture", i}, {"speed"}});
-    o.loop = f.loop();
-    o.name = name({{"capture", i}}, f.name(), "capture-" + given.filename().string());
-    feeds.capture.push_back(std::move(o));
+  CaptureFeedOptions o;
+  const fs::path given(f.file());
+  if (f.file().empty()) {
+    issues.Add({{"capture", i}, {"file"}}, "file: missing");
+  } else {
+    o.file =
+        given.is_absolute() ? given.string() : (fs::path(source).parent_path() / given).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(o.file, ec))
+      issues.Add({{"capture", i}, {"file"}}, "file '" + o.file + "': no such file");
   }
+  if (f.has_speed()) o.speed = f.speed();
+  issues.Add(CheckPositive("speed", o.speed), {{"capture", i}, {"speed"}});
+  o.loop = f.loop();
+  o.name = name({{"capture", i}}, f.name(), "capture-" + given.filename().string());
+  return o;
+}
+
+// Where the feeds' reports are placed: the origin, the altitude layer, σ.
+void ReadFeedFrame(const config::TrackerConfigFile& proto, config::FileIssues& issues,
+                   FeedOptions& feeds) {
   if (!feeds.empty() && !proto.has_origin()) {
     issues.Add({{"origin"}},
                "origin: missing (the feeds' latitude/longitude need the local frame's origin)");
@@ -151,7 +164,27 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
   }
   if (proto.has_feed_position_sigma_m()) feeds.position_sigma_m = proto.feed_position_sigma_m();
   issues.Add(CheckPositive("feed_position_sigma_m", feeds.position_sigma_m));
-  return issues.Finish(std::move(out));
+}
+
+}  // namespace
+
+Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::string& source) {
+  return config::ParseConfig<config::TrackerConfigFile>(
+      text, source,
+      [&](const config::TrackerConfigFile& proto,
+          config::FileIssues& issues) -> Result<TrackerOptions> {
+        TrackerOptions out;
+        ReadTrackerFields(proto, out, issues);
+        FeedNames names(issues);
+        for (int i = 0; i < proto.sbs_size(); ++i)
+          out.feeds.sbs.push_back(ReadSbsFeed(proto.sbs(i), i, names, issues));
+        for (int i = 0; i < proto.json_size(); ++i)
+          out.feeds.json.push_back(ReadJsonFeed(proto.json(i), i, names, issues));
+        for (int i = 0; i < proto.capture_size(); ++i)
+          out.feeds.capture.push_back(ReadCaptureFeed(proto.capture(i), i, source, names, issues));
+        ReadFeedFrame(proto, issues, out.feeds);
+        return out;
+      });
 }
 
 Result<TrackerOptions> LoadTrackerConfig(const std::string& path) {

@@ -51,16 +51,12 @@ Result<std::vector<Vec2>> ParseRoute(const std::string& text) {
   return route;
 }
 
-Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string& source,
-                                      const AgentOverrides& overrides,
-                                      std::vector<std::string>* warnings) {
-  config::AgentConfig proto;
-  Result<config::FileIssues> parsed = config::ParseConfigText(text, source, proto);
-  if (!parsed) return parsed.error();
-  config::FileIssues& issues = parsed.value();
+namespace {
 
-  AgentOptions out;
-  AgentSettings& s = out.settings;
+// The file's fields (unset: the defaults); --id replaces the file's id.
+void ReadAgentFields(const config::AgentConfig& proto, const AgentOverrides& overrides,
+                     AgentOptions& out) {
+  guidance::AgentSettings& s = out.settings;
   s.id = overrides.id.value_or(proto.id());
   s.vehicle = {proto.max_speed_mps(), proto.gain_l(), proto.safety_radius_m(),
                proto.avoidance_radius_m()};
@@ -86,7 +82,12 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
   out.domain_id = proto.has_domain_id() ? proto.domain_id() : 0;
   if (proto.has_tick_on_track()) out.tick_on_track = proto.tick_on_track();
   out.backend = config::AgentConfig::Backend_Name(proto.backend());
+}
 
+// --scenario (start, route and parameters of the vehicle --id), --start,
+// --route, in that order; an error names the flag.
+Result<void> ApplyOverrides(const AgentOverrides& overrides, AgentOptions& out) {
+  guidance::AgentSettings& s = out.settings;
   if (overrides.scenario) {
     Result<config::LoadedScenario> loaded = config::LoadScenarioFile(*overrides.scenario);
     if (!loaded) return Error{"--scenario: " + loaded.error().message};
@@ -115,7 +116,14 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
     if (!route) return Error{"--route " + route.error().message};
     out.route = route.value();
   }
+  return {};
+}
 
+// Every field's check, then (when those pass) the law's constraints; the
+// law's warnings go to `warnings` with the file and line.
+void CheckAgentOptions(const AgentOptions& out, config::FileIssues& issues,
+                       std::vector<std::string>* warnings) {
+  const guidance::AgentSettings& s = out.settings;
   issues.Add(CheckNotEmpty("id", s.id, "missing (set it in the file or with --id)"));
   const std::pair<const char*, double> positive[] = {
       {"max_speed_mps", s.vehicle.max_speed_mps},
@@ -147,7 +155,22 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
                      " m/s exceeds max_speed_mps = " + FormatNumber(s.vehicle.max_speed_mps));
     }
   }
-  return issues.Finish(std::move(out));
+}
+
+}  // namespace
+
+Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string& source,
+                                      const AgentOverrides& overrides,
+                                      std::vector<std::string>* warnings) {
+  return config::ParseConfig<config::AgentConfig>(
+      text, source,
+      [&](const config::AgentConfig& proto, config::FileIssues& issues) -> Result<AgentOptions> {
+        AgentOptions out;
+        ReadAgentFields(proto, overrides, out);
+        if (Result<void> applied = ApplyOverrides(overrides, out); !applied) return applied.error();
+        CheckAgentOptions(out, issues, warnings);
+        return out;
+      });
 }
 
 Result<AgentOptions> LoadAgentConfig(const std::string& path, const AgentOverrides& overrides,

@@ -8,14 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "agent_core.hpp"
-
 #include "wellclear/core/result.hpp"
+#include "wellclear/guidance/agent_core.hpp"
 
 namespace wellclear::agent {
 
 struct AgentOptions {
-  AgentSettings settings;
+  guidance::AgentSettings settings;
   avoidance::Kinematics initial;
   std::vector<Vec2> route;
   double control_rate_hz = 20.0;

@@ -6,11 +6,9 @@
 int main(int argc, char** argv) {
   namespace ag = wellclear::agent;
   ag::AgentOverrides over;
-  wellclear::service::ConfigService<ag::AgentOptions> s;
-  s.program = "wellclear-agent";
-  s.description =
-      "wellclear-agent: one vehicle that flies its route and avoids what it is told about";
-  s.config_help = "agent configuration (Protobuf text)";
+  wellclear::service::ConfigService<ag::AgentOptions> s(
+      "wellclear-agent", "one vehicle that flies its route and avoids what it is told about",
+      "agent");
   s.add_flags = [&](CLI::App& app) {
     app.add_option("--id", over.id, "vehicle id (overrides the file)");
     app.add_option("--scenario", over.scenario,
@@ -18,9 +16,6 @@ int main(int argc, char** argv) {
     app.add_option("--start", over.start, "initial position X,Y in metres (overrides the file)");
     app.add_option("--route", over.route, "waypoints X,Y;X,Y;... in metres (overrides the file)");
   };
-  s.load = [&](const std::string& path, std::vector<std::string>& warnings) {
-    return ag::LoadAgentConfig(path, over, &warnings);
-  };
-  s.run = wellclear::service::RunApp<ag::VehicleAgentApp, ag::AgentOptions>;
-  return wellclear::service::ServiceMain(argc, argv, s);
+  s.load = wellclear::service::LoadWithOverrides(ag::LoadAgentConfig, over);
+  return wellclear::service::ServiceMain<ag::VehicleAgentApp>(argc, argv, s);
 }

@@ -13,24 +13,16 @@
 namespace wellclear::agent {
 namespace {
 
-// VehicleState.source_stamp_ns: the newest source stamp of the obstacles a
-// tick used (vehicles carry none).
-StampNs NewestSourceStamp(const std::vector<ObstacleInUse>& obstacles) {
-  StampNs newest = 0;
-  for (const ObstacleInUse& o : obstacles) newest = std::max(newest, o.source_stamp_ns);
-  return newest;
-}
-
-void LogEvents(spdlog::logger& log, const std::vector<AgentEvent>& events) {
-  for (const AgentEvent& e : events) {
+void LogEvents(spdlog::logger& log, const std::vector<guidance::AgentEvent>& events) {
+  for (const guidance::AgentEvent& e : events) {
     switch (e.kind) {
-      case AgentEvent::Kind::kFailsafeEntered:
+      case guidance::AgentEvent::Kind::kFailsafeEntered:
         log.warn("FAILSAFE: {}; holding position, avoiding the last known obstacles", e.detail);
         break;
-      case AgentEvent::Kind::kFlyingWithoutTracker:
+      case guidance::AgentEvent::Kind::kFlyingWithoutTracker:
         log.warn("{}", e.detail);
         break;
-      case AgentEvent::Kind::kMissionApplied:
+      case guidance::AgentEvent::Kind::kMissionApplied:
         log.info("mission applied: {}", e.detail);
         break;
       default:
@@ -39,7 +31,7 @@ void LogEvents(spdlog::logger& log, const std::vector<AgentEvent>& events) {
   }
 }
 
-// The agent's handlers: the bus feeds AgentCore, each tick drives the
+// The agent's handlers: the bus feeds guidance::AgentCore, each tick drives the
 // backend and publishes the state. The runtime owns the loop.
 class AgentLoop {
  public:
@@ -117,17 +109,17 @@ class AgentLoop {
     s.waypoint_index = result_.waypoint_index;
     s.nearest_obstacle_id = result_.nearest_obstacle_id;
     s.nearest_clearance_m = result_.nearest_clearance_m;
-    s.source_stamp_ns = NewestSourceStamp(core_.obstacles_in_use());
+    s.source_stamp_ns = result_.newest_source_stamp_ns;
     return s;
   }
 
-  const AgentSettings& settings_;
+  const guidance::AgentSettings& settings_;
   spdlog::logger& log_;
-  AgentCore core_;
+  guidance::AgentCore core_;
   SimulatedBackend backend_;
   service::Schedule state_schedule_;
   bus::Writer<VehicleState>* state_writer_ = nullptr;
-  TickResult result_;
+  guidance::TickResult result_;
   VehicleState state_;
   VehicleMode last_mode_ = VehicleMode::kIdle;
   bool first_ = true;
@@ -139,7 +131,7 @@ VehicleAgentApp::VehicleAgentApp(AgentOptions options, std::shared_ptr<spdlog::l
     : options_(std::move(options)), log_(std::move(logger)) {}
 
 int VehicleAgentApp::Run() {
-  const AgentSettings& settings = options_.settings;
+  const guidance::AgentSettings& settings = options_.settings;
   service::Runtime runtime(options_.domain_id, settings.id, "agent", log_);
   AgentLoop loop(options_, runtime);
   log_->info(

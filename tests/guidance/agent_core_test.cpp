@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../monitor/test_objects.hpp"
+
 namespace wellclear::guidance {
 namespace {
 
@@ -20,24 +22,12 @@ AgentSettings Settings() {
 }
 
 Track MakeTrack(std::string id, Vec2 p, Vec2 v, StampNs stamp, double radius = 10.0) {
-  Track t;
-  t.track_id = std::move(id);
-  t.stamp_ns = stamp;
-  t.position = p;
-  t.velocity = v;
-  t.radius_m = radius;
-  t.status = TrackStatus::kConfirmed;
-  return t;
+  return fixtures::MakeConfirmedTrack(std::move(id), p, v, stamp, radius);
 }
 
+// Another vehicle with the paper's l and r_s (its r_a is not an agent's concern).
 VehicleState MakeVehicle(std::string id, Vec2 p, Vec2 v, StampNs stamp) {
-  VehicleState s;
-  s.vehicle_id = std::move(id);
-  s.stamp_ns = stamp;
-  s.position = p;
-  s.velocity = v;
-  s.gain_l = 5.0;
-  s.safety_radius_m = 5.0;
+  VehicleState s = fixtures::MakeVehicleState(std::move(id), p, v, stamp);
   s.max_speed_mps = 6.0;
   return s;
 }

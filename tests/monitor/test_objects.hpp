@@ -1,8 +1,8 @@
 #pragma once
 
-// Bus messages as the monitor's tests and benchmark build them (also meant
-// for the agent's tests): a vehicle state with the paper's law parameters
-// and a confirmed track, every other field left at its default.
+// Bus messages as the monitor's and the agent's (tests/guidance) tests and
+// the monitor benchmark build them: a vehicle state with the paper's law
+// parameters and a confirmed track, every other field left at its default.
 
 #include <string>
 #include <utility>

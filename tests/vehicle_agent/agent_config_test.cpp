@@ -110,7 +110,7 @@ TEST(AgentConfig, ScenarioGivesTheVehicleOfItsIdAndTheCommandLineStillWins) {
   o.scenario = demo;
   Result<AgentOptions> r = ParseAgentConfig(kGood, "a.textproto", o);
   ASSERT_TRUE(r.ok()) << r.error().message;
-  const AgentSettings& s = r.value().settings;
+  const guidance::AgentSettings& s = r.value().settings;
   EXPECT_EQ(s.id, "uav5");
   EXPECT_DOUBLE_EQ(s.vehicle.max_speed_mps, 15.0);
   EXPECT_DOUBLE_EQ(s.vehicle.gain_l, 3.0);

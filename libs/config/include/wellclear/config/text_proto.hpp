@@ -90,6 +90,21 @@ Result<FileIssues> ParseConfigText(const std::string& text, const std::string& s
 /// The same for a file on disk.
 Result<FileIssues> ParseConfigFile(const std::string& path, google::protobuf::Message& message);
 
+/// The one shape of a Parse...Config: `text` (named `source`) into a
+/// `Proto`, then `read(proto, issues)` makes the options and adds what its
+/// checks find to `issues`; returns the options, or every problem at once
+/// (or the Error read returned itself).
+template <typename Proto, typename Read>
+auto ParseConfig(const std::string& text, const std::string& source, Read&& read)
+    -> decltype(read(std::declval<const Proto&>(), std::declval<FileIssues&>())) {
+  Proto proto;
+  Result<FileIssues> parsed = ParseConfigText(text, source, proto);
+  if (!parsed) return parsed.error();
+  auto options = read(std::as_const(proto), parsed.value());
+  if (!options) return options;
+  return parsed.value().Finish(std::move(options).value());
+}
+
 /// Reads the file at `path` and returns parse(text, path): the one way a
 /// Parse...Config(text, source, ...) function is applied to a file.
 template <typename Parse>

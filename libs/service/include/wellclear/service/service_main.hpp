@@ -72,6 +72,14 @@ struct CommonFlags {
 /// A service with a config file: what its main() differs in.
 template <typename Options>
 struct ConfigService {
+  ConfigService() = default;
+  /// `summary` follows the program's name on --help's first line; `kind`
+  /// names the configuration: "tracker" → "tracker configuration (Protobuf text)".
+  ConfigService(std::string program_name, const std::string& summary, const std::string& kind)
+      : program(std::move(program_name)),
+        description(program + ": " + summary),
+        config_help(kind + " configuration (Protobuf text)") {}
+
   std::string program;      ///< "wellclear-monitor": logger name and message prefix
   std::string description;  ///< --help's first line
   std::string config_help;  ///< --config's help, e.g. "monitor configuration (Protobuf text)"
@@ -85,6 +93,16 @@ struct ConfigService {
   /// Builds the app and runs it; returns the exit code.
   std::function<int(Options, std::shared_ptr<spdlog::logger>)> run;
 };
+
+/// ConfigService::load for a loader of the form
+/// Load*Config(path, overrides, &warnings); `overrides` is read when the
+/// config is loaded, after the flags were parsed into it.
+template <typename Loader, typename Overrides>
+auto LoadWithOverrides(Loader loader, const Overrides& overrides) {
+  return [loader, &overrides](const std::string& path, std::vector<std::string>& warnings) {
+    return loader(path, overrides, &warnings);
+  };
+}
 
 /// ConfigService::run for an app class built from the options and the
 /// logger whose Run() returns the exit code.
@@ -127,6 +145,14 @@ int ServiceMain(int argc, const char* const* argv, const ConfigService<Options>&
     if (flags.domain) options->domain_id = *flags.domain;
     return service.run(std::move(*options), log);
   });
+}
+
+/// The same for an app class built from the options and the logger whose
+/// Run() returns the exit code (RunApp).
+template <typename App, typename Options>
+int ServiceMain(int argc, const char* const* argv, ConfigService<Options> service) {
+  service.run = RunApp<App, Options>;
+  return ServiceMain(argc, argv, service);
 }
 
 }  // namespace wellclear::service

@@ -12,25 +12,11 @@
 
 namespace wellclear::traffic {
 
-Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficOverrides& overrides,
-                                         std::vector<std::string>* warnings) {
-  config::TrafficConfig proto;
-  Result<config::FileIssues> parsed = config::ParseConfigFile(path, proto);
-  if (!parsed) return parsed.error();
-  config::FileIssues& issues = parsed.value();
+namespace {
 
-  TrafficOptions out;
-  if (proto.has_service_id()) out.service_id = proto.service_id();
-  if (proto.has_seed()) out.seed = proto.seed();
-  if (proto.has_truth_rate_hz()) out.truth_rate_hz = proto.truth_rate_hz();
-  if (proto.has_motion_step_s()) out.motion_step_s = proto.motion_step_s();
-  if (proto.has_domain_id()) out.domain_id = proto.domain_id();
-  if (overrides.seed) out.seed = *overrides.seed;
-
-  issues.Add(CheckNotEmpty("service_id", out.service_id));
-  issues.Add(CheckPositive("truth_rate_hz", out.truth_rate_hz));
-  issues.Add(CheckPositive("motion_step_s", out.motion_step_s));
-
+// Each radar's parameters, checked as sim::CheckRadarParams does; ids unique.
+void ReadRadars(const config::TrafficConfig& proto, config::FileIssues& issues,
+                TrafficOptions& out) {
   std::set<std::string> ids;
   for (int i = 0; i < proto.radars_size(); ++i) {
     const config::RadarConfig& r = proto.radars(i);
@@ -62,7 +48,11 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
     }
     out.radars.push_back(std::move(radar));
   }
+}
 
+// The SBS-1 server and the geodetic origin it needs.
+void ReadSbsServer(const config::TrafficConfig& proto, config::FileIssues& issues,
+                   TrafficOptions& out) {
   if (proto.has_sbs_server()) {
     const config::SbsServerConfig& c = proto.sbs_server();
     SbsServerOptions server;
@@ -84,6 +74,31 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
     issues.AddUnder({{"origin"}}, config::CheckOrigin(proto.origin()));
     out.origin = config::ToGeodetic(proto.origin());
   }
+}
+
+}  // namespace
+
+Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficOverrides& overrides,
+                                         std::vector<std::string>* warnings) {
+  config::TrafficConfig proto;
+  Result<config::FileIssues> parsed = config::ParseConfigFile(path, proto);
+  if (!parsed) return parsed.error();
+  config::FileIssues& issues = parsed.value();
+
+  TrafficOptions out;
+  if (proto.has_service_id()) out.service_id = proto.service_id();
+  if (proto.has_seed()) out.seed = proto.seed();
+  if (proto.has_truth_rate_hz()) out.truth_rate_hz = proto.truth_rate_hz();
+  if (proto.has_motion_step_s()) out.motion_step_s = proto.motion_step_s();
+  if (proto.has_domain_id()) out.domain_id = proto.domain_id();
+  if (overrides.seed) out.seed = *overrides.seed;
+
+  issues.Add(CheckNotEmpty("service_id", out.service_id));
+  issues.Add(CheckPositive("truth_rate_hz", out.truth_rate_hz));
+  issues.Add(CheckPositive("motion_step_s", out.motion_step_s));
+
+  ReadRadars(proto, issues, out);
+  ReadSbsServer(proto, issues, out);
 
   namespace fs = std::filesystem;
   if (overrides.scenario) {

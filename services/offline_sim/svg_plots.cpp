@@ -211,6 +211,40 @@ std::vector<std::size_t> Instants(std::size_t n, std::size_t count) {
   return out;
 }
 
+// Obstacles (with the combined ones the first vehicle's law avoided, as
+// the simulator's guidance formed them) and vehicles at one instant.
+void DrawInstant(Canvas& canvas, const sim::Scenario& scenario, const sim::Snapshot& s,
+                 double opacity) {
+  const std::string t = "t=" + NumText(std::round(s.time_s * 10.0) / 10.0) + "s";
+  for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+    const sim::ObstacleState& o = s.obstacles[k];
+    canvas.Circle(o.position, o.radius_m,
+                  "fill=\"#777\" fill-opacity=\"" + Fmt(0.12 * opacity) +
+                      "\" stroke=\"#444\" stroke-opacity=\"" + Fmt(opacity) + "\"");
+    if (k == 0) canvas.Label(o.position + Vec2(0.0, o.radius_m), t, "#444");
+  }
+  for (const sim::CombinedGroup& g : s.combined) {
+    if (g.avoidance_radius_m == scenario.vehicles[0].params.avoidance_radius_m) {
+      canvas.Circle(
+          g.obstacle.position, g.obstacle.radius_m,
+          "fill=\"none\" stroke=\"#b8860b\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\" "
+          "stroke-opacity=\"" +
+              Fmt(opacity) + "\"");
+    }
+  }
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+    const sim::VehicleSample& v = s.vehicles[i];
+    const auto& params = scenario.vehicles[i].params;
+    const std::string c = Colour(i);
+    canvas.Circle(v.filtered_position, params.safety_radius_m,
+                  "fill=\"" + c + "\" fill-opacity=\"0.08\" stroke=\"" + c +
+                      "\" stroke-opacity=\"" + Fmt(opacity) + "\"");
+    canvas.Circle(v.filtered_position, params.avoidance_radius_m,
+                  "fill=\"none\" stroke=\"" + c + "\" stroke-dasharray=\"4 3\" stroke-opacity=\"" +
+                      Fmt(opacity) + "\"");
+  }
+}
+
 }  // namespace
 
 std::string TrajectorySvg(const sim::Scenario& scenario,
@@ -244,36 +278,7 @@ std::string TrajectorySvg(const sim::Scenario& scenario,
     const sim::Snapshot& s = samples[instants[n]];
     const double opacity =
         0.25 + 0.6 * static_cast<double>(n + 1) / static_cast<double>(instants.size());
-    const std::string t = "t=" + NumText(std::round(s.time_s * 10.0) / 10.0) + "s";
-    for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
-      const sim::ObstacleState& o = s.obstacles[k];
-      canvas.Circle(o.position, o.radius_m,
-                    "fill=\"#777\" fill-opacity=\"" + Fmt(0.12 * opacity) +
-                        "\" stroke=\"#444\" stroke-opacity=\"" + Fmt(opacity) + "\"");
-      if (k == 0) canvas.Label(o.position + Vec2(0.0, o.radius_m), t, "#444");
-    }
-    // The combined obstacles the first vehicle's law avoided (as the
-    // simulator's guidance formed them).
-    for (const sim::CombinedGroup& g : s.combined) {
-      if (g.avoidance_radius_m == scenario.vehicles[0].params.avoidance_radius_m) {
-        canvas.Circle(
-            g.obstacle.position, g.obstacle.radius_m,
-            "fill=\"none\" stroke=\"#b8860b\" stroke-width=\"1.5\" stroke-dasharray=\"6 3\" "
-            "stroke-opacity=\"" +
-                Fmt(opacity) + "\"");
-      }
-    }
-    for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-      const sim::VehicleSample& v = s.vehicles[i];
-      const auto& params = scenario.vehicles[i].params;
-      const std::string c = Colour(i);
-      canvas.Circle(v.filtered_position, params.safety_radius_m,
-                    "fill=\"" + c + "\" fill-opacity=\"0.08\" stroke=\"" + c +
-                        "\" stroke-opacity=\"" + Fmt(opacity) + "\"");
-      canvas.Circle(v.filtered_position, params.avoidance_radius_m,
-                    "fill=\"none\" stroke=\"" + c +
-                        "\" stroke-dasharray=\"4 3\" stroke-opacity=\"" + Fmt(opacity) + "\"");
-    }
+    DrawInstant(canvas, scenario, s, opacity);
   }
   // Obstacle tracks (dotted) and vehicle paths (solid), waypoints as crosses.
   for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
@@ -300,13 +305,20 @@ std::string TrajectorySvg(const sim::Scenario& scenario,
   return canvas.Finish();
 }
 
-std::string DistanceSvg(const sim::Scenario& scenario, const std::vector<sim::Snapshot>& samples) {
+namespace {
+
+// One line of the distances figure: (time, distance) points.
+struct Series {
+  std::string name, style;
+  std::vector<Vec2> points;
+};
+
+// Up to six vehicles: each one's waypoint distance and clearances; more:
+// the worst over all vehicles at each instant.
+std::vector<Series> DistanceSeries(const sim::Scenario& scenario,
+                                   const std::vector<sim::Snapshot>& samples) {
   const std::size_t nv = scenario.vehicles.size();
   const bool per_vehicle = nv <= 6;
-  struct Series {
-    std::string name, style;
-    std::vector<Vec2> points;
-  };
   std::vector<Series> series;
   auto add = [&](std::string name, std::string style, auto value_of) {
     Series s{std::move(name), std::move(style), {}};
@@ -359,6 +371,13 @@ std::string DistanceSvg(const sim::Scenario& scenario, const std::vector<sim::Sn
               s, [](const sim::VehicleSample& v) { return v.vehicle_clearance_m; }, false);
         });
   }
+  return series;
+}
+
+}  // namespace
+
+std::string DistanceSvg(const sim::Scenario& scenario, const std::vector<sim::Snapshot>& samples) {
+  const std::vector<Series> series = DistanceSeries(scenario, samples);
   Range x, y;
   x.Add(0.0);
   x.Add(samples.empty() ? scenario.duration_s : samples.back().time_s);

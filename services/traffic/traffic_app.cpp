@@ -1,4 +1,4 @@
-#include "traffic_sim_app.hpp"
+#include "traffic_app.hpp"
 
 #include <spdlog/spdlog.h>
 
