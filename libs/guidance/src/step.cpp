@@ -102,17 +102,19 @@ const StepResult& Guidance::Step(const World& world, const VehicleInput& in) {
     FollowRoute(in.goal, in.own, xi, out);
   }
 
-  law_obstacles_.clear();
+  law_count_ = 0;
   out.obstacle_set = nullptr;
   if (in.avoid) {
     const ObstacleSet& set = world.ForAvoidanceRadius(in.vehicle.avoidance_radius_m);
     FillLawObstacles(world, in, xi, set);
     out.obstacle_set = &set;
   }
-  avoidance::ComputeCommand(xi, out.target, law_obstacles_, in.vehicle, in.law, command_);
+  const std::span<const avoidance::FilteredObstacle> law_obstacles(law_obstacles_.data(),
+                                                                   law_count_);
+  avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_);
   out.command = command_.command;
   out.law = &command_;
-  out.law_obstacles = law_obstacles_;
+  out.law_obstacles = law_obstacles;
   // Avoiding only interrupts flying the route (IDLE and FAILSAFE stay).
   if (command_.active_count > 0 &&
       (out.mode == VehicleMode::kEnRoute || out.mode == VehicleMode::kArrived)) {
@@ -129,23 +131,29 @@ void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, cons
                                 const ObstacleSet& set) {
   const double l = in.vehicle.gain_l;
   const double r_a = in.vehicle.avoidance_radius_m;
+  const auto vehicles = world.vehicles();
+  const std::size_t most = set.obstacles.size() + vehicles.size();
+  if (law_obstacles_.size() < most) law_obstacles_.resize(most);
+  avoidance::FilteredObstacle* out = law_obstacles_.data();
+  std::size_t n = 0;
   ForEachInOrder(world, set.grid, set.obstacles.size(), xi,
                  r_a + set.max_radius_m + set.max_speed_mps / l, candidates_, [&](std::size_t k) {
                    const Obstacle& o = set.obstacles[k];
-                   law_obstacles_.push_back(
-                       {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+                   out[n++] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
                  });
-  if (!world.options().vehicles_are_obstacles) return;
-  const auto vehicles = world.vehicles();
-  ForEachInOrder(world, world.vehicle_grid(), vehicles.size(), xi,
-                 r_a + world.max_vehicle_radius_m(), candidates_, [&](std::size_t j) {
-                   if (static_cast<int>(j) == in.self_index) return;
-                   const Vehicle& v = vehicles[j];
-                   law_obstacles_.push_back(
-                       {v.gain_l > 0.0 ? v.filtered_position
-                                       : avoidance::FilteredPosition(v.position, v.velocity, l),
-                        v.radius_m});
-                 });
+  if (world.options().vehicles_are_obstacles) {
+    const int self = in.self_index;
+    ForEachInOrder(world, world.vehicle_grid(), vehicles.size(), xi,
+                   r_a + world.max_vehicle_radius_m(), candidates_, [&](std::size_t j) {
+                     if (static_cast<int>(j) == self) return;
+                     const Vehicle& v = vehicles[j];
+                     out[n++] = {v.gain_l > 0.0
+                                     ? v.filtered_position
+                                     : avoidance::FilteredPosition(v.position, v.velocity, l),
+                                 v.radius_m};
+                   });
+  }
+  law_count_ = n;
 }
 
 }  // namespace wellclear::guidance

@@ -24,36 +24,6 @@ void World::Begin(StampNs now_ns, const WorldOptions& options) {
   max_vehicle_radius_m_ = 0.0;
 }
 
-std::size_t World::AddObstacle(const KnownObstacle& o) {
-  // Latency compensation (DESIGN.md §4): from the measurement instant to now.
-  const double age_s = std::max(0.0, NsToSeconds(now_ns_ - o.stamp_ns));
-  Obstacle out{age_s > 0.0 ? Vec2(o.position + o.velocity * age_s) : o.position, o.velocity,
-               o.radius_m};
-  if (options_.uncertainty_kappa > 0.0) {
-    out.radius_m +=
-        options_.uncertainty_kappa * std::sqrt(LargestEigenvalue(o.position_covariance));
-  }
-  if (options_.radius_growth_mps > 0.0) out.radius_m += options_.radius_growth_mps * age_s;
-  plain_.obstacles.push_back(out);
-  return plain_.obstacles.size() - 1;
-}
-
-std::size_t World::AddVehicle(const KnownVehicle& v) {
-  const double age_s = std::max(0.0, NsToSeconds(now_ns_ - v.stamp_ns));
-  Vehicle out;
-  out.position = age_s > 0.0 ? Vec2(v.position + v.velocity * age_s) : v.position;
-  out.velocity = v.velocity;
-  out.gain_l = v.gain_l;
-  out.radius_m = v.safety_radius_m;
-  // Another vehicle sits at ξ_j = p_j + v_j/l_j with its own l (DESIGN.md §4).
-  if (v.gain_l > 0.0) {
-    out.filtered_position = avoidance::FilteredPosition(out.position, out.velocity, v.gain_l);
-  }
-  max_vehicle_radius_m_ = std::max(max_vehicle_radius_m_, out.radius_m);
-  vehicles_.push_back(out);
-  return vehicles_.size() - 1;
-}
-
 void World::Finish(const Readers& readers) {
   plain_.combined = false;
   if (options_.index) {
@@ -102,8 +72,7 @@ void World::Index(ObstacleSet& set, const Readers& readers) {
                               set.max_speed_mps / readers.min_gain_l);
 }
 
-const ObstacleSet& World::ForAvoidanceRadius(double avoidance_radius_m) const {
-  if (!CombinesAny()) return plain_;
+const ObstacleSet& World::Combined(double avoidance_radius_m) const {
   for (std::size_t k = 0; k < combined_used_; ++k) {
     if (combined_[k].avoidance_radius_m == avoidance_radius_m) return combined_[k];
   }

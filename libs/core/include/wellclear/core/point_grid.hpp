@@ -159,8 +159,10 @@ class PointGrid {
   [[nodiscard]] std::int64_t CellY(double y) const {
     return Floor(std::clamp((y - origin_.y()) / cell_m_, -1e15, 1e15));
   }
+  // Inlined always: it is the inner loop of every search (out of line, a
+  // ring walk costs a call per cell).
   template <typename Visit>
-  void VisitCell(std::int64_t cell, Visit& visit) const {
+  [[gnu::always_inline]] void VisitCell(std::int64_t cell, Visit& visit) const {
     const auto c = static_cast<std::size_t>(cell);
     for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(order_[k]);
   }

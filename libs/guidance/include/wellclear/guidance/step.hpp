@@ -96,7 +96,10 @@ class Guidance {
 
   StepResult result_;
   avoidance::CommandResult command_;
+  // The law's obstacles: written in place (a step writes at most every
+  // obstacle and vehicle of its World), law_count_ of them in use.
   std::vector<avoidance::FilteredObstacle> law_obstacles_;
+  std::size_t law_count_ = 0;
   std::vector<std::uint32_t> candidates_;
 };
 

@@ -7,11 +7,14 @@
 // over them. One World serves every vehicle stepped at that instant, so
 // combining is done once per distinct r_a, not once per vehicle.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "wellclear/avoidance/combine.hpp"
+#include "wellclear/avoidance/functions.hpp"
 #include "wellclear/core/point_grid.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/core/vec2.hpp"
@@ -121,7 +124,9 @@ class World {
   [[nodiscard]] const ObstacleSet& plain() const { return plain_; }
   /// The set the law of a reader with this r_a uses: combined for it, or
   /// the plain one. Precondition: r_a was among Finish's radii (when combining).
-  [[nodiscard]] const ObstacleSet& ForAvoidanceRadius(double avoidance_radius_m) const;
+  [[nodiscard]] const ObstacleSet& ForAvoidanceRadius(double avoidance_radius_m) const {
+    return CombinesAny() ? Combined(avoidance_radius_m) : plain_;
+  }
   /// Grid over the vehicles' ξ_j in cells that hold every vehicle a reader
   /// can see (r_a + r_s,j) within the 3 × 3 around it (index only).
   [[nodiscard]] const PointGrid& vehicle_grid() const { return vehicle_grid_; }
@@ -129,6 +134,7 @@ class World {
 
  private:
   void Index(ObstacleSet& set, const Readers& readers);
+  [[nodiscard]] const ObstacleSet& Combined(double avoidance_radius_m) const;
   [[nodiscard]] bool CombinesAny() const {
     return options_.combine_parallel_obstacles && plain_.obstacles.size() > 1;
   }
@@ -146,5 +152,38 @@ class World {
 
 /// λmax of a symmetric 2×2 covariance (its largest variance), ≥ 0.
 double LargestEigenvalue(const Mat2& covariance);
+
+// Inline: the simulator adds every vehicle and obstacle at every step.
+inline std::size_t World::AddObstacle(const KnownObstacle& o) {
+  // Latency compensation (DESIGN.md §4): from the measurement instant to now.
+  const double age_s =
+      o.stamp_ns == now_ns_ ? 0.0 : std::max(0.0, NsToSeconds(now_ns_ - o.stamp_ns));
+  Obstacle out{age_s > 0.0 ? Vec2(o.position + o.velocity * age_s) : o.position, o.velocity,
+               o.radius_m};
+  if (options_.uncertainty_kappa > 0.0) {
+    out.radius_m +=
+        options_.uncertainty_kappa * std::sqrt(LargestEigenvalue(o.position_covariance));
+  }
+  if (options_.radius_growth_mps > 0.0) out.radius_m += options_.radius_growth_mps * age_s;
+  plain_.obstacles.push_back(out);
+  return plain_.obstacles.size() - 1;
+}
+
+inline std::size_t World::AddVehicle(const KnownVehicle& v) {
+  const double age_s =
+      v.stamp_ns == now_ns_ ? 0.0 : std::max(0.0, NsToSeconds(now_ns_ - v.stamp_ns));
+  Vehicle out;
+  out.position = age_s > 0.0 ? Vec2(v.position + v.velocity * age_s) : v.position;
+  out.velocity = v.velocity;
+  out.gain_l = v.gain_l;
+  out.radius_m = v.safety_radius_m;
+  // Another vehicle sits at ξ_j = p_j + v_j/l_j with its own l (DESIGN.md §4).
+  if (v.gain_l > 0.0) {
+    out.filtered_position = avoidance::FilteredPosition(out.position, out.velocity, v.gain_l);
+  }
+  max_vehicle_radius_m_ = std::max(max_vehicle_radius_m_, out.radius_m);
+  vehicles_.push_back(out);
+  return vehicles_.size() - 1;
+}
 
 }  // namespace wellclear::guidance
