@@ -77,20 +77,8 @@ Nearest FindNearest(const World& world, const Vec2& xi, double gain_l, int self_
 
 const StepResult& Guidance::Step(const World& world, const VehicleInput& in) {
   StepResult& out = result_;
-  // ξ = p + v/l; the World holds it already when this vehicle is among its
-  // vehicles in the same state (the same operations on the same values).
-  const Vehicle* self = nullptr;
-  if (in.self_index >= 0 && static_cast<std::size_t>(in.self_index) < world.vehicles().size()) {
-    self = &world.vehicles()[static_cast<std::size_t>(in.self_index)];
-    if (self->gain_l != in.vehicle.gain_l || self->position != in.own.position ||
-        self->velocity != in.own.velocity) {
-      self = nullptr;
-    }
-  }
   out.filtered_position =
-      self != nullptr
-          ? self->filtered_position
-          : avoidance::FilteredPosition(in.own.position, in.own.velocity, in.vehicle.gain_l);
+      avoidance::FilteredPosition(in.own.position, in.own.velocity, in.vehicle.gain_l);
   const Vec2& xi = out.filtered_position;
   if (in.goal.hold_point) {
     out.target = *in.goal.hold_point;
