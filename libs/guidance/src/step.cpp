@@ -1,6 +1,8 @@
 #include "wellclear/guidance/step.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <limits>
 #include <stdexcept>
 
@@ -32,11 +34,27 @@ void FollowRoute(const Goal& goal, const avoidance::Kinematics& own, const Vec2&
 // Calls visit(k) for k in 0..count in ascending order: every k, or (indexed
 // world) those the grid finds within `radius_m` of ξ — all that can be
 // active, so the law sees the same active obstacles in the same order.
+// The grid gives them cell by cell; a few hundred fit a bit set, read back
+// in order (cheaper than sorting a handful: no set-up, no swaps), more are
+// sorted.
 template <typename Visit>
 void ForEachInOrder(const World& world, const PointGrid& grid, std::size_t count, const Vec2& xi,
                     double radius_m, std::vector<std::uint32_t>& candidates, Visit&& visit) {
   if (!world.options().index) {
     for (std::size_t k = 0; k < count; ++k) visit(k);
+    return;
+  }
+  constexpr std::size_t kWords = 8;
+  if (count <= 64 * kWords) {
+    std::array<std::uint64_t, kWords> bits{};
+    grid.ForEachCandidate(xi, radius_m,
+                          [&](std::uint32_t k) { bits[k >> 6] |= std::uint64_t{1} << (k & 63); });
+    const std::size_t used = (count + 63) / 64;
+    for (std::size_t w = 0; w < used; ++w) {
+      for (std::uint64_t b = bits[w]; b != 0; b &= b - 1) {
+        visit(64 * w + static_cast<std::size_t>(std::countr_zero(b)));
+      }
+    }
     return;
   }
   candidates.clear();
