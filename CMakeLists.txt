@@ -29,6 +29,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_subdirectory(idl/proto)
 add_subdirectory(libs)
 add_subdirectory(services)
+add_subdirectory(docs)
 
 if(WELLCLEAR_BUILD_TESTS)
   enable_testing()
