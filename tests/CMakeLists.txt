@@ -51,7 +51,7 @@ endfunction()
 # Libraries first, in dependency order (libs/CMakeLists.txt), then the
 # process-level tests and the deployment checks.
 foreach(dir core avoidance guidance sim geo feeds tracking monitor config bus integration vehicle_agent
-    surveillance browser docker record service security faults soak)
+    surveillance browser docker record service security faults soak docs)
   add_subdirectory(${dir})
 endforeach()
 
