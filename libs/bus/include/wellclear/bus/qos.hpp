@@ -1,6 +1,6 @@
 #pragma once
 
-/// The QoS of every wellclear topic (DESIGN.md §3), in one place. Each
+/// The QoS of every wellclear topic (docs/topics.md), in one place. Each
 /// topic's writers and readers take their profile from here (through
 /// TopicTraits); nothing else in the project sets DDS QoS.
 
@@ -33,7 +33,7 @@ namespace qos {
 
 /// Period a vehicle agent publishes its state at unless it says otherwise.
 inline constexpr std::chrono::milliseconds kDefaultVehicleStatePeriod{100};
-/// Liveliness lease of ServiceStatus writers (the "default 1 s").
+/// Liveliness lease of ServiceStatus writers (default 1 s).
 inline constexpr std::chrono::seconds kDefaultStatusLease{1};
 
 /// wellclear/vehicle_state writer: best effort, keep last 1, deadline

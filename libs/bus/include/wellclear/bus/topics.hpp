@@ -1,6 +1,6 @@
 #pragma once
 
-/// The seven wellclear topics (DESIGN.md §3): for each domain message type of
+/// The seven wellclear topics (docs/topics.md): for each domain message type of
 /// wellclear/core/messages.hpp, its IDL sample type, topic descriptor, topic
 /// name, short name (what `wellclear-topic` takes) and QoS.
 
