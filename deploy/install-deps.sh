@@ -23,7 +23,7 @@ test_packages=(
   chromium
   docker.io docker-compose debootstrap
   openssl iproute2
-  python3-protobuf
+  python3 python3-protobuf curl
 )
 
 mode=all
