@@ -24,6 +24,7 @@ test_packages=(
   docker.io docker-compose debootstrap
   openssl iproute2
   python3 python3-protobuf curl
+  nodejs npm
 )
 
 mode=all
@@ -40,6 +41,8 @@ wanted=("${build_packages[@]}")
 
 missing=()
 for pkg in "${wanted[@]}"; do
+  # NodeSource's nodejs package ships npm itself (and conflicts with Debian's).
+  [[ $pkg == npm ]] && command -v npm > /dev/null && continue
   status=$(dpkg-query -W -f='${db:Status-Status}' "$pkg" 2>/dev/null || true)
   [[ $status == installed ]] || missing+=("$pkg")
 done
