@@ -17,6 +17,18 @@ function(wellclear_add_test name)
   endif()
 endfunction()
 
+# A fuzz.sh of a test directory (it builds its libFuzzer targets with clang
+# and runs each for 30 s), label fuzz; nothing when clang++ is missing.
+find_program(CLANGXX clang++)
+function(wellclear_add_fuzz_test name)
+  if(CLANGXX)
+    add_test(NAME ${name}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz 30)
+    set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endfunction()
+
 # A test of real wellclear processes (DESIGN.md §3, network rule): every
 # process on the loopback configuration, on a DDS domain of this test's own
 # so that concurrent test binaries stay apart. SERVICES are the executables

@@ -15,3 +15,6 @@ add_test(NAME mavlink_peer_setup
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/peer/setup.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(mavlink_peer_setup PROPERTIES LABELS unit FIXTURES_SETUP mavlink_peer TIMEOUT 300)
 set_tests_properties(mavlink_peer_test PROPERTIES FIXTURES_REQUIRED mavlink_peer TIMEOUT 60)
+
+# 30 s of libFuzzer on the stream parser (clang, ASan+UBSan), seeds from the codec.
+wellclear_add_fuzz_test(mavlink_fuzz)

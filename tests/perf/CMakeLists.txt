@@ -26,3 +26,6 @@ target_link_libraries(monitor_bench PRIVATE wellclear::monitor benchmark::benchm
 find_package(CLI11 REQUIRED)
 add_executable(e2e_probe e2e_probe.cpp)
 target_link_libraries(e2e_probe PRIVATE wellclear::bus CLI11::CLI11)
+
+add_executable(mavlink_bench mavlink_bench.cpp)
+target_link_libraries(mavlink_bench PRIVATE wellclear::mavlink benchmark::benchmark)

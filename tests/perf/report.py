@@ -171,6 +171,14 @@ def main():
               f"{rel_bin}/tracking_bench --benchmark_filter='{name}$'",
               (f"{a.bin}/tracking_bench", name))
 
+    mav, _ = load(a.work, "mavlink_bench")
+    for name, figure in (
+            ("BM_EncodeSetPositionTargetLocalNed", "MAVLink encode, SET_POSITION_TARGET_LOCAL_NED"),
+            ("BM_ParseLocalPositionNedStream", "MAVLink parse, LOCAL_POSITION_NED byte stream")):
+        t.add(figure, value_of(mav, name, "frames"), None, "frames/s", 5e6, False,
+              f"{rel_bin}/mavlink_bench --benchmark_filter='{name}$'",
+              (f"{a.bin}/mavlink_bench", name))
+
     agent, _ = load(a.work, "agent_bench")
     for n in (10, 100, 1000):
         versus(agent, "agent_bench", f"BM_AgentTick/tracks:{n}/grid:1",

@@ -32,6 +32,9 @@ struct Field {
   T Msg::*member;
   std::string_view name;
 };
+// Spelled out for compilers without aggregate deduction (clang < 17).
+template <class Msg, class T>
+Field(T Msg::*, std::string_view) -> Field<Msg, T>;
 
 /// Specialised per message: `fields` in wire order, the first
 /// `base_field_count` of them not extensions.
