@@ -1,10 +1,11 @@
 # Dependency direction (DESIGN.md §5): services -> service/bus/config/record/web ->
-# guidance/monitor/tracking/sim/feeds/geo -> avoidance -> core (sim flies guidance).
+# guidance/monitor/tracking/sim/feeds/mavlink/net/geo -> avoidance -> core (sim flies guidance).
 add_subdirectory(core)
 add_subdirectory(avoidance)
 add_subdirectory(guidance)
 add_subdirectory(sim)
 add_subdirectory(geo)
+add_subdirectory(net)
 add_subdirectory(feeds)
 add_subdirectory(mavlink)
 add_subdirectory(tracking)

@@ -62,7 +62,7 @@ endfunction()
 
 # Libraries first, in dependency order (libs/CMakeLists.txt), then the
 # process-level tests and the deployment checks.
-foreach(dir core avoidance guidance sim geo feeds mavlink tracking monitor config bus integration vehicle_agent
+foreach(dir core avoidance guidance sim geo net feeds mavlink tracking monitor config bus integration vehicle_agent
     surveillance browser docker record service security faults soak docs)
   add_subdirectory(${dir})
 endforeach()

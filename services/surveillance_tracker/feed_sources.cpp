@@ -17,8 +17,8 @@
 #include "wellclear/feeds/aircraft_json.hpp"
 #include "wellclear/feeds/backoff.hpp"
 #include "wellclear/feeds/capture.hpp"
-#include "wellclear/feeds/tcp.hpp"
 #include "wellclear/geo/units.hpp"
+#include "wellclear/net/tcp.hpp"
 
 namespace wellclear::surveillance {
 namespace {
@@ -162,8 +162,8 @@ void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
   std::string bytes;
   while (!stop.stop_requested()) {
     feed.SetState(FeedState::kConnecting);
-    Result<feeds::TcpConnection> connection =
-        feeds::TcpConnection::Connect(o.host, o.port, kConnectTimeout);
+    Result<net::TcpConnection> connection =
+        net::TcpConnection::Connect(o.host, o.port, kConnectTimeout);
     if (connection) {
       feed.SetState(FeedState::kConnected);
       feed.log().info("{}: connected to {}:{}", feed.name(), o.host, o.port);

@@ -1,3 +1,3 @@
 wellclear_add_service(wellclear-traffic wellclear_traffic_app
   SOURCES traffic_config.cpp sbs_emitter.cpp traffic_app.cpp
-  PUBLIC wellclear::sim wellclear::feeds wellclear::geo)
+  PUBLIC wellclear::sim wellclear::feeds wellclear::net wellclear::geo)

@@ -11,7 +11,7 @@
 #include "sbs_emitter.hpp"
 
 #include "wellclear/bus/domain.hpp"
-#include "wellclear/feeds/tcp.hpp"
+#include "wellclear/net/tcp.hpp"
 #include "wellclear/service/runtime.hpp"
 #include "wellclear/sim/traffic_world.hpp"
 
@@ -75,8 +75,8 @@ class TrafficLoop {
   /// Opens the SBS-1 server when configured; false when it cannot listen.
   bool StartSbs() {
     if (!options_.sbs_server) return true;
-    Result<feeds::TcpLineServer> listening =
-        feeds::TcpLineServer::Listen(options_.sbs_server->host, options_.sbs_server->port);
+    Result<net::TcpLineServer> listening =
+        net::TcpLineServer::Listen(options_.sbs_server->host, options_.sbs_server->port);
     if (!listening) {
       log_.error("SBS-1 server: cannot listen on {}", listening.error().message);
       return false;
@@ -227,7 +227,7 @@ class TrafficLoop {
   bus::Writer<Plot>* plot_writer_ = nullptr;
   std::map<std::string, VehicleState> live_;  // latest state per vehicle
   std::deque<sim::RadarScan> pending_;        // in delivery order per radar; sorted on insertion
-  std::optional<feeds::TcpLineServer> sbs_server_;
+  std::optional<net::TcpLineServer> sbs_server_;
   std::optional<SbsEmitter> sbs_;
   std::int64_t sbs_bytes_ = 0;
   std::int64_t plots_published_ = 0;

@@ -8,7 +8,7 @@ foreach(group kill:56 lossy:57 input:58)
   list(GET parts 0 name)
   list(GET parts 1 domain)
   wellclear_add_process_test(faults_${name}_test SOURCES ${name}_test.cpp SOURCE_DIR
-    LIBRARIES wellclear::feeds PkgConfig::HTTPLIB LABELS faults
+    LIBRARIES wellclear::feeds wellclear::net PkgConfig::HTTPLIB LABELS faults
     SERVICES wellclear-monitor wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic
     DOMAIN ${domain} TIMEOUT 240)
 endforeach()

@@ -26,7 +26,7 @@
 
 #include "fault_env.hpp"
 
-#include "wellclear/feeds/tcp.hpp"
+#include "wellclear/net/tcp.hpp"
 
 namespace wellclear::faults {
 namespace {
@@ -35,7 +35,7 @@ constexpr const char* kOriginText =
     "origin { latitude_deg: 48.3538 longitude_deg: 11.7861 height_m: 453 }\n";
 
 std::uint16_t FreePort() {
-  Result<feeds::TcpLineServer> probe = feeds::TcpLineServer::Listen("127.0.0.1", 0);
+  Result<net::TcpLineServer> probe = net::TcpLineServer::Listen("127.0.0.1", 0);
   if (!probe) throw std::runtime_error(probe.error().message);
   return probe.value().port();
 }

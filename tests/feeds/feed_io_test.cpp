@@ -13,7 +13,6 @@
 #include "wellclear/feeds/backoff.hpp"
 #include "wellclear/feeds/capture.hpp"
 #include "wellclear/feeds/sbs.hpp"
-#include "wellclear/feeds/tcp.hpp"
 
 namespace wellclear::feeds {
 namespace {
@@ -177,70 +176,6 @@ TEST(Backoff, DoublesUpToTheCapAndResets) {
   EXPECT_DOUBLE_EQ(b.Next(), 3.0);
   b.Reset();
   EXPECT_DOUBLE_EQ(b.Next(), 0.5);
-}
-
-// Receives until `out` holds `size` bytes or the bounded wait ends.
-void ReceiveAtLeast(TcpConnection& c, std::string& out, std::size_t size) {
-  for (int i = 0; i < 100 && out.size() < size; ++i) {
-    ASSERT_TRUE(c.Receive(out, 20ms).ok());
-  }
-}
-
-TEST(Tcp, AServerStreamsLinesToEveryClientOnLoopback) {
-  Result<TcpLineServer> listening = TcpLineServer::Listen("127.0.0.1", 0);
-  ASSERT_TRUE(listening.ok()) << listening.error().message;
-  TcpLineServer& server = listening.value();
-  ASSERT_NE(server.port(), 0);
-
-  Result<TcpConnection> a = TcpConnection::Connect("127.0.0.1", server.port(), 1000ms);
-  Result<TcpConnection> b = TcpConnection::Connect("localhost", server.port(), 1000ms);
-  ASSERT_TRUE(a.ok()) << a.error().message;
-  ASSERT_TRUE(b.ok()) << b.error().message;
-  for (int i = 0; i < 100 && server.clients() < 2; ++i) {
-    server.Accept();
-    std::this_thread::sleep_for(5ms);
-  }
-  ASSERT_EQ(server.clients(), 2U);
-  server.Broadcast("one\r\ntwo\n");
-  std::string got_a, got_b;
-  ReceiveAtLeast(a.value(), got_a, 9);
-  ReceiveAtLeast(b.value(), got_b, 9);
-  EXPECT_EQ(got_a, "one\r\ntwo\n");
-  EXPECT_EQ(got_b, "one\r\ntwo\n");
-
-  // The server drops its clients: each sees the connection closed.
-  server.DropClients();
-  std::string rest;
-  Result<std::size_t> r = a.value().Receive(rest, 1000ms);
-  for (int i = 0; i < 50 && r.ok(); ++i) r = a.value().Receive(rest, 20ms);
-  EXPECT_FALSE(r.ok());
-}
-
-TEST(Tcp, AClientThatLeavesIsDroppedAndConnectingToNobodyIsAnError) {
-  Result<TcpLineServer> listening = TcpLineServer::Listen("127.0.0.1", 0);
-  ASSERT_TRUE(listening.ok());
-  TcpLineServer& server = listening.value();
-  {
-    Result<TcpConnection> c = TcpConnection::Connect("127.0.0.1", server.port(), 1000ms);
-    ASSERT_TRUE(c.ok());
-    for (int i = 0; i < 100 && server.clients() < 1; ++i) {
-      server.Accept();
-      std::this_thread::sleep_for(5ms);
-    }
-  }  // closed
-  // The first send may still succeed (the peer's RST has not come back yet).
-  for (int i = 0; i < 100 && server.clients() > 0; ++i) {
-    server.Broadcast("line\n");
-    std::this_thread::sleep_for(5ms);
-  }
-  EXPECT_EQ(server.clients(), 0U);
-
-  const std::uint16_t port = server.port();
-  listening = Error{"closed"};  // the listening socket is gone
-  Result<TcpConnection> refused = TcpConnection::Connect("127.0.0.1", port, 500ms);
-  ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("127.0.0.1:" + std::to_string(port)), std::string::npos)
-      << refused.error().message;
 }
 
 }  // namespace

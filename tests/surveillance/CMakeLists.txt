@@ -12,5 +12,5 @@ wellclear_add_process_test(surveillance_integration_test
 
 # SBS-1 over TCP, captures, aircraft.json over HTTP into a real tracker (issue 7).
 wellclear_add_process_test(feeds_integration_test SOURCES feeds_integration_test.cpp
-  LIBRARIES wellclear::feeds wellclear::geo PkgConfig::HTTPLIB LABELS integration
+  LIBRARIES wellclear::feeds wellclear::net wellclear::geo PkgConfig::HTTPLIB LABELS integration
   SERVICES wellclear-traffic wellclear-tracker DOMAIN 48 TIMEOUT 240)

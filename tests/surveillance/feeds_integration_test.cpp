@@ -26,9 +26,9 @@
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/feeds/capture.hpp"
 #include "wellclear/feeds/sbs.hpp"
-#include "wellclear/feeds/tcp.hpp"
 #include "wellclear/geo/local_frame.hpp"
 #include "wellclear/geo/units.hpp"
+#include "wellclear/net/tcp.hpp"
 
 // Last: <resolv.h>, which it includes, defines _res, a name Eigen uses.
 #include <httplib.h>
@@ -120,7 +120,7 @@ class CaptureServer {
 
   /// Listens on `port` (0: a free one) and streams from now on.
   std::uint16_t Start(std::uint16_t port) {
-    Result<feeds::TcpLineServer> listening = feeds::TcpLineServer::Listen("127.0.0.1", port);
+    Result<net::TcpLineServer> listening = net::TcpLineServer::Listen("127.0.0.1", port);
     if (!listening) throw std::runtime_error(listening.error().message);
     const std::uint16_t bound = listening.value().port();
     stop_ = false;
@@ -387,7 +387,7 @@ TEST(FeedsIntegration, TrafficServesItsTransponderObstaclesAsSbs1) {
   // Free port for the traffic's server: bind one, release it, hand it over.
   std::uint16_t port = 0;
   {
-    Result<feeds::TcpLineServer> probe = feeds::TcpLineServer::Listen("127.0.0.1", 0);
+    Result<net::TcpLineServer> probe = net::TcpLineServer::Listen("127.0.0.1", 0);
     ASSERT_TRUE(probe.ok());
     port = probe.value().port();
   }

@@ -1,4 +1,4 @@
-#include "wellclear/feeds/tcp.hpp"
+#include "wellclear/net/tcp.hpp"
 
 #include <fcntl.h>
 #include <netdb.h>
@@ -14,43 +14,18 @@
 #include <memory>
 #include <utility>
 
-namespace wellclear::feeds {
-namespace {
+#include "posix.hpp"
 
-std::string Where(const std::string& host, std::uint16_t port) {
-  return host + ":" + std::to_string(port);
-}
+namespace wellclear::net {
 
-std::string SystemError(int error) { return std::strerror(error); }
-
-bool SetNonBlocking(int fd) {
-  const int flags = fcntl(fd, F_GETFL, 0);
-  return flags >= 0 && fcntl(fd, F_SETFL, flags | O_NONBLOCK) == 0;
-}
-
-struct AddrInfoDeleter {
-  void operator()(addrinfo* info) const { freeaddrinfo(info); }
-};
-
-Result<std::unique_ptr<addrinfo, AddrInfoDeleter>> Resolve(const std::string& host,
-                                                           std::uint16_t port, bool passive) {
-  addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  hints.ai_flags = passive ? AI_PASSIVE : 0;
-  addrinfo* found = nullptr;
-  const std::string service = std::to_string(port);
-  if (const int rc = getaddrinfo(host.c_str(), service.c_str(), &hints, &found); rc != 0) {
-    return Error{Where(host, port) + ": " + gai_strerror(rc)};
-  }
-  return std::unique_ptr<addrinfo, AddrInfoDeleter>(found);
-}
-
-}  // namespace
+using detail::Resolve;
+using detail::SetNonBlocking;
+using detail::SystemError;
+using detail::Where;
 
 Result<TcpConnection> TcpConnection::Connect(const std::string& host, std::uint16_t port,
                                              std::chrono::milliseconds timeout) {
-  auto resolved = Resolve(host, port, false);
+  auto resolved = Resolve(host, port, SOCK_STREAM, false);
   if (!resolved) return resolved.error();
   std::string last_error = "no address";
   for (const addrinfo* a = resolved.value().get(); a != nullptr; a = a->ai_next) {
@@ -102,27 +77,25 @@ TcpConnection::~TcpConnection() {
 }
 
 Result<std::size_t> TcpConnection::Receive(std::string& out, std::chrono::milliseconds timeout) {
-  pollfd p{fd_, POLLIN, 0};
-  const int ready = poll(&p, 1, static_cast<int>(timeout.count()));
-  if (ready < 0) {
-    if (errno == EINTR) return std::size_t{0};
-    return Error{SystemError(errno)};
-  }
-  if (ready == 0) return std::size_t{0};
-  char buffer[8192];
-  const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
-  if (n == 0) return Error{"closed by the server"};
-  if (n < 0) {
-    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return std::size_t{0};
-    return Error{SystemError(errno)};
-  }
-  out.append(buffer, static_cast<std::size_t>(n));
-  return static_cast<std::size_t>(n);
+  std::uint8_t buffer[8192];
+  Result<std::size_t> n = Receive(std::span<std::uint8_t>(buffer), timeout);
+  if (n.ok()) out.append(reinterpret_cast<const char*>(buffer), n.value());
+  return n;
+}
+
+Result<std::size_t> TcpConnection::Receive(std::span<std::uint8_t> buffer,
+                                           std::chrono::milliseconds timeout) {
+  return detail::ReadSome(fd_, buffer.data(), buffer.size(), timeout, "closed by the server");
+}
+
+Result<void> TcpConnection::Send(std::span<const std::uint8_t> bytes,
+                                 std::chrono::milliseconds timeout) {
+  return detail::WriteAll(fd_, bytes.data(), bytes.size(), timeout, MSG_NOSIGNAL);
 }
 
 Result<TcpLineServer> TcpLineServer::Listen(const std::string& host, std::uint16_t port,
                                             std::size_t max_pending) {
-  auto resolved = Resolve(host, port, true);
+  auto resolved = Resolve(host, port, SOCK_STREAM, true);
   if (!resolved) return resolved.error();
   const addrinfo* a = resolved.value().get();
   const int fd = socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
@@ -133,14 +106,7 @@ Result<TcpLineServer> TcpLineServer::Listen(const std::string& host, std::uint16
   if (!SetNonBlocking(fd) || bind(fd, a->ai_addr, a->ai_addrlen) != 0 || listen(fd, 16) != 0) {
     return Error{Where(host, port) + ": " + SystemError(errno)};
   }
-  sockaddr_storage bound{};
-  socklen_t length = sizeof bound;
-  if (getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &length) == 0) {
-    if (bound.ss_family == AF_INET)
-      server.port_ = ntohs(reinterpret_cast<sockaddr_in*>(&bound)->sin_port);
-    else if (bound.ss_family == AF_INET6)
-      server.port_ = ntohs(reinterpret_cast<sockaddr_in6*>(&bound)->sin6_port);
-  }
+  server.port_ = detail::BoundPort(fd);
   return server;
 }
 
@@ -206,4 +172,4 @@ void TcpLineServer::DropClients() {
   clients_.clear();
 }
 
-}  // namespace wellclear::feeds
+}  // namespace wellclear::net

@@ -1,20 +1,21 @@
 #pragma once
 
-// The TCP transport of line feeds (SBS-1 on port 30003): a client
-// connection with bounded waits, and a server that streams lines to every
-// client that connects — wellclear-traffic's dump1090 stand-in and the
-// tests' capture server. POSIX sockets; every wait has a timeout so the
-// threads that own them can stop.
+// TCP: a client connection with bounded waits (the tracker's SBS-1 feeds,
+// an autopilot's TCP link), and a server that streams lines to every client
+// that connects — wellclear-traffic's dump1090 stand-in and the tests'
+// capture server. POSIX sockets; every wait has a timeout so the threads
+// that own them can stop.
 
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "wellclear/core/result.hpp"
 
-namespace wellclear::feeds {
+namespace wellclear::net {
 
 /// One connected stream socket; closes on destruction. Move-only.
 class TcpConnection {
@@ -32,6 +33,11 @@ class TcpConnection {
   /// the count (0 at the timeout), or an Error when the peer closed the
   /// connection or it failed.
   Result<std::size_t> Receive(std::string& out, std::chrono::milliseconds timeout);
+  /// The same into `buffer`: the count of bytes written at its start.
+  Result<std::size_t> Receive(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout);
+  /// Sends every byte, waiting up to `timeout` in all for the kernel to take
+  /// them; an Error when the connection failed or the time ran out.
+  Result<void> Send(std::span<const std::uint8_t> bytes, std::chrono::milliseconds timeout);
 
  private:
   explicit TcpConnection(int fd) : fd_(fd) {}
@@ -75,4 +81,4 @@ class TcpLineServer {
   std::vector<Client> clients_;
 };
 
-}  // namespace wellclear::feeds
+}  // namespace wellclear::net
