@@ -29,7 +29,11 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_subdirectory(idl/proto)
 add_subdirectory(libs)
 add_subdirectory(services)
-add_subdirectory(docs)
+# docs/: the reference pages' generator (a developer target); not in the
+# Docker build context, which holds only what the executables are built from.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/docs/CMakeLists.txt)
+  add_subdirectory(docs)
+endif()
 
 if(WELLCLEAR_BUILD_TESTS)
   enable_testing()
