@@ -1,3 +1,3 @@
 wellclear_add_service(wellclear-agent wellclear_agent_app
-  SOURCES agent_config.cpp backend.cpp vehicle_agent_app.cpp
-  PUBLIC wellclear::guidance wellclear::avoidance)
+  SOURCES agent_config.cpp autopilot_session.cpp backend.cpp vehicle_agent_app.cpp
+  PUBLIC wellclear::guidance wellclear::avoidance wellclear::mavlink wellclear::geo)

@@ -1,0 +1,238 @@
+#include "autopilot_session.hpp"
+
+#include <type_traits>
+#include <variant>
+
+namespace wellclear::agent {
+namespace {
+
+constexpr double kHeartbeatPeriodS = 1.0;             // ours (MAVLink: 1 Hz is the convention)
+constexpr double kRetryPeriodS = 1.0;                 // mode and origin requests
+constexpr double kPx4SetpointsBeforeOffboardS = 1.0;  // PX4 refuses OFFBOARD before
+
+}  // namespace
+
+const char* ToString(SessionState state) {
+  switch (state) {
+    case SessionState::kWaitingForHeartbeat:
+      return "WAITING_FOR_HEARTBEAT";
+    case SessionState::kConnecting:
+      return "CONNECTING";
+    case SessionState::kActive:
+      return "ACTIVE";
+    case SessionState::kPilot:
+      return "PILOT";
+    case SessionState::kLinkLost:
+      return "LINK_LOST";
+  }
+  return "?";
+}
+
+bool InOffboardMode(AutopilotKind kind, const mavlink::Heartbeat& heartbeat) {
+  if ((heartbeat.base_mode & mavlink::mav_mode_flag::kCustomModeEnabled) == 0) return false;
+  if (kind == AutopilotKind::kPx4) {
+    return ((heartbeat.custom_mode >> 16) & 0xFF) == kPx4MainModeOffboard;
+  }
+  return heartbeat.custom_mode == kArduCopterGuided;
+}
+
+AutopilotSession::AutopilotSession(const AutopilotOptions& options)
+    : options_(options), frame_(options.origin), system_(options.target_system) {}
+
+bool AutopilotSession::Due(StampNs last_ns, double period_s, StampNs now_ns) const {
+  return last_ns == 0 || NsToSeconds(now_ns - last_ns) >= period_s;
+}
+
+void AutopilotSession::OnMessage(const mavlink::Received& received, StampNs now_ns) {
+  const mavlink::ReceivedHeader& h = received.header;
+  if (system_ != 0 && h.system_id != system_) return;
+  std::visit(
+      [&](const auto& m) {
+        using M = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<M, mavlink::Heartbeat>) {
+          // Only the autopilot's own HEARTBEAT (a camera or a GCS on the
+          // same system says MAV_AUTOPILOT_INVALID).
+          if (m.autopilot == mavlink::mav_autopilot::kInvalid) return;
+          if (options_.target_component != 0 && h.component_id != options_.target_component) {
+            return;
+          }
+          if (system_ == 0) system_ = h.system_id;
+          OnHeartbeat(m, now_ns);
+        } else if constexpr (std::is_same_v<M, mavlink::GpsGlobalOrigin>) {
+          // The EKF origin, not HOME_POSITION (which can differ): LOCAL_POSITION_NED
+          // is relative to it.
+          ekf_offset_ =
+              frame_.ToLocal({m.latitude * 1e-7, m.longitude * 1e-7, options_.origin.height_m})
+                  .horizontal();
+        } else if constexpr (std::is_same_v<M, mavlink::LocalPositionNed>) {
+          if (!ekf_offset_) return;
+          // NED (x north, y east) to the airspace's east/north.
+          kinematics_ =
+              avoidance::Kinematics{Vec2(*ekf_offset_ + Vec2(m.y, m.x)), Vec2(m.vy, m.vx)};
+          kinematics_stamp_ns_ = now_ns;
+        } else if constexpr (std::is_same_v<M, mavlink::CommandAck>) {
+          if (m.result == mavlink::mav_result::kAccepted) {
+            if (m.command == mavlink::mav_cmd::kComponentArmDisarm &&
+                options_.kind == AutopilotKind::kArduPilot) {
+              // ArduCopter climbs in GUIDED only after a take-off command.
+              SendCommand(mavlink::mav_cmd::kNavTakeoff, 0, 0, 0,
+                          static_cast<float>(options_.layer_altitude_m));
+            }
+          } else if (m.result != mavlink::mav_result::kInProgress) {
+            ++refusals_;
+            last_refusal_ =
+                "MAV_CMD " + std::to_string(m.command) + ": MAV_RESULT " + std::to_string(m.result);
+          }
+        }
+      },
+      received.message);
+}
+
+void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs now_ns) {
+  last_heartbeat_in_ns_ = now_ns;
+  const bool was_in_mode = in_mode_;
+  in_mode_ = InOffboardMode(options_.kind, heartbeat);
+  switch (state_) {
+    case SessionState::kWaitingForHeartbeat:
+      OnLinkUp(now_ns);
+      state_ = SessionState::kConnecting;
+      break;
+    case SessionState::kLinkLost:
+      // Back: commanding again only if it stayed in the mode; if it left it
+      // (PX4 does when setpoints stop) that was not our doing: PILOT.
+      // PILOT before the loss stays PILOT whatever the mode now.
+      if (!may_request_mode_) {
+        state_ = SessionState::kPilot;
+      } else if (in_mode_) {
+        state_ = SessionState::kActive;
+      } else if (was_in_mode) {
+        state_ = SessionState::kPilot;
+        may_request_mode_ = false;
+      } else {
+        state_ = SessionState::kConnecting;
+      }
+      return;
+    case SessionState::kActive:
+      if (!in_mode_) {
+        state_ = SessionState::kPilot;
+        may_request_mode_ = false;
+        first_setpoint_ns_ = 0;
+      }
+      return;
+    case SessionState::kConnecting:
+    case SessionState::kPilot:
+      break;
+  }
+  if (state_ == SessionState::kConnecting && in_mode_) {
+    state_ = SessionState::kActive;
+    if (options_.arm && !armed_sent_) {
+      armed_sent_ = true;
+      SendCommand(mavlink::mav_cmd::kComponentArmDisarm, 1.0F);
+    }
+  }
+}
+
+void AutopilotSession::OnLinkUp(StampNs now_ns) {
+  last_heartbeat_out_ns_ = now_ns;
+  outgoing_.emplace_back(mavlink::Heartbeat{mavlink::mav_type::kOnboardController,
+                                            mavlink::mav_autopilot::kInvalid, 0, 0,
+                                            mavlink::mav_state::kActive});
+  // LOCAL_POSITION_NED at the setpoint rate (param2: interval in µs).
+  SendCommand(mavlink::mav_cmd::kSetMessageInterval,
+              static_cast<float>(mavlink::LocalPositionNed::kId),
+              static_cast<float>(1e6 / options_.setpoint_rate_hz));
+  last_origin_request_ns_ = now_ns;
+  SendCommand(mavlink::mav_cmd::kRequestMessage, static_cast<float>(mavlink::GpsGlobalOrigin::kId));
+}
+
+void AutopilotSession::Tick(StampNs now_ns) {
+  const bool heard = state_ != SessionState::kWaitingForHeartbeat;
+  if (!heard) return;
+  if (state_ != SessionState::kLinkLost &&
+      NsToSeconds(now_ns - last_heartbeat_in_ns_) > options_.link_timeout_s) {
+    state_ = SessionState::kLinkLost;
+    first_setpoint_ns_ = 0;
+  }
+  if (Due(last_heartbeat_out_ns_, kHeartbeatPeriodS, now_ns)) {
+    last_heartbeat_out_ns_ = now_ns;
+    outgoing_.emplace_back(mavlink::Heartbeat{mavlink::mav_type::kOnboardController,
+                                              mavlink::mav_autopilot::kInvalid, 0, 0,
+                                              mavlink::mav_state::kActive});
+  }
+  if (state_ == SessionState::kLinkLost) return;
+  if (!ekf_offset_ && Due(last_origin_request_ns_, kRetryPeriodS, now_ns)) {
+    last_origin_request_ns_ = now_ns;
+    SendCommand(mavlink::mav_cmd::kRequestMessage,
+                static_cast<float>(mavlink::GpsGlobalOrigin::kId));
+  }
+  const bool streamed_enough =
+      options_.kind == AutopilotKind::kArduPilot ||
+      (first_setpoint_ns_ != 0 &&
+       NsToSeconds(now_ns - first_setpoint_ns_) >= kPx4SetpointsBeforeOffboardS);
+  if (state_ == SessionState::kConnecting && may_request_mode_ && !in_mode_ && streamed_enough &&
+      Due(last_mode_request_ns_, kRetryPeriodS, now_ns)) {
+    RequestMode(now_ns);
+  }
+}
+
+void AutopilotSession::RequestMode(StampNs now_ns) {
+  last_mode_request_ns_ = now_ns;
+  // MAV_CMD_DO_SET_MODE: param1 MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, param2 the
+  // custom (PX4: main) mode, param3 PX4's sub mode (none for OFFBOARD).
+  const float mode = options_.kind == AutopilotKind::kPx4 ? static_cast<float>(kPx4MainModeOffboard)
+                                                          : static_cast<float>(kArduCopterGuided);
+  SendCommand(mavlink::mav_cmd::kDoSetMode,
+              static_cast<float>(mavlink::mav_mode_flag::kCustomModeEnabled), mode, 0.0F);
+}
+
+void AutopilotSession::SendCommand(std::uint16_t command, float p1, float p2, float p3, float p7) {
+  mavlink::CommandLong c;
+  c.target_system = system_;
+  c.target_component = options_.target_component;
+  c.command = command;
+  c.param1 = p1;
+  c.param2 = p2;
+  c.param3 = p3;
+  c.param7 = p7;
+  outgoing_.emplace_back(c);
+}
+
+void AutopilotSession::SetCommand(const Vec2& velocity_command) { command_ = velocity_command; }
+
+std::optional<mavlink::SetPositionTargetLocalNed> AutopilotSession::Setpoint(StampNs now_ns) {
+  if (state_ != SessionState::kConnecting && state_ != SessionState::kActive) {
+    first_setpoint_ns_ = 0;
+    return std::nullopt;
+  }
+  if (first_setpoint_ns_ == 0) first_setpoint_ns_ = now_ns;
+  namespace mask = mavlink::position_target_typemask;
+  mavlink::SetPositionTargetLocalNed s;
+  s.time_boot_ms = static_cast<std::uint32_t>((now_ns / 1'000'000) & 0xFFFFFFFF);
+  s.target_system = system_;
+  s.target_component = options_.target_component;
+  s.coordinate_frame = mavlink::mav_frame::kLocalNed;
+  // Horizontal velocity and the layer's z; x, y, vz, accelerations and yaw ignored.
+  s.type_mask = mask::kXIgnore | mask::kYIgnore | mask::kVzIgnore | mask::kAxIgnore |
+                mask::kAyIgnore | mask::kAzIgnore | mask::kYawIgnore | mask::kYawRateIgnore;
+  s.z = static_cast<float>(-options_.layer_altitude_m);
+  s.vx = static_cast<float>(command_.y());  // north
+  s.vy = static_cast<float>(command_.x());  // east
+  ++setpoints_sent_;
+  return s;
+}
+
+void AutopilotSession::Resume() {
+  may_request_mode_ = true;
+  if (state_ == SessionState::kPilot) {
+    state_ = SessionState::kConnecting;
+    first_setpoint_ns_ = 0;
+  }
+}
+
+std::vector<mavlink::Message> AutopilotSession::TakeOutgoing() {
+  std::vector<mavlink::Message> out;
+  out.swap(outgoing_);
+  return out;
+}
+
+}  // namespace wellclear::agent

@@ -1,0 +1,269 @@
+// The agent's MAVLink session without a link: messages in, the clock, and
+// what it sends and believes (autopilot_session.hpp).
+#include "autopilot_session.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <vector>
+
+namespace wellclear::agent {
+namespace {
+
+namespace mav = wellclear::mavlink;
+
+constexpr StampNs kT0 = 1'800'000'000'000'000'000;
+StampNs At(double s) { return kT0 + static_cast<StampNs>(std::llround(s * 1e9)); }
+
+mav::Received From(std::uint8_t system, std::uint8_t component, mav::Message m) {
+  mav::Received r{{}, std::move(m)};
+  r.header.system_id = system;
+  r.header.component_id = component;
+  return r;
+}
+
+mav::Heartbeat Px4Heartbeat(bool offboard) {
+  mav::Heartbeat h;
+  h.type = mav::mav_type::kQuadrotor;
+  h.autopilot = mav::mav_autopilot::kPx4;
+  h.base_mode = mav::mav_mode_flag::kCustomModeEnabled;
+  // Main mode in bits 16–23: OFFBOARD 6, POSCTL 3.
+  h.custom_mode = (offboard ? kPx4MainModeOffboard : 3U) << 16;
+  return h;
+}
+
+mav::Heartbeat ArduHeartbeat(std::uint32_t mode) {
+  mav::Heartbeat h;
+  h.type = mav::mav_type::kQuadrotor;
+  h.autopilot = mav::mav_autopilot::kArdupilotmega;
+  h.base_mode = mav::mav_mode_flag::kCustomModeEnabled;
+  h.custom_mode = mode;
+  return h;
+}
+
+std::vector<mav::CommandLong> Commands(const std::vector<mav::Message>& out) {
+  std::vector<mav::CommandLong> commands;
+  for (const mav::Message& m : out) {
+    if (const auto* c = std::get_if<mav::CommandLong>(&m)) commands.push_back(*c);
+  }
+  return commands;
+}
+
+int CountCommand(const std::vector<mav::Message>& out, std::uint16_t command) {
+  int n = 0;
+  for (const mav::CommandLong& c : Commands(out)) n += c.command == command ? 1 : 0;
+  return n;
+}
+
+AutopilotOptions Options(AutopilotKind kind) {
+  AutopilotOptions o;
+  o.kind = kind;
+  o.layer_altitude_m = 25.0;
+  o.origin = {48.3538, 11.7861, 453.0};
+  return o;
+}
+
+// Streams setpoints and ticks at 20 Hz from `from_s` to `to_s`, heartbeats
+// (when given) at 1 Hz; returns everything sent.
+std::vector<mav::Message> Fly(AutopilotSession& s, double from_s, double to_s,
+                              const mav::Heartbeat* heartbeat, int* setpoints = nullptr) {
+  std::vector<mav::Message> sent;
+  for (int i = 0;; ++i) {
+    const double t = from_s + 0.05 * i;
+    if (t >= to_s - 1e-9) break;
+    if (heartbeat != nullptr && i % 20 == 0) s.OnMessage(From(1, 1, *heartbeat), At(t));
+    s.Tick(At(t));
+    if (s.Setpoint(At(t)) && setpoints != nullptr) ++*setpoints;
+    for (mav::Message& m : s.TakeOutgoing()) sent.push_back(std::move(m));
+  }
+  return sent;
+}
+
+TEST(AutopilotSession, Px4GetsOffboardOnlyAfterASecondOfSetpointsAndPilotTakesItBack) {
+  AutopilotSession s(Options(AutopilotKind::kPx4));
+  EXPECT_EQ(s.state(), SessionState::kWaitingForHeartbeat);
+  EXPECT_FALSE(s.Setpoint(At(0)));  // nothing before the autopilot is heard
+
+  const mav::Heartbeat posctl = Px4Heartbeat(false);
+  s.OnMessage(From(1, 1, posctl), At(0));
+  EXPECT_EQ(s.state(), SessionState::kConnecting);
+  const std::vector<mav::Message> first = s.TakeOutgoing();
+  ASSERT_EQ(Commands(first).size(), 2U);
+  EXPECT_EQ(Commands(first)[0].command, mav::mav_cmd::kSetMessageInterval);
+  EXPECT_EQ(Commands(first)[0].param1, 32.0F);      // LOCAL_POSITION_NED
+  EXPECT_EQ(Commands(first)[0].param2, 50'000.0F);  // µs: 20 Hz
+  EXPECT_EQ(Commands(first)[1].command, mav::mav_cmd::kRequestMessage);
+  EXPECT_EQ(Commands(first)[1].param1, 49.0F);  // GPS_GLOBAL_ORIGIN
+  EXPECT_TRUE(std::holds_alternative<mav::Heartbeat>(first[0]));
+
+  // 0.95 s of setpoints: not yet.
+  std::vector<mav::Message> sent = Fly(s, 0.0, 0.95, &posctl);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 0);
+  sent = Fly(s, 0.95, 1.1, &posctl);
+  ASSERT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 1);
+  for (const mav::CommandLong& c : Commands(sent)) {
+    if (c.command != mav::mav_cmd::kDoSetMode) continue;
+    EXPECT_EQ(c.param1, 1.0F);  // MAV_MODE_FLAG_CUSTOM_MODE_ENABLED
+    EXPECT_EQ(c.param2, 6.0F);  // PX4 OFFBOARD
+    EXPECT_EQ(c.target_system, 1);
+    EXPECT_EQ(c.target_component, 1);
+  }
+  // Not granted yet: asked again once a second.
+  sent = Fly(s, 1.1, 3.1, &posctl);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 2);
+
+  const mav::Heartbeat offboard = Px4Heartbeat(true);
+  s.OnMessage(From(1, 1, offboard), At(3.1));
+  EXPECT_EQ(s.state(), SessionState::kActive);
+  EXPECT_EQ(CountCommand(s.TakeOutgoing(), mav::mav_cmd::kComponentArmDisarm), 0);  // arm: false
+
+  // The pilot switches to POSCTL: no setpoint, no mode request, ever.
+  s.OnMessage(From(1, 1, posctl), At(3.2));
+  EXPECT_EQ(s.state(), SessionState::kPilot);
+  int setpoints = 0;
+  sent = Fly(s, 3.2, 8.0, &posctl, &setpoints);
+  EXPECT_EQ(setpoints, 0);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 0);
+
+  // Resume (a new Mission revision): setpoints, then a mode request after 1 s.
+  s.Resume();
+  EXPECT_EQ(s.state(), SessionState::kConnecting);
+  sent = Fly(s, 8.0, 9.5, &posctl, &setpoints);
+  EXPECT_GT(setpoints, 20);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 1);
+}
+
+TEST(AutopilotSession, LinkLostStopsSetpointsAndResumesOnlyIfStillInOffboard) {
+  AutopilotSession s(Options(AutopilotKind::kPx4));
+  const mav::Heartbeat offboard = Px4Heartbeat(true);
+  Fly(s, 0.0, 2.0, &offboard);
+  s.OnMessage(From(1, 1, offboard), At(2.0));
+  ASSERT_EQ(s.state(), SessionState::kActive);
+
+  // Heartbeats stop: LINK_LOST after the 1 s timeout, within a tick.
+  int setpoints = 0;
+  Fly(s, 2.0, 2.9, nullptr, &setpoints);
+  EXPECT_EQ(s.state(), SessionState::kActive);
+  Fly(s, 2.9, 3.1, nullptr);
+  EXPECT_EQ(s.state(), SessionState::kLinkLost);
+  setpoints = 0;
+  Fly(s, 3.1, 5.0, nullptr, &setpoints);
+  EXPECT_EQ(setpoints, 0);
+
+  // Back, still in OFFBOARD: active again.
+  s.OnMessage(From(1, 1, offboard), At(5.0));
+  EXPECT_EQ(s.state(), SessionState::kActive);
+  EXPECT_TRUE(s.Setpoint(At(5.0)));
+
+  // Lost again, and back out of OFFBOARD (PX4 leaves it without setpoints): PILOT.
+  Fly(s, 5.0, 7.0, nullptr);
+  ASSERT_EQ(s.state(), SessionState::kLinkLost);
+  const mav::Heartbeat posctl = Px4Heartbeat(false);
+  s.OnMessage(From(1, 1, posctl), At(7.0));
+  EXPECT_EQ(s.state(), SessionState::kPilot);
+  EXPECT_FALSE(s.Setpoint(At(7.0)));
+}
+
+TEST(AutopilotSession, TheEkfOriginPlacesLocalNedInTheAirspaceFrame) {
+  AutopilotSession s(Options(AutopilotKind::kPx4));
+  s.OnMessage(From(1, 1, Px4Heartbeat(false)), At(0));
+  mav::LocalPositionNed p;
+  p.x = 10;  // north
+  p.y = 20;  // east
+  p.vx = 1;  // north
+  p.vy = 2;  // east
+  s.OnMessage(From(1, 1, p), At(0.1));
+  EXPECT_FALSE(s.kinematics());  // no origin yet: not placed at 0
+
+  // Still asked for until it comes, once a second.
+  const mav::Heartbeat posctl = Px4Heartbeat(false);
+  EXPECT_EQ(CountCommand(Fly(s, 0.0, 3.0, &posctl), mav::mav_cmd::kRequestMessage), 3);
+
+  // The EKF origin 1 km north of the airspace origin (0.008993° of latitude).
+  mav::GpsGlobalOrigin o;
+  o.latitude = static_cast<std::int32_t>(std::lround((48.3538 + 0.0089932) * 1e7));
+  o.longitude = static_cast<std::int32_t>(std::lround(11.7861 * 1e7));
+  o.altitude = 453'000;
+  s.OnMessage(From(1, 1, o), At(3.0));
+  s.OnMessage(From(1, 1, p), At(3.1));
+  ASSERT_TRUE(s.kinematics());
+  EXPECT_NEAR(s.kinematics()->position.x(), 20.0, 0.5);
+  EXPECT_NEAR(s.kinematics()->position.y(), 1010.0, 0.5);
+  EXPECT_DOUBLE_EQ(s.kinematics()->velocity.x(), 2.0);
+  EXPECT_DOUBLE_EQ(s.kinematics()->velocity.y(), 1.0);
+  EXPECT_EQ(s.kinematics_stamp_ns(), At(3.1));
+  EXPECT_EQ(CountCommand(Fly(s, 3.0, 6.0, &posctl), mav::mav_cmd::kRequestMessage), 0);
+}
+
+TEST(AutopilotSession, SetpointsCarryTheHorizontalVelocityAndTheLayer) {
+  AutopilotSession s(Options(AutopilotKind::kPx4));
+  s.OnMessage(From(1, 1, Px4Heartbeat(false)), At(0));
+  s.SetCommand(Vec2(3.0, -4.0));  // east 3, north −4
+  const auto sp = s.Setpoint(At(0.05));
+  ASSERT_TRUE(sp);
+  EXPECT_EQ(sp->coordinate_frame, mav::mav_frame::kLocalNed);
+  EXPECT_FLOAT_EQ(sp->vx, -4.0F);  // north
+  EXPECT_FLOAT_EQ(sp->vy, 3.0F);   // east
+  EXPECT_FLOAT_EQ(sp->z, -25.0F);  // 25 m up
+  namespace mask = mav::position_target_typemask;
+  EXPECT_EQ(sp->type_mask & (mask::kVxIgnore | mask::kVyIgnore | mask::kZIgnore), 0);
+  EXPECT_NE(sp->type_mask & mask::kXIgnore, 0);
+  EXPECT_NE(sp->type_mask & mask::kYIgnore, 0);
+  EXPECT_NE(sp->type_mask & mask::kVzIgnore, 0);
+  EXPECT_NE(sp->type_mask & mask::kYawIgnore, 0);
+  EXPECT_EQ(sp->target_system, 1);
+}
+
+TEST(AutopilotSession, ArduPilotAsksForGuidedAtOnceAndArmsAndTakesOffOnlyWhenTold) {
+  AutopilotOptions options = Options(AutopilotKind::kArduPilot);
+  options.arm = true;
+  AutopilotSession s(options);
+  const mav::Heartbeat loiter = ArduHeartbeat(5);
+  std::vector<mav::Message> sent = Fly(s, 0.0, 0.1, &loiter);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 1);
+  for (const mav::CommandLong& c : Commands(sent)) {
+    if (c.command == mav::mav_cmd::kDoSetMode) {
+      EXPECT_EQ(c.param2, 4.0F);  // GUIDED
+    }
+  }
+  s.OnMessage(From(1, 1, ArduHeartbeat(kArduCopterGuided)), At(0.2));
+  EXPECT_EQ(s.state(), SessionState::kActive);
+  sent = s.TakeOutgoing();
+  ASSERT_EQ(CountCommand(sent, mav::mav_cmd::kComponentArmDisarm), 1);
+  EXPECT_EQ(Commands(sent)[0].param1, 1.0F);
+
+  mav::CommandAck ack;
+  ack.command = mav::mav_cmd::kComponentArmDisarm;
+  ack.result = mav::mav_result::kAccepted;
+  s.OnMessage(From(1, 1, ack), At(0.3));
+  sent = s.TakeOutgoing();
+  ASSERT_EQ(CountCommand(sent, mav::mav_cmd::kNavTakeoff), 1);
+  EXPECT_EQ(Commands(sent)[0].param7, 25.0F);
+
+  // Without `arm`, never.
+  AutopilotSession quiet(Options(AutopilotKind::kArduPilot));
+  sent = Fly(quiet, 0.0, 0.1, &loiter);
+  quiet.OnMessage(From(1, 1, ArduHeartbeat(kArduCopterGuided)), At(0.2));
+  for (mav::Message& m : quiet.TakeOutgoing()) sent.push_back(std::move(m));
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kComponentArmDisarm), 0);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kNavTakeoff), 0);
+}
+
+TEST(AutopilotSession, RefusalsAreCountedAndOthersHeartbeatsIgnored) {
+  AutopilotSession s(Options(AutopilotKind::kPx4));
+  mav::Heartbeat gcs = Px4Heartbeat(true);
+  gcs.autopilot = mav::mav_autopilot::kInvalid;  // a GCS on the same system
+  s.OnMessage(From(1, 1, gcs), At(0));
+  s.OnMessage(From(2, 1, Px4Heartbeat(true)), At(0));  // another vehicle
+  EXPECT_EQ(s.state(), SessionState::kWaitingForHeartbeat);
+
+  s.OnMessage(From(1, 1, Px4Heartbeat(false)), At(0));
+  mav::CommandAck denied;
+  denied.command = mav::mav_cmd::kDoSetMode;
+  denied.result = mav::mav_result::kDenied;
+  s.OnMessage(From(1, 1, denied), At(0.1));
+  EXPECT_EQ(s.refusals(), 1U);
+  EXPECT_EQ(s.last_refusal(), "MAV_CMD 176: MAV_RESULT 2");
+}
+
+}  // namespace
+}  // namespace wellclear::agent
