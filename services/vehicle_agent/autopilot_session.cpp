@@ -6,9 +6,11 @@
 namespace wellclear::agent {
 namespace {
 
-constexpr double kHeartbeatPeriodS = 1.0;             // ours (MAVLink: 1 Hz is the convention)
-constexpr double kRetryPeriodS = 1.0;                 // mode and origin requests
-constexpr double kPx4SetpointsBeforeOffboardS = 1.0;  // PX4 refuses OFFBOARD before
+constexpr double kHeartbeatPeriodS = 1.0;  // ours (MAVLink: 1 Hz is the convention)
+constexpr double kRetryPeriodS = 1.0;      // mode and origin requests
+// PX4 refuses OFFBOARD before 1 s of setpoints as it counts them (from the
+// first one's arrival): 0.2 s more so that link jitter cannot make it early.
+constexpr double kPx4SetpointsBeforeOffboardS = 1.2;
 
 }  // namespace
 

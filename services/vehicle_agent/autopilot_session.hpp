@@ -12,9 +12,10 @@
 //      and for GPS_GLOBAL_ORIGIN (MAV_CMD_REQUEST_MESSAGE) until it comes;
 //   2. stream setpoints (SET_POSITION_TARGET_LOCAL_NED: horizontal velocity
 //      and the layer altitude as a z position) at every Setpoint() call;
-//   3. ask for the autopilot's offboard mode — PX4 OFFBOARD only after at
-//      least 1 s of setpoints (PX4 refuses it before), ArduPilot GUIDED at
-//      once — again every second until it is in it;
+//   3. ask for the autopilot's offboard mode — PX4 OFFBOARD only after 1.2 s
+//      of setpoints (PX4 refuses it before 1 s; the rest is margin for the
+//      link's jitter), ArduPilot GUIDED at once — again every second until
+//      it is in it;
 //   4. ACTIVE while the autopilot's HEARTBEAT shows that mode. It leaving the
 //      mode by itself (its pilot, its failsafe) is PILOT: no more setpoints,
 //      no more mode requests until Resume() (a new Mission revision, or the

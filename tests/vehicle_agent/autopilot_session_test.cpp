@@ -95,10 +95,10 @@ TEST(AutopilotSession, Px4GetsOffboardOnlyAfterASecondOfSetpointsAndPilotTakesIt
   EXPECT_EQ(Commands(first)[1].param1, 49.0F);  // GPS_GLOBAL_ORIGIN
   EXPECT_TRUE(std::holds_alternative<mav::Heartbeat>(first[0]));
 
-  // 0.95 s of setpoints: not yet.
-  std::vector<mav::Message> sent = Fly(s, 0.0, 0.95, &posctl);
+  // 1.15 s of setpoints: not yet (1.2 s: PX4's 1 s and a margin).
+  std::vector<mav::Message> sent = Fly(s, 0.0, 1.15, &posctl);
   EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 0);
-  sent = Fly(s, 0.95, 1.1, &posctl);
+  sent = Fly(s, 1.15, 1.3, &posctl);
   ASSERT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 1);
   for (const mav::CommandLong& c : Commands(sent)) {
     if (c.command != mav::mav_cmd::kDoSetMode) continue;
@@ -108,23 +108,23 @@ TEST(AutopilotSession, Px4GetsOffboardOnlyAfterASecondOfSetpointsAndPilotTakesIt
     EXPECT_EQ(c.target_component, 1);
   }
   // Not granted yet: asked again once a second.
-  sent = Fly(s, 1.1, 3.1, &posctl);
+  sent = Fly(s, 1.3, 3.3, &posctl);
   EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 2);
 
   const mav::Heartbeat offboard = Px4Heartbeat(true);
-  s.OnMessage(From(1, 1, offboard), At(3.1));
+  s.OnMessage(From(1, 1, offboard), At(3.3));
   EXPECT_EQ(s.state(), SessionState::kActive);
   EXPECT_EQ(CountCommand(s.TakeOutgoing(), mav::mav_cmd::kComponentArmDisarm), 0);  // arm: false
 
   // The pilot switches to POSCTL: no setpoint, no mode request, ever.
-  s.OnMessage(From(1, 1, posctl), At(3.2));
+  s.OnMessage(From(1, 1, posctl), At(3.4));
   EXPECT_EQ(s.state(), SessionState::kPilot);
   int setpoints = 0;
-  sent = Fly(s, 3.2, 8.0, &posctl, &setpoints);
+  sent = Fly(s, 3.4, 8.0, &posctl, &setpoints);
   EXPECT_EQ(setpoints, 0);
   EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kDoSetMode), 0);
 
-  // Resume (a new Mission revision): setpoints, then a mode request after 1 s.
+  // Resume (a new Mission revision): setpoints, then a mode request after 1.2 s.
   s.Resume();
   EXPECT_EQ(s.state(), SessionState::kConnecting);
   sent = Fly(s, 8.0, 9.5, &posctl, &setpoints);
