@@ -81,7 +81,7 @@ TEST(Json, NamesAFieldOfTheWrongType) {
             "track.position: expected an object {\"x\": .., \"y\": ..}, got [1,2]");
   EXPECT_EQ(ErrorOf<VehicleState>(R"({"mode": "FLYING"})"),
             "vehicle_state.mode: expected one of \"IDLE\" \"EN_ROUTE\" \"AVOIDING\" \"ARRIVED\" "
-            "\"FAILSAFE\", got \"FLYING\"");
+            "\"FAILSAFE\" \"LINK_LOST\" \"PILOT\", got \"FLYING\"");
 }
 
 TEST(Json, IntegersMustBeIntegralAndInRange) {

@@ -208,8 +208,8 @@ struct EnumNames<ServiceState> {
 
 // The domain enumerators have the values of the IDL ones, and the name
 // tables cover them all.
-static_assert(static_cast<int>(VehicleMode::kFailsafe) == wellclear_FAILSAFE &&
-              EnumNames<VehicleMode>::kNames.size() == wellclear_FAILSAFE + 1);
+static_assert(static_cast<int>(VehicleMode::kPilot) == wellclear_PILOT &&
+              EnumNames<VehicleMode>::kNames.size() == wellclear_PILOT + 1);
 static_assert(static_cast<int>(TrackSource::kSimulated) == wellclear_SIMULATED &&
               EnumNames<TrackSource>::kNames.size() == wellclear_SIMULATED + 1);
 static_assert(static_cast<int>(TrackStatus::kDeleted) == wellclear_DELETED &&

@@ -19,7 +19,17 @@
 namespace wellclear {
 
 /// What a vehicle agent is doing.
-enum class VehicleMode : std::int32_t { kIdle, kEnRoute, kAvoiding, kArrived, kFailsafe };
+/// LINK_LOST and PILOT come from an autopilot backend (MAVLink): the autopilot
+/// is not heard, or it left the offboard mode; the agent does not command.
+enum class VehicleMode : std::int32_t {
+  kIdle,
+  kEnRoute,
+  kAvoiding,
+  kArrived,
+  kFailsafe,
+  kLinkLost,
+  kPilot
+};
 
 /// Where a track comes from.
 enum class TrackSource : std::int32_t { kRadar, kAdsb, kRemoteId, kFused, kSimulated };
@@ -35,8 +45,8 @@ enum class ServiceState : std::int32_t { kStarting, kRunning, kDegraded, kStoppi
 
 /// The IDL names of the enumerators, in enumerator order (one table each;
 /// libs/bus checks them against the generated IDL enums).
-inline constexpr std::array<std::string_view, 5> kVehicleModeNames = {
-    "IDLE", "EN_ROUTE", "AVOIDING", "ARRIVED", "FAILSAFE"};
+inline constexpr std::array<std::string_view, 7> kVehicleModeNames = {
+    "IDLE", "EN_ROUTE", "AVOIDING", "ARRIVED", "FAILSAFE", "LINK_LOST", "PILOT"};
 inline constexpr std::array<std::string_view, 5> kTrackSourceNames = {"RADAR", "ADSB", "REMOTE_ID",
                                                                       "FUSED", "SIMULATED"};
 inline constexpr std::array<std::string_view, 4> kTrackStatusNames = {"TENTATIVE", "CONFIRMED",
