@@ -27,6 +27,8 @@ import subprocess
 import sys
 import tempfile
 
+from markdown_slugs import Slugger, slug
+
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PAGES = ("config.md", "topics.md", "cli.md")
 
@@ -40,30 +42,6 @@ class GenerateError(Exception):
 
 # --------------------------------------------------------------------------
 # Markdown helpers
-
-
-def slug(text):
-    """GitHub's heading anchor of `text` (github-slugger, without the
-    de-duplication, which Slugger does)."""
-    text = text.strip().lower()
-    text = re.sub(r"[^\w\- ]", "", text)
-    return text.replace(" ", "-")
-
-
-class Slugger:
-    """Anchors of a page's headings in order, de-duplicated as GitHub does."""
-
-    def __init__(self):
-        self.seen = {}
-
-    def add(self, heading):
-        base = slug(heading)
-        result = base
-        while result in self.seen:
-            self.seen[base] += 1
-            result = f"{base}-{self.seen[base]}"
-        self.seen[result] = 0
-        return result
 
 
 def cell(text):

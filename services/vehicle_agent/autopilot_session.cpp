@@ -135,38 +135,36 @@ void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs 
 }
 
 void AutopilotSession::OnLinkUp(StampNs now_ns) {
-  last_heartbeat_out_ns_ = now_ns;
-  outgoing_.emplace_back(mavlink::Heartbeat{mavlink::mav_type::kOnboardController,
-                                            mavlink::mav_autopilot::kInvalid, 0, 0,
-                                            mavlink::mav_state::kActive});
+  SendHeartbeat(now_ns);
   // LOCAL_POSITION_NED at the setpoint rate (param2: interval in µs).
   SendCommand(mavlink::mav_cmd::kSetMessageInterval,
               static_cast<float>(mavlink::LocalPositionNed::kId),
               static_cast<float>(1e6 / options_.setpoint_rate_hz));
+  RequestOrigin(now_ns);
+}
+
+void AutopilotSession::SendHeartbeat(StampNs now_ns) {
+  last_heartbeat_out_ns_ = now_ns;
+  outgoing_.emplace_back(mavlink::Heartbeat{mavlink::mav_type::kOnboardController,
+                                            mavlink::mav_autopilot::kInvalid, 0, 0,
+                                            mavlink::mav_state::kActive});
+}
+
+void AutopilotSession::RequestOrigin(StampNs now_ns) {
   last_origin_request_ns_ = now_ns;
   SendCommand(mavlink::mav_cmd::kRequestMessage, static_cast<float>(mavlink::GpsGlobalOrigin::kId));
 }
 
 void AutopilotSession::Tick(StampNs now_ns) {
-  const bool heard = state_ != SessionState::kWaitingForHeartbeat;
-  if (!heard) return;
+  if (state_ == SessionState::kWaitingForHeartbeat) return;
   if (state_ != SessionState::kLinkLost &&
       NsToSeconds(now_ns - last_heartbeat_in_ns_) > options_.link_timeout_s) {
     state_ = SessionState::kLinkLost;
     first_setpoint_ns_ = 0;
   }
-  if (Due(last_heartbeat_out_ns_, kHeartbeatPeriodS, now_ns)) {
-    last_heartbeat_out_ns_ = now_ns;
-    outgoing_.emplace_back(mavlink::Heartbeat{mavlink::mav_type::kOnboardController,
-                                              mavlink::mav_autopilot::kInvalid, 0, 0,
-                                              mavlink::mav_state::kActive});
-  }
+  if (Due(last_heartbeat_out_ns_, kHeartbeatPeriodS, now_ns)) SendHeartbeat(now_ns);
   if (state_ == SessionState::kLinkLost) return;
-  if (!ekf_offset_ && Due(last_origin_request_ns_, kRetryPeriodS, now_ns)) {
-    last_origin_request_ns_ = now_ns;
-    SendCommand(mavlink::mav_cmd::kRequestMessage,
-                static_cast<float>(mavlink::GpsGlobalOrigin::kId));
-  }
+  if (!ekf_offset_ && Due(last_origin_request_ns_, kRetryPeriodS, now_ns)) RequestOrigin(now_ns);
   const bool streamed_enough =
       options_.kind == AutopilotKind::kArduPilot ||
       (first_setpoint_ns_ != 0 &&

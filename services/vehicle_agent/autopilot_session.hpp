@@ -108,6 +108,8 @@ class AutopilotSession {
  private:
   void OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs now_ns);
   void OnLinkUp(StampNs now_ns);
+  void SendHeartbeat(StampNs now_ns);  // ours, 1 Hz
+  void RequestOrigin(StampNs now_ns);  // GPS_GLOBAL_ORIGIN, until it comes
   void RequestMode(StampNs now_ns);
   void SendCommand(std::uint16_t command, float p1 = 0, float p2 = 0, float p3 = 0, float p7 = 0);
   [[nodiscard]] bool Due(StampNs last_ns, double period_s, StampNs now_ns) const;

@@ -18,6 +18,7 @@ whose text starts with BAD must be reported, and nothing else).
 """
 
 import argparse
+import io
 import os
 import re
 import sys
@@ -25,6 +26,8 @@ import urllib.parse
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(DEFAULT_ROOT, "docs", "reference"))
+from markdown_slugs import Slugger, markdown_files  # noqa: E402  (the generator's, shared)
 
 FENCE = re.compile(r"^ {0,3}(`{3,}|~{3,})")
 ATX = re.compile(r"^ {0,3}(#{1,6})(?:[ \t]+(.*?))?(?:[ \t]+#+)?[ \t]*$")
@@ -36,13 +39,6 @@ EXPLICIT_ANCHOR = re.compile(r"<a\b[^>]*?\b(?:id|name)\s*=\s*[\"']([^\"']+)[\"']
 CODE_SPAN = re.compile(r"(`+)(.+?)\1")
 SCHEME = re.compile(r"^[a-zA-Z][a-zA-Z0-9+.-]*:")
 LINE_ANCHOR = re.compile(r"^L\d+(?:C\d+)?(?:-L\d+(?:C\d+)?)?$")
-
-
-def github_slug(text):
-    """The anchor GitHub gives a heading whose rendered text is `text`."""
-    text = text.strip().lower()
-    text = re.sub(r"[^\w\- ]", "", text)
-    return text.replace(" ", "-")
 
 
 def heading_text(markdown):
@@ -84,16 +80,10 @@ def anchors_of(path):
     with open(path, encoding="utf-8") as f:
         lines = f.read().split("\n")
     skip = code_lines(lines)
-    seen, anchors = {}, set()
+    slugger, anchors = Slugger(), set()
 
     def add(heading):
-        base = github_slug(heading_text(heading))
-        result = base
-        while result in seen:
-            seen[base] += 1
-            result = f"{base}-{seen[base]}"
-        seen[result] = 0
-        anchors.add(result)
+        anchors.add(slugger.add(heading_text(heading)))
 
     for i, line in enumerate(lines):
         if i in skip:
@@ -180,16 +170,6 @@ def check_file(path, root):
     return problems
 
 
-def default_files(root):
-    files = [os.path.join(root, name) for name in ("README.md", "BENCHMARKS.md")
-             if os.path.isfile(os.path.join(root, name))]
-    docs = os.path.join(root, "docs")
-    for folder, dirs, names in os.walk(docs):
-        dirs.sort()
-        files += [os.path.join(folder, n) for n in sorted(names) if n.endswith(".md")]
-    return files
-
-
 def check(files, root, out=sys.stdout):
     """Prints each broken link; returns [(relative file, line)] of them."""
     broken = []
@@ -216,13 +196,7 @@ def self_test():
                     expected.add((os.path.relpath(path, fixtures), number))
     _anchor_cache.clear()
 
-    class Quiet:
-        lines = []
-
-        def write(self, text):
-            self.lines.append(text)
-
-    quiet = Quiet()
+    quiet = io.StringIO()
     got = set(check(files, fixtures, out=quiet))
     if got != expected or not expected:
         print("check_links self-test FAILED", file=sys.stderr)
@@ -230,7 +204,7 @@ def self_test():
             print(f"  not reported: {rel}:{number}", file=sys.stderr)
         for rel, number in sorted(got - expected):
             print(f"  reported but good: {rel}:{number}", file=sys.stderr)
-        print("".join(quiet.lines), file=sys.stderr)
+        print(quiet.getvalue(), file=sys.stderr)
         return False
     print(f"check_links self-test: {len(expected)} bad links of the fixtures reported, no others")
     return True
@@ -249,7 +223,7 @@ def main(argv=None):
     if args.self_test and not self_test():
         return 1
     root = os.path.abspath(args.root)
-    files = [os.path.abspath(f) for f in args.files] or default_files(root)
+    files = [os.path.abspath(f) for f in args.files] or markdown_files(root, ("README.md", "BENCHMARKS.md"))
     broken = check(files, root)
     print(f"check_links: {len(files)} files, {len(broken)} broken links")
     return 1 if broken else 0

@@ -28,6 +28,7 @@ skipped.
 
 import argparse
 import collections
+import io
 import os
 import re
 import shutil
@@ -39,6 +40,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(DEFAULT_ROOT, "docs", "reference"))
+from markdown_slugs import markdown_files  # noqa: E402  (the pages the link check reads too)
 DEFAULT_TIMEOUT = 120
 LINKED = ("deploy", "idl", "docs", "tests", "services", "libs")
 MARKER = re.compile(r"^\s*<!--\s*doc-test\b(.*?)-->\s*$")
@@ -96,14 +99,6 @@ def blocks_of(path, root):
         found.append(Block(rel, i + 2, "\n".join(body) + "\n", long_block, timeout, error))
         i = j + 1
     return found
-
-
-def default_files(root):
-    files = [os.path.join(root, "README.md")] if os.path.isfile(os.path.join(root, "README.md")) else []
-    for folder, dirs, names in os.walk(os.path.join(root, "docs")):
-        dirs.sort()
-        files += [os.path.join(folder, n) for n in sorted(names) if n.endswith(".md")]
-    return files
 
 
 def end_group(process):
@@ -197,23 +192,14 @@ def self_test(root, build_dir):
         m = re.match(r"# expect: (pass|fail|skip)", block.code)
         expected.append((block.line, m.group(1) if m else "?"))
 
-    class Quiet:
-        text = []
-
-        def write(self, s):
-            self.text.append(s)
-
-        def flush(self):
-            pass
-
-    quiet = Quiet()
+    quiet = io.StringIO()
     results = run([fixture], root, build_dir, run_long=False, out=quiet)
     got = [(r.block.line, r.status) for r in results]
     statuses = {s for _, s in expected}
     if got != expected or not {"pass", "fail", "skip"} <= statuses:
         print("run_doc_commands self-test FAILED", file=sys.stderr)
         print(f"  expected {expected}\n  got      {got}", file=sys.stderr)
-        print("".join(quiet.text), file=sys.stderr)
+        print(quiet.getvalue(), file=sys.stderr)
         return False
     print(f"run_doc_commands self-test: {summary(results)}, as the fixture expects")
     return True
@@ -242,7 +228,7 @@ def main(argv=None):
     if args.self_test and not self_test(root, build_dir):
         return 1
     run_long = args.long or os.environ.get("DOCS_TEST_LONG") == "1"
-    files = [os.path.abspath(f) for f in args.files] or default_files(root)
+    files = [os.path.abspath(f) for f in args.files] or markdown_files(root)
     results = run(files, root, build_dir, run_long)
     print(f"run_doc_commands: {summary(results)}")
     return 1 if any(r.status == "fail" for r in results) else 0
