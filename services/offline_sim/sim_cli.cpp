@@ -51,6 +51,23 @@ CLI::App* DefineBatch(CLI::App& app, BatchOptions& options) {
   return batch;
 }
 
+CLI::App* DefineFitGain(CLI::App& app, GainFitOptions& options) {
+  CLI::App* fit = app.add_subcommand(
+      "fit-gain",
+      "Fit the model's gain l (v' = -l (v - v_c)) to a vehicle's log of commanded and measured "
+      "velocity, for an agent's gain_l");
+  fit->add_option("LOG", options.log_path,
+                  "CSV with columns t,cmd_vx,cmd_vy,vx,vy (s, m/s), or JSON lines with those keys")
+      ->required();
+  fit->add_option("--mode", options.mode,
+                  "use only the rows whose 'mode' is this (e.g. OFFBOARD: the vehicle following)");
+  fit->add_option("--max-delay-ms", options.max_delay_ms, "longest command delay tried (ms)")
+      ->check(CLI::Range(0.0, 2000.0))
+      ->capture_default_str();
+  fit->add_option("--json", options.json_path, "write the fit as JSON here");
+  return fit;
+}
+
 }  // namespace
 
 void DefineCommandLine(CLI::App& app, CommandLine& line) {
@@ -64,10 +81,12 @@ void DefineCommandLine(CLI::App& app, CommandLine& line) {
       "--missions", line.missions,
       "print each vehicle's route as Mission JSON (for wellclear-topic pub)");
   line.batch_command = DefineBatch(app, line.batch);
+  line.fit_command = DefineFitGain(app, line.fit);
 }
 
 int RunCommand(const CommandLine& line, std::ostream& out, std::ostream& err) {
   if (line.batch_command->parsed()) return BatchCommand(line.batch, out, err);
+  if (line.fit_command->parsed()) return GainFitCommand(line.fit, out, err);
   if (line.vehicles_command->parsed())
     return ListVehiclesCommand(line.list_path, line.missions, out, err);
   return RunScenarioCommand(line.run, out, err);

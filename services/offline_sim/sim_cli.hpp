@@ -1,6 +1,6 @@
 #pragma once
 
-// wellclear-sim's command line: subcommands run, vehicles and batch, and the
+// wellclear-sim's command line: subcommands run, vehicles, batch and fit-gain, and the
 // dispatch to their commands (main.cpp parses and calls RunCommand).
 
 #include <CLI/CLI.hpp>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "batch_app.hpp"
+#include "gain_fit_app.hpp"
 #include "sim_app.hpp"
 
 namespace wellclear::sim_app {
@@ -17,7 +18,9 @@ struct CommandLine {
   std::string list_path;  ///< vehicles SCENARIO
   bool missions = false;  ///< vehicles --missions
   BatchOptions batch;
+  GainFitOptions fit;
   CLI::App* vehicles_command = nullptr;
+  CLI::App* fit_command = nullptr;
   CLI::App* batch_command = nullptr;
 };
 

@@ -1,6 +1,6 @@
 wellclear_add_test(avoidance_test
   SOURCES functions_test.cpp law_test.cpp command_test.cpp combine_test.cpp vehicle_model_test.cpp
-    traditional_test.cpp
+    traditional_test.cpp gain_fit_test.cpp
   LIBRARIES wellclear::avoidance LABELS unit)
 
 # The fused command loop against the law as it was (law_reference.hpp).
