@@ -7,10 +7,12 @@
 
 #include "wellclear/agent.pb.h"
 #include "wellclear/config/law_params.hpp"
+#include "wellclear/config/origin.hpp"
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/core/checks.hpp"
 #include "wellclear/core/format.hpp"
+#include "wellclear/net/serial.hpp"
 
 namespace wellclear::agent {
 namespace {
@@ -82,6 +84,104 @@ void ReadAgentFields(const config::AgentConfig& proto, const AgentOverrides& ove
   out.domain_id = proto.has_domain_id() ? proto.domain_id() : 0;
   if (proto.has_tick_on_track()) out.tick_on_track = proto.tick_on_track();
   out.backend = config::AgentConfig::Backend_Name(proto.backend());
+}
+
+// An endpoint's host (default 127.0.0.1) and port (1–65535).
+void ReadEndpoint(const config::Endpoint& e, const char* name, MavlinkLinkOptions& link,
+                  config::FileIssues& issues) {
+  link.host = e.host().empty() ? "127.0.0.1" : e.host();
+  if (e.port() < 1 || e.port() > 65535) {
+    issues.Add({{"mavlink"}, {name}, {"port"}},
+               "port = " + std::to_string(e.port()) + ": must be 1 to 65535");
+  }
+  link.port = static_cast<std::uint16_t>(e.port());
+}
+
+// backend MAVLINK: the `mavlink` block and the origin it needs.
+void ReadMavlink(const config::AgentConfig& proto, AgentOptions& out, config::FileIssues& issues) {
+  if (proto.backend() != config::AgentConfig::MAVLINK) {
+    if (proto.has_mavlink()) issues.Add({{"mavlink"}}, "mavlink: only with backend: MAVLINK");
+    return;
+  }
+  const config::MavlinkBackend& p = proto.mavlink();
+  MavlinkOptions m;
+  using Kind = MavlinkLinkOptions::Kind;
+  const auto endpoint = [&](Kind kind, const config::Endpoint& e, const char* name) {
+    m.link.kind = kind;
+    ReadEndpoint(e, name, m.link, issues);
+  };
+  switch (p.link_case()) {
+    case config::MavlinkBackend::kUdpListen:
+      endpoint(Kind::kUdpListen, p.udp_listen(), "udp_listen");
+      break;
+    case config::MavlinkBackend::kUdpConnect:
+      endpoint(Kind::kUdpConnect, p.udp_connect(), "udp_connect");
+      break;
+    case config::MavlinkBackend::kTcpConnect:
+      endpoint(Kind::kTcpConnect, p.tcp_connect(), "tcp_connect");
+      break;
+    case config::MavlinkBackend::kSerial:
+      m.link.kind = Kind::kSerial;
+      m.link.device = p.serial().device();
+      if (m.link.device.empty())
+        issues.Add({{"mavlink"}, {"serial"}, {"device"}}, "device: missing");
+      if (p.serial().baud() != 0) m.link.baud = p.serial().baud();
+      if (!net::IsStandardBaud(m.link.baud)) {
+        issues.Add({{"mavlink"}, {"serial"}, {"baud"}},
+                   "baud = " + std::to_string(m.link.baud) + ": not a standard rate");
+      }
+      break;
+    case config::MavlinkBackend::LINK_NOT_SET:
+      break;  // udp listen 127.0.0.1:14540, PX4 SITL's offboard port
+  }
+  AutopilotOptions& a = m.autopilot;
+  a.kind = p.autopilot() == config::MavlinkBackend::ARDUPILOT ? AutopilotKind::kArduPilot
+                                                              : AutopilotKind::kPx4;
+  const std::pair<const char*, std::optional<std::uint32_t>> ids[] = {
+      {"target_system", p.has_target_system() ? std::optional(p.target_system()) : std::nullopt},
+      {"target_component",
+       p.has_target_component() ? std::optional(p.target_component()) : std::nullopt},
+      {"own_system", p.has_own_system() ? std::optional(p.own_system()) : std::nullopt},
+      {"own_component", p.has_own_component() ? std::optional(p.own_component()) : std::nullopt}};
+  std::uint8_t* targets[] = {&a.target_system, &a.target_component, &a.own_system,
+                             &a.own_component};
+  for (std::size_t i = 0; i < std::size(ids); ++i) {
+    const auto& [field, value] = ids[i];
+    if (!value) continue;
+    // 0 is "the first heard" for the target's, "broadcast" (not a sender) for ours.
+    const std::uint32_t lowest = i < 2 ? 0 : 1;
+    if (*value < lowest || *value > 255) {
+      issues.Add({{"mavlink"}, {field}}, std::string(field) + " = " + std::to_string(*value) +
+                                             ": must be " + std::to_string(lowest) + " to 255");
+    }
+    *targets[i] = static_cast<std::uint8_t>(*value);
+  }
+  if (p.has_setpoint_rate_hz()) a.setpoint_rate_hz = p.setpoint_rate_hz();
+  if (p.has_position_rate_hz()) a.position_rate_hz = p.position_rate_hz();
+  if (p.has_link_timeout_s()) a.link_timeout_s = p.link_timeout_s();
+  if (p.has_altitude_m()) a.layer_altitude_m = p.altitude_m();
+  a.arm = p.arm();
+  m.resume = p.resume();
+  m.adsb_from_autopilot = p.adsb_from_autopilot();
+  if (p.has_adsb_position_sigma_m()) m.adsb_position_sigma_m = p.adsb_position_sigma_m();
+  // Setpoints faster than 2 Hz: PX4 leaves OFFBOARD below that.
+  issues.Add(CheckRange("setpoint_rate_hz", a.setpoint_rate_hz, 2.0, 1000.0, "must be 2 to 1000"),
+             {{"mavlink"}, {"setpoint_rate_hz"}});
+  issues.Add(CheckRange("position_rate_hz", a.position_rate_hz, 1.0, 1000.0, "must be 1 to 1000"),
+             {{"mavlink"}, {"position_rate_hz"}});
+  issues.Add(CheckPositive("link_timeout_s", a.link_timeout_s), {{"mavlink"}, {"link_timeout_s"}});
+  issues.Add(CheckPositive("altitude_m", a.layer_altitude_m), {{"mavlink"}, {"altitude_m"}});
+  issues.Add(CheckPositive("adsb_position_sigma_m", m.adsb_position_sigma_m),
+             {{"mavlink"}, {"adsb_position_sigma_m"}});
+  if (!proto.has_origin()) {
+    issues.Add({{"origin"}},
+               "origin: missing (backend MAVLINK places the autopilot's EKF origin through it)");
+  } else {
+    issues.AddUnder({{"origin"}}, config::CheckOrigin(proto.origin()));
+    a.origin = config::ToGeodetic(proto.origin());
+  }
+  m.vehicle_id = out.settings.id;
+  out.mavlink = m;
 }
 
 // --scenario (start, route and parameters of the vehicle --id), --start,
@@ -168,6 +268,7 @@ Result<AgentOptions> ParseAgentConfig(const std::string& text, const std::string
         AgentOptions out;
         ReadAgentFields(proto, overrides, out);
         if (Result<void> applied = ApplyOverrides(overrides, out); !applied) return applied.error();
+        ReadMavlink(proto, out, issues);
         CheckAgentOptions(out, issues, warnings);
         return out;
       });

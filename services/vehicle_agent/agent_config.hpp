@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "mavlink_backend.hpp"
+
 #include "wellclear/core/result.hpp"
 #include "wellclear/guidance/agent_core.hpp"
 
@@ -21,6 +23,8 @@ struct AgentOptions {
   double state_rate_hz = 20.0;
   std::uint32_t domain_id = 0;
   std::string backend = "SIMULATED";
+  /// backend MAVLINK's link and conversation (set only then).
+  std::optional<MavlinkOptions> mavlink;
   /// Also tick, and publish the state, as soon as tracks arrive.
   bool tick_on_track = false;
 };

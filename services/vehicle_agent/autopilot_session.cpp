@@ -136,10 +136,10 @@ void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs 
 
 void AutopilotSession::OnLinkUp(StampNs now_ns) {
   SendHeartbeat(now_ns);
-  // LOCAL_POSITION_NED at the setpoint rate (param2: interval in µs).
+  // LOCAL_POSITION_NED at the position rate (param2: interval in µs).
   SendCommand(mavlink::mav_cmd::kSetMessageInterval,
               static_cast<float>(mavlink::LocalPositionNed::kId),
-              static_cast<float>(1e6 / options_.setpoint_rate_hz));
+              static_cast<float>(1e6 / options_.position_rate_hz));
   RequestOrigin(now_ns);
 }
 
@@ -156,13 +156,15 @@ void AutopilotSession::RequestOrigin(StampNs now_ns) {
 }
 
 void AutopilotSession::Tick(StampNs now_ns) {
+  // Ours at 1 Hz from the start: a peer that waits to hear from us first (a
+  // UDP endpoint we connect to, a router) learns where we are from it.
+  if (Due(last_heartbeat_out_ns_, kHeartbeatPeriodS, now_ns)) SendHeartbeat(now_ns);
   if (state_ == SessionState::kWaitingForHeartbeat) return;
   if (state_ != SessionState::kLinkLost &&
       NsToSeconds(now_ns - last_heartbeat_in_ns_) > options_.link_timeout_s) {
     state_ = SessionState::kLinkLost;
     first_setpoint_ns_ = 0;
   }
-  if (Due(last_heartbeat_out_ns_, kHeartbeatPeriodS, now_ns)) SendHeartbeat(now_ns);
   if (state_ == SessionState::kLinkLost) return;
   if (!ekf_offset_ && Due(last_origin_request_ns_, kRetryPeriodS, now_ns)) RequestOrigin(now_ns);
   const bool streamed_enough =

@@ -8,7 +8,7 @@
 //
 // The sequence (the issue "Fly real vehicles"):
 //   1. wait for the autopilot's HEARTBEAT; then send our own at 1 Hz, ask
-//      for LOCAL_POSITION_NED at the setpoint rate (MAV_CMD_SET_MESSAGE_INTERVAL)
+//      for LOCAL_POSITION_NED at the position rate (MAV_CMD_SET_MESSAGE_INTERVAL)
 //      and for GPS_GLOBAL_ORIGIN (MAV_CMD_REQUEST_MESSAGE) until it comes;
 //   2. stream setpoints (SET_POSITION_TARGET_LOCAL_NED: horizontal velocity
 //      and the layer altitude as a z position) at every Setpoint() call;
@@ -47,6 +47,9 @@ struct AutopilotOptions {
   std::uint8_t own_system = 1;        ///< ours; GCS/companion convention: same system,
   std::uint8_t own_component = 191;   ///< MAV_COMP_ID_ONBOARD_COMPUTER
   double setpoint_rate_hz = 20.0;
+  /// LOCAL_POSITION_NED asked for at this rate: the law's p and v are at
+  /// most one report old (the backend carries p to the step's time).
+  double position_rate_hz = 50.0;
   double link_timeout_s = 1.0;
   /// Layer altitude, m above the autopilot's EKF origin: the z of every
   /// setpoint, so that altitude does not drift (2D control, paper §II).

@@ -11,7 +11,7 @@ void SimulatedBackend::AdvanceTo(StampNs now_ns) {
   time_ns_ = now_ns;
 }
 
-avoidance::Kinematics SimulatedBackend::Read(StampNs now_ns) {
+std::optional<avoidance::Kinematics> SimulatedBackend::Read(StampNs now_ns) {
   AdvanceTo(now_ns);
   return state_;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "backend.hpp"
+#include "mavlink_backend.hpp"
 
 #include "wellclear/service/runtime.hpp"
 
@@ -35,15 +36,18 @@ void LogEvents(spdlog::logger& log, const std::vector<guidance::AgentEvent>& eve
 // backend and publishes the state. The runtime owns the loop.
 class AgentLoop {
  public:
-  AgentLoop(const AgentOptions& options, service::Runtime& runtime)
+  AgentLoop(const AgentOptions& options, std::unique_ptr<VehicleBackend> backend,
+            service::Runtime& runtime)
       : settings_(options.settings),
         log_(runtime.log()),
         core_(options.settings),
-        backend_(options.initial, options.settings.vehicle.gain_l, WallClockNowNs()),
+        backend_(std::move(backend)),
         state_schedule_(service::PeriodNs(options.state_rate_hz), MonotonicNowNs()) {
     core_.SetRoute(options.route);
     // Dispatch order: missions, tracker heartbeats, vehicles, then tracks.
-    runtime.Subscribe<Mission>([this](const Mission& m) { core_.OnMission(m); });
+    runtime.Subscribe<Mission>([this](const Mission& m) {
+      if (core_.OnMission(m)) backend_->Resume();
+    });
     runtime.Subscribe<ServiceStatus>([this, &runtime](const ServiceStatus& s) {
       if (s.kind == kTrackerKind && s.state != ServiceState::kStopping)
         core_.OnTrackerHeartbeat(runtime.cycle().now);
@@ -54,14 +58,28 @@ class AgentLoop {
         [this, &runtime](const Track& t) { core_.OnTrack(t, runtime.cycle().now); },
         options.tick_on_track ? service::Wake::kOnData : service::Wake::kAtTick);
     state_writer_ = &runtime.Publish<VehicleState>();
+    if (options.mavlink && options.mavlink->adsb_from_autopilot)
+      plot_writer_ = &runtime.Publish<Plot>();
   }
 
-  [[nodiscard]] std::string backend_name() const { return backend_.name(); }
+  [[nodiscard]] std::string backend_name() const { return backend_->Describe(); }
 
   void Tick(const service::Cycle& cycle) {
-    const avoidance::Kinematics own = backend_.Read(cycle.now);
-    result_ = core_.Tick(own, cycle.now);
-    backend_.Command(result_.command, cycle.now);
+    PublishPlots();
+    const std::optional<avoidance::Kinematics> own = backend_->Read(cycle.now);
+    if (!own) return;  // an autopilot not placed yet: nothing true to publish
+    const std::optional<VehicleMode> taken = backend_->Override();
+    // The law flies only what is ours to fly; in PILOT or LINK_LOST the
+    // state still says where the vehicle is, and why it is not commanded.
+    if (taken == VehicleMode::kPilot || taken == VehicleMode::kLinkLost) {
+      result_.command = Vec2::Zero();
+      result_.mode = *taken;
+      result_.events.clear();
+    } else {
+      result_ = core_.Tick(*own, cycle.now);
+      backend_->Command(result_.command, cycle.now);
+      if (taken) result_.mode = *taken;  // connecting: streaming, not yet flying it
+    }
     LogEvents(log_, result_.events);
     if (first_ || result_.mode != last_mode_) {
       log_.info("mode {}", VehicleModeName(result_.mode));
@@ -69,7 +87,8 @@ class AgentLoop {
       first_ = false;
     }
     const std::int64_t mono = MonotonicNowNs();
-    state_ = MakeState(own, cycle.now);
+    state_ = MakeState(*own, cycle.now);
+    have_state_ = true;
     const bool state_due = state_schedule_.Due(mono);
     if (state_due || cycle.data_woke) WriteState();
     if (state_due) state_schedule_.Advance(mono);
@@ -79,10 +98,12 @@ class AgentLoop {
     status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result_.mode)));
     status.SetCounter("obstacles_active", result_.active_obstacles);
     status.SetCounter("waypoint_index", result_.waypoint_index);
+    backend_->FillStatus(status);
   }
 
   // A last state, then the instance disposed.
   void Stop() {
+    if (!have_state_) return;  // never published one
     log_.info("shutting down: last state, then dispose");
     state_.stamp_ns = WallClockNowNs();
     WriteState();
@@ -90,6 +111,14 @@ class AgentLoop {
   }
 
  private:
+  // What the vehicle's own ADS-B receiver heard, for the tracker.
+  void PublishPlots() {
+    if (plot_writer_ == nullptr) return;
+    for (const Plot& p : backend_->TakePlots()) {
+      if (auto w = plot_writer_->Write(p); !w) log_.warn("{}", w.error().message);
+    }
+  }
+
   void WriteState() {
     if (auto w = state_writer_->Write(state_); !w) log_.warn("{}", w.error().message);
   }
@@ -116,9 +145,11 @@ class AgentLoop {
   const guidance::AgentSettings& settings_;
   spdlog::logger& log_;
   guidance::AgentCore core_;
-  SimulatedBackend backend_;
+  std::unique_ptr<VehicleBackend> backend_;
   service::Schedule state_schedule_;
   bus::Writer<VehicleState>* state_writer_ = nullptr;
+  bus::Writer<Plot>* plot_writer_ = nullptr;
+  bool have_state_ = false;
   guidance::TickResult result_;
   VehicleState state_;
   VehicleMode last_mode_ = VehicleMode::kIdle;
@@ -132,15 +163,31 @@ VehicleAgentApp::VehicleAgentApp(AgentOptions options, std::shared_ptr<spdlog::l
 
 int VehicleAgentApp::Run() {
   const guidance::AgentSettings& settings = options_.settings;
+  std::unique_ptr<VehicleBackend> backend;
+  if (options_.mavlink) {
+    Result<std::unique_ptr<MavlinkBackend>> started =
+        MavlinkBackend::Start(*options_.mavlink, log_);
+    if (!started) {
+      log_->error("backend MAVLINK: {}", started.error().message);
+      return 1;
+    }
+    backend = std::move(started).value();
+  } else {
+    backend = std::make_unique<SimulatedBackend>(options_.initial, settings.vehicle.gain_l,
+                                                 WallClockNowNs());
+  }
   service::Runtime runtime(options_.domain_id, settings.id, "agent", log_);
-  AgentLoop loop(options_, runtime);
+  AgentLoop loop(options_, std::move(backend), runtime);
   log_->info(
-      "vehicle {}: backend {}, start ({:.1f}, {:.1f}) m, route of {} waypoint(s), control {} Hz, "
+      "vehicle {}: backend {}, start {}, route of {} waypoint(s), control {} Hz, "
       "state {} Hz{}, v_m {} m/s, l {} 1/s, r_s {} m, r_a {} m{}",
-      settings.id, loop.backend_name(), options_.initial.position.x(),
-      options_.initial.position.y(), options_.route.size(), options_.control_rate_hz,
-      options_.state_rate_hz, options_.tick_on_track ? " and on each track arrival" : "",
-      settings.vehicle.max_speed_mps, settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
+      settings.id, loop.backend_name(),
+      options_.mavlink ? std::string("where the autopilot is")
+                       : fmt::format("({:.1f}, {:.1f}) m", options_.initial.position.x(),
+                                     options_.initial.position.y()),
+      options_.route.size(), options_.control_rate_hz, options_.state_rate_hz,
+      options_.tick_on_track ? " and on each track arrival" : "", settings.vehicle.max_speed_mps,
+      settings.vehicle.gain_l, settings.vehicle.safety_radius_m,
       settings.vehicle.avoidance_radius_m, settings.avoidance_enabled ? "" : ", AVOIDANCE OFF");
 
   runtime.Run(service::HandlersOf(loop, service::PeriodNs(options_.control_rate_hz)));

@@ -5,16 +5,19 @@
 // service's status counters, and the config texts they start processes
 // with — one agent with the paper's parameters, one transponder aircraft.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "wellclear/core/messages.hpp"
+#include "wellclear/core/time.hpp"
 #include "wellclear/core/vec2.hpp"
 
 namespace wellclear::integration {
@@ -58,6 +61,20 @@ class BusObserver {
  private:
   std::chrono::milliseconds poll_period_;
 };
+
+/// A vehicle's position at `t`, interpolated between its states (in stamp
+/// order); nothing outside them.
+inline std::optional<Vec2> PositionAt(const std::vector<VehicleState>& states, StampNs t) {
+  const auto after =
+      std::lower_bound(states.begin(), states.end(), t,
+                       [](const VehicleState& s, StampNs x) { return s.stamp_ns < x; });
+  if (after == states.begin() || after == states.end()) return std::nullopt;
+  const VehicleState& a = *(after - 1);
+  const VehicleState& b = *after;
+  const double f =
+      NsToSeconds(t - a.stamp_ns) / std::max(1e-9, NsToSeconds(b.stamp_ns - a.stamp_ns));
+  return Vec2(a.position + (b.position - a.position) * f);
+}
 
 /// The counter `name` of one status sample; -1 when it has none.
 inline std::int64_t Counter(const ServiceStatus& status, const std::string& name) {

@@ -80,20 +80,6 @@ class Observer : public BusObserver {
   bus::Reader<ServiceStatus> statuses_;
 };
 
-// The vehicle's position at `t`, interpolated between its states (nothing
-// outside them).
-std::optional<Vec2> PositionAt(const std::vector<VehicleState>& states, StampNs t) {
-  const auto after =
-      std::lower_bound(states.begin(), states.end(), t,
-                       [](const VehicleState& s, StampNs x) { return s.stamp_ns < x; });
-  if (after == states.begin() || after == states.end()) return std::nullopt;
-  const VehicleState& a = *(after - 1);
-  const VehicleState& b = *after;
-  const double f =
-      NsToSeconds(t - a.stamp_ns) / std::max(1e-9, NsToSeconds(b.stamp_ns - a.stamp_ns));
-  return Vec2(a.position + (b.position - a.position) * f);
-}
-
 TEST(SurveillanceIntegration, AgentFliesTheConvergingEncounterOnRadarTracks) {
   TempDir dir;
   Observer bus;

@@ -103,6 +103,56 @@ TEST(AgentConfig, TheShippedDefaultConfigLoads) {
   EXPECT_EQ(r.value().settings.id, "uav1");
 }
 
+TEST(AgentConfig, TheShippedAutopilotConfigsLoad) {
+  for (const char* name : {"agent_px4", "agent_ardupilot"}) {
+    const Result<AgentOptions> r = LoadAgentConfig(
+        std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/" + name + ".textproto", {});
+    ASSERT_TRUE(r.ok()) << name << ": " << r.error().message;
+    ASSERT_TRUE(r.value().mavlink) << name;
+    EXPECT_EQ(r.value().backend, "MAVLINK");
+  }
+}
+
+TEST(AgentConfig, MavlinkDefaultsAreTheIssues) {
+  const Result<AgentOptions> r = ParseAgentConfig(
+      std::string(kGood) +
+          "backend: MAVLINK\norigin { latitude_deg: 48 longitude_deg: 11 height_m: 500 }\n",
+      "a.textproto", {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const MavlinkOptions& m = *r.value().mavlink;
+  EXPECT_EQ(m.link.Describe(), "udp listen 127.0.0.1:14540");  // PX4 SITL's offboard port
+  EXPECT_EQ(m.autopilot.kind, AutopilotKind::kPx4);
+  EXPECT_EQ(m.autopilot.target_system, 1);
+  EXPECT_EQ(m.autopilot.target_component, 1);
+  EXPECT_DOUBLE_EQ(m.autopilot.setpoint_rate_hz, 20.0);
+  EXPECT_DOUBLE_EQ(m.autopilot.link_timeout_s, 1.0);
+  EXPECT_FALSE(m.autopilot.arm);  // never by default
+  EXPECT_FALSE(m.resume);
+  EXPECT_FALSE(m.adsb_from_autopilot);
+  EXPECT_DOUBLE_EQ(m.autopilot.origin.latitude_deg, 48.0);
+  EXPECT_EQ(m.vehicle_id, "uav1");
+  // A SIMULATED agent has none.
+  EXPECT_FALSE(ParseAgentConfig(kGood, "a.textproto", {}).value().mavlink);
+}
+
+TEST(AgentConfig, MavlinkErrorsNameTheField) {
+  const std::string base = std::string(kGood) + "backend: MAVLINK\n";
+  EXPECT_THAT(ErrorOf(base), HasSubstr("origin: missing (backend MAVLINK places"));
+  const std::string origin = "origin { latitude_deg: 48 longitude_deg: 11 }\n";
+  EXPECT_THAT(
+      ErrorOf(base + origin + "mavlink { tcp_connect { port: 70000 } }\n"),
+      HasSubstr("a.textproto:10: mavlink.tcp_connect.port: port = 70000: must be 1 to 65535"));
+  EXPECT_THAT(
+      ErrorOf(base + origin + "mavlink { serial { device: \"/dev/ttyACM0\" baud: 1234 } }\n"),
+      HasSubstr("mavlink.serial.baud: baud = 1234: not a standard rate"));
+  EXPECT_THAT(ErrorOf(base + origin + "mavlink { own_system: 0 }\n"),
+              HasSubstr("mavlink.own_system: own_system = 0: must be 1 to 255"));
+  EXPECT_THAT(ErrorOf(base + origin + "mavlink { setpoint_rate_hz: 1 }\n"),
+              HasSubstr("mavlink.setpoint_rate_hz: setpoint_rate_hz = 1"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "mavlink { arm: true }\n"),
+              HasSubstr("mavlink: only with backend: MAVLINK"));
+}
+
 TEST(AgentConfig, ScenarioGivesTheVehicleOfItsIdAndTheCommandLineStillWins) {
   const std::string demo = std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/scenarios/demo.textproto";
   AgentOverrides o;

@@ -82,6 +82,10 @@ TEST(AutopilotSession, Px4GetsOffboardOnlyAfterASecondOfSetpointsAndPilotTakesIt
   AutopilotSession s(Options(AutopilotKind::kPx4));
   EXPECT_EQ(s.state(), SessionState::kWaitingForHeartbeat);
   EXPECT_FALSE(s.Setpoint(At(0)));  // nothing before the autopilot is heard
+  s.Tick(At(-1.0));                 // but our HEARTBEAT, for a peer waiting to hear from us
+  const std::vector<mav::Message> waiting = s.TakeOutgoing();
+  ASSERT_EQ(waiting.size(), 1U);
+  EXPECT_TRUE(std::holds_alternative<mav::Heartbeat>(waiting[0]));
 
   const mav::Heartbeat posctl = Px4Heartbeat(false);
   s.OnMessage(From(1, 1, posctl), At(0));
@@ -90,7 +94,7 @@ TEST(AutopilotSession, Px4GetsOffboardOnlyAfterASecondOfSetpointsAndPilotTakesIt
   ASSERT_EQ(Commands(first).size(), 2U);
   EXPECT_EQ(Commands(first)[0].command, mav::mav_cmd::kSetMessageInterval);
   EXPECT_EQ(Commands(first)[0].param1, 32.0F);      // LOCAL_POSITION_NED
-  EXPECT_EQ(Commands(first)[0].param2, 50'000.0F);  // µs: 20 Hz
+  EXPECT_EQ(Commands(first)[0].param2, 20'000.0F);  // µs: 50 Hz
   EXPECT_EQ(Commands(first)[1].command, mav::mav_cmd::kRequestMessage);
   EXPECT_EQ(Commands(first)[1].param1, 49.0F);  // GPS_GLOBAL_ORIGIN
   EXPECT_TRUE(std::holds_alternative<mav::Heartbeat>(first[0]));

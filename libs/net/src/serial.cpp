@@ -61,6 +61,11 @@ bool SpeedOf(std::uint32_t baud, speed_t& out) {
 
 }  // namespace
 
+bool IsStandardBaud(std::uint32_t baud) {
+  speed_t unused = 0;
+  return SpeedOf(baud, unused);
+}
+
 Result<SerialPort> SerialPort::Open(const std::string& device, std::uint32_t baud) {
   speed_t speed{};
   if (!SpeedOf(baud, speed)) {

@@ -13,6 +13,9 @@
 
 namespace wellclear::net {
 
+/// Whether Open takes `baud` (the rates listed there).
+bool IsStandardBaud(std::uint32_t baud);
+
 class SerialPort {
  public:
   /// Opens `device` raw at `baud` (9600, 19200, 38400, 57600, 115200,

@@ -1,0 +1,358 @@
+#include "mavlink_backend.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <utility>
+#include <variant>
+
+#include "wellclear/core/format.hpp"
+
+namespace wellclear::agent {
+namespace {
+
+using std::chrono::milliseconds;
+
+constexpr double kReopenPeriodS = 1.0;
+constexpr std::size_t kMaxQueuedPlots = 1000;  // ~ 100 aircraft for 5 s at 2 Hz
+
+// Sleeps `seconds`, or less when a stop is requested.
+void SleepFor(const std::stop_token& stop, double seconds) {
+  std::mutex mutex;
+  std::condition_variable_any cv;
+  std::unique_lock lock(mutex);
+  cv.wait_for(lock, stop, std::chrono::duration<double>(seconds), [] { return false; });
+}
+
+std::string Icao(std::uint32_t address) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out(6, '0');
+  for (int i = 5; i >= 0; --i, address >>= 4)
+    out[static_cast<std::size_t>(i)] = kHex[address & 0xF];
+  return out;
+}
+
+}  // namespace
+
+void IntervalHistogram::Add(std::int64_t interval_ns) {
+  const auto bin = static_cast<std::size_t>(std::max<std::int64_t>(interval_ns, 0) / 100'000);
+  ++bins_[std::min(bin, kBins)];
+  ++count_;
+  max_ns_ = std::max(max_ns_, interval_ns);
+}
+
+double IntervalHistogram::QuantileMs(double q) const {
+  if (count_ == 0) return 0.0;
+  const auto rank = static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(count_)));
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i <= kBins; ++i) {
+    seen += bins_[i];
+    if (seen >= std::max<std::uint64_t>(rank, 1)) return static_cast<double>(i + 1) * 0.1;
+  }
+  return max_ms();
+}
+
+std::optional<Plot> AdsbToPlot(const mavlink::AdsbVehicle& report, const geo::LocalFrame& frame,
+                               const std::string& sensor_id, double sigma_m, StampNs stamp_ns) {
+  namespace flag = mavlink::adsb_flags;
+  if ((report.flags & flag::kValidCoords) == 0) return std::nullopt;
+  const double latitude = report.lat * 1e-7, longitude = report.lon * 1e-7;
+  if (std::abs(latitude) > 90.0 || std::abs(longitude) > 180.0) return std::nullopt;
+  Plot plot;
+  plot.sensor_id = sensor_id;
+  plot.stamp_ns = stamp_ns - static_cast<StampNs>(report.tslc) * kNsPerSecond;
+  plot.external_id = Icao(report.ICAO_address);
+  plot.has_altitude = (report.flags & flag::kValidAltitude) != 0;
+  const double height_m = frame.origin().height_m;
+  if (plot.has_altitude) plot.altitude_m = report.altitude * 1e-3 - height_m;
+  plot.position = frame.ToLocal({latitude, longitude, height_m + plot.altitude_m}).horizontal();
+  plot.covariance = Mat2::Identity() * (sigma_m * sigma_m);
+  return plot;
+}
+
+Result<std::unique_ptr<MavlinkBackend>> MavlinkBackend::Start(const MavlinkOptions& options,
+                                                              std::shared_ptr<spdlog::logger> log) {
+  Result<std::unique_ptr<MavlinkLink>> link = OpenMavlinkLink(options.link);
+  if (!link) {
+    if (!options.link.reopens()) return link.error();
+    log->warn("{}; trying again every {} s", link.error().message, kReopenPeriodS);
+  }
+  std::unique_ptr<MavlinkLink> opened = link ? std::move(link).value() : nullptr;
+  return std::unique_ptr<MavlinkBackend>(
+      new MavlinkBackend(options, std::move(log), std::move(opened)));
+}
+
+MavlinkBackend::MavlinkBackend(const MavlinkOptions& options, std::shared_ptr<spdlog::logger> log,
+                               std::unique_ptr<MavlinkLink> link)
+    : options_(options),
+      log_(std::move(log)),
+      frame_(options.autopilot.origin),
+      link_(std::move(link)),
+      period_ns_(SecondsToNs(1.0 / options.autopilot.setpoint_rate_hz)),
+      min_gap_ns_(period_ns_ / 2),
+      session_(options.autopilot) {
+  thread_ = std::jthread([this](const std::stop_token& stop) { Run(stop); });
+}
+
+MavlinkBackend::~MavlinkBackend() {
+  thread_.request_stop();
+  if (thread_.joinable()) thread_.join();
+  log_->info("mavlink: {}", IntervalSummary());
+}
+
+void MavlinkBackend::Run(const std::stop_token& stop) {
+  std::int64_t next_tick_ns = MonotonicNowNs();
+  while (!stop.stop_requested()) {
+    if (!link_ || link_failed_.exchange(false)) {
+      if (link_) DropLink("send failed");
+      if (!link_ && !Reopen(stop)) continue;
+    }
+    const std::int64_t now_ns = MonotonicNowNs();
+    if (now_ns >= next_tick_ns) {
+      TickSession();
+      next_tick_ns += period_ns_;
+      if (next_tick_ns <= now_ns) next_tick_ns = now_ns + period_ns_;  // fell behind
+    }
+    if (now_ns >= SetpointDueNs()) SendSetpoint(now_ns);
+    // Until the next deadline, rounded up to the millisecond of poll(2).
+    const std::int64_t until = std::min(next_tick_ns, SetpointDueNs()) - MonotonicNowNs();
+    const auto wait = milliseconds((std::max<std::int64_t>(until, 0) + 999'999) / 1'000'000);
+    if (!ReceiveFor(wait)) DropLink("receive failed");
+  }
+}
+
+bool MavlinkBackend::Reopen(const std::stop_token& stop) {
+  Result<std::unique_ptr<MavlinkLink>> link = OpenMavlinkLink(options_.link);
+  if (!link) {
+    {
+      std::lock_guard lock(mutex_);
+      ++link_failures_;
+    }
+    TickSession();  // the link timeout runs on
+    SleepFor(stop, kReopenPeriodS);
+    return false;
+  }
+  std::lock_guard lock(send_mutex_);
+  link_ = std::move(link).value();
+  parser_ = mavlink::Parser();
+  log_->info("mavlink: {} open", options_.link.Describe());
+  return true;
+}
+
+std::int64_t MavlinkBackend::SetpointDueNs() const {
+  std::lock_guard lock(mutex_);
+  // A command newer than the last setpoint goes out as soon as the minimum
+  // gap allows; the latest one is repeated when a period (and a tenth, so
+  // that the control step's own sends are not doubled) passed without one.
+  return last_setpoint_try_ns_ + (command_pending_ ? min_gap_ns_ : period_ns_ + period_ns_ / 10);
+}
+
+bool MavlinkBackend::ReceiveFor(milliseconds timeout) {
+  std::array<std::uint8_t, 2048> buffer{};
+  Result<std::size_t> n = link_->Receive(buffer, timeout);
+  if (!n) {
+    // A UDP peer that is not there yet answers every datagram with an ICMP
+    // error: said once, not at the setpoint rate.
+    if (n.error().message != last_receive_error_) {
+      last_receive_error_ = n.error().message;
+      log_->warn("mavlink: {}: {}", options_.link.Describe(), n.error().message);
+    }
+    return false;
+  }
+  last_receive_error_.clear();
+  if (n.value() == 0) return true;
+  const StampNs now = WallClockNowNs();
+  std::lock_guard lock(mutex_);
+  const SessionState before = session_.state();
+  parser_.Parse(
+      std::span<const std::uint8_t>(buffer.data(), n.value()), [&](const mavlink::Received& r) {
+        session_.OnMessage(r, now);
+        const auto* adsb = std::get_if<mavlink::AdsbVehicle>(&r.message);
+        if (adsb == nullptr || !options_.adsb_from_autopilot) return;
+        std::optional<Plot> plot = AdsbToPlot(*adsb, frame_, options_.vehicle_id + "/adsb",
+                                              options_.adsb_position_sigma_m, now);
+        if (plot && plots_.size() < kMaxQueuedPlots) {
+          plots_.push_back(std::move(*plot));
+          ++adsb_plots_;
+        }
+      });
+  parser_stats_ = parser_.stats();
+  Report(before);
+  return true;
+}
+
+void MavlinkBackend::TickSession() {
+  std::vector<mavlink::Message> out;
+  {
+    std::lock_guard lock(mutex_);
+    const SessionState before = session_.state();
+    session_.Tick(WallClockNowNs());
+    if (options_.resume && session_.state() == SessionState::kPilot) session_.Resume();
+    out = session_.TakeOutgoing();
+    Report(before);
+  }
+  Send(out);
+}
+
+void MavlinkBackend::SendSetpoint(std::int64_t mono_ns) {
+  std::vector<mavlink::Message> out;
+  {
+    std::lock_guard lock(mutex_);
+    TakeSetpoint(mono_ns, out);
+  }
+  Send(out);
+}
+
+void MavlinkBackend::TakeSetpoint(std::int64_t mono_ns, std::vector<mavlink::Message>& out) {
+  last_setpoint_try_ns_ = mono_ns;
+  command_pending_ = false;
+  if (auto setpoint = session_.Setpoint(WallClockNowNs())) {
+    out.emplace_back(*setpoint);
+    if (last_setpoint_ns_ != 0) intervals_.Add(mono_ns - last_setpoint_ns_);
+    last_setpoint_ns_ = mono_ns;
+  } else {
+    last_setpoint_ns_ = 0;  // the stream stopped: the next interval starts over
+  }
+}
+
+void MavlinkBackend::Send(const std::vector<mavlink::Message>& messages) {
+  if (messages.empty()) return;
+  std::lock_guard lock(send_mutex_);
+  if (!link_) return;
+  for (const mavlink::Message& m : messages) {
+    // One frame per datagram on UDP; a stream takes them back to back.
+    frame_buffer_.clear();
+    mavlink::Encode({sequence_++, options_.autopilot.own_system, options_.autopilot.own_component},
+                    m, frame_buffer_);
+    if (Result<void> sent = link_->Send(frame_buffer_); !sent) {
+      if (options_.link.reopens()) link_failed_ = true;  // the link thread reopens it
+      return;
+    }
+  }
+}
+
+void MavlinkBackend::Report(SessionState before) {
+  const SessionState now = session_.state();
+  if (now != before) {
+    if (now == SessionState::kLinkLost) {
+      ++link_losses_;
+      log_->warn("mavlink: LINK_LOST: no HEARTBEAT for {} s; not commanding",
+                 FormatNumber(options_.autopilot.link_timeout_s));
+    } else if (now == SessionState::kPilot) {
+      log_->warn("mavlink: PILOT: the autopilot left {}; not commanding until a new mission{}",
+                 options_.autopilot.kind == AutopilotKind::kPx4 ? "OFFBOARD" : "GUIDED",
+                 options_.resume ? " (resume: asking again)" : "");
+    } else {
+      log_->info("mavlink: {} -> {}", ToString(before), ToString(now));
+    }
+  }
+  if (session_.refusals() != refusals_logged_) {
+    refusals_logged_ = session_.refusals();
+    log_->warn("mavlink: refused: {}", session_.last_refusal());
+  }
+}
+
+void MavlinkBackend::DropLink(const std::string& why) {
+  if (!options_.link.reopens()) return;  // UDP: the socket stays; the timeout says the rest
+  log_->warn("mavlink: {}: {}; reopening", options_.link.Describe(), why);
+  {
+    std::lock_guard lock(send_mutex_);
+    link_.reset();
+  }
+  std::lock_guard lock(mutex_);
+  ++link_failures_;
+}
+
+std::optional<avoidance::Kinematics> MavlinkBackend::Read(StampNs now_ns) {
+  std::lock_guard lock(mutex_);
+  std::optional<avoidance::Kinematics> k = session_.kinematics();
+  // The autopilot's last report (up to a setpoint period old) carried to
+  // now at its velocity, while the link is alive.
+  const double age_s = NsToSeconds(now_ns - session_.kinematics_stamp_ns());
+  if (k && age_s > 0.0 && age_s < options_.autopilot.link_timeout_s)
+    k->position += k->velocity * age_s;
+  return k;
+}
+
+void MavlinkBackend::Command(const Vec2& velocity_command, StampNs /*now_ns*/) {
+  // Sent at once from the control step's thread (no phase lag between the
+  // law and the autopilot), unless the last setpoint is younger than the
+  // minimum gap: then the link thread sends it when the gap has passed.
+  std::vector<mavlink::Message> out;
+  {
+    std::lock_guard lock(mutex_);
+    session_.SetCommand(velocity_command);
+    command_pending_ = true;
+    const std::int64_t mono = MonotonicNowNs();
+    if (mono - last_setpoint_try_ns_ >= min_gap_ns_) TakeSetpoint(mono, out);
+  }
+  Send(out);
+}
+
+std::optional<VehicleMode> MavlinkBackend::Override() const {
+  std::lock_guard lock(mutex_);
+  switch (session_.state()) {
+    case SessionState::kActive:
+      return std::nullopt;
+    case SessionState::kPilot:
+      return VehicleMode::kPilot;
+    case SessionState::kLinkLost:
+      return VehicleMode::kLinkLost;
+    case SessionState::kWaitingForHeartbeat:
+    case SessionState::kConnecting:
+      break;
+  }
+  return VehicleMode::kIdle;
+}
+
+void MavlinkBackend::Resume() {
+  std::lock_guard lock(mutex_);
+  if (session_.state() == SessionState::kPilot)
+    log_->info("mavlink: new mission: asking for the mode again");
+  session_.Resume();
+}
+
+std::vector<Plot> MavlinkBackend::TakePlots() {
+  std::lock_guard lock(mutex_);
+  std::vector<Plot> out;
+  out.swap(plots_);
+  return out;
+}
+
+SessionState MavlinkBackend::session_state() const {
+  std::lock_guard lock(mutex_);
+  return session_.state();
+}
+
+void MavlinkBackend::FillStatus(bus::StatusPublisher& status) const {
+  std::lock_guard lock(mutex_);
+  const auto us = [](double ms) { return static_cast<std::int64_t>(std::lround(ms * 1000.0)); };
+  status.SetCounter("mavlink.setpoints_sent", static_cast<std::int64_t>(session_.setpoints_sent()));
+  status.SetCounter("mavlink.setpoint_interval_p50_us", us(intervals_.QuantileMs(0.5)));
+  status.SetCounter("mavlink.setpoint_interval_p99_us", us(intervals_.QuantileMs(0.99)));
+  status.SetCounter("mavlink.messages_in", static_cast<std::int64_t>(parser_stats_.messages));
+  status.SetCounter("mavlink.bad_crc", static_cast<std::int64_t>(parser_stats_.bad_crc));
+  status.SetCounter("mavlink.refusals", static_cast<std::int64_t>(session_.refusals()));
+  status.SetCounter("mavlink.link_losses", static_cast<std::int64_t>(link_losses_));
+  status.SetCounter("mavlink.link_failures", static_cast<std::int64_t>(link_failures_));
+  if (options_.adsb_from_autopilot)
+    status.SetCounter("mavlink.adsb_plots", static_cast<std::int64_t>(adsb_plots_));
+}
+
+std::string MavlinkBackend::Describe() const {
+  return std::string("MAVLINK ") +
+         (options_.autopilot.kind == AutopilotKind::kPx4 ? "PX4" : "ARDUPILOT") + " " +
+         options_.link.Describe();
+}
+
+std::string MavlinkBackend::IntervalSummary() const {
+  std::lock_guard lock(mutex_);
+  return "setpoints " + std::to_string(session_.setpoints_sent()) + ", interval p50 " +
+         FormatNumber(intervals_.QuantileMs(0.5)) + " ms, p99 " +
+         FormatNumber(intervals_.QuantileMs(0.99)) + " ms, max " +
+         FormatNumber(intervals_.max_ms()) + " ms over " + std::to_string(intervals_.count());
+}
+
+}  // namespace wellclear::agent
