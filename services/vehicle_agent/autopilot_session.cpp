@@ -75,7 +75,8 @@ void AutopilotSession::OnMessage(const mavlink::Received& received, StampNs now_
         } else if constexpr (std::is_same_v<M, mavlink::CommandAck>) {
           if (m.result == mavlink::mav_result::kAccepted) {
             if (m.command == mavlink::mav_cmd::kComponentArmDisarm &&
-                options_.kind == AutopilotKind::kArduPilot) {
+                options_.kind == AutopilotKind::kArduPilot && !takeoff_sent_) {
+              takeoff_sent_ = true;
               // ArduCopter climbs in GUIDED only after a take-off command.
               SendCommand(mavlink::mav_cmd::kNavTakeoff, 0, 0, 0,
                           static_cast<float>(options_.layer_altitude_m));
@@ -92,6 +93,7 @@ void AutopilotSession::OnMessage(const mavlink::Received& received, StampNs now_
 
 void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs now_ns) {
   last_heartbeat_in_ns_ = now_ns;
+  if ((heartbeat.base_mode & mavlink::mav_mode_flag::kSafetyArmed) != 0) was_armed_ = true;
   const bool was_in_mode = in_mode_;
   in_mode_ = InOffboardMode(options_.kind, heartbeat);
   switch (state_) {
@@ -125,13 +127,7 @@ void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs 
     case SessionState::kPilot:
       break;
   }
-  if (state_ == SessionState::kConnecting && in_mode_) {
-    state_ = SessionState::kActive;
-    if (options_.arm && !armed_sent_) {
-      armed_sent_ = true;
-      SendCommand(mavlink::mav_cmd::kComponentArmDisarm, 1.0F);
-    }
-  }
+  if (state_ == SessionState::kConnecting && in_mode_) state_ = SessionState::kActive;
 }
 
 void AutopilotSession::OnLinkUp(StampNs now_ns) {
@@ -174,6 +170,14 @@ void AutopilotSession::Tick(StampNs now_ns) {
   if (state_ == SessionState::kConnecting && may_request_mode_ && !in_mode_ && streamed_enough &&
       Due(last_mode_request_ns_, kRetryPeriodS, now_ns)) {
     RequestMode(now_ns);
+  }
+  // Arming when told, in the mode, until the autopilot has once said it is
+  // armed (a refusal — ArduPilot before its EKF is ready — is tried again
+  // each second); after that never: a pilot who disarms stays disarmed.
+  if (options_.arm && state_ == SessionState::kActive && !was_armed_ &&
+      Due(last_arm_request_ns_, kRetryPeriodS, now_ns)) {
+    last_arm_request_ns_ = now_ns;
+    SendCommand(mavlink::mav_cmd::kComponentArmDisarm, 1.0F);
   }
 }
 

@@ -23,7 +23,8 @@
 //      when HEARTBEATs come back the session is ACTIVE again only if the
 //      autopilot is still in the mode (PX4 leaves OFFBOARD when setpoints stop:
 //      then it is PILOT).
-// Arming (and ArduPilot's take-off) only when the options say so.
+// Arming (and ArduPilot's take-off) only when the options say so: asked each
+// second while in the mode until a HEARTBEAT says armed, never after that.
 
 #include <cstdint>
 #include <optional>
@@ -54,7 +55,9 @@ struct AutopilotOptions {
   /// Layer altitude, m above the autopilot's EKF origin: the z of every
   /// setpoint, so that altitude does not drift (2D control, paper §II).
   double layer_altitude_m = 10.0;
-  bool arm = false;  ///< arm (and, ArduPilot, take off to the layer) once in the mode
+  /// Arm (and, ArduPilot, take off to the layer) once in the mode, again each
+  /// second until it is armed, never after it once was.
+  bool arm = false;
   /// The airspace's geodetic origin; the autopilot's EKF origin is placed in
   /// the airspace frame through it.
   geo::Geodetic origin;
@@ -122,12 +125,14 @@ class AutopilotSession {
   SessionState state_ = SessionState::kWaitingForHeartbeat;
   std::uint8_t system_ = 0;  ///< the autopilot's, once heard
   bool may_request_mode_ = true;
-  bool in_mode_ = false;  ///< as its last HEARTBEAT says
-  bool armed_sent_ = false;
+  bool in_mode_ = false;       ///< as its last HEARTBEAT says
+  bool was_armed_ = false;     ///< a HEARTBEAT said armed, once
+  bool takeoff_sent_ = false;  ///< ArduPilot: after the first accepted arm
   StampNs last_heartbeat_in_ns_ = 0;
   StampNs last_heartbeat_out_ns_ = 0;
   StampNs last_mode_request_ns_ = 0;
   StampNs last_origin_request_ns_ = 0;
+  StampNs last_arm_request_ns_ = 0;
   StampNs first_setpoint_ns_ = 0;  ///< of the current stream, 0 when not streaming
   Vec2 command_ = Vec2::Zero();
   std::optional<Vec2> ekf_offset_;

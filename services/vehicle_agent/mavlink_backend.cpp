@@ -210,7 +210,10 @@ void MavlinkBackend::TakeSetpoint(std::int64_t mono_ns, std::vector<mavlink::Mes
   command_pending_ = false;
   if (auto setpoint = session_.Setpoint(WallClockNowNs())) {
     out.emplace_back(*setpoint);
-    if (last_setpoint_ns_ != 0) intervals_.Add(mono_ns - last_setpoint_ns_);
+    if (last_setpoint_ns_ != 0) {
+      intervals_.Add(mono_ns - last_setpoint_ns_);
+      jitter_.Add(std::abs(mono_ns - last_setpoint_ns_ - period_ns_));
+    }
     last_setpoint_ns_ = mono_ns;
   } else {
     last_setpoint_ns_ = 0;  // the stream stopped: the next interval starts over
@@ -332,6 +335,7 @@ void MavlinkBackend::FillStatus(bus::StatusPublisher& status) const {
   status.SetCounter("mavlink.setpoints_sent", static_cast<std::int64_t>(session_.setpoints_sent()));
   status.SetCounter("mavlink.setpoint_interval_p50_us", us(intervals_.QuantileMs(0.5)));
   status.SetCounter("mavlink.setpoint_interval_p99_us", us(intervals_.QuantileMs(0.99)));
+  status.SetCounter("mavlink.setpoint_jitter_p99_us", us(jitter_.QuantileMs(0.99)));
   status.SetCounter("mavlink.messages_in", static_cast<std::int64_t>(parser_stats_.messages));
   status.SetCounter("mavlink.bad_crc", static_cast<std::int64_t>(parser_stats_.bad_crc));
   status.SetCounter("mavlink.refusals", static_cast<std::int64_t>(session_.refusals()));
@@ -352,7 +356,10 @@ std::string MavlinkBackend::IntervalSummary() const {
   return "setpoints " + std::to_string(session_.setpoints_sent()) + ", interval p50 " +
          FormatNumber(intervals_.QuantileMs(0.5)) + " ms, p99 " +
          FormatNumber(intervals_.QuantileMs(0.99)) + " ms, max " +
-         FormatNumber(intervals_.max_ms()) + " ms over " + std::to_string(intervals_.count());
+         FormatNumber(intervals_.max_ms()) + " ms over " + std::to_string(intervals_.count()) +
+         "; jitter (|interval - " + FormatNumber(NsToSeconds(period_ns_) * 1e3) + " ms|) p50 " +
+         FormatNumber(jitter_.QuantileMs(0.5)) + " ms, p99 " +
+         FormatNumber(jitter_.QuantileMs(0.99)) + " ms";
 }
 
 }  // namespace wellclear::agent

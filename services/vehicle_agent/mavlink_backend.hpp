@@ -88,7 +88,8 @@ class MavlinkBackend final : public VehicleBackend {
 
   /// The session's state now (tests, logs).
   [[nodiscard]] SessionState session_state() const;
-  /// "setpoints N, interval p50 X ms, p99 Y ms, max Z ms".
+  /// "setpoints N, interval p50 X ms, p99 Y ms, max Z ms over K; jitter
+  /// (|interval - 50 ms|) p50 A ms, p99 B ms" (logged at the end).
   [[nodiscard]] std::string IntervalSummary() const;
 
  private:
@@ -131,6 +132,7 @@ class MavlinkBackend final : public VehicleBackend {
   AutopilotSession session_;
   std::vector<Plot> plots_;
   IntervalHistogram intervals_;
+  IntervalHistogram jitter_;  // |interval − period|
   std::int64_t last_setpoint_ns_ = 0;      // monotonic; 0: the stream (re)starts
   std::int64_t last_setpoint_try_ns_ = 0;  // monotonic, sent or not
   bool command_pending_ = false;           // a command newer than the last setpoint

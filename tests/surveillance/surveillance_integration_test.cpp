@@ -120,10 +120,16 @@ TEST(SurveillanceIntegration, AgentFliesTheConvergingEncounterOnRadarTracks) {
     }
   }
   bool avoided = false;
-  for (const VehicleState& s : own) avoided = avoided || s.mode == VehicleMode::kAvoiding;
+  double min_filtered = 1e9;  // what the agent published: ‖ξ − ξ_k‖ − r_k on the track
+  for (const VehicleState& s : own) {
+    avoided = avoided || s.mode == VehicleMode::kAvoiding;
+    if (s.stamp_ns > t0 && !s.nearest_obstacle_id.empty() && s.nearest_obstacle_id != "uav1")
+      min_filtered = std::min(min_filtered, s.nearest_clearance_m);
+  }
   std::cout << "converging on radar tracks: min true clearance " << min_clearance << " m at "
-            << when_s << " s (" << compared << " truth samples), arrived after "
-            << NsToSeconds(own.back().stamp_ns - t0) << " s\n";
+            << when_s << " s (" << compared << " truth samples), min filtered clearance "
+            << min_filtered << " m, arrived after " << NsToSeconds(own.back().stamp_ns - t0)
+            << " s\n";
   RecordProperty("min_true_clearance_m", std::to_string(min_clearance));
   EXPECT_GT(compared, 50);
   EXPECT_GT(min_clearance, 5.0 - 1.0);  // r_s − 1 m

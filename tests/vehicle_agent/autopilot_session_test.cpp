@@ -231,17 +231,35 @@ TEST(AutopilotSession, ArduPilotAsksForGuidedAtOnceAndArmsAndTakesOffOnlyWhenTol
   }
   s.OnMessage(From(1, 1, ArduHeartbeat(kArduCopterGuided)), At(0.2));
   EXPECT_EQ(s.state(), SessionState::kActive);
+  s.Tick(At(0.2));
   sent = s.TakeOutgoing();
   ASSERT_EQ(CountCommand(sent, mav::mav_cmd::kComponentArmDisarm), 1);
-  EXPECT_EQ(Commands(sent)[0].param1, 1.0F);
+  EXPECT_EQ(Commands(sent).back().param1, 1.0F);
 
+  // Refused (its EKF not ready yet): asked again a second later, not before.
   mav::CommandAck ack;
   ack.command = mav::mav_cmd::kComponentArmDisarm;
+  ack.result = mav::mav_result::kFailed;
+  s.OnMessage(From(1, 1, ack), At(0.25));
+  s.Tick(At(0.7));
+  EXPECT_EQ(CountCommand(s.TakeOutgoing(), mav::mav_cmd::kComponentArmDisarm), 0);
+  s.OnMessage(From(1, 1, ArduHeartbeat(kArduCopterGuided)), At(1.2));
+  s.Tick(At(1.25));
+  EXPECT_EQ(CountCommand(s.TakeOutgoing(), mav::mav_cmd::kComponentArmDisarm), 1);
+
   ack.result = mav::mav_result::kAccepted;
-  s.OnMessage(From(1, 1, ack), At(0.3));
+  s.OnMessage(From(1, 1, ack), At(1.3));
   sent = s.TakeOutgoing();
   ASSERT_EQ(CountCommand(sent, mav::mav_cmd::kNavTakeoff), 1);
   EXPECT_EQ(Commands(sent)[0].param7, 25.0F);
+  // Armed; later disarmed by its pilot: never armed again by us.
+  mav::Heartbeat armed = ArduHeartbeat(kArduCopterGuided);
+  armed.base_mode |= mav::mav_mode_flag::kSafetyArmed;
+  s.OnMessage(From(1, 1, armed), At(1.4));
+  const mav::Heartbeat disarmed = ArduHeartbeat(kArduCopterGuided);
+  sent = Fly(s, 2.4, 6.0, &disarmed);
+  EXPECT_EQ(s.state(), SessionState::kActive);
+  EXPECT_EQ(CountCommand(sent, mav::mav_cmd::kComponentArmDisarm), 0);
 
   // Without `arm`, never.
   AutopilotSession quiet(Options(AutopilotKind::kArduPilot));
