@@ -25,6 +25,7 @@ test_packages=(
   openssl iproute2
   python3 python3-protobuf curl
   nodejs npm
+  dump1090-mutability
 )
 
 mode=all
@@ -57,4 +58,10 @@ sudo=()
 [[ $(id -u) -eq 0 ]] || sudo=(sudo)
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -q
+if printf '%s\n' "${missing[@]}" | grep -qx dump1090-mutability; then
+  # An independent decoder the feed tests check ours against, not a station:
+  # installed without starting its daemon.
+  echo "dump1090-mutability dump1090-mutability/auto-start boolean false" |
+    "${sudo[@]}" debconf-set-selections
+fi
 "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

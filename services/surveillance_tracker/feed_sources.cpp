@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stop_token>
 #include <thread>
 #include <utility>
@@ -57,7 +58,10 @@ const char* FeedStateName(FeedState state) {
 }
 
 ReportToPlot::ReportToPlot(const FeedOptions& options)
-    : frame_(options.origin), layer_(options.altitude_layer), sigma_m_(options.position_sigma_m) {}
+    : frame_(options.origin),
+      layer_(options.altitude_layer),
+      sigma_m_(options.position_sigma_m),
+      velocity_sigma_mps_(options.velocity_sigma_mps) {}
 
 std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftReport& report,
                                                        const std::string& sensor_id) const {
@@ -66,6 +70,7 @@ std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftRepo
     altitude_m = geo::FeetToMetres(*report.altitude_ft) - frame_.origin().height_m;
   if (layer_ && altitude_m && std::abs(*altitude_m - layer_->altitude_m) > layer_->band_m)
     return std::nullopt;
+  if (layer_ && !altitude_m && layer_->drop_unknown_altitude) return std::nullopt;
   const geo::LocalPoint local =
       frame_.ToLocal({report.latitude_deg, report.longitude_deg,
                       frame_.origin().height_m + altitude_m.value_or(0.0)});
@@ -78,6 +83,13 @@ std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftRepo
   plot.external_id = report.icao;
   plot.callsign = report.callsign;
   plot.altitude_m = altitude_m;
+  constexpr StampNs kVelocityWithPositionNs = 2 * kNsPerSecond;
+  if (report.ground_speed_kt && report.track_deg && report.velocity_ns != 0 &&
+      std::abs(report.velocity_ns - report.position_ns) <= kVelocityWithPositionNs) {
+    plot.velocity =
+        geo::VelocityFromTrack(geo::KnotsToMps(*report.ground_speed_kt), *report.track_deg);
+    plot.velocity_covariance = Mat2::Identity() * (velocity_sigma_mps_ * velocity_sigma_mps_);
+  }
   return plot;
 }
 
@@ -208,27 +220,55 @@ std::pair<std::string, std::string> SplitUrl(const std::string& url) {
   return {url.substr(0, path), url.substr(path)};
 }
 
+// The aircraft.json document of a feed: over HTTP, or the file a decoder
+// writes (dump1090-mutability writes it every second, by rename, so a read
+// never sees half a file).
+class JsonSource {
+ public:
+  explicit JsonSource(const JsonFeedOptions& o) : o_(o) {
+    if (o.url.empty()) return;
+    const auto [base, path] = SplitUrl(o.url);
+    path_ = path;
+    client_.emplace(base);
+    client_->set_connection_timeout(kConnectTimeout);
+    client_->set_read_timeout(kConnectTimeout);
+  }
+  /// The document, or what went wrong getting it.
+  Result<std::string> Get() {
+    if (!client_) return config::ReadTextFile(o_.file);
+    const httplib::Result response = client_->Get(path_);
+    if (!response) return Error{o_.url + ": " + httplib::to_string(response.error())};
+    if (response->status != 200)
+      return Error{o_.url + ": HTTP status " + std::to_string(response->status)};
+    return response->body;
+  }
+
+ private:
+  const JsonFeedOptions& o_;
+  std::string path_;
+  std::optional<httplib::Client> client_;
+};
+
 void RunJson(const std::stop_token& stop, Feed feed, const JsonFeedOptions& o) {
-  const auto [base, path] = SplitUrl(o.url);
-  httplib::Client client(base);
-  client.set_connection_timeout(kConnectTimeout);
-  client.set_read_timeout(kConnectTimeout);
+  JsonSource source(o);
   std::map<std::string, StampNs> last_position;  // per ICAO: skip repeated positions
   std::int64_t failures = 0, refused = 0;
   while (!stop.stop_requested()) {
-    const httplib::Result response = client.Get(path);
+    const Result<std::string> body = source.Get();
     std::string problem;
-    if (!response) {
-      problem = o.url + ": " + httplib::to_string(response.error());
-    } else if (response->status != 200) {
-      problem = o.url + ": HTTP status " + std::to_string(response->status);
-    } else if (Result<feeds::AircraftJson> doc = feeds::ParseAircraftJson(response->body); !doc) {
+    if (!body) {
+      problem = body.error().message;
+    } else if (Result<feeds::AircraftJson> doc = feeds::ParseAircraftJson(body.value()); !doc) {
       feed.Update([](FeedStatus& s) { ++s.refused_whole; });
       if (ShouldLog(++refused))
         feed.log().warn("{}: document refused: {}", feed.name(), doc.error().message);
       feed.SetState(FeedState::kConnected, "last document refused: " + doc.error().message);
     } else {
       feed.SetState(FeedState::kConnected);
+      feed.Update([&](FeedStatus& s) {
+        s.json_schema = feeds::JsonSchemaName(doc.value().schema);
+        for (const auto& [field, n] : doc.value().unusable) s.unusable[field] += n;
+      });
       failures = 0;
       for (const feeds::SbsError& e : doc.value().refused) {
         feed.Update([](FeedStatus& s) { ++s.aircraft_refused; });

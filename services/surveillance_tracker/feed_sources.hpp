@@ -12,6 +12,7 @@
 #include <spdlog/logger.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,7 +34,8 @@ struct SbsFeedOptions {
 
 struct JsonFeedOptions {
   std::string name;
-  std::string url;  ///< http://HOST[:PORT]/PATH
+  std::string url;   ///< http://HOST[:PORT]/PATH, or empty with `file`
+  std::string file;  ///< resolved path of a file the decoder writes
   double period_s = 1.0;
 };
 
@@ -44,10 +46,12 @@ struct CaptureFeedOptions {
   bool loop = false;
 };
 
-/// Keeps reports within `band_m` of `altitude_m` (m above the origin).
+/// Keeps reports within `band_m` of `altitude_m` (m above the origin), and
+/// those of unknown altitude unless `drop_unknown_altitude`.
 struct AltitudeLayer {
   double altitude_m = 0.0;
   double band_m = 0.0;
+  bool drop_unknown_altitude = false;
 };
 
 struct FeedOptions {
@@ -56,13 +60,16 @@ struct FeedOptions {
   std::vector<JsonFeedOptions> json;
   std::vector<CaptureFeedOptions> capture;
   std::optional<AltitudeLayer> altitude_layer;
-  double position_sigma_m = 10.0;  ///< σ per axis of a feed position
+  double position_sigma_m = 10.0;   ///< σ per axis of a feed position
+  double velocity_sigma_mps = 2.0;  ///< σ per axis of a feed's ground velocity
   [[nodiscard]] bool empty() const { return sbs.empty() && json.empty() && capture.empty(); }
 };
 
 /// A report → an identified plot in the local frame, or nothing when its
 /// altitude is outside the layer. Altitudes: feet of the feed → metres above
 /// the origin's height (barometric altitude taken as height, DESIGN.md §2).
+/// A ground speed and track received within 2 s of the position become the
+/// plot's velocity (east = v sin χ, north = v cos χ).
 class ReportToPlot {
  public:
   explicit ReportToPlot(const FeedOptions& options);
@@ -73,6 +80,7 @@ class ReportToPlot {
   geo::LocalFrame frame_;
   std::optional<AltitudeLayer> layer_;
   double sigma_m_;
+  double velocity_sigma_mps_;
 };
 
 enum class FeedState { kConnecting, kConnected, kDisconnected, kFinished, kFailed };
@@ -86,9 +94,11 @@ struct FeedStatus {
   feeds::SbsCounters sbs;          ///< lines and refusals (SBS-1 and captures)
   std::int64_t connects = 0;       ///< connections made (TCP) or polls answered (HTTP)
   std::int64_t refused_whole = 0;  ///< aircraft.json documents or capture lines (bad time) refused
-  std::int64_t aircraft_refused = 0;  ///< aircraft entries refused inside documents
-  std::int64_t plots = 0;             ///< plots handed to the tracker
-  std::int64_t outside_layer = 0;     ///< reports dropped by the altitude layer
+  std::int64_t aircraft_refused = 0;             ///< aircraft entries refused inside documents
+  std::int64_t plots = 0;                        ///< plots handed to the tracker
+  std::int64_t outside_layer = 0;                ///< reports dropped by the altitude layer
+  std::string json_schema;                       ///< aircraft.json: the schema of the last document
+  std::map<std::string, std::int64_t> unusable;  ///< aircraft.json: unusable fields by name
   /// Whether the feed is doing its job (a capture that finished is).
   [[nodiscard]] bool healthy() const {
     return state == FeedState::kConnected || state == FeedState::kFinished;

@@ -29,6 +29,10 @@ void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
   status.SetCounter(prefix + "outside_layer", f.outside_layer);
   status.SetCounter(prefix + "refused",
                     f.sbs.rejected_total() + f.refused_whole + f.aircraft_refused);
+  // aircraft.json: the schema as a counter of its own name, the unusable
+  // fields by name.
+  if (!f.json_schema.empty()) status.SetCounter(prefix + "schema." + f.json_schema, 1);
+  for (const auto& [field, n] : f.unusable) status.SetCounter(prefix + "unusable." + field, n);
   for (int r = 0; r < feeds::kSbsRejectCount; ++r) {
     if (const std::int64_t n = f.sbs.rejected[static_cast<std::size_t>(r)]; n > 0)
       status.SetCounter(

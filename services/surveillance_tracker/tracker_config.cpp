@@ -110,16 +110,29 @@ SbsFeedOptions ReadSbsFeed(const config::SbsFeed& f, int i, FeedNames& name,
   return o;
 }
 
-JsonFeedOptions ReadJsonFeed(const config::JsonFeed& f, int i, FeedNames& name,
-                             config::FileIssues& issues) {
+// A feed's file, relative to the config file's folder.
+std::string ResolvePath(const std::string& file, const std::string& source) {
+  const std::filesystem::path given(file);
+  return given.is_absolute() ? given.string()
+                             : (std::filesystem::path(source).parent_path() / given).string();
+}
+
+JsonFeedOptions ReadJsonFeed(const config::JsonFeed& f, int i, const std::string& source,
+                             FeedNames& name, config::FileIssues& issues) {
+  namespace fs = std::filesystem;
   JsonFeedOptions o;
   o.url = f.url();
-  if (o.url.rfind("http://", 0) != 0 && o.url.rfind("https://", 0) != 0) {
-    issues.Add({{"json", i}, {"url"}}, "url '" + o.url + "': must start with http:// or https://");
+  if (!f.file().empty()) {
+    if (!o.url.empty()) issues.Add({{"json", i}, {"file"}}, "file: give url or file, not both");
+    o.file = ResolvePath(f.file(), source);
+  } else if (o.url.rfind("http://", 0) != 0 && o.url.rfind("https://", 0) != 0) {
+    issues.Add({{"json", i}, {"url"}},
+               "url '" + o.url + "': must start with http:// or https:// (or give a file)");
   }
   if (f.has_period_s()) o.period_s = f.period_s();
   issues.Add(CheckPositive("period_s", o.period_s), {{"json", i}, {"period_s"}});
-  o.name = name({{"json", i}}, f.name(), "json-" + o.url);
+  o.name = name({{"json", i}}, f.name(),
+                o.file.empty() ? "json-" + o.url : "json-" + fs::path(o.file).filename().string());
   return o;
 }
 
@@ -132,8 +145,7 @@ CaptureFeedOptions ReadCaptureFeed(const config::CaptureFeed& f, int i, const st
   if (f.file().empty()) {
     issues.Add({{"capture", i}, {"file"}}, "file: missing");
   } else {
-    o.file =
-        given.is_absolute() ? given.string() : (fs::path(source).parent_path() / given).string();
+    o.file = ResolvePath(f.file(), source);
     std::error_code ec;
     if (!fs::is_regular_file(o.file, ec))
       issues.Add({{"capture", i}, {"file"}}, "file '" + o.file + "': no such file");
@@ -160,10 +172,14 @@ void ReadFeedFrame(const config::TrackerConfigFile& proto, config::FileIssues& i
     const config::AltitudeLayer& layer = proto.altitude_layer();
     issues.Add(CheckPositive("band_m", layer.band_m()), {{"altitude_layer"}, {"band_m"}});
     issues.Add(CheckFinite("altitude_m", layer.altitude_m()), {{"altitude_layer"}, {"altitude_m"}});
-    feeds.altitude_layer = AltitudeLayer{layer.altitude_m(), layer.band_m()};
+    feeds.altitude_layer =
+        AltitudeLayer{layer.altitude_m(), layer.band_m(), layer.drop_unknown_altitude()};
   }
   if (proto.has_feed_position_sigma_m()) feeds.position_sigma_m = proto.feed_position_sigma_m();
   issues.Add(CheckPositive("feed_position_sigma_m", feeds.position_sigma_m));
+  if (proto.has_feed_velocity_sigma_mps())
+    feeds.velocity_sigma_mps = proto.feed_velocity_sigma_mps();
+  issues.Add(CheckPositive("feed_velocity_sigma_mps", feeds.velocity_sigma_mps));
 }
 
 }  // namespace
@@ -179,7 +195,7 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
         for (int i = 0; i < proto.sbs_size(); ++i)
           out.feeds.sbs.push_back(ReadSbsFeed(proto.sbs(i), i, names, issues));
         for (int i = 0; i < proto.json_size(); ++i)
-          out.feeds.json.push_back(ReadJsonFeed(proto.json(i), i, names, issues));
+          out.feeds.json.push_back(ReadJsonFeed(proto.json(i), i, source, names, issues));
         for (int i = 0; i < proto.capture_size(); ++i)
           out.feeds.capture.push_back(ReadCaptureFeed(proto.capture(i), i, source, names, issues));
         ReadFeedFrame(proto, issues, out.feeds);

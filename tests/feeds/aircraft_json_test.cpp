@@ -2,6 +2,8 @@
 #include "wellclear/feeds/aircraft_json.hpp"
 
 #include <gtest/gtest.h>
+#include <map>
+#include <string>
 
 namespace wellclear::feeds {
 namespace {
@@ -21,7 +23,9 @@ TEST(AircraftJson, TakesPositionsTimesAndVelocities) {
   ASSERT_TRUE(r.ok()) << r.error().message;
   const AircraftJson& doc = r.value();
   EXPECT_EQ(doc.now_ns, 1'700'000'000'500'000'000);
-  ASSERT_EQ(doc.reports.size(), 2u);
+  ASSERT_EQ(doc.reports.size(), 3u);  // a1b2c3 too, with its 150000 ft unusable
+  EXPECT_FALSE(doc.reports[2].altitude_ft);
+  EXPECT_EQ(doc.unusable, (std::map<std::string, int>{{"alt_baro", 1}}));
   const AircraftReport& a = doc.reports[0];
   EXPECT_EQ(a.icao, "4CA2D6");
   EXPECT_EQ(a.callsign, "EIN123");
@@ -35,9 +39,79 @@ TEST(AircraftJson, TakesPositionsTimesAndVelocities) {
   EXPECT_EQ(g.on_ground, true);
   EXPECT_FALSE(g.altitude_ft.has_value());
   EXPECT_EQ(doc.without_position, 1);  // abcdef
-  ASSERT_EQ(doc.refused.size(), 2u);   // the non-ICAO address and 150000 ft
+  ASSERT_EQ(doc.refused.size(), 1u);   // the non-ICAO address
   EXPECT_EQ(doc.refused[0].reason, SbsReject::kAddress);
-  EXPECT_EQ(doc.refused[1].reason, SbsReject::kAltitude);
+  EXPECT_EQ(doc.schema, JsonSchema::kReadsb);
+}
+
+TEST(AircraftJson, AnUnusableFieldIsCountedByNameAndTheAircraftKept) {
+  // 150000 ft is no altitude: the aircraft stays, its altitude unknown (the
+  // altitude layer keeps it, the safe side).
+  const auto r = ParseAircraftJson(R"({"now":10,"aircraft":[
+    {"hex":"a1b2c3","alt_baro":150000,"lat":51,"lon":0,"seen_pos":1},
+    {"hex":"4ca2d6","lat":"51","lon":0,"seen_pos":1},
+    {"hex":"4ca2d7","lat":51,"lon":1,"seen_pos":1,"gs":"fast","track":10,"flight":"ein 1"},
+    {"hex":"4ca2d8","lat":51,"lon":1,"seen_pos":1e300}]})");
+  ASSERT_TRUE(r.ok());
+  const AircraftJson& doc = r.value();
+  ASSERT_EQ(doc.reports.size(), 2u);
+  EXPECT_EQ(doc.reports[0].icao, "A1B2C3");
+  EXPECT_FALSE(doc.reports[0].altitude_ft);
+  EXPECT_EQ(doc.reports[1].icao, "4CA2D7");
+  EXPECT_FALSE(doc.reports[1].ground_speed_kt);  // no usable speed: no velocity
+  EXPECT_EQ(doc.reports[1].callsign, "");
+  EXPECT_EQ(doc.without_position, 2);  // a latitude in a string; a position of no known time
+  EXPECT_TRUE(doc.refused.empty());
+  const std::map<std::string, int> expected = {
+      {"alt_baro", 1}, {"lat", 1}, {"gs", 1}, {"flight", 1}, {"seen_pos", 1}};
+  EXPECT_EQ(doc.unusable, expected);
+}
+
+// dump1090-mutability, as Debian packages it: the old field names.
+TEST(AircraftJson, Dump1090MutabilitysSchema) {
+  const auto r = ParseAircraftJson(R"({ "now" : 1700000000.0, "messages" : 1794,
+  "aircraft" : [
+    {"hex":"4ca2d6","squawk":"7000","flight":"EIN123  ","lat":51.456780,"lon":-0.987650,
+     "nucp":7,"seen_pos":0.6,"altitude":37000,"vert_rate":-832,"track":271,"speed":420,
+     "category":"A3","mlat":[],"tisb":[],"messages":42,"seen":0.2,"rssi":-21.4},
+    {"hex":"3c6444","altitude":"ground","speed":12,"track":90,"lat":50.03,"lon":8.57,
+     "seen_pos":2.5,"seen":0.5}]})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const AircraftJson& doc = r.value();
+  EXPECT_EQ(doc.schema, JsonSchema::kDump1090);
+  EXPECT_STREQ(JsonSchemaName(doc.schema), "dump1090-mutability");
+  ASSERT_EQ(doc.reports.size(), 2u);
+  const AircraftReport& a = doc.reports[0];
+  EXPECT_EQ(a.altitude_ft, 37000.0);  // from `altitude`: no longer unknown
+  EXPECT_EQ(a.ground_speed_kt, 420.0);
+  EXPECT_EQ(a.track_deg, 271.0);
+  EXPECT_EQ(a.vertical_rate_fpm, -832.0);
+  EXPECT_EQ(a.position_ns, 1'699'999'999'400'000'000);
+  EXPECT_EQ(doc.reports[1].on_ground, true);
+  EXPECT_TRUE(doc.unusable.empty());
+}
+
+// The ADS-B Exchange v2 / airplanes.live API: `ac` and `now` in ms; readsb's
+// `lastPosition` when the position is stale.
+TEST(AircraftJson, AdsbExchangeV2AndReadsbsLastPosition) {
+  const auto r = ParseAircraftJson(R"({"ac":[
+    {"hex":"4ca2d6","type":"adsb_icao","flight":"EIN123  ","alt_baro":37000,"alt_geom":37250,
+     "gs":420.5,"track":271.2,"geom_rate":-800,"lat":51.45678,"lon":-0.98765,"nic":8,
+     "nac_p":9,"seen_pos":0.4,"seen":0.1},
+    {"hex":"3c6444","alt_baro":12000,"lastPosition":{"lat":50.1,"lon":8.6,"nic":8,"rc":186,
+     "seen_pos":12.5},"seen":0.3}],
+   "msg":"No error","now":1700000000500,"total":2,"ctime":1700000000600,"ptime":10})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const AircraftJson& doc = r.value();
+  EXPECT_EQ(doc.schema, JsonSchema::kAdsbxV2);
+  EXPECT_EQ(doc.now_ns, 1'700'000'000'500'000'000);
+  ASSERT_EQ(doc.reports.size(), 2u);
+  EXPECT_EQ(doc.reports[0].position_ns, 1'700'000'000'100'000'000);
+  EXPECT_EQ(doc.reports[0].vertical_rate_fpm, -800.0);  // geom_rate when there is no baro_rate
+  EXPECT_EQ(doc.reports[1].latitude_deg, 50.1);
+  EXPECT_EQ(doc.reports[1].position_ns, 1'699'999'988'000'000'000);  // its own seen_pos
+  EXPECT_EQ(ParseAircraftJson(R"({"ac":[]})").error().message,
+            "aircraft.json: now: missing or not a time in milliseconds");
 }
 
 TEST(AircraftJson, BadDocumentsAreErrors) {
@@ -50,18 +124,6 @@ TEST(AircraftJson, BadDocumentsAreErrors) {
   EXPECT_TRUE(ParseAircraftJson("{\"now\": 5, \"aircraft\": []}").ok());
   // Found by fuzz_aircraft_json: a huge `now` or age overflowed the ns stamp.
   EXPECT_FALSE(ParseAircraftJson("{\"now\": 1e300, \"aircraft\": []}").ok());
-  const auto old_age = ParseAircraftJson(
-      R"({"now":10,"aircraft":[{"hex":"4ca2d6","lat":51,"lon":1,"seen_pos":1e300}]})");
-  ASSERT_TRUE(old_age.ok());
-  EXPECT_EQ(old_age.value().refused.size(), 1u);
-}
-
-TEST(AircraftJson, NonNumbersInNumericFieldsRefuseTheEntry) {
-  const auto r = ParseAircraftJson(
-      R"({"now":10,"aircraft":[{"hex":"4ca2d6","lat":"51","lon":0,"seen_pos":1},{"hex":"4ca2d7","lat":51,"lon":1,"seen_pos":1}]})");
-  ASSERT_TRUE(r.ok());
-  EXPECT_EQ(r.value().refused.size(), 1u);
-  EXPECT_EQ(r.value().reports.size(), 1u);
 }
 
 }  // namespace

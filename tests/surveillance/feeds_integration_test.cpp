@@ -8,6 +8,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <map>
@@ -379,6 +381,71 @@ TEST(FeedsIntegration, AircraftJsonIsPolledOverHttp) {
   std::cout << "aircraft.json: track error " << (t.position - expected).norm() << " m\n";
   EXPECT_LT((t.position - expected).norm(), 1.0);
   EXPECT_GT(bus.Counter("tracker-json", "feed.readsb.connects"), 10);
+}
+
+// dump1090-mutability only writes aircraft.json files, in the old schema
+// (`altitude`, `speed`, `vert_rate`): read from the file, with its altitude,
+// and with the reported velocity the track has from its first sample.
+TEST(FeedsIntegration, Dump1090MutabilitysJsonFileGivesAltitudeAndVelocityAtOnce) {
+  TempDir dir("wellclear_feeds_it");
+  const geo::LocalFrame frame(kOrigin);
+  const StampNs start = WallClockNowNs();
+  const std::filesystem::path file = dir.path() / "run" / "aircraft.json";
+  std::filesystem::create_directories(file.parent_path());
+  const Vec2 velocity(36.0, 17.0);  // AircraftAt's
+  const double speed_kt = velocity.norm() / geo::kMpsPerKnot;
+  const double track_deg = geo::RadiansToDegrees(std::atan2(velocity.x(), velocity.y()));
+  std::atomic<bool> writing{true};
+  // As dump1090 does: a new file every 0.25 s, renamed into place.
+  std::thread writer([&] {
+    while (writing) {
+      const StampNs now = WallClockNowNs();
+      const Vec2 p = AircraftAt(NsToSeconds(now - start) - 0.2);
+      const geo::Geodetic g = frame.ToGeodetic({p.x(), p.y(), kAltitudeM});
+      char doc[512];
+      std::snprintf(doc, sizeof doc,
+                    R"({ "now" : %.1f, "messages" : 1794, "aircraft" : [)"
+                    R"({"hex":"3c6dd4","squawk":"1000","flight":"DLH7AB  ","lat":%.6f,)"
+                    R"("lon":%.6f,"nucp":7,"seen_pos":0.2,"altitude":%.0f,"vert_rate":"x",)"
+                    R"("track":%.0f,"speed":%.0f,"category":"A1","mlat":[],"tisb":[],)"
+                    R"("messages":42,"seen":0.2,"rssi":-21.4}]})",
+                    NsToSeconds(now), g.latitude_deg, g.longitude_deg,
+                    (kOrigin.height_m + kAltitudeM) / geo::kMetresPerFoot, track_deg, speed_kt);
+      {
+        std::ofstream out(file.string() + ".tmp");
+        out << doc;
+      }
+      std::filesystem::rename(file.string() + ".tmp", file);
+      std::this_thread::sleep_for(250ms);
+    }
+  });
+  const std::string config = std::string(kOriginText) + "service_id: \"tracker-file\"\n" +
+                             "json { file: \"run/aircraft.json\" period_s: 0.25 name: \"mut\" }\n" +
+                             "feed_position_sigma_m: 2\n";
+  Subprocess tracker({WELLCLEAR_TRACKER_EXE, "--config",
+                      dir.File("tracker.textproto", config).string(), "--domain", Domain()});
+  Observer bus;
+  const bool seen = bus.RunUntil(20s, [&] {
+    return bus.Latest(kIcao) &&
+           bus.Counter("tracker-file", "feed.mut.schema.dump1090-mutability") == 1 &&
+           bus.Counter("tracker-file", "feed.mut.unusable.vert_rate") >= 2;
+  });
+  writing = false;
+  writer.join();
+  ASSERT_TRUE(seen) << Logs(tracker);
+  std::optional<Track> first;
+  for (const Track& t : bus.tracks) {
+    if (t.external_id == kIcao) {
+      first = t;
+      break;
+    }
+  }
+  ASSERT_TRUE(first);
+  EXPECT_NEAR(first->altitude_m, kAltitudeM, 0.5);  // `altitude`: no longer unknown
+  // Speed and track rounded to 1 kt and 1° by the schema: within 1 m/s.
+  std::cout << "aircraft.json file: the first track's velocity is off by "
+            << (first->velocity - velocity).norm() << " m/s\n";
+  EXPECT_LT((first->velocity - velocity).norm(), 1.0);
 }
 
 TEST(FeedsIntegration, TrafficServesItsTransponderObstaclesAsSbs1) {

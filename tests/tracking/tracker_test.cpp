@@ -338,6 +338,46 @@ TEST(Plots, InvalidOrLatePlotsAreRejectedCountedAndNamed) {
   EXPECT_EQ(tracker.Tracks().size(), 1U);
 }
 
+// A reported velocity (ADS-B ground speed and track) is measured with the
+// position: the track has it from its first report instead of learning it
+// over several, and a report's velocity moves the estimate at once.
+TEST(Plots, AReportedVelocitySettlesTheTrackInOneReport) {
+  Tracker tracker;
+  Plot first = PlotAt(Vec2(0.0, 0.0), ScanTime(0), "4CA2D6");
+  first.velocity = Vec2(60.0, -20.0);
+  first.velocity_covariance = Mat2::Identity() * 4.0;  // σ 2 m/s
+  Scan(tracker, 0, {first});
+  const Track* t = FindByExternal(tracker, "4CA2D6");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->velocity, Vec2(60.0, -20.0));
+  EXPECT_NEAR(t->state_covariance(2, 2), 4.0, 1e-12);
+  // Without the velocity the same report starts at rest, as a radar plot does.
+  Tracker without;
+  Scan(without, 0, {PlotAt(Vec2(0.0, 0.0), ScanTime(0), "4CA2D6")});
+  EXPECT_EQ(FindByExternal(without, "4CA2D6")->velocity, Vec2::Zero());
+
+  // The next report, on the predicted path with a turned velocity: the
+  // estimate follows the reported one within its noise in one update.
+  Plot second = PlotAt(Vec2(6.0, -2.0), ScanTime(1), "4CA2D6");
+  second.velocity = Vec2(40.0, -40.0);
+  second.velocity_covariance = Mat2::Identity() * 4.0;
+  Scan(tracker, 1, {second});
+  t = FindByExternal(tracker, "4CA2D6");
+  EXPECT_LT((t->velocity - Vec2(40.0, -40.0)).norm(), 15.0);
+
+  // A velocity that cannot be used is refused with the plot, named.
+  Plot bad = PlotAt(Vec2(10.0, -6.0), ScanTime(2), "4CA2D6");
+  bad.velocity = Vec2(std::numeric_limits<double>::infinity(), 0.0);
+  Plot bad_noise = PlotAt(Vec2(10.0, -6.0), ScanTime(2), "4CA2D6");
+  bad_noise.velocity = Vec2(1.0, 0.0);
+  bad_noise.velocity_covariance = Mat2::Zero();
+  const std::vector<Error> errors = tracker.Update(std::vector<Plot>{bad, bad_noise}, ScanTime(2));
+  ASSERT_EQ(errors.size(), 2U);
+  EXPECT_THAT(errors[0].message, HasSubstr("velocity is not finite"));
+  EXPECT_THAT(errors[1].message,
+              HasSubstr("velocity_covariance [0 0; 0 0] is not positive definite"));
+}
+
 TEST(Plots, PlotsOfOneCallAreProcessedInTimeOrder) {
   Tracker tracker;
   std::vector<Plot> batch;

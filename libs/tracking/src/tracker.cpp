@@ -14,6 +14,17 @@
 namespace wellclear::tracking {
 namespace {
 
+// A plot with a reported velocity: one update of the whole state, z = (p, v),
+// R = diag(R_p, R_v). False (state unchanged) when S is not positive definite.
+bool UpdatePositionAndVelocity(CvState& filter, const Plot& plot) {
+  Vec4 z;
+  z << plot.position, *plot.velocity;
+  Mat4 R = Mat4::Zero();
+  R.topLeftCorner<2, 2>() = plot.covariance;
+  R.bottomRightCorner<2, 2>() = plot.velocity_covariance;
+  return std::isfinite(UpdateFullState(filter, z, R));
+}
+
 void Require(std::vector<ConfigIssue>& issues, std::optional<ConfigIssue> issue) {
   if (issue) issues.push_back(std::move(*issue));
 }
@@ -23,20 +34,30 @@ void Require(std::vector<ConfigIssue>& issues, bool ok, const std::string& field
   if (!ok) issues.push_back(MakeIssue(field, value, why));
 }
 
-// Why a plot cannot be used, or empty.
-std::string PlotProblem(const Plot& plot) {
-  const Vec2& p = plot.position;
-  const Mat2& R = plot.covariance;
-  if (!p.allFinite()) return "position is not finite";
-  if (!R.allFinite()) return "covariance is not finite";
+// Why a 2×2 noise covariance (named `what`) cannot be used, or empty.
+std::string CovarianceProblem(const Mat2& R, const char* what) {
+  if (!R.allFinite()) return std::string(what) + " is not finite";
   const double scale = std::max(std::abs(R(0, 1)), std::abs(R(1, 0)));
   if (std::abs(R(0, 1) - R(1, 0)) > 1e-9 * std::max(scale, 1.0)) {
-    return "covariance is not symmetric (" + FormatNumber(R(0, 1)) + " vs " +
+    return std::string(what) + " is not symmetric (" + FormatNumber(R(0, 1)) + " vs " +
            FormatNumber(R(1, 0)) + ")";
   }
   if (!(R(0, 0) > 0.0) || !(R(0, 0) * R(1, 1) - R(0, 1) * R(1, 0) > 0.0)) {
-    return "covariance [" + FormatNumber(R(0, 0)) + " " + FormatNumber(R(0, 1)) + "; " +
+    return std::string(what) + " [" + FormatNumber(R(0, 0)) + " " + FormatNumber(R(0, 1)) + "; " +
            FormatNumber(R(1, 0)) + " " + FormatNumber(R(1, 1)) + "] is not positive definite";
+  }
+  return {};
+}
+
+// Why a plot cannot be used, or empty.
+std::string PlotProblem(const Plot& plot) {
+  if (!plot.position.allFinite()) return "position is not finite";
+  if (std::string p = CovarianceProblem(plot.covariance, "covariance"); !p.empty()) return p;
+  if (plot.velocity) {
+    if (!plot.velocity->allFinite()) return "velocity is not finite";
+    if (std::string p = CovarianceProblem(plot.velocity_covariance, "velocity_covariance");
+        !p.empty())
+      return p;
   }
   if (plot.radius_m && !(std::isfinite(*plot.radius_m) && *plot.radius_m >= 0.0)) {
     return "radius_m = " + FormatNumber(*plot.radius_m) + " is not a finite value >= 0";
@@ -290,7 +311,9 @@ void Tracker::ApplyPlot(Entry& entry, const Plot& plot) {
             config_.process_noise_q);
     entry.track.stamp_ns = plot.stamp_ns;
   }
-  tracking::Update(entry.filter, plot.position, plot.covariance);
+  if (!plot.velocity || !UpdatePositionAndVelocity(entry.filter, plot)) {
+    tracking::Update(entry.filter, plot.position, plot.covariance);
+  }
   entry.last_update_ns = plot.stamp_ns;
   entry.hit = true;
   Track& t = entry.track;
@@ -316,6 +339,11 @@ void Tracker::ApplyPlot(Entry& entry, const Plot& plot) {
 void Tracker::StartTrack(const Plot& plot) {
   Entry e;
   e.filter = InitialState(plot.position, plot.covariance, config_.initial_velocity_sigma_mps);
+  if (plot.velocity) {
+    // A reported velocity: the track knows it from its first plot.
+    e.filter.x.tail<2>() = *plot.velocity;
+    e.filter.P.bottomRightCorner<2, 2>() = plot.velocity_covariance;
+  }
   e.last_update_ns = plot.stamp_ns;
   e.hit = true;
   Track& t = e.track;

@@ -35,6 +35,11 @@ struct Plot {
   std::string callsign;                      ///< empty = unknown
   std::optional<double> altitude_m;          ///< not used by the 2D filter, carried over
   std::optional<double> radius_m;            ///< size reported by the sensor, if any
+  /// Ground velocity the sensor reported with the position (ADS-B ground
+  /// speed and track), m/s east/north, measured at stamp_ns with noise
+  /// velocity_covariance: the filter updates position and velocity together.
+  std::optional<Vec2> velocity;
+  Mat2 velocity_covariance = Mat2::Identity();  ///< (m/s)²
 };
 
 /// The tracker's estimate of one object (topic wellclear/track).
