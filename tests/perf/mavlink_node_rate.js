@@ -4,6 +4,10 @@
 // (MavLinkPacketSplitter -> MavLinkPacketParser -> protocol.data).
 //   tests/mavlink/peer/setup.sh build/ci
 //   node tests/perf/mavlink_node_rate.js build/ci/mavlink-peer [SECONDS]
+// Prints one JSON line: each rate per second of wall-clock time (*_frames_per_s)
+// and per second of the process's CPU time (*_frames_per_cpu_s: user + system
+// of every thread, node's garbage collector's included), the latter being
+// Google Benchmark's measure (its rate counters divide by CPU time).
 'use strict';
 const path = require('path');
 const { Readable } = require('stream');
@@ -18,8 +22,10 @@ const { common, MavLinkProtocolV2, MavLinkPacketSplitter, MavLinkPacketParser } 
   path.resolve(peerDir, 'node_modules', 'node-mavlink'));
 
 // Frames per second of `step` (returning how many frames it did) run for
-// `seconds` (awaited, so that it may be async).
+// `seconds` (awaited, so that it may be async): { wall, cpu }, per second of
+// wall-clock time and per second of the process's CPU time.
 async function timedRate(step) {
+  const cpuStart = process.cpuUsage();
   const start = process.hrtime.bigint();
   const end = start + BigInt(Math.round(seconds * 1e9));
   let frames = 0;
@@ -28,7 +34,9 @@ async function timedRate(step) {
     frames += await step();
     now = process.hrtime.bigint();
   }
-  return frames / (Number(now - start) / 1e9);
+  const cpu = process.cpuUsage(cpuStart);
+  return { wall: frames / (Number(now - start) / 1e9),
+           cpu: frames / ((cpu.user + cpu.system) / 1e6) };
 }
 function encodeRate() {
   const protocol = new MavLinkProtocolV2(255, 190);
@@ -85,7 +93,10 @@ async function decodeRate() {
   console.log(JSON.stringify({
     node: process.version,
     node_mavlink: require(path.resolve(peerDir, 'node_modules', 'node-mavlink', 'package.json')).version,
-    encode_set_position_target_local_ned_frames_per_s: Math.round(e),
-    decode_local_position_ned_frames_per_s: Math.round(d),
+    seconds,
+    encode_set_position_target_local_ned_frames_per_s: Math.round(e.wall),
+    decode_local_position_ned_frames_per_s: Math.round(d.wall),
+    encode_set_position_target_local_ned_frames_per_cpu_s: Math.round(e.cpu),
+    decode_local_position_ned_frames_per_cpu_s: Math.round(d.cpu),
   }));
 })();

@@ -50,8 +50,13 @@ class Table:
         self.misses = []  # (figure, binary, filter)
 
     def add(self, figure, value, baseline, unit, target, lower_is_better, command,
-            profile=None):
-        """One row; ratio = how many times better than the baseline."""
+            profile=None, baseline_missing=False, baseline_command=None):
+        """One row; ratio = how many times better than the baseline.
+
+        baseline_missing: a baseline that should be there and is not says
+        "missing" rather than "—"; baseline_command: how to measure the
+        baseline, when another program does, after the command.
+        """
         ratio = "—"
         if value is not None and baseline is not None and value > 0 and baseline > 0:
             ratio = f"{(baseline / value if lower_is_better else value / baseline):.2f}×"
@@ -66,10 +71,40 @@ class Table:
                     self.misses.append((figure, *profile))
         target_text = "—" if target is None else (
             ("≤ " if lower_is_better else "≥ ") + fmt(target) + " " + unit)
+        baseline_text = fmt(baseline) + " " + unit if baseline is not None else (
+            "missing" if baseline_missing else "—")
+        command_text = f"`{command}`" + (f"; baseline: `{baseline_command}`"
+                                         if baseline_command else "")
         self.rows.append(
             f"| {figure} | {fmt(value)} {unit if value is not None else ''} | "
-            f"{fmt(baseline) + ' ' + unit if baseline is not None else '—'} | {ratio} | "
-            f"{target_text} | {met} | `{command}` |")
+            f"{baseline_text} | {ratio} | {target_text} | {met} | {command_text} |")
+
+
+def load_node_rates(work):
+    """node-mavlink's rates from tests/perf/mavlink_node_rate.js, one JSON line
+    per run in mavlink_node.jsonl: (median per key over the runs, the runs)."""
+    runs = []
+    try:
+        with open(os.path.join(work, "mavlink_node.jsonl")) as f:
+            for line in f:
+                try:
+                    j = json.loads(line)
+                except ValueError:
+                    continue
+                if isinstance(j, dict):
+                    runs.append(j)
+    except OSError:
+        pass
+
+    def median(key):
+        values = sorted(r[key] for r in runs if isinstance(r.get(key), (int, float)))
+        if not values:
+            return None
+        mid = len(values) // 2
+        return values[mid] if len(values) % 2 else (values[mid - 1] + values[mid]) / 2
+
+    keys = {k for r in runs for k in r if isinstance(r[k], (int, float))}
+    return {k: median(k) for k in keys}, runs
 
 
 def value_of(runs, name, key):
@@ -172,12 +207,47 @@ def main():
               (f"{a.bin}/tracking_bench", name))
 
     mav, _ = load(a.work, "mavlink_bench")
-    for name, figure in (
-            ("BM_EncodeSetPositionTargetLocalNed", "MAVLink encode, SET_POSITION_TARGET_LOCAL_NED"),
-            ("BM_ParseLocalPositionNedStream", "MAVLink parse, LOCAL_POSITION_NED byte stream")):
-        t.add(figure, value_of(mav, name, "frames"), None, "frames/s", 5e6, False,
-              f"{rel_bin}/mavlink_bench --benchmark_filter='{name}$'",
-              (f"{a.bin}/mavlink_bench", name))
+    node, node_runs = load_node_rates(a.work)
+    peer = os.path.relpath(os.path.join(os.path.dirname(a.bin), "mavlink-peer"), a.root)
+    node_seconds = node.get("seconds")
+    node_command = (f"node tests/perf/mavlink_node_rate.js {peer}"
+                    + (f" {node_seconds:g}" if node_seconds else ""))
+    node_version = node_runs[0].get("node_mavlink", "?") if node_runs else None
+    node_label = f"node-mavlink {node_version}" if node_version else "node-mavlink"
+    mavlink_rows = (
+        ("BM_EncodeSetPositionTargetLocalNed", "MAVLink encode, SET_POSITION_TARGET_LOCAL_NED",
+         "encode_set_position_target_local_ned"),
+        ("BM_ParseLocalPositionNedStream", "MAVLink parse, LOCAL_POSITION_NED byte stream",
+         "decode_local_position_ned"))
+    for name, figure, node_key in mavlink_rows:
+        # Per second of CPU time, like Google Benchmark's rate counters; an
+        # older mavlink_node_rate.js gave the wall-clock rate only.
+        baseline = node.get(node_key + "_frames_per_cpu_s", node.get(node_key + "_frames_per_s"))
+        t.add(f"{figure}, ours vs {node_label} (npm)", value_of(mav, name, "frames"), baseline,
+              "frames/s", 5e6, False, f"{rel_bin}/mavlink_bench --benchmark_filter='{name}$'",
+              (f"{a.bin}/mavlink_bench", name), baseline_missing=True,
+              baseline_command=node_command)
+    if node_runs:
+        wall = "; ".join(
+            f"{what} {fmt(node.get(key + '_frames_per_s'))}" for key, what in (
+                ("encode_set_position_target_local_ned", "encode"),
+                ("decode_local_position_ned", "parse")))
+        mavlink_note = (
+            f"MAVLink: ours is `wellclear::mavlink::Encode` and `mavlink::Parser` "
+            f"(`tests/perf/mavlink_bench.cpp`, frames per second of CPU time); the baseline is "
+            f"{node_label} on node {node_runs[0].get('node', '?')} doing the same "
+            "(`tests/perf/mavlink_node_rate.js`: `MavLinkProtocolV2.serialize` of the set-point; "
+            "the same 10,000 LOCAL_POSITION_NED frames in 4 KiB chunks through "
+            "`MavLinkPacketSplitter` → `MavLinkPacketParser` → `protocol.data`), run right "
+            f"after mavlink_bench: the median of {len(node_runs)} run"
+            f"{'s' if len(node_runs) > 1 else ''} of {node_seconds:g} s, frames per second of "
+            "the node process's CPU time (its garbage collector's threads included); per second "
+            f"of wall-clock time: {wall} frames/s. The ratio is how many times faster ours is.")
+    else:
+        mavlink_note = (
+            "MAVLink: node-mavlink's rate (the baseline) is missing: "
+            "`tests/mavlink/peer/setup.sh` could not install it (npm registry unreachable, or "
+            "no node/npm) or `tests/perf/mavlink_node_rate.js` failed; see run.sh's log.")
 
     agent, _ = load(a.work, "agent_bench")
     for n in (10, 100, 1000):
@@ -254,6 +324,8 @@ def main():
         "division each), which no number of obstacles shares out at n = 1; the obstacle's own "
         "cost is the row after the fixed cost.",
         "",
+        mavlink_note,
+        "",
     ]
     system_rows = read("system.rows")
     lines += ["## System, several processes over DDS (loopback)", ""]
@@ -263,8 +335,9 @@ def main():
         if notes:
             lines += [notes, ""]
     else:
-        lines += ["Not measured: neither `tests/perf/e2e_latency.sh` nor "
-                  "`tests/perf/many_agents.sh` was there and executable.", ""]
+        lines += ["Not measured: none of `tests/perf/mavlink_setpoints.sh`, "
+                  "`tests/perf/e2e_latency.sh` and `tests/perf/many_agents.sh` was there and "
+                  "executable.", ""]
     lines += ["## Figures that miss their target", ""]
     if not t.misses:
         lines += ["None.", ""]

@@ -2,9 +2,12 @@
 # Builds the release preset, runs every benchmark of tests/perf with
 # repetitions, and writes BENCHMARKS.md at the repository root: one table of
 # figure, value, baseline, ratio, target, met?, command (issue 11), then the
-# system figures of tests/perf/e2e_latency.sh and many_agents.sh when they
-# are there, and a callgrind summary (top functions) for each figure that
-# misses its target.
+# system figures of tests/perf/mavlink_setpoints.sh, e2e_latency.sh and
+# many_agents.sh when they are there, and a callgrind summary (top functions)
+# for each figure that misses its target. The MAVLink codec's baseline is
+# npm's node-mavlink (tests/perf/mavlink_node_rate.js), installed into
+# DIR/mavlink-peer by tests/mavlink/peer/setup.sh when it is not there (its
+# rows say "missing" when that fails).
 #
 #   tests/perf/run.sh [--build-dir DIR] [--quick] [--no-build] [--out FILE]
 #
@@ -19,7 +22,7 @@
 # for a usage error.
 set -uo pipefail
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build_dir=$root/build/release
@@ -88,10 +91,30 @@ for b in "${benches[@]}"; do
   log "  $b done in $(( $(date +%s) - t0 )) s"
 done
 
+# node-mavlink's rate for the same two operations as mavlink_bench, the
+# baseline of its rows: 3 runs of 2 s (1 of 1 s with --quick), one JSON line
+# each in mavlink_node.jsonl; report.py takes the median. No node-mavlink
+# (npm unreachable, no node): no lines, and the rows' baseline says missing.
+: > "$work/mavlink_node.jsonl"
+if [[ $quick -eq 1 ]]; then node_runs=1 node_seconds=1; else node_runs=3 node_seconds=2; fi
+log "node-mavlink into $build_dir/mavlink-peer (tests/mavlink/peer/setup.sh)"
+if bash "$root/tests/mavlink/peer/setup.sh" "$build_dir" > "$work/peer-setup.log" 2>&1; then
+  log "running tests/perf/mavlink_node_rate.js, $node_runs × $node_seconds s"
+  for _ in $(seq "$node_runs"); do
+    node "$root/tests/perf/mavlink_node_rate.js" "$build_dir/mavlink-peer" "$node_seconds" \
+      >> "$work/mavlink_node.jsonl" 2>> "$work/mavlink_node.err" ||
+      { log "  mavlink_node_rate.js failed:"; tail -5 "$work/mavlink_node.err" >&2; }
+  done
+else
+  log "  node-mavlink could not be installed: the MAVLink rows' baseline is missing"
+  tail -5 "$work/peer-setup.log" >&2
+fi
+
 # The system figures of the end-to-end scripts: their rows, or a "missing"
-# row when a script fails, so the rest of the table is kept.
+# row when a script fails, so the rest of the table is kept. The setpoint
+# stream first, while the machine is quietest (before 44 processes).
 : > "$work/system.rows"
-for s in e2e_latency many_agents; do
+for s in mavlink_setpoints e2e_latency many_agents; do
   script=$root/tests/perf/$s.sh
   [[ -x $script ]] || { log "$s.sh not there: skipped"; continue; }
   log "running tests/perf/$s.sh --bin $bin"
