@@ -17,7 +17,9 @@
 #include "wellclear/core/time.hpp"
 #include "wellclear/feeds/aircraft_json.hpp"
 #include "wellclear/feeds/backoff.hpp"
+#include "wellclear/feeds/beast.hpp"
 #include "wellclear/feeds/capture.hpp"
+#include "wellclear/feeds/mode_s.hpp"
 #include "wellclear/geo/units.hpp"
 #include "wellclear/net/tcp.hpp"
 
@@ -167,9 +169,114 @@ namespace {
 
 using Feed = FeedSourcesState::Feed;
 
-void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
+// What a TCP feed does with its bytes: SBS-1 lines, or Mode S frames.
+class TcpStream {
+ public:
+  virtual ~TcpStream() = default;
+  /// Bytes of the stream, all received at `now`.
+  virtual void Take(std::string_view bytes, StampNs now) = 0;
+  /// A new connection: a partial line or frame of the old one is dropped.
+  virtual void Restart() = 0;
+  /// Lines or frames taken so far (a connection that carried some was good).
+  [[nodiscard]] virtual std::int64_t received() const = 0;
+};
+
+class SbsStream final : public TcpStream {
+ public:
+  explicit SbsStream(FeedSourcesState::Feed& feed) : feed_(feed), decoder_(feed.Decoder()) {}
+  void Take(std::string_view bytes, StampNs now) override {
+    decoder_.Feed(bytes, now);
+    decoder_.Expire(now - kForgetAircraftNs);
+    feed_.Counters(decoder_.counters());
+  }
+  void Restart() override { decoder_.Restart(); }
+  [[nodiscard]] std::int64_t received() const override { return decoder_.counters().lines; }
+
+ private:
+  FeedSourcesState::Feed& feed_;
+  feeds::SbsDecoder decoder_;
+};
+
+// Beast binary or AVR text → frames → the Mode S decoder → reports.
+class ModeSStream final : public TcpStream {
+ public:
+  ModeSStream(FeedSourcesState::Feed& feed, bool beast,
+              const std::optional<geo::Geodetic>& reference)
+      : feed_(feed), beast_(beast), decoder_(Config(reference), Reports(feed), Rejects(feed)) {}
+  void Take(std::string_view bytes, StampNs now) override {
+    const auto on_frame = [&](const feeds::RawFrame& f) {
+      if (f.type != '1') decoder_.Decode(f.payload(), now, f.mlat);  // Mode A/C: no address
+    };
+    if (beast_) {
+      beast_splitter_.Feed(bytes, on_frame);
+    } else {
+      avr_splitter_.Feed(bytes, on_frame);
+    }
+    decoder_.Expire(now - kForgetAircraftNs);
+    feed_.Update([&](FeedStatus& s) {
+      const feeds::ModeSCounters& c = decoder_.counters();
+      s.frames = c.frames;
+      s.frame_reports = c.reports;
+      for (int r = 0; r < feeds::kModeSRejectCount; ++r) {
+        if (c.rejected[static_cast<std::size_t>(r)] > 0) {
+          s.frame_refused[feeds::ModeSRejectName(static_cast<feeds::ModeSReject>(r))] =
+              c.rejected[static_cast<std::size_t>(r)];
+        }
+      }
+      if (beast_) {
+        const feeds::BeastCounters& b = beast_splitter_.counters();
+        for (const auto& [name, n] : {std::pair{"beast_receiver_id", b.receiver_id},
+                                      {"beast_unknown_type", b.unknown_type},
+                                      {"beast_broken", b.broken}}) {
+          if (n > 0) s.frame_refused[name] = n;
+        }
+      } else {
+        const feeds::AvrCounters& a = avr_splitter_.counters();
+        for (int r = 0; r < feeds::kAvrRejectCount; ++r) {
+          if (a.rejected[static_cast<std::size_t>(r)] > 0) {
+            s.frame_refused[std::string("avr_") +
+                            feeds::AvrRejectName(static_cast<feeds::AvrReject>(r))] =
+                a.rejected[static_cast<std::size_t>(r)];
+          }
+        }
+      }
+    });
+  }
+  void Restart() override {
+    beast_splitter_.Restart();
+    avr_splitter_.Restart();
+  }
+  [[nodiscard]] std::int64_t received() const override { return decoder_.counters().frames; }
+
+ private:
+  static feeds::ModeSConfig Config(const std::optional<geo::Geodetic>& reference) {
+    feeds::ModeSConfig c;
+    if (reference) c.reference = feeds::LatLon{reference->latitude_deg, reference->longitude_deg};
+    return c;
+  }
+  static feeds::ModeSDecoder::OnReport Reports(FeedSourcesState::Feed& feed) {
+    return [&feed](const feeds::AircraftReport& r) { feed.Report(r); };
+  }
+  static feeds::ModeSDecoder::OnReject Rejects(FeedSourcesState::Feed& feed) {
+    return [&feed](const feeds::ModeSError& e, std::int64_t n) {
+      // A CRC failure is a receiver's everyday noise: counted, not logged.
+      if (e.reason != feeds::ModeSReject::kBadCrc && ShouldLog(n)) {
+        feed.log().warn("{}: frame refused ({} #{}): {}", feed.name(),
+                        feeds::ModeSRejectName(e.reason), n, e.message);
+      }
+    };
+  }
+  FeedSourcesState::Feed& feed_;
+  bool beast_;
+  feeds::BeastSplitter beast_splitter_;
+  feeds::AvrSplitter avr_splitter_;
+  feeds::ModeSDecoder decoder_;
+};
+
+// A TCP feed's connection: connect, read into `stream`, reconnect with
+// capped exponential backoff.
+void RunTcp(const std::stop_token& stop, Feed& feed, const SbsFeedOptions& o, TcpStream& stream) {
   feeds::Backoff backoff(o.reconnect_initial_s, o.reconnect_max_s);
-  feeds::SbsDecoder decoder = feed.Decoder();
   std::int64_t failures = 0;
   std::string bytes;
   while (!stop.stop_requested()) {
@@ -180,8 +287,8 @@ void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
       feed.SetState(FeedState::kConnected);
       feed.log().info("{}: connected to {}:{}", feed.name(), o.host, o.port);
       failures = 0;
-      decoder.Restart();
-      const std::int64_t lines_before = decoder.counters().lines;
+      stream.Restart();
+      const std::int64_t received_before = stream.received();
       std::string lost;
       while (!stop.stop_requested()) {
         bytes.clear();
@@ -191,14 +298,11 @@ void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
           break;
         }
         if (got.value() == 0) continue;
-        const StampNs now = WallClockNowNs();
-        decoder.Feed(bytes, now);
-        decoder.Expire(now - kForgetAircraftNs);
-        feed.Counters(decoder.counters());
+        stream.Take(bytes, WallClockNowNs());
       }
       if (stop.stop_requested()) break;
-      // A connection that carried lines was a good one: retry soon again.
-      if (decoder.counters().lines > lines_before) backoff.Reset();
+      // A connection that carried data was a good one: retry soon again.
+      if (stream.received() > received_before) backoff.Reset();
       connection = Error{lost};
       feed.log().warn("{}: connection lost: {}", feed.name(), lost);
     }
@@ -210,6 +314,17 @@ void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
     if (ShouldLog(failures)) feed.log().warn("{}: {}", feed.name(), detail);
     if (!SleepFor(stop, wait_s)) break;
   }
+}
+
+void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
+  SbsStream stream(feed);
+  RunTcp(stop, feed, o, stream);
+}
+
+void RunModeS(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o, bool beast,
+              const std::optional<geo::Geodetic>& reference) {
+  ModeSStream stream(feed, beast, reference);
+  RunTcp(stop, feed, o, stream);
 }
 
 // "http://host:port/path" → {"http://host:port", "/path"}.
@@ -341,12 +456,26 @@ FeedSources::FeedSources(const FeedOptions& options, std::shared_ptr<spdlog::log
   // Entries first (the threads index them), then the threads.
   std::vector<Feed> feeds;
   for (const auto& o : options.sbs) feeds.push_back(shared_->Add(o.name));
+  for (const auto& o : options.beast) feeds.push_back(shared_->Add(o.name));
+  for (const auto& o : options.raw) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.json) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.capture) feeds.push_back(shared_->Add(o.name));
   std::size_t i = 0;
   for (const auto& o : options.sbs)
     shared_->threads.emplace_back(
         [f = feeds[i++], o](const std::stop_token& s) { RunSbs(s, f, o); });
+  // Mode S local decoding against the receiver, else the origin.
+  const geo::Geodetic reference = options.receiver.value_or(options.origin);
+  for (const auto& o : options.beast) {
+    shared_->threads.emplace_back([f = feeds[i++], o, reference](const std::stop_token& s) {
+      RunModeS(s, f, o, true, reference);
+    });
+  }
+  for (const auto& o : options.raw) {
+    shared_->threads.emplace_back([f = feeds[i++], o, reference](const std::stop_token& s) {
+      RunModeS(s, f, o, false, reference);
+    });
+  }
   for (const auto& o : options.json)
     shared_->threads.emplace_back(
         [f = feeds[i++], o](const std::stop_token& s) { RunJson(s, f, o); });

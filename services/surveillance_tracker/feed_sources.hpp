@@ -1,8 +1,9 @@
 #pragma once
 
-// The tracker's surveillance feeds besides DDS plots (issue 7): SBS-1 over
-// TCP (dump1090/readsb port 30003), readsb aircraft.json over HTTP, and SBS-1
-// captures played back. Each feed runs on its own thread; its aircraft
+// The tracker's surveillance feeds besides DDS plots: SBS-1 over TCP
+// (dump1090/readsb port 30003), Beast binary (30005) and raw AVR (30002)
+// decoded here, aircraft.json over HTTP or from a file, and SBS-1 captures
+// played back. Each feed runs on its own thread; its aircraft
 // reports become identified plots (external_id = ICAO address, callsign,
 // altitude) in the local frame, which the tracker's cycle takes with
 // FeedSources::TakePlots. A bad line or document is counted by reason and
@@ -57,12 +58,18 @@ struct AltitudeLayer {
 struct FeedOptions {
   geo::Geodetic origin;
   std::vector<SbsFeedOptions> sbs;
+  std::vector<SbsFeedOptions> beast;  ///< Beast binary over TCP (30005)
+  std::vector<SbsFeedOptions> raw;    ///< AVR raw text over TCP (30002)
+  /// The receiver's position for Mode S local decoding; default the origin.
+  std::optional<geo::Geodetic> receiver;
   std::vector<JsonFeedOptions> json;
   std::vector<CaptureFeedOptions> capture;
   std::optional<AltitudeLayer> altitude_layer;
   double position_sigma_m = 10.0;   ///< σ per axis of a feed position
   double velocity_sigma_mps = 2.0;  ///< σ per axis of a feed's ground velocity
-  [[nodiscard]] bool empty() const { return sbs.empty() && json.empty() && capture.empty(); }
+  [[nodiscard]] bool empty() const {
+    return sbs.empty() && json.empty() && capture.empty() && beast.empty() && raw.empty();
+  }
 };
 
 /// A report → an identified plot in the local frame, or nothing when its
@@ -90,8 +97,11 @@ const char* FeedStateName(FeedState state);  ///< "CONNECTED", ...
 struct FeedStatus {
   std::string name;
   FeedState state = FeedState::kConnecting;
-  std::string detail;              ///< the last error, the next retry
-  feeds::SbsCounters sbs;          ///< lines and refusals (SBS-1 and captures)
+  std::string detail;                                 ///< the last error, the next retry
+  feeds::SbsCounters sbs;                             ///< lines and refusals (SBS-1 and captures)
+  std::int64_t frames = 0;                            ///< Mode S frames (Beast, raw)
+  std::int64_t frame_reports = 0;                     ///< positions those gave
+  std::map<std::string, std::int64_t> frame_refused;  ///< Mode S and framing refusals by reason
   std::int64_t connects = 0;       ///< connections made (TCP) or polls answered (HTTP)
   std::int64_t refused_whole = 0;  ///< aircraft.json documents or capture lines (bad time) refused
   std::int64_t aircraft_refused = 0;             ///< aircraft entries refused inside documents

@@ -24,11 +24,17 @@ void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
   status.SetCounter(prefix + "connected", f.state == FeedState::kConnected ? 1 : 0);
   status.SetCounter(prefix + "connects", f.connects);
   status.SetCounter(prefix + "lines", f.sbs.lines);
-  status.SetCounter(prefix + "reports", f.sbs.reports);
+  if (f.frames > 0) status.SetCounter(prefix + "frames", f.frames);
+  status.SetCounter(prefix + "reports", f.sbs.reports + f.frame_reports);
   status.SetCounter(prefix + "plots", f.plots);
   status.SetCounter(prefix + "outside_layer", f.outside_layer);
+  std::int64_t frame_refused = 0;
+  for (const auto& [reason, n] : f.frame_refused) {
+    frame_refused += n;
+    status.SetCounter(prefix + "refused." + reason, n);
+  }
   status.SetCounter(prefix + "refused",
-                    f.sbs.rejected_total() + f.refused_whole + f.aircraft_refused);
+                    f.sbs.rejected_total() + f.refused_whole + f.aircraft_refused + frame_refused);
   // aircraft.json: the schema as a counter of its own name, the unusable
   // fields by name.
   if (!f.json_schema.empty()) status.SetCounter(prefix + "schema." + f.json_schema, 1);

@@ -89,24 +89,26 @@ class FeedNames {
   std::set<std::string> names_;
 };
 
-SbsFeedOptions ReadSbsFeed(const config::SbsFeed& f, int i, FeedNames& name,
+// A TCP feed (`block` sbs, beast or raw): host, port, reconnect delays, name.
+SbsFeedOptions ReadTcpFeed(const char* block, const config::SbsFeed& f, int i, FeedNames& name,
                            config::FileIssues& issues) {
   SbsFeedOptions o;
   o.host = f.host();
-  if (o.host.empty()) issues.Add({{"sbs", i}, {"host"}}, "host: missing");
+  if (o.host.empty()) issues.Add({{block, i}, {"host"}}, "host: missing");
   if (f.port() < 1 || f.port() > 65535) {
-    issues.Add({{"sbs", i}, {"port"}},
+    issues.Add({{block, i}, {"port"}},
                "port = " + std::to_string(f.port()) + ": must be 1 to 65535");
   }
   o.port = static_cast<std::uint16_t>(f.port());
   if (f.has_reconnect_initial_s()) o.reconnect_initial_s = f.reconnect_initial_s();
   if (f.has_reconnect_max_s()) o.reconnect_max_s = f.reconnect_max_s();
   issues.Add(CheckPositive("reconnect_initial_s", o.reconnect_initial_s),
-             {{"sbs", i}, {"reconnect_initial_s"}});
+             {{block, i}, {"reconnect_initial_s"}});
   issues.Add(CheckRange("reconnect_max_s", o.reconnect_max_s, o.reconnect_initial_s,
                         std::numeric_limits<double>::max(), "must be >= reconnect_initial_s"),
-             {{"sbs", i}, {"reconnect_max_s"}});
-  o.name = name({{"sbs", i}}, f.name(), "sbs-" + o.host + ":" + std::to_string(f.port()));
+             {{block, i}, {"reconnect_max_s"}});
+  o.name = name({{block, i}}, f.name(),
+                std::string(block) + "-" + o.host + ":" + std::to_string(f.port()));
   return o;
 }
 
@@ -175,6 +177,10 @@ void ReadFeedFrame(const config::TrackerConfigFile& proto, config::FileIssues& i
     feeds.altitude_layer =
         AltitudeLayer{layer.altitude_m(), layer.band_m(), layer.drop_unknown_altitude()};
   }
+  if (proto.has_receiver()) {
+    issues.AddUnder({{"receiver"}}, config::CheckOrigin(proto.receiver()));
+    feeds.receiver = config::ToGeodetic(proto.receiver());
+  }
   if (proto.has_feed_position_sigma_m()) feeds.position_sigma_m = proto.feed_position_sigma_m();
   issues.Add(CheckPositive("feed_position_sigma_m", feeds.position_sigma_m));
   if (proto.has_feed_velocity_sigma_mps())
@@ -193,7 +199,11 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
         ReadTrackerFields(proto, out, issues);
         FeedNames names(issues);
         for (int i = 0; i < proto.sbs_size(); ++i)
-          out.feeds.sbs.push_back(ReadSbsFeed(proto.sbs(i), i, names, issues));
+          out.feeds.sbs.push_back(ReadTcpFeed("sbs", proto.sbs(i), i, names, issues));
+        for (int i = 0; i < proto.beast_size(); ++i)
+          out.feeds.beast.push_back(ReadTcpFeed("beast", proto.beast(i), i, names, issues));
+        for (int i = 0; i < proto.raw_size(); ++i)
+          out.feeds.raw.push_back(ReadTcpFeed("raw", proto.raw(i), i, names, issues));
         for (int i = 0; i < proto.json_size(); ++i)
           out.feeds.json.push_back(ReadJsonFeed(proto.json(i), i, source, names, issues));
         for (int i = 0; i < proto.capture_size(); ++i)

@@ -11,11 +11,12 @@ mkdir -p "$out"
 rm -f "$out"/fuzz_*-crash-* "$out"/fuzz_*-leak-* "$out"/fuzz_*-timeout-*
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$src/libs/feeds/include" -I"$src/libs/core/include" -isystem /usr/include/eigen3)
-for target in sbs aircraft_json; do
+for target in sbs aircraft_json beast mode_s gdl90; do
+  [[ -f $src/tests/feeds/fuzz_$target.cpp ]] || continue
   echo "== fuzz_$target: build"
   clang++ "${flags[@]}" "$src/tests/feeds/fuzz_$target.cpp" "$src"/libs/feeds/src/*.cpp \
     -o "$out/fuzz_$target"
-  seeds="$src/tests/feeds/corpus/${target%%_*}"
+  seeds="$src/tests/feeds/corpus/$target"
   [[ $target == aircraft_json ]] && seeds="$src/tests/feeds/corpus/json"
   bash "$src/tests/tools/run_fuzzer.sh" "$out/fuzz_$target" "$seconds" "$out/corpus_$target" "$seeds"
 done

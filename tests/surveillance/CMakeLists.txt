@@ -14,3 +14,13 @@ wellclear_add_process_test(surveillance_integration_test
 wellclear_add_process_test(feeds_integration_test SOURCES feeds_integration_test.cpp
   LIBRARIES wellclear::feeds wellclear::net wellclear::geo PkgConfig::HTTPLIB LABELS integration
   SERVICES wellclear-traffic wellclear-tracker DOMAIN 48 TIMEOUT 240)
+
+# Our Mode S path (Beast, raw, SBS-1, aircraft.json readers, the decoder, the
+# tracker) against Debian's dump1090-mutability fed with frames encoded from
+# the specification (tests/feeds/mode_s_encoder.hpp); deploy/install-deps.sh
+# installs it.
+find_program(DUMP1090_EXE dump1090-mutability)
+wellclear_add_process_test(dump1090_peer_test SOURCES dump1090_peer_test.cpp
+  LIBRARIES wellclear::feeds wellclear::net wellclear::geo LABELS integration
+  SERVICES wellclear-tracker DOMAIN 50 TIMEOUT 120
+  DEFINITIONS WELLCLEAR_DUMP1090_EXE="${DUMP1090_EXE}")

@@ -115,6 +115,31 @@ TEST(TrackerConfig, ShippedSbsFileReadsTheReceiverOnPort30003) {
   EXPECT_TRUE(loaded.value().dds_plots);
 }
 
+TEST(TrackerConfig, ShippedBeastFileDecodesModeSAgainstTheReceiver) {
+  auto loaded =
+      surveillance::LoadTrackerConfig(kSource + "/deploy/configs/tracker_beast.textproto");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const surveillance::FeedOptions& f = loaded.value().feeds;
+  ASSERT_EQ(f.beast.size(), 1u);
+  EXPECT_EQ(f.beast[0].port, 30005);
+  EXPECT_EQ(f.beast[0].name, "receiver");
+  ASSERT_TRUE(f.receiver);
+  EXPECT_DOUBLE_EQ(f.receiver->latitude_deg, 48.3538);
+  EXPECT_FALSE(f.empty());
+  // A raw feed's errors name its own block.
+  auto bad = surveillance::ParseTrackerConfig(
+      "origin { latitude_deg: 48 longitude_deg: 11 }\nraw { port: 0 }\nreceiver { latitude_deg: 91 "
+      "}\n",
+      "t.textproto");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("t.textproto:2: raw[0].host: host: missing"),
+            std::string::npos)
+      << bad.error().message;
+  EXPECT_NE(bad.error().message.find("raw[0].port: port = 0"), std::string::npos);
+  EXPECT_NE(bad.error().message.find("receiver.latitude_deg: latitude_deg = 91"),
+            std::string::npos);
+}
+
 TEST(TrackerConfig, FeedErrorsNameFileLineAndField) {
   const std::string text =
       "sbs { host: \"\" port: 70000 }\n"                      // line 1
