@@ -19,9 +19,11 @@
 #include "wellclear/feeds/backoff.hpp"
 #include "wellclear/feeds/beast.hpp"
 #include "wellclear/feeds/capture.hpp"
+#include "wellclear/feeds/gdl90.hpp"
 #include "wellclear/feeds/mode_s.hpp"
 #include "wellclear/geo/units.hpp"
 #include "wellclear/net/tcp.hpp"
+#include "wellclear/net/udp.hpp"
 
 namespace wellclear::surveillance {
 namespace {
@@ -327,6 +329,43 @@ void RunModeS(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o, b
   RunTcp(stop, feed, o, stream);
 }
 
+// GDL 90 datagrams on a UDP port: bound once (a port in use is the feed's
+// FAILED state), then every datagram into the decoder.
+void RunGdl90(const std::stop_token& stop, Feed feed, const Gdl90FeedOptions& o) {
+  Result<net::UdpSocket> socket = net::UdpSocket::Listen(o.host, o.port);
+  if (!socket) {
+    feed.SetState(FeedState::kFailed, socket.error().message);
+    feed.log().error("{}: {}", feed.name(), socket.error().message);
+    return;
+  }
+  feeds::Gdl90Decoder decoder([&feed](const feeds::AircraftReport& r) { feed.Report(r); },
+                              [&feed](const feeds::Gdl90Error& e, std::int64_t n) {
+                                if (ShouldLog(n)) {
+                                  feed.log().warn("{}: frame refused ({} #{}): {}", feed.name(),
+                                                  feeds::Gdl90RejectName(e.reason), n, e.message);
+                                }
+                              });
+  feed.SetState(FeedState::kConnected, "listening on udp " + o.host + ":" + std::to_string(o.port));
+  std::vector<std::uint8_t> buffer(65536);
+  while (!stop.stop_requested()) {
+    Result<std::size_t> n = socket.value().Receive(buffer, kReceivePoll);
+    if (!n || n.value() == 0) continue;
+    decoder.Feed(std::span<const std::uint8_t>(buffer.data(), n.value()), WallClockNowNs());
+    feed.Update([&](FeedStatus& s) {
+      const feeds::Gdl90Counters& c = decoder.counters();
+      s.frames = c.frames;
+      s.frame_reports = c.reports;
+      for (int r = 0; r < feeds::kGdl90RejectCount; ++r) {
+        if (c.rejected[static_cast<std::size_t>(r)] > 0) {
+          s.frame_refused[std::string("gdl90_") +
+                          feeds::Gdl90RejectName(static_cast<feeds::Gdl90Reject>(r))] =
+              c.rejected[static_cast<std::size_t>(r)];
+        }
+      }
+    });
+  }
+}
+
 // "http://host:port/path" → {"http://host:port", "/path"}.
 std::pair<std::string, std::string> SplitUrl(const std::string& url) {
   const std::size_t scheme = url.find("://");
@@ -458,6 +497,7 @@ FeedSources::FeedSources(const FeedOptions& options, std::shared_ptr<spdlog::log
   for (const auto& o : options.sbs) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.beast) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.raw) feeds.push_back(shared_->Add(o.name));
+  for (const auto& o : options.gdl90) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.json) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.capture) feeds.push_back(shared_->Add(o.name));
   std::size_t i = 0;
@@ -475,6 +515,10 @@ FeedSources::FeedSources(const FeedOptions& options, std::shared_ptr<spdlog::log
     shared_->threads.emplace_back([f = feeds[i++], o, reference](const std::stop_token& s) {
       RunModeS(s, f, o, false, reference);
     });
+  }
+  for (const auto& o : options.gdl90) {
+    shared_->threads.emplace_back(
+        [f = feeds[i++], o](const std::stop_token& s) { RunGdl90(s, f, o); });
   }
   for (const auto& o : options.json)
     shared_->threads.emplace_back(

@@ -33,6 +33,12 @@ struct SbsFeedOptions {
   double reconnect_max_s = 10.0;
 };
 
+struct Gdl90FeedOptions {
+  std::string name;
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 4000;
+};
+
 struct JsonFeedOptions {
   std::string name;
   std::string url;   ///< http://HOST[:PORT]/PATH, or empty with `file`
@@ -58,8 +64,9 @@ struct AltitudeLayer {
 struct FeedOptions {
   geo::Geodetic origin;
   std::vector<SbsFeedOptions> sbs;
-  std::vector<SbsFeedOptions> beast;  ///< Beast binary over TCP (30005)
-  std::vector<SbsFeedOptions> raw;    ///< AVR raw text over TCP (30002)
+  std::vector<SbsFeedOptions> beast;    ///< Beast binary over TCP (30005)
+  std::vector<SbsFeedOptions> raw;      ///< AVR raw text over TCP (30002)
+  std::vector<Gdl90FeedOptions> gdl90;  ///< GDL 90 over UDP (4000)
   /// The receiver's position for Mode S local decoding; default the origin.
   std::optional<geo::Geodetic> receiver;
   std::vector<JsonFeedOptions> json;
@@ -68,7 +75,8 @@ struct FeedOptions {
   double position_sigma_m = 10.0;   ///< σ per axis of a feed position
   double velocity_sigma_mps = 2.0;  ///< σ per axis of a feed's ground velocity
   [[nodiscard]] bool empty() const {
-    return sbs.empty() && json.empty() && capture.empty() && beast.empty() && raw.empty();
+    return sbs.empty() && json.empty() && capture.empty() && beast.empty() && raw.empty() &&
+           gdl90.empty();
   }
 };
 
@@ -99,7 +107,7 @@ struct FeedStatus {
   FeedState state = FeedState::kConnecting;
   std::string detail;                                 ///< the last error, the next retry
   feeds::SbsCounters sbs;                             ///< lines and refusals (SBS-1 and captures)
-  std::int64_t frames = 0;                            ///< Mode S frames (Beast, raw)
+  std::int64_t frames = 0;                            ///< Mode S (Beast, raw) or GDL 90 frames
   std::int64_t frame_reports = 0;                     ///< positions those gave
   std::map<std::string, std::int64_t> frame_refused;  ///< Mode S and framing refusals by reason
   std::int64_t connects = 0;       ///< connections made (TCP) or polls answered (HTTP)

@@ -119,6 +119,19 @@ std::string ResolvePath(const std::string& file, const std::string& source) {
                              : (std::filesystem::path(source).parent_path() / given).string();
 }
 
+Gdl90FeedOptions ReadGdl90Feed(const config::Gdl90Feed& f, int i, FeedNames& name,
+                               config::FileIssues& issues) {
+  Gdl90FeedOptions o;
+  if (!f.host().empty()) o.host = f.host();
+  if (f.port() < 1 || f.port() > 65535) {
+    issues.Add({{"gdl90", i}, {"port"}},
+               "port = " + std::to_string(f.port()) + ": must be 1 to 65535");
+  }
+  o.port = static_cast<std::uint16_t>(f.port());
+  o.name = name({{"gdl90", i}}, f.name(), "gdl90-" + o.host + ":" + std::to_string(f.port()));
+  return o;
+}
+
 JsonFeedOptions ReadJsonFeed(const config::JsonFeed& f, int i, const std::string& source,
                              FeedNames& name, config::FileIssues& issues) {
   namespace fs = std::filesystem;
@@ -204,6 +217,8 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
           out.feeds.beast.push_back(ReadTcpFeed("beast", proto.beast(i), i, names, issues));
         for (int i = 0; i < proto.raw_size(); ++i)
           out.feeds.raw.push_back(ReadTcpFeed("raw", proto.raw(i), i, names, issues));
+        for (int i = 0; i < proto.gdl90_size(); ++i)
+          out.feeds.gdl90.push_back(ReadGdl90Feed(proto.gdl90(i), i, names, issues));
         for (int i = 0; i < proto.json_size(); ++i)
           out.feeds.json.push_back(ReadJsonFeed(proto.json(i), i, source, names, issues));
         for (int i = 0; i < proto.capture_size(); ++i)

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "../bus/loopback_env.hpp"
+#include "../feeds/gdl90_encoder.hpp"
 #include "../integration/fixtures.hpp"
 #include "../integration/subprocess.hpp"
 #include "../integration/temp_dir.hpp"
@@ -31,6 +32,7 @@
 #include "wellclear/geo/local_frame.hpp"
 #include "wellclear/geo/units.hpp"
 #include "wellclear/net/tcp.hpp"
+#include "wellclear/net/udp.hpp"
 
 // Last: <resolv.h>, which it includes, defines _res, a name Eigen uses.
 #include <httplib.h>
@@ -446,6 +448,68 @@ TEST(FeedsIntegration, Dump1090MutabilitysJsonFileGivesAltitudeAndVelocityAtOnce
   std::cout << "aircraft.json file: the first track's velocity is off by "
             << (first->velocity - velocity).norm() << " m/s\n";
   EXPECT_LT((first->velocity - velocity).norm(), 1.0);
+}
+
+// GDL 90 over UDP as a Stratux sends it: heartbeats and traffic reports,
+// encoded from the specification's tables (tests/feeds/gdl90_encoder.hpp),
+// to the tracker's port; a corrupted frame is counted, the feed goes on.
+TEST(FeedsIntegration, Gdl90OverUdpBecomesAnIdentifiedTrack) {
+  TempDir dir("wellclear_feeds_it");
+  const geo::LocalFrame frame(kOrigin);
+  std::uint16_t port = 0;
+  {  // a port free a moment ago, for the tracker to bind
+    Result<net::UdpSocket> probe = net::UdpSocket::Listen("127.0.0.1", 0);
+    ASSERT_TRUE(probe.ok());
+    port = probe.value().port();
+  }
+  const std::string config = std::string(kOriginText) + "service_id: \"tracker-gdl90\"\n" +
+                             "gdl90 { port: " + std::to_string(port) + " name: \"stratux\" }\n";
+  Subprocess tracker({WELLCLEAR_TRACKER_EXE, "--config",
+                      dir.File("tracker.textproto", config).string(), "--domain", Domain()});
+  Result<net::UdpSocket> stratux = net::UdpSocket::Connect("127.0.0.1", port);
+  ASSERT_TRUE(stratux.ok());
+  Observer bus;
+  const StampNs start = WallClockNowNs();
+  int sent = 0;
+  const bool seen = bus.RunUntil(15s, [&] {
+    const double t = NsToSeconds(WallClockNowNs() - start);
+    if (t * 2 < sent) return false;  // 2 Hz
+    ++sent;
+    const Vec2 p = AircraftAt(t);
+    const geo::Geodetic g = frame.ToGeodetic({p.x(), p.y(), kAltitudeM});
+    feeds::Gdl90Heartbeat h;
+    h.gps_position_valid = true;
+    feeds::Gdl90Traffic r;
+    r.address = 0x3C6DD4;
+    r.latitude_deg = g.latitude_deg;
+    r.longitude_deg = g.longitude_deg;
+    r.pressure_altitude_ft = (kOrigin.height_m + kAltitudeM) / geo::kMetresPerFoot;
+    r.track_type = feeds::Gdl90TrackType::kTrueTrack;
+    r.airborne = true;
+    r.nic = 8;
+    r.nacp = 9;
+    r.horizontal_velocity_kt = 77;
+    r.track_deg = 64.7;
+    r.emitter_category = 1;
+    r.callsign = kCallsign;
+    std::vector<std::uint8_t> datagram = feeds::gdl90_encoder::Concat(
+        {feeds::gdl90_encoder::EncodeHeartbeat(h), feeds::gdl90_encoder::EncodeTrafficReport(r)});
+    if (sent == 3) datagram[datagram.size() - 3] ^= 0x01;  // a broken CRC
+    (void)stratux.value().Send(datagram);
+    const auto t_now = bus.Latest(kIcao);
+    return t_now && NsToSeconds(t_now->stamp_ns - start) > 4.0 &&
+           bus.Counter("tracker-gdl90", "feed.stratux.refused.gdl90_crc") == 1;
+  });
+  ASSERT_TRUE(seen) << Logs(tracker);
+  const Track t = *bus.Latest(kIcao);
+  EXPECT_EQ(t.callsign, kCallsign);
+  EXPECT_EQ(t.source, TrackSource::kAdsb);
+  EXPECT_NEAR(t.altitude_m, kAltitudeM, 15.0);  // 25 ft steps
+  // Semicircles of 2.15e-5° (≈ 2.4 m) and the position's own receive time.
+  const Vec2 expected = AircraftAt(NsToSeconds(t.stamp_ns - start));
+  std::cout << "GDL 90: track error " << (t.position - expected).norm() << " m\n";
+  EXPECT_LT((t.position - expected).norm(), 10.0);
+  EXPECT_GT(bus.Counter("tracker-gdl90", "feed.stratux.frames"), 10);
 }
 
 TEST(FeedsIntegration, TrafficServesItsTransponderObstaclesAsSbs1) {

@@ -140,6 +140,17 @@ TEST(TrackerConfig, ShippedBeastFileDecodesModeSAgainstTheReceiver) {
             std::string::npos);
 }
 
+TEST(TrackerConfig, ShippedGdl90FileListensOnPort4000) {
+  auto loaded =
+      surveillance::LoadTrackerConfig(kSource + "/deploy/configs/tracker_gdl90.textproto");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const surveillance::FeedOptions& f = loaded.value().feeds;
+  ASSERT_EQ(f.gdl90.size(), 1u);
+  EXPECT_EQ(f.gdl90[0].host, "127.0.0.1");
+  EXPECT_EQ(f.gdl90[0].port, 4000);
+  EXPECT_EQ(f.gdl90[0].name, "stratux");
+}
+
 TEST(TrackerConfig, FeedErrorsNameFileLineAndField) {
   const std::string text =
       "sbs { host: \"\" port: 70000 }\n"                      // line 1
