@@ -29,3 +29,7 @@ target_link_libraries(e2e_probe PRIVATE wellclear::bus CLI11::CLI11)
 
 add_executable(mavlink_bench mavlink_bench.cpp)
 target_link_libraries(mavlink_bench PRIVATE wellclear::mavlink benchmark::benchmark)
+
+# The receiver feeds' decoders: Beast + Mode S against SBS-1 lines.
+add_executable(feeds_bench feeds_bench.cpp)
+target_link_libraries(feeds_bench PRIVATE wellclear::feeds benchmark::benchmark)

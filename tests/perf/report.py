@@ -249,6 +249,15 @@ def main():
             "`tests/mavlink/peer/setup.sh` could not install it (npm registry unreachable, or "
             "no node/npm) or `tests/perf/mavlink_node_rate.js` failed; see run.sh's log.")
 
+    fds, _ = load(a.work, "feeds_bench")
+    for name, figure, target in (
+            ("BM_BeastModeSDecode", "Beast + Mode S decoding, 200 aircraft (position, velocity, "
+             "identification)", 1e6),
+            ("BM_SbsDecode", "SBS-1 decoding, the same traffic as MSG 3 and MSG 4 lines", None)):
+        t.add(figure, value_of(fds, name, "frames"), None, "frames/s", target, False,
+              f"{rel_bin}/feeds_bench --benchmark_filter='{name}$'",
+              (f"{a.bin}/feeds_bench", name))
+
     agent, _ = load(a.work, "agent_bench")
     for n in (10, 100, 1000):
         versus(agent, "agent_bench", f"BM_AgentTick/tracks:{n}/grid:1",
