@@ -11,7 +11,7 @@ mkdir -p "$out"
 rm -f "$out"/fuzz_*-crash-* "$out"/fuzz_*-leak-* "$out"/fuzz_*-timeout-*
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$src/libs/feeds/include" -I"$src/libs/core/include" -isystem /usr/include/eigen3)
-for target in sbs aircraft_json beast mode_s gdl90; do
+for target in sbs aircraft_json beast mode_s gdl90 asterix; do
   [[ -f $src/tests/feeds/fuzz_$target.cpp ]] || continue
   echo "== fuzz_$target: build"
   clang++ "${flags[@]}" "$src/tests/feeds/fuzz_$target.cpp" "$src"/libs/feeds/src/*.cpp \
