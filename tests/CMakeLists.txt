@@ -21,10 +21,17 @@ endfunction()
 # and runs each for 30 s), label fuzz; nothing when clang++ is missing.
 find_program(CLANGXX clang++)
 function(wellclear_add_fuzz_test name)
+  cmake_parse_arguments(ARG "" "SECONDS;TIMEOUT" "" ${ARGN})
+  if(NOT ARG_SECONDS)
+    set(ARG_SECONDS 30)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
   if(CLANGXX)
     add_test(NAME ${name}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz 30)
-    set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz ${ARG_SECONDS})
+    set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT ${ARG_TIMEOUT}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endfunction()
