@@ -4,7 +4,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -14,6 +13,7 @@
 
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/core/format.hpp"
+#include "wellclear/core/stop_sleep.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/feeds/aircraft_json.hpp"
 #include "wellclear/feeds/backoff.hpp"
@@ -34,13 +34,14 @@ constexpr milliseconds kConnectTimeout{2000};
 constexpr milliseconds kReceivePoll{200};
 constexpr StampNs kForgetAircraftNs = 60'000'000'000;  // not heard for 60 s
 
-// Sleeps `seconds`, or less when a stop is requested; false when stopped.
-bool SleepFor(const std::stop_token& stop, double seconds) {
-  std::mutex mutex;
-  std::condition_variable_any cv;
-  std::unique_lock lock(mutex);
-  cv.wait_for(lock, stop, std::chrono::duration<double>(seconds), [] { return false; });
-  return !stop.stop_requested();
+// A decoder's per-reason refusal counters into `into`, as `prefix` + the
+// reason's name, the reasons never seen left out.
+template <typename Reason, std::size_t N>
+void CopyRefusals(const std::array<std::int64_t, N>& rejected, const char* (*name)(Reason),
+                  const std::string& prefix, std::map<std::string, std::int64_t>& into) {
+  for (std::size_t r = 0; r < N; ++r) {
+    if (rejected[r] > 0) into[prefix + name(static_cast<Reason>(r))] = rejected[r];
+  }
 }
 
 }  // namespace
@@ -219,12 +220,7 @@ class ModeSStream final : public TcpStream {
       const feeds::ModeSCounters& c = decoder_.counters();
       s.frames = c.frames;
       s.frame_reports = c.reports;
-      for (int r = 0; r < feeds::kModeSRejectCount; ++r) {
-        if (c.rejected[static_cast<std::size_t>(r)] > 0) {
-          s.frame_refused[feeds::ModeSRejectName(static_cast<feeds::ModeSReject>(r))] =
-              c.rejected[static_cast<std::size_t>(r)];
-        }
-      }
+      CopyRefusals(c.rejected, feeds::ModeSRejectName, "", s.frame_refused);
       if (beast_) {
         const feeds::BeastCounters& b = beast_splitter_.counters();
         for (const auto& [name, n] : {std::pair{"beast_receiver_id", b.receiver_id},
@@ -233,14 +229,8 @@ class ModeSStream final : public TcpStream {
           if (n > 0) s.frame_refused[name] = n;
         }
       } else {
-        const feeds::AvrCounters& a = avr_splitter_.counters();
-        for (int r = 0; r < feeds::kAvrRejectCount; ++r) {
-          if (a.rejected[static_cast<std::size_t>(r)] > 0) {
-            s.frame_refused[std::string("avr_") +
-                            feeds::AvrRejectName(static_cast<feeds::AvrReject>(r))] =
-                a.rejected[static_cast<std::size_t>(r)];
-          }
-        }
+        CopyRefusals(avr_splitter_.counters().rejected, feeds::AvrRejectName, "avr_",
+                     s.frame_refused);
       }
     });
   }
@@ -355,13 +345,7 @@ void RunGdl90(const std::stop_token& stop, Feed feed, const Gdl90FeedOptions& o)
       const feeds::Gdl90Counters& c = decoder.counters();
       s.frames = c.frames;
       s.frame_reports = c.reports;
-      for (int r = 0; r < feeds::kGdl90RejectCount; ++r) {
-        if (c.rejected[static_cast<std::size_t>(r)] > 0) {
-          s.frame_refused[std::string("gdl90_") +
-                          feeds::Gdl90RejectName(static_cast<feeds::Gdl90Reject>(r))] =
-              c.rejected[static_cast<std::size_t>(r)];
-        }
-      }
+      CopyRefusals(c.rejected, feeds::Gdl90RejectName, "gdl90_", s.frame_refused);
     });
   }
 }

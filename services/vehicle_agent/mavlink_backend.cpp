@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <utility>
 #include <variant>
 
 #include "wellclear/core/format.hpp"
+#include "wellclear/core/stop_sleep.hpp"
 
 namespace wellclear::agent {
 namespace {
@@ -17,14 +17,6 @@ using std::chrono::milliseconds;
 
 constexpr double kReopenPeriodS = 1.0;
 constexpr std::size_t kMaxQueuedPlots = 1000;  // ~ 100 aircraft for 5 s at 2 Hz
-
-// Sleeps `seconds`, or less when a stop is requested.
-void SleepFor(const std::stop_token& stop, double seconds) {
-  std::mutex mutex;
-  std::condition_variable_any cv;
-  std::unique_lock lock(mutex);
-  cv.wait_for(lock, stop, std::chrono::duration<double>(seconds), [] { return false; });
-}
 
 std::string Icao(std::uint32_t address) {
   static constexpr char kHex[] = "0123456789ABCDEF";

@@ -132,7 +132,7 @@ class MavlinkBackend final : public VehicleBackend {
   AutopilotSession session_;
   std::vector<Plot> plots_;
   IntervalHistogram intervals_;
-  IntervalHistogram jitter_;  // |interval − period|
+  IntervalHistogram jitter_;               // |interval − period|
   std::int64_t last_setpoint_ns_ = 0;      // monotonic; 0: the stream (re)starts
   std::int64_t last_setpoint_try_ns_ = 0;  // monotonic, sent or not
   bool command_pending_ = false;           // a command newer than the last setpoint
