@@ -76,7 +76,12 @@ class MonitorLoop {
         statuses_(runtime.Subscribe<ServiceStatus>(
             [this](ServiceStatus&& s) { OnStatus(std::move(s)); })),
         alert_writer_(runtime.Publish<ConflictAlert>()),
-        refresh_ns_(SecondsToNs(options.alert_refresh_s)) {}
+        refresh_ns_(SecondsToNs(options.alert_refresh_s)) {
+    // The dashboard serves a whole (empty) snapshot from the start, never
+    // a document without its fields.
+    now_ = WallClockNowNs();
+    dashboard_.Publish(now_, SnapshotJson(Inputs(monitor::CycleReport{})).dump(), {}, metrics_);
+  }
 
   void Tick(const service::Cycle& cycle) {
     now_ = cycle.now;

@@ -20,12 +20,20 @@ namespace wellclear::monitor::testing {
 namespace {
 
 bool InvolvesUav1(const nlohmann::json& alert) {
+  if (!alert.is_object()) {
+    ADD_FAILURE() << "an alert that is not an object: " << alert.dump();
+    return false;
+  }
   return alert.value("first_id", "") == "uav1" || alert.value("second_id", "") == "uav1";
 }
 
 const nlohmann::json* FindVehicle(const nlohmann::json& snapshot, const std::string& id) {
-  if (!snapshot.is_object()) return nullptr;
+  if (!snapshot.is_object() || !snapshot.contains("vehicles")) return nullptr;
   for (const nlohmann::json& v : snapshot["vehicles"]) {
+    if (!v.is_object()) {
+      ADD_FAILURE() << "a vehicle that is not an object in " << snapshot.dump();
+      return nullptr;
+    }
     if (v.value("vehicle_id", "") == id) return &v;
   }
   return nullptr;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -101,10 +102,18 @@ inline HttpReply Get(int port, const std::string& path) {
   return {r->status, r->body, r->get_header_value("Content-Type")};
 }
 
+/// The document at `path`, null when there is no answer or it is not a
+/// JSON object (an object is what every /api path serves).
 inline nlohmann::json GetJson(int port, const std::string& path) {
   const HttpReply r = Get(port, path);
   if (r.status != 200) return nlohmann::json();
-  return nlohmann::json::parse(r.body, nullptr, false);
+  nlohmann::json j = nlohmann::json::parse(r.body, nullptr, false);
+  if (!j.is_object()) {
+    std::cerr << "GET " << path << " on port " << port
+              << ": not a JSON object: " << r.body.substr(0, 500) << "\n";
+    return nlohmann::json();
+  }
+  return j;
 }
 
 /// Vehicle states and tracks as they go over the bus: what the monitor sees.
