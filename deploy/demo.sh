@@ -15,6 +15,9 @@
 #   deploy/demo.sh --run-dir DIR        logs and recording here (default runs/demo-<time>)
 #   deploy/demo.sh --secure             DDS Security: each process with its identity from
 #                                       $WELLCLEAR_PKI_DIR (default deploy/security/pki, made if missing)
+#   deploy/demo.sh --feeds asterix      surveillance as ASTERIX (radar CAT048/CAT034, ADS-B
+#                                       CAT021) and Remote ID over UDP instead of DDS plots
+#                                       and SBS-1 (default: --feeds plots)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -22,8 +25,8 @@ cd "$root"
 source deploy/lib.sh
 
 scenario=deploy/scenarios/demo.textproto
-agents=0 headless=0 secure=0 duration=0 http_port=8080 domain=0 run_dir=""
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+agents=0 headless=0 secure=0 duration=0 http_port=8080 domain=0 run_dir="" feeds=plots
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 need() { [[ $# -ge 2 && -n $2 ]] || { echo "demo.sh: $1 needs a value (see --help)" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -35,6 +38,7 @@ while [[ $# -gt 0 ]]; do
     --http-port) need "$@"; http_port=$2; shift 2 ;;
     --domain) need "$@"; domain=$2; shift 2 ;;
     --run-dir) need "$@"; run_dir=$2; shift 2 ;;
+    --feeds) need "$@"; feeds=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "demo.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -43,6 +47,13 @@ for n in agents duration http_port domain; do
   [[ ${!n} =~ ^[0-9]+$ ]] || { echo "demo.sh: --${n//_/-} '${!n}': expected a whole number" >&2; exit 2; }
 done
 [[ -f $scenario ]] || { echo "demo.sh: --scenario '$scenario': no such file" >&2; exit 2; }
+case "$feeds" in
+  plots) traffic_config=deploy/configs/traffic_demo.textproto
+         tracker_config=deploy/configs/tracker_demo.textproto ;;
+  asterix) traffic_config=deploy/configs/traffic_demo_asterix.textproto
+           tracker_config=deploy/configs/tracker_demo_asterix.textproto ;;
+  *) echo "demo.sh: --feeds '$feeds': expected plots or asterix" >&2; exit 2 ;;
+esac
 scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
 
 # 1. Packages and binaries. cmake --build is the staleness check: it rebuilds
@@ -77,10 +88,17 @@ if [[ $agents -gt 0 ]]; then
   vehicles=("${vehicles[@]:0:$agents}")
 fi
 port_busy() { (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
-sbs_port=$(sed -n 's/.*sbs_server.*port: *\([0-9]*\).*/\1/p' deploy/configs/traffic_demo.textproto)
-for p in "$http_port" "$sbs_port"; do
+sbs_port=$(sed -n 's/.*sbs_server.*port: *\([0-9]*\).*/\1/p' "$traffic_config")
+for p in "$http_port" $sbs_port; do
   if port_busy "$p"; then
     echo "demo: port $p on 127.0.0.1 is in use (another demo running?); stop it or pick --http-port" >&2
+    exit 1
+  fi
+done
+# The UDP ports the tracker listens on (ASTERIX, Remote ID).
+for p in $(sed -n 's/.*listen.*port: *\([0-9]*\).*/\1/p' "$tracker_config"); do
+  if ss -Hlun "sport = :$p" 2>/dev/null | grep -q .; then
+    echo "demo: udp port $p is in use (another demo running?); stop it first" >&2
     exit 1
   fi
 done
@@ -131,9 +149,9 @@ trap 'stop_all' EXIT
 trap 'echo; echo "demo: stopping"; exit 130' INT TERM
 
 common=(--domain "$domain")
-start traffic "$bin/wellclear-traffic" --config deploy/configs/traffic_demo.textproto \
+start traffic "$bin/wellclear-traffic" --config "$traffic_config" \
   --scenario "$scenario" "${common[@]}"
-start tracker "$bin/wellclear-tracker" --config deploy/configs/tracker_demo.textproto "${common[@]}"
+start tracker "$bin/wellclear-tracker" --config "$tracker_config" "${common[@]}"
 start monitor "$bin/wellclear-monitor" --config deploy/configs/monitor.textproto \
   --http-port "$http_port" "${common[@]}"
 start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${common[@]}"
@@ -157,7 +175,7 @@ touch "$run_dir/monitor.log"
 tail -n +1 -F --pid=$$ "$run_dir/monitor.log" 2>/dev/null |
   grep --line-buffered -E 'alert (begin|end)' | sed -u 's/^.*\] \[info\] /demo: /' &
 
-echo "demo: ${#vehicles[@]} agents (${vehicles[*]}), scenario $(basename "$scenario"), DDS domain $domain"
+echo "demo: ${#vehicles[@]} agents (${vehicles[*]}), scenario $(basename "$scenario"), feeds $feeds, DDS domain $domain"
 echo "demo: logs and recording in $run_dir"
 echo "demo: dashboard http://127.0.0.1:$http_port/"
 if [[ $headless -eq 0 ]]; then

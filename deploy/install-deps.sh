@@ -26,6 +26,7 @@ test_packages=(
   python3 python3-protobuf curl
   nodejs npm
   dump1090-mutability
+  tshark
 )
 
 mode=all
@@ -62,6 +63,11 @@ if printf '%s\n' "${missing[@]}" | grep -qx dump1090-mutability; then
   # An independent decoder the feed tests check ours against, not a station:
   # installed without starting its daemon.
   echo "dump1090-mutability dump1090-mutability/auto-start boolean false" |
+    "${sudo[@]}" debconf-set-selections
+fi
+if printf '%s\n' "${missing[@]}" | grep -qx tshark; then
+  # Wireshark's dissectors check our ASTERIX codec; no capture rights needed.
+  echo "wireshark-common wireshark-common/install-setuid boolean false" |
     "${sudo[@]}" debconf-set-selections
 fi
 "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -11,6 +11,8 @@
 #include <thread>
 #include <utility>
 
+#include "feed_plots.hpp"
+
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/core/format.hpp"
 #include "wellclear/core/stop_sleep.hpp"
@@ -21,6 +23,7 @@
 #include "wellclear/feeds/capture.hpp"
 #include "wellclear/feeds/gdl90.hpp"
 #include "wellclear/feeds/mode_s.hpp"
+#include "wellclear/feeds/remote_id.hpp"
 #include "wellclear/geo/units.hpp"
 #include "wellclear/net/tcp.hpp"
 #include "wellclear/net/udp.hpp"
@@ -62,42 +65,6 @@ const char* FeedStateName(FeedState state) {
   return "UNKNOWN";
 }
 
-ReportToPlot::ReportToPlot(const FeedOptions& options)
-    : frame_(options.origin),
-      layer_(options.altitude_layer),
-      sigma_m_(options.position_sigma_m),
-      velocity_sigma_mps_(options.velocity_sigma_mps) {}
-
-std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftReport& report,
-                                                       const std::string& sensor_id) const {
-  std::optional<double> altitude_m;
-  if (report.altitude_ft)
-    altitude_m = geo::FeetToMetres(*report.altitude_ft) - frame_.origin().height_m;
-  if (layer_ && altitude_m && std::abs(*altitude_m - layer_->altitude_m) > layer_->band_m)
-    return std::nullopt;
-  if (layer_ && !altitude_m && layer_->drop_unknown_altitude) return std::nullopt;
-  const geo::LocalPoint local =
-      frame_.ToLocal({report.latitude_deg, report.longitude_deg,
-                      frame_.origin().height_m + altitude_m.value_or(0.0)});
-  tracking::Plot plot;
-  plot.sensor_id = sensor_id;
-  plot.stamp_ns = report.position_ns;
-  plot.source = TrackSource::kAdsb;
-  plot.position = local.horizontal();
-  plot.covariance = Mat2::Identity() * (sigma_m_ * sigma_m_);
-  plot.external_id = report.icao;
-  plot.callsign = report.callsign;
-  plot.altitude_m = altitude_m;
-  constexpr StampNs kVelocityWithPositionNs = 2 * kNsPerSecond;
-  if (report.ground_speed_kt && report.track_deg && report.velocity_ns != 0 &&
-      std::abs(report.velocity_ns - report.position_ns) <= kVelocityWithPositionNs) {
-    plot.velocity =
-        geo::VelocityFromTrack(geo::KnotsToMps(*report.ground_speed_kt), *report.track_deg);
-    plot.velocity_covariance = Mat2::Identity() * (velocity_sigma_mps_ * velocity_sigma_mps_);
-  }
-  return plot;
-}
-
 // State shared by the feed threads and the tracker's cycle.
 struct FeedSourcesState {
   FeedSourcesState(const FeedOptions& options, std::shared_ptr<spdlog::logger> logger)
@@ -130,6 +97,12 @@ struct FeedSourcesState {
       }
       ++s.plots;
       shared_.plots.push_back(std::move(*plot));
+    }
+    // A plot made by the feed itself (ASTERIX, Remote ID).
+    void Plot(tracking::Plot plot) {
+      std::lock_guard lock(shared_.mutex);
+      ++shared_.status[index_].plots;
+      shared_.plots.push_back(std::move(plot));
     }
     // A decoder whose reports and refusals go to this feed.
     feeds::SbsDecoder Decoder() {
@@ -319,15 +292,28 @@ void RunModeS(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o, b
   RunTcp(stop, feed, o, stream);
 }
 
-// GDL 90 datagrams on a UDP port: bound once (a port in use is the feed's
-// FAILED state), then every datagram into the decoder.
-void RunGdl90(const std::stop_token& stop, Feed feed, const Gdl90FeedOptions& o) {
+// A datagram feed's socket: bound once (a port in use is the feed's FAILED
+// state), then every datagram to `take` with its receive time.
+template <typename Take>
+void RunUdp(const std::stop_token& stop, Feed& feed, const UdpFeedOptions& o, Take&& take) {
   Result<net::UdpSocket> socket = net::UdpSocket::Listen(o.host, o.port);
   if (!socket) {
     feed.SetState(FeedState::kFailed, socket.error().message);
     feed.log().error("{}: {}", feed.name(), socket.error().message);
     return;
   }
+  const std::string listening = "listening on udp " + o.host + ":" + std::to_string(o.port);
+  feed.SetState(FeedState::kConnected, listening);
+  feed.log().info("{}: {}", feed.name(), listening);
+  std::vector<std::uint8_t> buffer(65536);
+  while (!stop.stop_requested()) {
+    Result<std::size_t> n = socket.value().Receive(buffer, kReceivePoll);
+    if (!n || n.value() == 0) continue;
+    take(std::span<const std::uint8_t>(buffer.data(), n.value()), WallClockNowNs());
+  }
+}
+
+void RunGdl90(const std::stop_token& stop, Feed feed, const UdpFeedOptions& o) {
   feeds::Gdl90Decoder decoder([&feed](const feeds::AircraftReport& r) { feed.Report(r); },
                               [&feed](const feeds::Gdl90Error& e, std::int64_t n) {
                                 if (ShouldLog(n)) {
@@ -335,19 +321,142 @@ void RunGdl90(const std::stop_token& stop, Feed feed, const Gdl90FeedOptions& o)
                                                   feeds::Gdl90RejectName(e.reason), n, e.message);
                                 }
                               });
-  feed.SetState(FeedState::kConnected, "listening on udp " + o.host + ":" + std::to_string(o.port));
-  std::vector<std::uint8_t> buffer(65536);
-  while (!stop.stop_requested()) {
-    Result<std::size_t> n = socket.value().Receive(buffer, kReceivePoll);
-    if (!n || n.value() == 0) continue;
-    decoder.Feed(std::span<const std::uint8_t>(buffer.data(), n.value()), WallClockNowNs());
+  RunUdp(stop, feed, o, [&](std::span<const std::uint8_t> datagram, StampNs now) {
+    decoder.Feed(datagram, now);
     feed.Update([&](FeedStatus& s) {
       const feeds::Gdl90Counters& c = decoder.counters();
       s.frames = c.frames;
       s.frame_reports = c.reports;
       CopyRefusals(c.rejected, feeds::Gdl90RejectName, "gdl90_", s.frame_refused);
     });
+  });
+}
+
+// ASTERIX datagrams: CAT048 and CAT021 records become plots through
+// AsterixToPlot; CAT034 service messages give each radar's scan timing.
+class AsterixFeed {
+ public:
+  AsterixFeed(Feed& feed, const AsterixFeedOptions& o, const FeedOptions& feeds)
+      : feed_(feed),
+        convert_(o, feeds),
+        decoder_(
+            {.plot = [this](const feeds::AsterixPlot& r) { Take(convert_.Radar(r), "plots"); },
+             .service = [this](const feeds::AsterixServiceMessage& m) { Service(m); },
+             .adsb = [this](const feeds::AsterixAdsbReport& r) { Take(convert_.Adsb(r), "adsb"); },
+             .system_track = [this](const feeds::AsterixSystemTrack& t) { System(t); },
+             .reject =
+                 [this](const feeds::AsterixError& e, std::int64_t n) {
+                   if (ShouldLog(n)) {
+                     feed_.log().warn("{}: refused ({} #{}): {}", feed_.name(),
+                                      feeds::AsterixRejectName(e.reason), n, e.message);
+                   }
+                 }}) {}
+
+  void Take(std::span<const std::uint8_t> datagram, StampNs now) {
+    decoder_.Feed(datagram, now);
+    feed_.Update([&](FeedStatus& s) {
+      const feeds::AsterixCounters& c = decoder_.counters();
+      s.frames = c.records;
+      s.frame_reports = c.plots + c.adsb_reports + c.system_tracks;
+      CopyRefusals(c.rejected, feeds::AsterixRejectName, "asterix_", s.frame_refused);
+      for (const auto& [key, n] : counters_) s.counters[key] = n;
+    });
   }
+
+ private:
+  void Count(const AsterixSensorOptions* sensor, const std::string& what) {
+    ++counters_[sensor != nullptr ? "sensor." + sensor->name + "." + what : what];
+  }
+  void Take(AsterixOutcome outcome, const char* kind) {
+    if (!outcome.plot) {
+      Count(outcome.sensor, outcome.dropped);
+      if (ShouldLog(++dropped_)) {
+        feed_.log().warn("{}: record dropped: {}", feed_.name(), outcome.dropped);
+      }
+      return;
+    }
+    Count(outcome.sensor, kind);
+    feed_.Plot(std::move(*outcome.plot));
+  }
+  // North markers count the radar's scans; the time between two is its
+  // measured scan period (I034/041, when sent, is the nominal one).
+  void Service(const feeds::AsterixServiceMessage& m) {
+    const AsterixSensorOptions* sensor = convert_.Sensor(m.sac, m.sic);
+    if (sensor == nullptr) {
+      Count(nullptr, "unknown_source");
+      return;
+    }
+    const std::string prefix = "sensor." + sensor->name + ".";
+    if (m.type == static_cast<std::uint8_t>(feeds::AsterixServiceType::kNorthMarker)) {
+      ++counters_[prefix + "north_markers"];
+      if (m.time_of_day_s) {
+        double& last = last_north_s_[sensor->name];
+        if (last > 0.0 && *m.time_of_day_s > last) {
+          counters_[prefix + "scan_period_ms"] = std::llround((*m.time_of_day_s - last) * 1000.0);
+        }
+        last = *m.time_of_day_s;
+      }
+    } else if (m.type == static_cast<std::uint8_t>(feeds::AsterixServiceType::kSectorCrossing)) {
+      ++counters_[prefix + "sector_crossings"];
+    } else {
+      ++counters_[prefix + "service_other"];
+    }
+    if (m.rotation_period_s) {
+      counters_[prefix + "rotation_period_ms"] = std::llround(*m.rotation_period_s * 1000.0);
+    }
+  }
+  void System(const feeds::AsterixSystemTrack& t) {
+    // System tracks are not taken as plots (they are another tracker's
+    // output): counted until track-to-track fusion takes them.
+    Count(convert_.Sensor(t.sac, t.sic), "system_tracks_ignored");
+  }
+
+  Feed& feed_;
+  AsterixToPlot convert_;
+  feeds::AsterixDecoder decoder_;
+  std::map<std::string, std::int64_t> counters_;
+  std::map<std::string, double> last_north_s_;
+  std::int64_t dropped_ = 0;
+};
+
+void RunAsterix(const std::stop_token& stop, Feed feed, const AsterixFeedOptions& o,
+                const FeedOptions& feeds) {
+  AsterixFeed asterix(feed, o, feeds);
+  RunUdp(stop, feed, o.udp,
+         [&](std::span<const std::uint8_t> datagram, StampNs now) { asterix.Take(datagram, now); });
+}
+
+// Remote ID datagrams (wellclear's framing) → drones → plots.
+void RunRemoteId(const std::stop_token& stop, Feed feed, const UdpFeedOptions& o,
+                 const FeedOptions& options) {
+  const RemoteIdToPlot convert(options);
+  feeds::RemoteIdDecoder decoder(
+      [&](const feeds::RemoteIdReport& r) {
+        if (std::optional<tracking::Plot> plot = convert(r, feed.name())) {
+          feed.Plot(std::move(*plot));
+        } else {
+          feed.Update([](FeedStatus& s) { ++s.outside_layer; });
+        }
+      },
+      [&feed](const feeds::RemoteIdError& e, std::int64_t n) {
+        if (ShouldLog(n)) {
+          feed.log().warn("{}: refused ({} #{}): {}", feed.name(),
+                          feeds::RemoteIdRejectName(e.reason), n, e.message);
+        }
+      });
+  RunUdp(stop, feed, o, [&](std::span<const std::uint8_t> datagram, StampNs now) {
+    decoder.Feed(datagram, now);
+    decoder.Expire(now - kForgetAircraftNs);
+    feed.Update([&](FeedStatus& s) {
+      const feeds::RemoteIdCounters& c = decoder.counters();
+      s.frames = c.messages;
+      s.frame_reports = c.reports;
+      CopyRefusals(c.rejected, feeds::RemoteIdRejectName, "remote_id_", s.frame_refused);
+      s.counters["drones"] = static_cast<std::int64_t>(decoder.drone_count());
+      s.counters["basic_ids"] = c.basic_ids;
+      s.counters["systems"] = c.systems;
+    });
+  });
 }
 
 // "http://host:port/path" → {"http://host:port", "/path"}.
@@ -482,6 +591,8 @@ FeedSources::FeedSources(const FeedOptions& options, std::shared_ptr<spdlog::log
   for (const auto& o : options.beast) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.raw) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.gdl90) feeds.push_back(shared_->Add(o.name));
+  for (const auto& o : options.asterix) feeds.push_back(shared_->Add(o.udp.name));
+  for (const auto& o : options.remote_id) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.json) feeds.push_back(shared_->Add(o.name));
   for (const auto& o : options.capture) feeds.push_back(shared_->Add(o.name));
   std::size_t i = 0;
@@ -503,6 +614,14 @@ FeedSources::FeedSources(const FeedOptions& options, std::shared_ptr<spdlog::log
   for (const auto& o : options.gdl90) {
     shared_->threads.emplace_back(
         [f = feeds[i++], o](const std::stop_token& s) { RunGdl90(s, f, o); });
+  }
+  for (const auto& o : options.asterix) {
+    shared_->threads.emplace_back(
+        [f = feeds[i++], o, options](const std::stop_token& s) { RunAsterix(s, f, o, options); });
+  }
+  for (const auto& o : options.remote_id) {
+    shared_->threads.emplace_back(
+        [f = feeds[i++], o, options](const std::stop_token& s) { RunRemoteId(s, f, o, options); });
   }
   for (const auto& o : options.json)
     shared_->threads.emplace_back(

@@ -19,84 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "feed_options.hpp"
+
 #include "wellclear/feeds/sbs.hpp"
-#include "wellclear/geo/local_frame.hpp"
 #include "wellclear/tracking/types.hpp"
 
 namespace wellclear::surveillance {
-
-struct SbsFeedOptions {
-  std::string name;
-  std::string host;
-  std::uint16_t port = 30003;
-  double reconnect_initial_s = 0.5;
-  double reconnect_max_s = 10.0;
-};
-
-struct Gdl90FeedOptions {
-  std::string name;
-  std::string host = "127.0.0.1";
-  std::uint16_t port = 4000;
-};
-
-struct JsonFeedOptions {
-  std::string name;
-  std::string url;   ///< http://HOST[:PORT]/PATH, or empty with `file`
-  std::string file;  ///< resolved path of a file the decoder writes
-  double period_s = 1.0;
-};
-
-struct CaptureFeedOptions {
-  std::string name;
-  std::string file;  ///< resolved path
-  double speed = 1.0;
-  bool loop = false;
-};
-
-/// Keeps reports within `band_m` of `altitude_m` (m above the origin), and
-/// those of unknown altitude unless `drop_unknown_altitude`.
-struct AltitudeLayer {
-  double altitude_m = 0.0;
-  double band_m = 0.0;
-  bool drop_unknown_altitude = false;
-};
-
-struct FeedOptions {
-  geo::Geodetic origin;
-  std::vector<SbsFeedOptions> sbs;
-  std::vector<SbsFeedOptions> beast;    ///< Beast binary over TCP (30005)
-  std::vector<SbsFeedOptions> raw;      ///< AVR raw text over TCP (30002)
-  std::vector<Gdl90FeedOptions> gdl90;  ///< GDL 90 over UDP (4000)
-  /// The receiver's position for Mode S local decoding; default the origin.
-  std::optional<geo::Geodetic> receiver;
-  std::vector<JsonFeedOptions> json;
-  std::vector<CaptureFeedOptions> capture;
-  std::optional<AltitudeLayer> altitude_layer;
-  double position_sigma_m = 10.0;   ///< σ per axis of a feed position
-  double velocity_sigma_mps = 2.0;  ///< σ per axis of a feed's ground velocity
-  [[nodiscard]] bool empty() const {
-    return sbs.empty() && json.empty() && capture.empty() && beast.empty() && raw.empty() &&
-           gdl90.empty();
-  }
-};
-
-/// A report → an identified plot in the local frame, or nothing when its
-/// altitude is outside the layer. Altitudes: feet of the feed → metres above
-/// the origin's height (barometric altitude taken as height, DESIGN.md §2).
-/// A ground speed and track received within 2 s of the position become the
-/// plot's velocity (east = v sin χ, north = v cos χ).
-class ReportToPlot {
- public:
-  explicit ReportToPlot(const FeedOptions& options);
-  [[nodiscard]] std::optional<tracking::Plot> operator()(const feeds::AircraftReport& report,
-                                                         const std::string& sensor_id) const;
-
- private:
-  geo::LocalFrame frame_;
-  std::optional<AltitudeLayer> layer_;
-  double sigma_m_;
-  double velocity_sigma_mps_;
-};
 
 enum class FeedState { kConnecting, kConnected, kDisconnected, kFinished, kFailed };
 const char* FeedStateName(FeedState state);  ///< "CONNECTED", ...
@@ -117,6 +45,9 @@ struct FeedStatus {
   std::int64_t outside_layer = 0;                ///< reports dropped by the altitude layer
   std::string json_schema;                       ///< aircraft.json: the schema of the last document
   std::map<std::string, std::int64_t> unusable;  ///< aircraft.json: unusable fields by name
+  /// What else a feed counts, published as feed.NAME.KEY (ASTERIX: per
+  /// sensor, unknown sources; Remote ID: drones).
+  std::map<std::string, std::int64_t> counters;
   /// Whether the feed is doing its job (a capture that finished is).
   [[nodiscard]] bool healthy() const {
     return state == FeedState::kConnected || state == FeedState::kFinished;

@@ -39,6 +39,7 @@ void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
   // fields by name.
   if (!f.json_schema.empty()) status.SetCounter(prefix + "schema." + f.json_schema, 1);
   for (const auto& [field, n] : f.unusable) status.SetCounter(prefix + "unusable." + field, n);
+  for (const auto& [key, n] : f.counters) status.SetCounter(prefix + key, n);
   for (int r = 0; r < feeds::kSbsRejectCount; ++r) {
     if (const std::int64_t n = f.sbs.rejected[static_cast<std::size_t>(r)]; n > 0)
       status.SetCounter(
@@ -84,8 +85,10 @@ class TrackerLoop {
     if (options_.feeds.empty()) return;
     const FeedOptions& f = options_.feeds;
     log_.info(
-        "feeds: {} SBS-1, {} aircraft.json, {} capture; origin {}, {}, {} m; altitude layer {}",
-        f.sbs.size(), f.json.size(), f.capture.size(), f.origin.latitude_deg,
+        "feeds: {} SBS-1, {} Beast, {} raw, {} GDL 90, {} ASTERIX, {} Remote ID, {} aircraft.json, "
+        "{} capture; origin {}, {}, {} m; altitude layer {}",
+        f.sbs.size(), f.beast.size(), f.raw.size(), f.gdl90.size(), f.asterix.size(),
+        f.remote_id.size(), f.json.size(), f.capture.size(), f.origin.latitude_deg,
         f.origin.longitude_deg, f.origin.height_m,
         f.altitude_layer ? FormatNumber(f.altitude_layer->altitude_m) + " ± " +
                                FormatNumber(f.altitude_layer->band_m) + " m"

@@ -20,6 +20,7 @@ std::string FileField(const std::string& field) {
       {"default_radius.radar_m", "radar_radius_m"},
       {"default_radius.adsb_m", "adsb_radius_m"},
       {"default_radius.fused_m", "fused_radius_m"},
+      {"default_radius.remote_id_m", "remote_id_radius_m"},
       {"cooperative.position_sigma_m", "cooperative_position_sigma_m"},
       {"cooperative.velocity_sigma_mps", "cooperative_velocity_sigma_mps"},
   };
@@ -48,6 +49,7 @@ void ReadTrackerFields(const config::TrackerConfigFile& proto, TrackerOptions& o
   if (proto.has_radar_radius_m()) c.default_radius.radar_m = proto.radar_radius_m();
   if (proto.has_adsb_radius_m()) c.default_radius.adsb_m = proto.adsb_radius_m();
   if (proto.has_fused_radius_m()) c.default_radius.fused_m = proto.fused_radius_m();
+  if (proto.has_remote_id_radius_m()) c.default_radius.remote_id_m = proto.remote_id_radius_m();
   if (proto.has_cooperative_position_sigma_m())
     c.cooperative.position_sigma_m = proto.cooperative_position_sigma_m();
   if (proto.has_cooperative_velocity_sigma_mps())
@@ -119,9 +121,86 @@ std::string ResolvePath(const std::string& file, const std::string& source) {
                              : (std::filesystem::path(source).parent_path() / given).string();
 }
 
-Gdl90FeedOptions ReadGdl90Feed(const config::Gdl90Feed& f, int i, FeedNames& name,
-                               config::FileIssues& issues) {
-  Gdl90FeedOptions o;
+// A UDP feed's `listen` endpoint: host (default 127.0.0.1) and port.
+UdpFeedOptions ReadListen(const char* block, int i, const config::Endpoint& listen,
+                          const std::string& given_name, FeedNames& name,
+                          config::FileIssues& issues) {
+  UdpFeedOptions o;
+  if (!listen.host().empty()) o.host = listen.host();
+  if (listen.port() < 1 || listen.port() > 65535) {
+    issues.Add({{block, i}, {"listen"}, {"port"}},
+               "port = " + std::to_string(listen.port()) + ": must be 1 to 65535");
+  }
+  o.port = static_cast<std::uint16_t>(listen.port());
+  o.name = name({{block, i}}, given_name,
+                std::string(block) + "-" + o.host + ":" + std::to_string(listen.port()));
+  return o;
+}
+
+AsterixSensorOptions ReadAsterixSensor(const config::AsterixSensor& p, const FieldPath& at,
+                                       config::FileIssues& issues) {
+  const auto here = [&](const char* field) {
+    FieldPath f = at;
+    f.push_back({field});
+    return f;
+  };
+  AsterixSensorOptions o;
+  for (const auto& [field, value] : {std::pair{"sac", p.sac()}, {"sic", p.sic()}}) {
+    if (value > 255)
+      issues.Add(here(field),
+                 std::string(field) + " = " + std::to_string(value) + ": must be 0 to 255");
+  }
+  o.sac = static_cast<std::uint8_t>(p.sac());
+  o.sic = static_cast<std::uint8_t>(p.sic());
+  o.name = p.has_name() ? p.name()
+                        : "asterix-" + std::to_string(p.sac()) + "-" + std::to_string(p.sic());
+  if (o.name.empty()) issues.Add(here("name"), "name: empty");
+  if (p.has_site()) {
+    issues.AddUnder(here("site"), config::CheckOrigin(p.site()));
+    o.site = config::ToGeodetic(p.site());
+  }
+  if (p.has_range_sigma_m()) o.range_sigma_m = p.range_sigma_m();
+  if (p.has_azimuth_sigma_deg()) o.azimuth_sigma_deg = p.azimuth_sigma_deg();
+  if (p.has_position_sigma_m()) o.position_sigma_m = p.position_sigma_m();
+  issues.Add(CheckPositive("range_sigma_m", o.range_sigma_m), here("range_sigma_m"));
+  issues.Add(CheckPositive("azimuth_sigma_deg", o.azimuth_sigma_deg), here("azimuth_sigma_deg"));
+  if (o.position_sigma_m) {
+    issues.Add(CheckPositive("position_sigma_m", *o.position_sigma_m), here("position_sigma_m"));
+  }
+  return o;
+}
+
+AsterixFeedOptions ReadAsterixFeed(const config::AsterixFeed& f, int i, FeedNames& name,
+                                   config::FileIssues& issues) {
+  AsterixFeedOptions o;
+  o.udp = ReadListen("asterix", i, f.listen(), f.name(), name, issues);
+  if (f.sensors().empty()) {
+    issues.Add({{"asterix", i}, {"sensors"}},
+               "sensors: none (give each SAC/SIC whose records the feed takes)");
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+  std::set<std::string> names;
+  for (int k = 0; k < f.sensors_size(); ++k) {
+    const FieldPath at = {{"asterix", i}, {"sensors", k}};
+    const config::AsterixSensor& p = f.sensors(k);
+    AsterixSensorOptions sensor = ReadAsterixSensor(p, at, issues);
+    if (!seen.insert({p.sac(), p.sic()}).second) {
+      issues.Add(at, "SAC " + std::to_string(p.sac()) + " SIC " + std::to_string(p.sic()) +
+                         ": given twice");
+    }
+    if (!names.insert(sensor.name).second) {
+      FieldPath field = at;
+      field.push_back({"name"});
+      issues.Add(field, "name '" + sensor.name + "': two sensors with one name");
+    }
+    o.sensors.push_back(std::move(sensor));
+  }
+  return o;
+}
+
+UdpFeedOptions ReadGdl90Feed(const config::Gdl90Feed& f, int i, FeedNames& name,
+                             config::FileIssues& issues) {
+  UdpFeedOptions o;
   if (!f.host().empty()) o.host = f.host();
   if (f.port() < 1 || f.port() > 65535) {
     issues.Add({{"gdl90", i}, {"port"}},
@@ -219,6 +298,13 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
           out.feeds.raw.push_back(ReadTcpFeed("raw", proto.raw(i), i, names, issues));
         for (int i = 0; i < proto.gdl90_size(); ++i)
           out.feeds.gdl90.push_back(ReadGdl90Feed(proto.gdl90(i), i, names, issues));
+        for (int i = 0; i < proto.asterix_size(); ++i)
+          out.feeds.asterix.push_back(ReadAsterixFeed(proto.asterix(i), i, names, issues));
+        for (int i = 0; i < proto.remote_id_size(); ++i) {
+          const config::RemoteIdFeed& f = proto.remote_id(i);
+          out.feeds.remote_id.push_back(
+              ReadListen("remote_id", i, f.listen(), f.name(), names, issues));
+        }
         for (int i = 0; i < proto.json_size(); ++i)
           out.feeds.json.push_back(ReadJsonFeed(proto.json(i), i, source, names, issues));
         for (int i = 0; i < proto.capture_size(); ++i)

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "feed_sources.hpp"
+#include "feed_options.hpp"
 
 #include "wellclear/core/result.hpp"
 #include "wellclear/tracking/tracker.hpp"

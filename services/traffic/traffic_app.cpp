@@ -9,9 +9,11 @@
 #include <utility>
 
 #include "sbs_emitter.hpp"
+#include "surveillance_emitters.hpp"
 
 #include "wellclear/bus/domain.hpp"
 #include "wellclear/net/tcp.hpp"
+#include "wellclear/net/udp.hpp"
 #include "wellclear/service/runtime.hpp"
 #include "wellclear/sim/traffic_world.hpp"
 
@@ -24,7 +26,14 @@ constexpr double kVehicleTimeoutS = 2.0;
 struct Radar {
   RadarOptions options;
   sim::RadarModel model;
-  std::int64_t next_scan = 0;  // index k of the next scan
+  std::int64_t next_scan = 0;                          // index k of the next scan
+  std::optional<AsterixOutputOptions::Radar> asterix;  // set: its scans go out as ASTERIX
+};
+
+// A scan waiting for its delivery time.
+struct PendingScan {
+  std::size_t radar = 0;
+  sim::RadarScan scan;
 };
 
 using bus::ToBusPlot;
@@ -68,8 +77,42 @@ class TrafficLoop {
     for (std::size_t i = 0; i < options.radars.size(); ++i) {
       // One stream per radar, all from the one seed.
       const std::uint64_t seed = options.seed + 0x9E3779B97F4A7C15ULL * i;
-      radars_.push_back({options.radars[i], sim::RadarModel(options.radars[i].params, seed), 0});
+      radars_.push_back(
+          {options.radars[i], sim::RadarModel(options.radars[i].params, seed), 0, std::nullopt});
     }
+    if (options.asterix) {
+      for (const AsterixOutputOptions::Radar& r : options.asterix->radars)
+        radars_[r.index].asterix = r;
+      asterix_.emplace(options.origin);
+      if (options.asterix->adsb)
+        adsb_schedule_.emplace(service::PeriodNs(options.asterix->adsb_rate_hz), t0_);
+    }
+    if (options.remote_id) {
+      remote_id_.emplace(options.origin, options.remote_id->position_sigma_m,
+                         options.seed ^ 0x5EEDULL);
+      remote_id_schedule_.emplace(service::PeriodNs(options.remote_id->rate_hz), t0_);
+    }
+  }
+
+  /// Opens the ASTERIX and Remote ID sockets when configured; false when
+  /// one cannot be opened.
+  bool StartUdp() {
+    const auto open = [&](const char* what, const UdpDestination& to,
+                          std::optional<net::UdpSocket>& socket) {
+      Result<net::UdpSocket> s = net::UdpSocket::Connect(to.host, to.port);
+      if (!s) {
+        log_.error("{}: cannot send to {}:{}: {}", what, to.host, to.port, s.error().message);
+        return false;
+      }
+      socket.emplace(std::move(s).value());
+      log_.info("{}: sending to udp {}:{}", what, to.host, to.port);
+      return true;
+    };
+    if (options_.asterix && !open("ASTERIX", options_.asterix->send_to, asterix_socket_))
+      return false;
+    if (options_.remote_id && !open("Remote ID", options_.remote_id->send_to, remote_id_socket_))
+      return false;
+    return true;
   }
 
   /// Opens the SBS-1 server when configured; false when it cannot listen.
@@ -97,8 +140,10 @@ class TrafficLoop {
   [[nodiscard]] std::int64_t NextDeadline() const {
     StampNs wake = truth_schedule_.next();
     for (const Radar& r : radars_) wake = std::min(wake, r.model.ScanStampNs(t0_, r.next_scan));
-    if (!pending_.empty()) wake = std::min(wake, pending_.front().delivery_stamp_ns);
+    if (!pending_.empty()) wake = std::min(wake, pending_.front().scan.delivery_stamp_ns);
     if (sbs_ && sbs_->NextDueNs() != 0) wake = std::min(wake, sbs_->NextDueNs());
+    if (adsb_schedule_) wake = std::min(wake, adsb_schedule_->next());
+    if (remote_id_schedule_) wake = std::min(wake, remote_id_schedule_->next());
     return wake - t0_ + mono0_;
   }
 
@@ -120,6 +165,8 @@ class TrafficLoop {
     for (Radar& r : radars_) Scan(r, now);
     DeliverPlots(now);
     ServeSbs(now);
+    SendAdsb(now);
+    SendRemoteId(now);
   }
 
   void FillStatus(bus::StatusPublisher& status) const {
@@ -128,6 +175,9 @@ class TrafficLoop {
       status.SetCounter("sbs.clients", static_cast<std::int64_t>(sbs_server_->clients()));
       status.SetCounter("sbs.bytes", sbs_bytes_);
     }
+    if (asterix_socket_) status.SetCounter("asterix.datagrams", asterix_datagrams_);
+    if (remote_id_socket_) status.SetCounter("remote_id.datagrams", remote_id_datagrams_);
+    status.SetCounter("send_errors", send_errors_);
     status.SetCounter("obstacles", static_cast<std::int64_t>(world_.states().size()));
     status.SetCounter("vehicles_seen", static_cast<std::int64_t>(live_.size()));
     status.SetCounter("scans", scans_);
@@ -164,6 +214,53 @@ class TrafficLoop {
     }
   }
 
+  void Send(net::UdpSocket& socket, std::span<const std::uint8_t> datagram, std::int64_t& sent) {
+    if (Result<void> r = socket.Send(datagram); !r) {
+      if (++send_errors_ <= 10 || send_errors_ % 100 == 0) log_.warn("{}", r.error().message);
+    } else {
+      ++sent;
+    }
+  }
+
+  // The transponder obstacles at `now`, as the ADS-B sources see them.
+  std::vector<SbsTarget> TransponderTargets(StampNs now) const {
+    std::vector<SbsTarget> targets;
+    for (std::size_t k = 0; k < world_.states().size(); ++k) {
+      const sim::ObstacleSpec& spec = world_.specs()[k];
+      if (spec.transponder_id.empty()) continue;
+      targets.push_back({spec.transponder_id, spec.callsign, world_.PositionAt(k, now),
+                         world_.states()[k].velocity, spec.altitude_m});
+    }
+    return targets;
+  }
+
+  void SendAdsb(StampNs now) {
+    if (!adsb_schedule_ || !adsb_schedule_->Due(now)) return;
+    adsb_schedule_->Advance(now);
+    const std::vector<SbsTarget> targets = TransponderTargets(now);
+    Result<std::vector<std::uint8_t>> datagram =
+        asterix_->Adsb(options_.asterix->adsb_sac, options_.asterix->adsb_sic, now, targets);
+    if (!datagram) {
+      log_.warn("ASTERIX CAT021: {}", datagram.error().message);
+    } else if (!datagram.value().empty()) {
+      Send(*asterix_socket_, datagram.value(), asterix_datagrams_);
+    }
+  }
+
+  void SendRemoteId(StampNs now) {
+    if (!remote_id_schedule_ || !remote_id_schedule_->Due(now)) return;
+    remote_id_schedule_->Advance(now);
+    std::vector<RemoteIdTarget> drones;
+    for (std::size_t k = 0; k < world_.states().size(); ++k) {
+      const sim::ObstacleSpec& spec = world_.specs()[k];
+      if (spec.kind != options_.remote_id->kind) continue;
+      drones.push_back(
+          {spec.id, world_.PositionAt(k, now), world_.states()[k].velocity, spec.altitude_m});
+    }
+    for (const std::vector<std::uint8_t>& d : remote_id_->Due(now, drones))
+      Send(*remote_id_socket_, d, remote_id_datagrams_);
+  }
+
   void Scan(Radar& r, StampNs now) {
     if (r.model.ScanStampNs(t0_, r.next_scan) > now) return;
     // Scans missed by a long stall are skipped, not made up.
@@ -182,13 +279,27 @@ class TrafficLoop {
     for (const sim::RadarPlot& p : scan.plots) false_plots_ += p.object_id.empty() ? 1 : 0;
     const auto at = std::upper_bound(
         pending_.begin(), pending_.end(), scan.delivery_stamp_ns,
-        [](StampNs t, const sim::RadarScan& s) { return t < s.delivery_stamp_ns; });
-    pending_.insert(at, std::move(scan));
+        [](StampNs t, const PendingScan& s) { return t < s.scan.delivery_stamp_ns; });
+    pending_.insert(at, {static_cast<std::size_t>(&r - radars_.data()), std::move(scan)});
   }
 
   void DeliverPlots(StampNs now) {
-    while (!pending_.empty() && pending_.front().delivery_stamp_ns <= now) {
-      for (const sim::RadarPlot& p : pending_.front().plots) {
+    while (!pending_.empty() && pending_.front().scan.delivery_stamp_ns <= now) {
+      const PendingScan& pending = pending_.front();
+      const Radar& radar = radars_[pending.radar];
+      if (radar.asterix) {
+        Result<std::vector<std::uint8_t>> datagram = asterix_->Scan(
+            radar.asterix->sac, radar.asterix->sic, radar.options.params, pending.scan);
+        if (!datagram) {
+          log_.warn("ASTERIX CAT048: {}", datagram.error().message);
+        } else {
+          Send(*asterix_socket_, datagram.value(), asterix_datagrams_);
+          plots_published_ += static_cast<std::int64_t>(pending.scan.plots.size());
+        }
+        pending_.pop_front();
+        continue;
+      }
+      for (const sim::RadarPlot& p : pending.scan.plots) {
         if (auto w = plot_writer_->Write(ToBusPlot(p)); !w) {
           log_.warn("{}", w.error().message);
         } else {
@@ -203,13 +314,7 @@ class TrafficLoop {
     if (!sbs_server_) return;
     if (const int joined = sbs_server_->Accept(); joined > 0)
       log_.info("SBS-1 server: {} client(s) connected", sbs_server_->clients());
-    std::vector<SbsTarget> targets;
-    for (std::size_t k = 0; k < world_.states().size(); ++k) {
-      const sim::ObstacleSpec& spec = world_.specs()[k];
-      if (spec.transponder_id.empty()) continue;
-      targets.push_back({spec.transponder_id, spec.callsign, world_.PositionAt(k, now),
-                         world_.states()[k].velocity, spec.altitude_m});
-    }
+    const std::vector<SbsTarget> targets = TransponderTargets(now);
     if (const std::string lines = sbs_->Due(now, targets); !lines.empty()) {
       sbs_server_->Broadcast(lines);
       sbs_bytes_ += static_cast<std::int64_t>(lines.size());
@@ -226,10 +331,19 @@ class TrafficLoop {
   bus::Writer<TruthState>* truth_writer_ = nullptr;
   bus::Writer<Plot>* plot_writer_ = nullptr;
   std::map<std::string, VehicleState> live_;  // latest state per vehicle
-  std::deque<sim::RadarScan> pending_;        // in delivery order per radar; sorted on insertion
+  std::deque<PendingScan> pending_;           // in delivery order; sorted on insertion
   std::optional<net::TcpLineServer> sbs_server_;
   std::optional<SbsEmitter> sbs_;
   std::int64_t sbs_bytes_ = 0;
+  std::optional<AsterixEmitter> asterix_;
+  std::optional<service::Schedule> adsb_schedule_;
+  std::optional<net::UdpSocket> asterix_socket_;
+  std::int64_t asterix_datagrams_ = 0;
+  std::optional<RemoteIdEmitter> remote_id_;
+  std::optional<service::Schedule> remote_id_schedule_;
+  std::optional<net::UdpSocket> remote_id_socket_;
+  std::int64_t remote_id_datagrams_ = 0;
+  std::int64_t send_errors_ = 0;
   std::int64_t plots_published_ = 0;
   std::int64_t truths_published_ = 0;
   std::int64_t scans_ = 0;
@@ -249,7 +363,7 @@ int TrafficSimApp::Run() {
       "{} radar(s), seed {}, truth {} Hz",
       options_.scenario_path, options_.scenario.obstacles.size(), options_.scenario.vehicles.size(),
       loop.radar_count(), options_.seed, options_.truth_rate_hz);
-  if (!loop.StartSbs()) return 1;
+  if (!loop.StartSbs() || !loop.StartUdp()) return 1;
 
   runtime.Run(service::HandlersOf(loop, 0));  // no fixed period: the loop's own deadlines
   return 0;

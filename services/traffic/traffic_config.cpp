@@ -1,5 +1,6 @@
 #include "traffic_config.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <utility>
@@ -76,6 +77,84 @@ void ReadSbsServer(const config::TrafficConfig& proto, config::FileIssues& issue
   }
 }
 
+UdpDestination ReadDestination(const char* block, const config::Endpoint& e,
+                               config::FileIssues& issues) {
+  UdpDestination d;
+  if (!e.host().empty()) d.host = e.host();
+  if (e.port() < 1 || e.port() > 65535) {
+    issues.Add({{block}, {"send_to"}, {"port"}},
+               "port = " + std::to_string(e.port()) + ": must be 1 to 65535");
+  }
+  d.port = static_cast<std::uint16_t>(e.port());
+  return d;
+}
+
+std::uint8_t ReadCode(const FieldPath& at, const char* name, std::uint32_t value,
+                      config::FileIssues& issues) {
+  if (value > 255) {
+    FieldPath field = at;
+    field.push_back({name});
+    issues.Add(field, std::string(name) + " = " + std::to_string(value) + ": must be 0 to 255");
+  }
+  return static_cast<std::uint8_t>(value);
+}
+
+// ASTERIX and Remote ID out: destinations, the radars they name (which
+// then send no DDS plots), rates.
+void ReadOutputs(const config::TrafficConfig& proto, config::FileIssues& issues,
+                 TrafficOptions& out) {
+  if (proto.has_asterix()) {
+    const config::AsterixOutput& a = proto.asterix();
+    AsterixOutputOptions o;
+    o.send_to = ReadDestination("asterix", a.send_to(), issues);
+    std::set<std::string> named;
+    for (int i = 0; i < a.radars_size(); ++i) {
+      const FieldPath at = {{"asterix"}, {"radars", i}};
+      const config::AsterixRadar& r = a.radars(i);
+      const auto it = std::find_if(out.radars.begin(), out.radars.end(), [&](const auto& radar) {
+        return radar.params.sensor_id == r.sensor_id();
+      });
+      if (it == out.radars.end()) {
+        issues.Add(at, "sensor_id '" + r.sensor_id() + "': no radar of that sensor_id");
+        continue;
+      }
+      if (!named.insert(r.sensor_id()).second) {
+        issues.Add(at, "sensor_id '" + r.sensor_id() + "': listed twice");
+      }
+      o.radars.push_back({static_cast<std::size_t>(it - out.radars.begin()),
+                          ReadCode(at, "sac", r.sac(), issues),
+                          ReadCode(at, "sic", r.sic(), issues)});
+    }
+    o.adsb = a.adsb();
+    if (a.has_adsb_sac()) o.adsb_sac = ReadCode({{"asterix"}}, "adsb_sac", a.adsb_sac(), issues);
+    if (a.has_adsb_sic()) o.adsb_sic = ReadCode({{"asterix"}}, "adsb_sic", a.adsb_sic(), issues);
+    if (a.has_adsb_rate_hz()) o.adsb_rate_hz = a.adsb_rate_hz();
+    issues.Add(CheckPositive("adsb_rate_hz", o.adsb_rate_hz), {{"asterix"}, {"adsb_rate_hz"}});
+    out.asterix = std::move(o);
+  }
+  if (proto.has_remote_id()) {
+    const config::RemoteIdOutput& r = proto.remote_id();
+    RemoteIdOutputOptions o;
+    o.send_to = ReadDestination("remote_id", r.send_to(), issues);
+    if (r.has_kind()) o.kind = r.kind();
+    if (r.has_rate_hz()) o.rate_hz = r.rate_hz();
+    if (r.has_position_sigma_m()) o.position_sigma_m = r.position_sigma_m();
+    issues.Add(CheckNotEmpty("kind", o.kind), {{"remote_id"}, {"kind"}});
+    issues.Add(CheckPositive("rate_hz", o.rate_hz), {{"remote_id"}, {"rate_hz"}});
+    issues.Add(CheckNonNegative("position_sigma_m", o.position_sigma_m),
+               {{"remote_id"}, {"position_sigma_m"}});
+    out.remote_id = std::move(o);
+  }
+  for (const char* block : {"asterix", "remote_id"}) {
+    const bool given =
+        std::string(block) == "asterix" ? proto.has_asterix() : proto.has_remote_id();
+    if (given && !proto.has_origin()) {
+      issues.Add({{"origin"}}, std::string("origin: missing (") + block +
+                                   " sends WGS-84 positions: it needs the local frame's origin)");
+    }
+  }
+}
+
 }  // namespace
 
 Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficOverrides& overrides,
@@ -99,6 +178,7 @@ Result<TrafficOptions> LoadTrafficConfig(const std::string& path, const TrafficO
 
   ReadRadars(proto, issues, out);
   ReadSbsServer(proto, issues, out);
+  ReadOutputs(proto, issues, out);
 
   namespace fs = std::filesystem;
   if (overrides.scenario) {

@@ -26,6 +26,33 @@ struct SbsServerOptions {
   std::uint16_t port = 30003;  ///< 0: any free port
 };
 
+/// A UDP destination.
+struct UdpDestination {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;
+};
+
+/// ASTERIX out (traffic.proto AsterixOutput).
+struct AsterixOutputOptions {
+  UdpDestination send_to;
+  struct Radar {
+    std::size_t index = 0;  ///< into TrafficOptions::radars
+    std::uint8_t sac = 0, sic = 0;
+  };
+  std::vector<Radar> radars;
+  bool adsb = false;
+  std::uint8_t adsb_sac = 0, adsb_sic = 2;
+  double adsb_rate_hz = 2.0;
+};
+
+/// Remote ID out (traffic.proto RemoteIdOutput).
+struct RemoteIdOutputOptions {
+  UdpDestination send_to;
+  std::string kind = "drone";
+  double rate_hz = 1.0;
+  double position_sigma_m = 1.0;
+};
+
 struct TrafficOptions {
   std::string service_id = "traffic";
   std::string scenario_path;  ///< as resolved (relative to the config file's folder)
@@ -35,8 +62,10 @@ struct TrafficOptions {
   double truth_rate_hz = 10.0;
   double motion_step_s = 0.02;
   std::uint32_t domain_id = 0;
-  geo::Geodetic origin;                        ///< meaningful with sbs_server
+  geo::Geodetic origin;                        ///< meaningful with sbs_server, asterix, remote_id
   std::optional<SbsServerOptions> sbs_server;  ///< unset: no SBS-1 server
+  std::optional<AsterixOutputOptions> asterix;
+  std::optional<RemoteIdOutputOptions> remote_id;
 };
 
 struct TrafficOverrides {

@@ -66,6 +66,8 @@ inline Track FullTrack() {
   m.status = TrackStatus::kCoasting;
   m.quality = 0.875;
   m.source_stamp_ns = 1'700'000'000'000'000'002;
+  m.operator_known = true;
+  m.operator_position = {-120.5, 44.25};
   return m;
 }
 

@@ -203,7 +203,7 @@ TEST(Validate, RejectsUnknownEnumerators) {
   t.status = static_cast<TrackStatus>(-1);
   ExpectRejected(t, RejectReason::kUnknownEnumerator, "status");
   t = FullTrack();
-  t.source = static_cast<TrackSource>(5);
+  t.source = static_cast<TrackSource>(7);
   ExpectRejected(t, RejectReason::kUnknownEnumerator, "source");
   ConflictAlert c = FullConflictAlert();
   c.level = static_cast<AlertLevel>(5);

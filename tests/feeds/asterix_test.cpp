@@ -1,31 +1,23 @@
-// ASTERIX CAT048 (Ed. 1.32) and CAT034 (Ed. 1.29) over UDP: hand-made
-// records from the item layouts, round trips through the test encoder,
-// every length class skipped, and the decoder's refusals and counters.
+// ASTERIX CAT048 (Ed. 1.32), CAT034 (Ed. 1.29), CAT021 (Ed. 2.7) and
+// CAT062 (Ed. 1.21) over UDP: hand-made records from the item layouts,
+// round trips through the library encoder at the fields' limits, every item
+// of each UAP (and every subfield of the CAT062 compound items) skipped by
+// its length class, the encoder's refusals, and the decoder's refusals and
+// counters.
 //
-// Checked against an independent implementation: Wireshark's ASTERIX
-// dissector, TShark 4.0.17 (Debian 4.0.17-0+deb12u3). The scratch program
-// /tmp/asterix_peer/make_pcap.cpp (not part of the build) writes, with this
-// file's encoder, a classic pcap of 3 UDP datagrams to 127.0.0.1:8600: a
-// CAT034 north marker (with I034/041, /120) and sector crossing; a CAT048
-// record with every item the decoder reads plus skipped items of each
-// length class (I048/130 compound with all 7 subfields, /250 repetitive
-// 2 × 8, /170 extended, /030 repetitive FX, /042 and /260 fixed, /120
-// compound with a repetitive subfield, SP explicit; FSPEC of 4 octets);
-// and two CAT048 records plus a CAT034 block in one datagram.
-// /tmp/asterix_peer/compare.py decodes the same payloads with
-// AsterixDecoder (/tmp/asterix_peer/dump.cpp) and compares them field by
-// field with `tshark -r asterix.pcap -d udp.port==8600,asterix -T ek`:
-// 60 field lists, all equal — SAC/SIC, time of day, TYP/SIM/SPI/RAB/TST/
-// FOE-FRI, RHO/THETA, Mode-3/A code and V/G/L, FL and V/G, aircraft
-// address, callsign (Wireshark keeps the trailing spaces), track number,
-// ground speed/heading, CAT034 message type, sector number, rotation
-// period, I034/120 height/latitude/longitude — except one, on purpose:
-// a negative flight level. Ed. 1.32 makes I048/090 FL "signed quantity"
-// (two's complement); Wireshark 4.0 follows the unsigned transcription of
-// Ed. 1.27–1.31, so FL −12.25 (0x3FCF) shows as 4083.75 there. We keep the
-// two's complement: no transponder reports FL 2048 or more, and near-ground
-// negative levels do occur. Wireshark walked every item the same way (no
-// expert info, no malformed packet).
+// Checked against an independent implementation, Wireshark's ASTERIX
+// dissector (TShark 4.0.17), by asterix_tshark_test.cpp: the library
+// encoder writes a pcap of records of all four categories, and tshark's
+// reading of every field is compared with ours and with what was meant.
+// An earlier one-off comparison (CAT048/CAT034 only, 60 field lists) found
+// the same single, deliberate difference that test keeps as an exception:
+// Ed. 1.32 makes I048/090 FL a "signed quantity" (two's complement);
+// Wireshark 4.0 follows the unsigned transcription of Ed. 1.27–1.31, so FL
+// −12.25 (0x3FCF) shows as 4083.75 there. We keep the two's complement: no
+// transponder reports FL 2048 or more, and near-ground negative levels do
+// occur. No published example bytes of CAT021 or CAT062 were found in the
+// sources mirrored here (asterix-specs has specifications only), so the
+// hand-made records below are built bit by bit from the .ast layouts.
 #include "wellclear/feeds/asterix.hpp"
 
 #include <gtest/gtest.h>
@@ -50,11 +42,15 @@ constexpr double kSpeedLsbKt = 3600.0 / 16384.0;  // I048/200, 2^-14 NM/s in kt
 struct Harness {
   std::vector<AsterixPlot> plots;
   std::vector<AsterixServiceMessage> services;
+  std::vector<AsterixAdsbReport> adsb;
+  std::vector<AsterixSystemTrack> tracks;
   std::vector<std::pair<AsterixError, std::int64_t>> rejects;
-  AsterixDecoder decoder{
-      [this](const AsterixPlot& p) { plots.push_back(p); },
-      [this](const AsterixServiceMessage& m) { services.push_back(m); },
-      [this](const AsterixError& e, std::int64_t n) { rejects.emplace_back(e, n); }};
+  AsterixDecoder decoder{AsterixHandlers{
+      .plot = [this](const AsterixPlot& p) { plots.push_back(p); },
+      .service = [this](const AsterixServiceMessage& m) { services.push_back(m); },
+      .adsb = [this](const AsterixAdsbReport& r) { adsb.push_back(r); },
+      .system_track = [this](const AsterixSystemTrack& t) { tracks.push_back(t); },
+      .reject = [this](const AsterixError& e, std::int64_t n) { rejects.emplace_back(e, n); }}};
   void Feed(const Bytes& datagram, StampNs t = 1'000) { decoder.Feed(datagram, t); }
   std::int64_t Rejected(AsterixReject r) const {
     return decoder.counters().rejected[static_cast<std::size_t>(r)];
@@ -145,7 +141,8 @@ TEST(AsterixUap, HasTheFrnsOfTheSpecifications) {
   for (std::size_t i = 0; i < uap34.size(); ++i) {
     EXPECT_EQ(uap34[i].name, std::string("I034/") + order34[i]) << "FRN " << i + 1;
   }
-  EXPECT_TRUE(AsterixUap(62).empty());
+  EXPECT_TRUE(AsterixUap(1).empty());
+  EXPECT_TRUE(AsterixUap(63).empty());
 }
 
 TEST(AsterixItemLength, FollowsEachLengthClass) {
@@ -363,14 +360,14 @@ TEST(AsterixDatagram, SeveralRecordsPerBlockAndSeveralBlocksPerDatagram) {
 // --- refusals ----------------------------------------------------------------
 
 TEST(AsterixRefusal, UnknownCategoryIsSkippedByItsLength) {
-  const Bytes cat62 = {62, 0x00, 0x07, 0xFF, 0xFF, 0xFF, 0xFF};  // would overrun as CAT048
+  const Bytes cat63 = {63, 0x00, 0x07, 0xFF, 0xFF, 0xFF, 0xFF};  // would overrun as CAT048
   Harness h;
-  h.Feed(enc::Concat({cat62, enc::Block(48, {enc::PlotRecord(FullPlot())})}));
+  h.Feed(enc::Concat({cat63, enc::Block(48, {enc::PlotRecord(FullPlot())})}));
   EXPECT_EQ(h.Rejected(AsterixReject::kUnknownCategory), 1);
   EXPECT_EQ(h.plots.size(), 1u);
   EXPECT_EQ(h.decoder.counters().dropped_bytes, 7);
   ASSERT_EQ(h.rejects.size(), 1u);
-  EXPECT_NE(h.rejects[0].first.message.find("CAT62"), std::string::npos);
+  EXPECT_NE(h.rejects[0].first.message.find("CAT63"), std::string::npos);
 }
 
 TEST(AsterixRefusal, LenBeyondTheDatagramLosesTheRest) {
@@ -551,6 +548,1095 @@ TEST(AsterixNames, EveryReasonAndTargetTypeHasAName) {
   EXPECT_EQ(names.size(), static_cast<std::size_t>(kAsterixRejectCount));
   EXPECT_EQ(names.count("unknown"), 0u);
   EXPECT_STREQ(AsterixTargetTypeName(AsterixTargetType::kModeSRollCall), "mode_s_roll_call");
+}
+
+}  // namespace
+}  // namespace wellclear::feeds
+
+// --- CAT021 and CAT062 ---------------------------------------------------------
+
+namespace wellclear::feeds {
+namespace {
+
+constexpr double kLat23 = 180.0 / 8388608.0;     // I021/130, 180/2^23 °
+constexpr double kLat30 = 180.0 / 1073741824.0;  // I021/131, 180/2^30 °
+constexpr double kLat25 = 180.0 / 33554432.0;    // I062/105, /500 APW, 180/2^25 °
+
+AsterixAdsbReport FullAdsb() {
+  AsterixAdsbReport r;
+  r.sac = 12;
+  r.sic = 34;
+  AsterixAdsbDescriptor d;
+  d.address_type = 0;
+  d.altitude_reporting = 1;
+  d.ground = false;
+  d.confidence_level = 1;
+  d.octets = 2;
+  r.descriptor = d;
+  r.track_number = 0x0ABC;
+  r.position_time_s = 43200.25;
+  r.position_received_s = 43200.5;
+  r.latitude_deg = 48.3538;
+  r.longitude_deg = 11.7861;
+  r.latitude_hr_deg = 48.353812345;
+  r.longitude_hr_deg = 11.786098765;
+  r.geometric_height_ft = 36125.0;
+  r.flight_level = 350.0;
+  r.ground_speed_kt = 451.5;
+  r.track_deg = 93.2;
+  r.address = 0x3C6586;
+  r.callsign = "DLH9AB";
+  AsterixAdsbQuality q;
+  q.nuc_r_nac_v = 2;
+  q.nuc_p_nic = 8;
+  q.nic_baro = 1;
+  q.sil = 3;
+  q.nac_p = 9;
+  q.sda = 2;
+  q.gva = 2;
+  q.pic = 10;
+  q.octets = 4;
+  r.quality = q;
+  return r;
+}
+
+void ExpectSameAdsb(const AsterixAdsbReport& got, const AsterixAdsbReport& want) {
+  EXPECT_EQ(got.sac, want.sac);
+  EXPECT_EQ(got.sic, want.sic);
+  ASSERT_EQ(got.descriptor.has_value(), want.descriptor.has_value());
+  if (want.descriptor) {
+    const auto &g = *got.descriptor, &w = *want.descriptor;
+    EXPECT_EQ(g.address_type, w.address_type);
+    EXPECT_EQ(g.altitude_reporting, w.altitude_reporting);
+    EXPECT_EQ(g.range_check, w.range_check);
+    EXPECT_EQ(g.field_monitor, w.field_monitor);
+    EXPECT_EQ(g.ground, w.ground);
+    EXPECT_EQ(g.simulated, w.simulated);
+    EXPECT_EQ(g.test, w.test);
+    EXPECT_EQ(g.confidence_level, w.confidence_level);
+    EXPECT_EQ(g.range_check_failed, w.range_check_failed);
+    EXPECT_EQ(g.octets, w.octets);
+  }
+  EXPECT_EQ(got.track_number, want.track_number);
+  ASSERT_EQ(got.position_time_s.has_value(), want.position_time_s.has_value());
+  if (want.position_time_s) {
+    EXPECT_NEAR(*got.position_time_s, *want.position_time_s, kTimeLsb / 2);
+  }
+  ASSERT_EQ(got.position_received_s.has_value(), want.position_received_s.has_value());
+  if (want.position_received_s) {
+    EXPECT_NEAR(*got.position_received_s, *want.position_received_s, kTimeLsb / 2);
+  }
+  ASSERT_EQ(got.latitude_deg.has_value(), want.latitude_deg.has_value());
+  if (want.latitude_deg) {
+    EXPECT_NEAR(*got.latitude_deg, *want.latitude_deg, kLat23 / 2);
+    EXPECT_NEAR(*got.longitude_deg, *want.longitude_deg, kLat23 / 2);
+  }
+  ASSERT_EQ(got.latitude_hr_deg.has_value(), want.latitude_hr_deg.has_value());
+  if (want.latitude_hr_deg) {
+    EXPECT_NEAR(*got.latitude_hr_deg, *want.latitude_hr_deg, kLat30 / 2);
+    EXPECT_NEAR(*got.longitude_hr_deg, *want.longitude_hr_deg, kLat30 / 2);
+  }
+  ASSERT_EQ(got.geometric_height_ft.has_value(), want.geometric_height_ft.has_value());
+  if (want.geometric_height_ft) {
+    EXPECT_NEAR(*got.geometric_height_ft, *want.geometric_height_ft, 6.25 / 2);
+  }
+  ASSERT_EQ(got.flight_level.has_value(), want.flight_level.has_value());
+  if (want.flight_level) {
+    EXPECT_NEAR(*got.flight_level, *want.flight_level, 0.125);
+  }
+  ASSERT_EQ(got.ground_speed_kt.has_value(), want.ground_speed_kt.has_value());
+  if (want.ground_speed_kt) {
+    EXPECT_NEAR(*got.ground_speed_kt, *want.ground_speed_kt, kSpeedLsbKt / 2);
+    EXPECT_NEAR(*got.track_deg, *want.track_deg, kAngleLsb / 2);
+  }
+  EXPECT_EQ(got.address, want.address);
+  EXPECT_EQ(got.callsign, want.callsign);
+  ASSERT_EQ(got.quality.has_value(), want.quality.has_value());
+  if (want.quality) {
+    const auto &g = *got.quality, &w = *want.quality;
+    EXPECT_EQ(g.nuc_r_nac_v, w.nuc_r_nac_v);
+    EXPECT_EQ(g.nuc_p_nic, w.nuc_p_nic);
+    EXPECT_EQ(g.nic_baro, w.nic_baro);
+    EXPECT_EQ(g.sil, w.sil);
+    EXPECT_EQ(g.nac_p, w.nac_p);
+    EXPECT_EQ(g.sil_per_sample, w.sil_per_sample);
+    EXPECT_EQ(g.sda, w.sda);
+    EXPECT_EQ(g.gva, w.gva);
+    EXPECT_EQ(g.pic, w.pic);
+    EXPECT_EQ(g.pic_received, w.pic_received);
+    EXPECT_EQ(g.octets, w.octets);
+  }
+}
+
+AsterixSystemTrack FullTrack() {
+  AsterixSystemTrack t;
+  t.sac = 25;
+  t.sic = 100;
+  t.track_number = 54321;
+  t.time_of_track_s = 50000.125;
+  t.latitude_deg = 50.1234567;
+  t.longitude_deg = -1.2345678;
+  t.x_m = -12345.5;
+  t.y_m = 67890.0;
+  t.vx_mps = -120.25;
+  t.vy_mps = 85.75;
+  t.mode3a = AsterixTrackMode3A{01234, false, false, true};
+  t.flight_level = 123.25;
+  t.address = 0x4840D6;
+  t.callsign = "KLM605";
+  AsterixTrackStatus s;
+  s.mono_sensor = true;
+  s.altitude_source = 5;
+  s.last_message = true;
+  s.mode4 = 2;
+  s.adsb_coasting = true;
+  s.emergency = 3;
+  s.surface = true;
+  s.octets = 6;
+  t.status = s;
+  AsterixTrackAccuracy a;
+  a.sigma_x_m = 35.5;
+  a.sigma_y_m = 40.0;
+  a.sigma_latitude_deg = 0.0003;
+  a.sigma_longitude_deg = 0.0005;
+  a.sigma_vx_mps = 2.25;
+  a.sigma_vy_mps = 3.5;
+  t.accuracy = a;
+  return t;
+}
+
+void ExpectSameTrack(const AsterixSystemTrack& got, const AsterixSystemTrack& want) {
+  EXPECT_EQ(got.sac, want.sac);
+  EXPECT_EQ(got.sic, want.sic);
+  EXPECT_EQ(got.track_number, want.track_number);
+  ASSERT_EQ(got.time_of_track_s.has_value(), want.time_of_track_s.has_value());
+  if (want.time_of_track_s) {
+    EXPECT_NEAR(*got.time_of_track_s, *want.time_of_track_s, kTimeLsb / 2);
+  }
+  ASSERT_EQ(got.latitude_deg.has_value(), want.latitude_deg.has_value());
+  if (want.latitude_deg) {
+    EXPECT_NEAR(*got.latitude_deg, *want.latitude_deg, kLat25 / 2);
+    EXPECT_NEAR(*got.longitude_deg, *want.longitude_deg, kLat25 / 2);
+  }
+  ASSERT_EQ(got.x_m.has_value(), want.x_m.has_value());
+  if (want.x_m) {
+    EXPECT_NEAR(*got.x_m, *want.x_m, 0.25);
+    EXPECT_NEAR(*got.y_m, *want.y_m, 0.25);
+  }
+  ASSERT_EQ(got.vx_mps.has_value(), want.vx_mps.has_value());
+  if (want.vx_mps) {
+    EXPECT_NEAR(*got.vx_mps, *want.vx_mps, 0.125);
+    EXPECT_NEAR(*got.vy_mps, *want.vy_mps, 0.125);
+  }
+  ASSERT_EQ(got.mode3a.has_value(), want.mode3a.has_value());
+  if (want.mode3a) {
+    EXPECT_EQ(got.mode3a->code, want.mode3a->code);
+    EXPECT_EQ(got.mode3a->not_validated, want.mode3a->not_validated);
+    EXPECT_EQ(got.mode3a->garbled, want.mode3a->garbled);
+    EXPECT_EQ(got.mode3a->changed, want.mode3a->changed);
+  }
+  ASSERT_EQ(got.flight_level.has_value(), want.flight_level.has_value());
+  if (want.flight_level) {
+    EXPECT_NEAR(*got.flight_level, *want.flight_level, 0.125);
+  }
+  EXPECT_EQ(got.address, want.address);
+  EXPECT_EQ(got.callsign, want.callsign);
+  ASSERT_EQ(got.status.has_value(), want.status.has_value());
+  if (want.status) {
+    const auto &g = *got.status, &w = *want.status;
+    EXPECT_EQ(g.mono_sensor, w.mono_sensor);
+    EXPECT_EQ(g.spi, w.spi);
+    EXPECT_EQ(g.altitude_source, w.altitude_source);
+    EXPECT_EQ(g.tentative, w.tentative);
+    EXPECT_EQ(g.simulated, w.simulated);
+    EXPECT_EQ(g.last_message, w.last_message);
+    EXPECT_EQ(g.first_message, w.first_message);
+    EXPECT_EQ(g.mode4, w.mode4);
+    EXPECT_EQ(g.mode5, w.mode5);
+    EXPECT_EQ(g.adsb_coasting, w.adsb_coasting);
+    EXPECT_EQ(g.emergency, w.emergency);
+    EXPECT_EQ(g.surface, w.surface);
+    EXPECT_EQ(g.mlat_coasting, w.mlat_coasting);
+    EXPECT_EQ(g.mode5_coasting, w.mode5_coasting);
+    EXPECT_EQ(g.octets, w.octets);
+  }
+  ASSERT_EQ(got.accuracy.has_value(), want.accuracy.has_value());
+  if (want.accuracy) {
+    const auto &g = *got.accuracy, &w = *want.accuracy;
+    ASSERT_EQ(g.sigma_x_m.has_value(), w.sigma_x_m.has_value());
+    if (w.sigma_x_m) {
+      EXPECT_NEAR(*g.sigma_x_m, *w.sigma_x_m, 0.25);
+      EXPECT_NEAR(*g.sigma_y_m, *w.sigma_y_m, 0.25);
+    }
+    ASSERT_EQ(g.sigma_latitude_deg.has_value(), w.sigma_latitude_deg.has_value());
+    if (w.sigma_latitude_deg) {
+      EXPECT_NEAR(*g.sigma_latitude_deg, *w.sigma_latitude_deg, kLat25 / 2);
+      EXPECT_NEAR(*g.sigma_longitude_deg, *w.sigma_longitude_deg, kLat25 / 2);
+    }
+    ASSERT_EQ(g.sigma_vx_mps.has_value(), w.sigma_vx_mps.has_value());
+    if (w.sigma_vx_mps) {
+      EXPECT_NEAR(*g.sigma_vx_mps, *w.sigma_vx_mps, 0.125);
+      EXPECT_NEAR(*g.sigma_vy_mps, *w.sigma_vy_mps, 0.125);
+    }
+  }
+}
+
+// Every CAT021 item not decoded, built by its layout in [021] Ed. 2.7.
+enc::Items Cat021Others() {
+  enc::Items i;
+  i[4] = {0x07};                     // 015 service identification
+  i[8] = {0x01, 0x02, 0x03};         // 072 time of applicability, velocity
+  i[9] = {0x80, 0x40};               // 150 air speed, IM = Mach
+  i[10] = {0x01, 0xF4};              // 151 true air speed
+  i[13] = {0xC0, 0x00, 0x00, 0x01};  // 074 FSI + fraction
+  i[14] = {0x00, 0x10, 0x00};        // 075
+  i[15] = {0x40, 0x00, 0x00, 0x02};  // 076
+  i[18] = {0x52};                    // 210 MOPS version
+  i[19] = {0x0F, 0xFF};              // 070 Mode 3/A
+  i[20] = {0xFF, 0x9C};              // 230 roll angle
+  i[22] = {0x40, 0x00};              // 152 magnetic heading
+  i[23] = {0x01};                    // 200 target status
+  i[24] = {0x80, 0x10};              // 155 barometric vertical rate
+  i[25] = {0x7F, 0xF0};              // 157 geometric vertical rate
+  i[27] = {0x03, 0xFF};              // 165 track angle rate
+  i[28] = {0x10, 0x20, 0x30};        // 077 time of report transmission
+  i[30] = {0x0D};                    // 020 emitter category: UAV
+  i[31] = enc::Compound({{0, {0, 10}}, {1, {0, 90}}, {2, {0xFF, 0xEC}}, {3, {2}}});   // 220
+  i[32] = {0x85, 0xDC};                                                               // 146
+  i[33] = {0x05, 0xDC};                                                               // 148
+  i[34] = enc::Compound({{0, enc::Extended({0x80, 0x00})},                            // 110 TIS
+                         {1, enc::Repetitive({Bytes(15, 0x11), Bytes(15, 0x22)})}});  // TID
+  i[35] = {0x10};                                                                     // 016
+  i[36] = {0x44};                                                                     // 008
+  i[37] = enc::Extended({0x20, 0x40});                                                // 271
+  i[38] = {0xB5};                                                                     // 132
+  i[39] = enc::Repetitive({Bytes(8, 1), Bytes(8, 2), Bytes(8, 3)});                   // 250
+  i[40] = Bytes(7, 0x5A);                                                             // 260
+  i[41] = {0x03};                                                                     // 400
+  std::map<int, Bytes> ages;
+  for (int k = 0; k < 23; ++k) ages[k] = {static_cast<std::uint8_t>(k)};
+  i[42] = enc::Compound(ages);                      // 295, 4 primary octets
+  i[48] = enc::Explicit({0x80, 0x01, 0x02, 0x03});  // RE
+  i[49] = enc::Explicit({0xCA, 0xFE});              // SP
+  return i;
+}
+
+// Every CAT062 item not decoded, built by its layout in [062] Ed. 1.21; the
+// compound ones with every subfield.
+enc::Items Cat062Others() {
+  enc::Items i;
+  i[3] = {0x02};                     // 015 service identification
+  i[8] = {0xFC, 0x04};               // 210 acceleration
+  i[10] = {0x40, 1, 2, 3, 4, 5, 6};  // 245 target identification
+  i[14] = enc::Compound({{0, {1}},
+                         {1, {2}},
+                         {2, {3}},
+                         {3, {4}},
+                         {4, {5, 6}},
+                         {5, {7}},
+                         {6, {8}},
+                         {7, {9}},
+                         {8, {10}},
+                         {9, {11}}});  // 290, ADS 2 bytes
+  i[15] = {0x48};                      // 200 mode of movement
+  std::map<int, Bytes> ages;
+  for (int k = 0; k < 31; ++k) ages[k] = {static_cast<std::uint8_t>(k + 1)};
+  i[16] = enc::Compound(ages);  // 295, 5 primary octets
+  i[18] = {0x01, 0x90};         // 130 geometric altitude
+  i[19] = {0x80, 0xC8};         // 135 barometric altitude, QNH
+  i[20] = {0xFF, 0x00};         // 220 rate of climb/descent
+  i[21] =
+      enc::Compound({{0, {25, 1}},
+                     {1, {'K', 'L', 'M', '6', '0', '5', ' '}},
+                     {2, {0x40, 0, 0, 1}},
+                     {3, {0x10}},
+                     {4, {'B', '7', '3', '8'}},
+                     {5, {'M'}},
+                     {6, {'E', 'H', 'A', 'M'}},
+                     {7, {'E', 'D', 'D', 'M'}},
+                     {8, {'2', '6', 'L'}},
+                     {9, {0x01, 0x2C}},
+                     {10, {0x12, 0x34}},
+                     {11, enc::Repetitive({{0x08, 0x0C, 0x1E, 0x00}, {0x10, 0x0D, 0x00, 0x00}})},
+                     {12, {'A', '1', '2', ' ', ' ', ' '}},
+                     {13, {0x40}},
+                     {14, {'B', 'I', 'B', 'A', '1', 'A', ' '}},
+                     {15, {'R', 'O', 'K', 'I', 'L', '1', 'B'}},
+                     {16, {0x17, 0x00}},
+                     {17, {'K', 'L', 'M', '6', '0', '5', ' '}}});  // 390, all 18
+  i[22] = enc::Extended({0x20, 0x40, 0x60});                       // 270 size, orientation
+  i[23] = {0x40};                                                  // 300 vehicle fleet
+  i[24] = enc::Compound({{0, {0x80}},
+                         {1, {0, 0, 0, 1}},
+                         {2, {1, 2, 3, 4, 5, 6}},
+                         {3, {0, 100}},
+                         {4, {0x0F, 0xFF}},
+                         {5, {0x02}},
+                         {6, {0x10}}});                                               // 110, all 7
+  i[25] = {0x01, 0x23};                                                               // 120 Mode 2
+  i[26] = enc::RepetitiveFx({{25, 0x12, 0x34}, {26, 0x56, 0x78}, {27, 0x9A, 0xBC}});  // 510
+  i[28] = enc::Compound({{0, {25, 13}},
+                         {1, {0x10, 0x00, 0x40, 0x00}},
+                         {2, {0x00, 0x64}},
+                         {3, {0x01, 0x90}},
+                         {4, {0x0F, 0xFF}},
+                         {5, {0x58}}});                   // 340, all 6
+  i[34] = enc::Explicit({0x80, 0x01});                    // RE
+  i[35] = enc::Explicit({0x01, 0x02, 0x03, 0x04, 0x05});  // SP
+  return i;
+}
+
+// The I062/380 subfields 3..28 (all but ADR and ID), by their layouts.
+std::map<int, Bytes> Cat062_380Others() {
+  return {{2, {0x40, 0x00}},
+          {3, {0x81, 0x00}},
+          {4, {0x01, 0xC2}},
+          {5, {0x89, 0x24}},
+          {6, {0x09, 0x24}},
+          {7, enc::Extended({0x80, 0x00})},
+          {8, enc::Repetitive({Bytes(15, 0x33)})},
+          {9, {0x41, 0x00}},
+          {10, {0x80, 0x00}},
+          {11, Bytes(7, 0x44)},
+          {12, {0xFF, 0xC0}},
+          {13, {0x00, 0x40}},
+          {14, {0x00, 0x10}},
+          {15, {0x00, 0x02}},
+          {16, {0x20, 0x00}},
+          {17, {0x10, 0x00}},
+          {18, {0x0A}},
+          {19, {0xF0, 0, 10, 0, 90, 0xFF, 0xEC, 2}},
+          {20, {0x05}},
+          {21, {0x10, 0, 0, 0x02, 0, 0}},
+          {22, {0x01, 0x00}},
+          {23, {0x07}},
+          {24, enc::Repetitive({Bytes(8, 0x55), Bytes(8, 0x66)})},
+          {25, {0x01, 0x2C}},
+          {26, {0x03, 0x20}},
+          {27, {0x0A, 0x00}}};
+}
+
+// Decodes one datagram and returns the harness.
+Harness Decoded(const Bytes& datagram) {
+  Harness h;
+  h.Feed(datagram);
+  return h;
+}
+
+TEST(AsterixUap, Cat021AndCat062HaveTheFrnsOfTheEditions) {
+  // [021] Ed. 2.7 "uap" and [062] Ed. 1.21 "uap", "-" for a spare FRN.
+  const char* order21[] = {"010", "040", "161", "015", "071", "130", "131", "072", "150", "151",
+                           "080", "073", "074", "075", "076", "140", "090", "210", "070", "230",
+                           "145", "152", "200", "155", "157", "160", "165", "077", "170", "020",
+                           "220", "146", "148", "110", "016", "008", "271", "132", "250", "260",
+                           "400", "295", "-",   "-",   "-",   "-",   "-",   "RE",  "SP"};
+  const auto uap21 = AsterixUap(kAsterixCat021);
+  ASSERT_EQ(uap21.size(), std::size(order21));
+  for (std::size_t i = 0; i < uap21.size(); ++i) {
+    if (std::string(order21[i]) == "-") {
+      EXPECT_EQ(uap21[i].item_class, AsterixItemClass::kSpare) << "FRN " << i + 1;
+    } else {
+      EXPECT_EQ(uap21[i].name, std::string("I021/") + order21[i]) << "FRN " << i + 1;
+    }
+  }
+  const char* order62[] = {"010", "-",   "015", "070", "105", "100", "185", "210", "060",
+                           "245", "380", "040", "080", "290", "200", "295", "136", "130",
+                           "135", "220", "390", "270", "300", "110", "120", "510", "500",
+                           "340", "-",   "-",   "-",   "-",   "-",   "RE",  "SP"};
+  const auto uap62 = AsterixUap(kAsterixCat062);
+  ASSERT_EQ(uap62.size(), std::size(order62));
+  for (std::size_t i = 0; i < uap62.size(); ++i) {
+    if (std::string(order62[i]) == "-") {
+      EXPECT_EQ(uap62[i].item_class, AsterixItemClass::kSpare) << "FRN " << i + 1;
+    } else {
+      EXPECT_EQ(uap62[i].name, std::string("I062/") + order62[i]) << "FRN " << i + 1;
+    }
+  }
+  // The compound items' subfield counts.
+  EXPECT_EQ(uap21[30].subitems.size(), 4u);   // 220
+  EXPECT_EQ(uap21[33].subitems.size(), 2u);   // 110
+  EXPECT_EQ(uap21[41].subitems.size(), 23u);  // 295
+  EXPECT_EQ(uap62[10].subitems.size(), 28u);  // 380
+  EXPECT_EQ(uap62[13].subitems.size(), 10u);  // 290
+  EXPECT_EQ(uap62[15].subitems.size(), 31u);  // 295
+  EXPECT_EQ(uap62[20].subitems.size(), 18u);  // 390
+  EXPECT_EQ(uap62[23].subitems.size(), 7u);   // 110
+  EXPECT_EQ(uap62[26].subitems.size(), 8u);   // 500
+  EXPECT_EQ(uap62[27].subitems.size(), 6u);   // 340
+}
+
+TEST(AsterixItemLength, CompoundSubfieldWalksOfCat062) {
+  const auto uap = AsterixUap(kAsterixCat062);
+  auto length = [&](int frn, const Bytes& b) -> std::size_t {
+    auto r = AsterixItemLength(uap[static_cast<std::size_t>(frn - 1)], b);
+    if (auto* e = std::get_if<AsterixError>(&r)) {
+      ADD_FAILURE() << e->message;
+      return 0;
+    }
+    return std::get<std::size_t>(r);
+  };
+  // 380: ADR (3) | TIS extended 2 parts, TID REP 2 × 15 | BDSDATA REP 1 × 8.
+  // Primary: 0x81 (ADR, FX) 0x81 (TIS, FX) 0x01 (FX) 0x10 (BDSDATA).
+  Bytes b380 = {0x81, 0xC1, 0x01, 0x10, 1, 2, 3, 0x81, 0x00, 2};
+  b380.insert(b380.end(), 30, 0x77);
+  b380.push_back(1);
+  b380.insert(b380.end(), 8, 0x88);
+  EXPECT_EQ(length(11, b380), 4u + 3 + 2 + 31 + 9);
+  // 390: TOD (subfield 12: octet 2, bit 4) REP 3 × 4 and PEC (18: octet 3,
+  // bit 5, 7 bytes); 3 primary octets.
+  Bytes b390 = {0x01, 0x09, 0x10, 3};
+  b390.insert(b390.end(), 12, 0);
+  b390.insert(b390.end(), 7, 'X');
+  EXPECT_EQ(length(21, b390), 3u + 13 + 7);
+  // 290: ADS (subfield 5: octet 1, bit 4) is 2 bytes, MLT (10: octet 2, bit 6) 1.
+  EXPECT_EQ(length(14, Bytes{0x09, 0x20, 1, 2, 3}), 5u);
+  // 500: APC 4, COV 2, APW 4, AGA 1, ABA 1, ATV 2, AA 2 | ARC 1.
+  Bytes b500 = {0xFF, 0x80};
+  b500.insert(b500.end(), 4 + 2 + 4 + 1 + 1 + 2 + 2 + 1, 0xFF);
+  EXPECT_EQ(length(27, b500), 19u);
+  // 510: repetitive FX of 3-byte elements.
+  EXPECT_EQ(length(26, Bytes{1, 2, 3, 4, 5, 6, 7, 8, 9}), 6u);
+  EXPECT_EQ(length(26, Bytes{1, 2, 4}), 3u);
+  // Refusals: an undefined subfield (380 has 28: a 5th primary octet), a
+  // 510 element cut, an ADR cut.
+  auto refused = [&](int frn, const Bytes& b) {
+    auto r = AsterixItemLength(uap[static_cast<std::size_t>(frn - 1)], b);
+    if (std::holds_alternative<std::size_t>(r)) {
+      ADD_FAILURE() << "accepted";
+      return AsterixReject::kValue;
+    }
+    return std::get<AsterixError>(r).reason;
+  };
+  EXPECT_EQ(refused(11, Bytes{0x01, 0x01, 0x01, 0x01, 0x80, 0}), AsterixReject::kUndefinedItem);
+  EXPECT_EQ(refused(27, Bytes{0x01, 0x40, 0}), AsterixReject::kUndefinedItem);  // 500 has 8
+  EXPECT_EQ(refused(26, Bytes{1, 2, 3, 4, 5}), AsterixReject::kItemOverrun);
+  EXPECT_EQ(refused(11, Bytes{0x80, 1, 2}), AsterixReject::kItemOverrun);
+  // CAT021 295 with all 23 ages: 4 primary octets (the last 0xC0: subfields 22, 23).
+  const auto uap21 = AsterixUap(kAsterixCat021);
+  Bytes b295 = {0xFF, 0xFF, 0xFF, 0xC0};
+  b295.insert(b295.end(), 23, 9);
+  EXPECT_EQ(std::get<std::size_t>(AsterixItemLength(uap21[41], b295)), 27u);
+}
+
+TEST(AsterixCat021, HandMadeRecordDecodesToItsFields) {
+  // Given items built bit by bit from [021] Ed. 2.7:
+  //  040 ATP 3, ARC 1, RAB | GBS, TST, CL 2: 0b011'01'0'1'1 = 0x6B, 0b0'1'0'1'0'10'0 = 0x54
+  //  161 0xF0FF (spare bits set): TRNUM 0x0FF
+  //  071 0x000080 = 1 s, 073 0x000100 = 2 s
+  //  130 LAT 0xE00000 = −45 °, LON 0x100000 = 22.5 °
+  //  131 LAT 0x20000000 = 90 °, LON 0xC0000000 = −180 °
+  //  080 0xABCDEF; 140 0xFFF0 = −100 ft; 145 0xFFFC = FL −1
+  //  090 NUCr 5 NIC 9 | NICbaro 1 SIL 3 NACp 10 | SILS SDA 2 GVA 1 | PIC 12 SRC
+  //  160 RE, GS 0x4000 = 1 NM/s = 3600 kt, TA 0x8000 = 180 °
+  //  170 "AB12"
+  const Bytes record = enc::Record({{1, {0x12, 0x34}},
+                                    {2, {0x6B, 0x54}},
+                                    {3, {0xF0, 0xFF}},
+                                    {5, {0x00, 0x00, 0x80}},
+                                    {6, {0xE0, 0x00, 0x00, 0x10, 0x00, 0x00}},
+                                    {7, {0x20, 0x00, 0x00, 0x00, 0xC0, 0x00, 0x00, 0x00}},
+                                    {11, {0xAB, 0xCD, 0xEF}},
+                                    {12, {0x00, 0x01, 0x00}},
+                                    {16, {0xFF, 0xF0}},
+                                    {17, {0xB3, 0xF5, 0x33, 0xC8}},
+                                    {21, {0xFF, 0xFC}},
+                                    {26, {0xC0, 0x00, 0x80, 0x00}},
+                                    {29, enc::Callsign("AB12")}});
+  Harness h;
+  h.Feed(enc::Block(21, {record}), 99);
+  ASSERT_EQ(h.adsb.size(), 1u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  const AsterixAdsbReport& r = h.adsb[0];
+  EXPECT_EQ(r.sac, 0x12);
+  EXPECT_EQ(r.sic, 0x34);
+  ASSERT_TRUE(r.descriptor);
+  EXPECT_EQ(r.descriptor->address_type, 3);
+  EXPECT_EQ(r.descriptor->altitude_reporting, 1);
+  EXPECT_FALSE(r.descriptor->range_check);
+  EXPECT_TRUE(r.descriptor->field_monitor);
+  EXPECT_FALSE(r.descriptor->differential_correction);
+  EXPECT_TRUE(r.descriptor->ground);
+  EXPECT_FALSE(r.descriptor->simulated);
+  EXPECT_TRUE(r.descriptor->test);
+  EXPECT_FALSE(r.descriptor->selected_altitude_available);
+  EXPECT_EQ(r.descriptor->confidence_level, 2);
+  EXPECT_EQ(r.descriptor->octets, 2);
+  EXPECT_EQ(*r.track_number, 0x0FF);
+  EXPECT_DOUBLE_EQ(*r.position_time_s, 1.0);
+  EXPECT_DOUBLE_EQ(*r.position_received_s, 2.0);
+  EXPECT_DOUBLE_EQ(*r.latitude_deg, -45.0);
+  EXPECT_DOUBLE_EQ(*r.longitude_deg, 22.5);
+  EXPECT_DOUBLE_EQ(*r.latitude_hr_deg, 90.0);
+  EXPECT_DOUBLE_EQ(*r.longitude_hr_deg, -180.0);
+  EXPECT_EQ(*r.address, 0xABCDEFu);
+  EXPECT_DOUBLE_EQ(*r.geometric_height_ft, -100.0);
+  EXPECT_FALSE(r.geometric_height_exceeded);
+  EXPECT_DOUBLE_EQ(*r.flight_level, -1.0);
+  ASSERT_TRUE(r.quality);
+  EXPECT_EQ(r.quality->nuc_r_nac_v, 5);
+  EXPECT_EQ(r.quality->nuc_p_nic, 9);
+  EXPECT_EQ(r.quality->nic_baro, 1);
+  EXPECT_EQ(r.quality->sil, 3);
+  EXPECT_EQ(r.quality->nac_p, 10);
+  EXPECT_TRUE(r.quality->sil_per_sample);
+  EXPECT_EQ(r.quality->sda, 2);
+  EXPECT_EQ(r.quality->gva, 1);
+  EXPECT_EQ(r.quality->pic, 12);
+  EXPECT_TRUE(r.quality->pic_received);
+  EXPECT_EQ(r.quality->octets, 4);
+  EXPECT_TRUE(r.ground_speed_exceeded);
+  EXPECT_DOUBLE_EQ(*r.ground_speed_kt, 3600.0);
+  EXPECT_DOUBLE_EQ(*r.track_deg, 180.0);
+  EXPECT_EQ(r.callsign, "AB12");
+  EXPECT_EQ(r.items_skipped, 0);
+  EXPECT_EQ(r.received_ns, 99);
+  EXPECT_EQ(h.decoder.counters().adsb_reports, 1);
+}
+
+TEST(AsterixCat021, EncodedReportRoundTrips) {
+  const AsterixAdsbReport want = FullAdsb();
+  Harness h;
+  h.Feed(enc::Block(21, {enc::AdsbRecord(want)}));
+  ASSERT_EQ(h.adsb.size(), 1u);
+  ExpectSameAdsb(h.adsb[0], want);
+  EXPECT_EQ(h.adsb[0].items_skipped, 0);
+}
+
+TEST(AsterixCat021, RoundTripsAtTheLimits) {
+  // Negative heights and levels, the largest speed, the poles and the
+  // antimeridian, the last tick of the day, every part of 040 and 090.
+  AsterixAdsbReport low = FullAdsb();
+  low.geometric_height_ft = -1500.0;
+  low.flight_level = -15.0;
+  low.latitude_deg = -90.0;
+  low.longitude_deg = -180.0;
+  low.latitude_hr_deg = -90.0;
+  low.longitude_hr_deg = -180.0;
+  low.position_time_s = 0.0;
+  low.position_received_s = 86399.9921875;
+  low.ground_speed_kt = 0.0;
+  low.track_deg = 0.0;
+  low.descriptor->octets = 5;  // FX chain through TBC and MBC (written as zeros)
+  low.descriptor->range_check_failed = true;
+  low.quality->octets = 8;  // through the Ed. 2.7 validation parts
+  low.quality->pic_received = true;
+  low.quality->sil_per_sample = true;
+  AsterixAdsbReport high = FullAdsb();
+  high.geometric_height_ft = 0x7FFE * 6.25;  // the largest height that is not "greater than"
+  high.flight_level = 8191.75;               // the largest the bits hold
+  high.latitude_deg = 90.0;
+  high.longitude_deg = 180.0 - kLat23;  // the largest 24-bit longitude
+  high.latitude_hr_deg = 90.0;
+  high.longitude_hr_deg = 179.9999999;
+  high.ground_speed_kt = 0x7FFF * kSpeedLsbKt;  // 7199.78 kt, without RE
+  high.track_deg = 360.0 - kAngleLsb;
+  high.address = 0xFFFFFF;
+  high.track_number = 4095;
+  high.callsign = "ZZZZ9999";
+  const Bytes block = enc::Block(21, {enc::AdsbRecord(low), enc::AdsbRecord(high)});
+  Harness h;
+  h.Feed(block);
+  ASSERT_EQ(h.adsb.size(), 2u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  ExpectSameAdsb(h.adsb[0], low);
+  ExpectSameAdsb(h.adsb[1], high);
+  EXPECT_FALSE(h.adsb[1].ground_speed_exceeded);
+  EXPECT_FALSE(h.adsb[1].geometric_height_exceeded);
+  EXPECT_TRUE(h.adsb[0].descriptor->range_check_failed);
+}
+
+TEST(AsterixCat021, SpeedAndHeightBeyondTheFieldSaturateWithTheirIndicators) {
+  // [021] 160 note 1: RE set, GS the largest value; [021] 140 note 2: 0x7FFF.
+  AsterixAdsbReport r = FullAdsb();
+  r.ground_speed_kt = 9000.0;
+  r.geometric_height_ft = 250000.0;
+  const auto items = enc::AdsbItems(r);
+  EXPECT_EQ(items.at(26), (Bytes{0xFF, 0xFF, items.at(26)[2], items.at(26)[3]}));
+  EXPECT_EQ(items.at(16), (Bytes{0x7F, 0xFF}));
+  Harness h;
+  h.Feed(enc::Block(21, {enc::Record(items)}));
+  ASSERT_EQ(h.adsb.size(), 1u);
+  EXPECT_TRUE(h.adsb[0].ground_speed_exceeded);
+  EXPECT_DOUBLE_EQ(*h.adsb[0].ground_speed_kt, 0x7FFF * kSpeedLsbKt);
+  EXPECT_TRUE(h.adsb[0].geometric_height_exceeded);
+  EXPECT_DOUBLE_EQ(*h.adsb[0].geometric_height_ft, 0x7FFF * 6.25);
+  // And the decoded report encodes to the same bytes.
+  EXPECT_EQ(enc::AdsbItems(h.adsb[0]).at(26), items.at(26));
+  EXPECT_EQ(enc::AdsbItems(h.adsb[0]).at(16), items.at(16));
+}
+
+TEST(AsterixCat021, SkipsEveryItemNotDecodedAndKeepsTheItemsAfterThem) {
+  const AsterixAdsbReport want = FullAdsb();
+  auto items = enc::AdsbItems(want);
+  for (const auto& [frn, bytes] : Cat021Others()) items[frn] = bytes;
+  const Bytes record = enc::Record(items);
+  EXPECT_EQ(record[5] & 1, 1);  // FSPEC of 7 octets: SP is FRN 49
+  EXPECT_EQ(record[6], 0x06);   // FRNs 48 (RE), 49 (SP), FX clear
+  Harness h;
+  h.Feed(enc::Block(21, {record, enc::AdsbRecord(want)}));
+  ASSERT_EQ(h.adsb.size(), 2u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  ExpectSameAdsb(h.adsb[0], want);
+  ExpectSameAdsb(h.adsb[1], want);
+  EXPECT_EQ(h.adsb[0].items_skipped, 31);  // 49 FRNs − 5 spare − 13 decoded
+  // Each one alone, between I021/010 and the items decoded after it.
+  for (const auto& [frn, bytes] : Cat021Others()) {
+    auto one = enc::AdsbItems(want);
+    one[frn] = bytes;
+    Harness g;
+    g.Feed(enc::Block(21, {enc::Record(one), enc::AdsbRecord(want)}));
+    ASSERT_EQ(g.adsb.size(), 2u) << "FRN " << frn
+                                 << (g.rejects.empty() ? "" : ": " + g.rejects[0].first.message);
+    ExpectSameAdsb(g.adsb[0], want);
+    EXPECT_EQ(g.adsb[0].items_skipped, 1) << "FRN " << frn;
+  }
+}
+
+TEST(AsterixCat021, ToAircraftReport) {
+  AsterixAdsbReport r = FullAdsb();
+  r.address = 0x00ab12;
+  r.descriptor->ground = true;
+  const auto a = AsterixAdsbToReport(r, 1'700'000'000'000'000'000);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->icao, "00AB12");
+  EXPECT_EQ(a->callsign, "DLH9AB");
+  EXPECT_DOUBLE_EQ(a->latitude_deg, *r.latitude_hr_deg);  // the high-resolution one
+  EXPECT_DOUBLE_EQ(a->longitude_deg, *r.longitude_hr_deg);
+  EXPECT_EQ(a->position_ns, 1'700'000'000'000'000'000);
+  EXPECT_DOUBLE_EQ(*a->altitude_ft, 35000.0);  // barometric: FL 350 × 100 ft
+  EXPECT_DOUBLE_EQ(*a->ground_speed_kt, 451.5);
+  EXPECT_DOUBLE_EQ(*a->track_deg, 93.2);
+  EXPECT_EQ(a->velocity_ns, 1'700'000'000'000'000'000);
+  EXPECT_EQ(a->on_ground, true);
+  // Without I021/131 the 130 position; without I021/145 no altitude (the
+  // geometric height is not pressure altitude); without 160 no velocity.
+  r.latitude_hr_deg.reset();
+  r.longitude_hr_deg.reset();
+  r.flight_level.reset();
+  r.ground_speed_kt.reset();
+  r.track_deg.reset();
+  r.descriptor.reset();
+  const auto b = AsterixAdsbToReport(r, 5);
+  ASSERT_TRUE(b);
+  EXPECT_DOUBLE_EQ(b->latitude_deg, 48.3538);
+  EXPECT_FALSE(b->altitude_ft);
+  EXPECT_FALSE(b->ground_speed_kt);
+  EXPECT_EQ(b->velocity_ns, 0);
+  EXPECT_FALSE(b->on_ground);
+  // No position or no address: no report.
+  r.latitude_deg.reset();
+  r.longitude_deg.reset();
+  EXPECT_FALSE(AsterixAdsbToReport(r, 5));
+  AsterixAdsbReport c = FullAdsb();
+  c.address.reset();
+  EXPECT_FALSE(AsterixAdsbToReport(c, 5));
+}
+
+TEST(AsterixCat062, HandMadeRecordDecodesToItsFields) {
+  // Given items built bit by bit from [062] Ed. 1.21:
+  //  070 0x000040 = 0.5 s; 105 LAT 0x01000000 = 90 °, LON 0xFF000000 = −90 °
+  //  100 X 0xFFFFFF = −0.5 m, Y 0x7FFFFF = 4194303.5 m
+  //  185 VX 0x8000 = −8192 m/s, VY 0x0004 = 1 m/s
+  //  060 0xE000 | 07777: V G CH; 136 0xFF9C = FL −25
+  //  380 ADR 0x123456, ID "TEST1"; 040 0xFFFF
+  //  080 MON SPI MRH SRC 7 CNF | SIM TSE TSB FPC AFF STP KOS | AMA MD4 3 ME MI MD5 3 |
+  //      CST PSR SSR MDS ADS SUC AAC | SDS 2 EMS 6 PFT FPLT | DUPT .. MLAT | M5I
+  //  500 APC X 0x0010 = 8 m, Y 0xFFFF = 32767.5 m; APW 0x0001, 0x0002; ATV 0xFF, 0x01
+  const Bytes status = enc::Extended({0xFE, 0xFE, 0xFE, 0xFE, 0xB6, 0xFE, 0x80});
+  const Bytes record =
+      enc::Record({{1, {7, 8}},
+                   {4, {0x00, 0x00, 0x40}},
+                   {5, {0x01, 0x00, 0x00, 0x00, 0xFF, 0x00, 0x00, 0x00}},
+                   {6, {0xFF, 0xFF, 0xFF, 0x7F, 0xFF, 0xFF}},
+                   {7, {0x80, 0x00, 0x00, 0x04}},
+                   {9, {0xEF, 0xFF}},
+                   {11, enc::Concat({{0xC0, 0x12, 0x34, 0x56}, enc::Callsign("TEST1")})},
+                   {12, {0xFF, 0xFF}},
+                   {13, status},
+                   {17, {0xFF, 0x9C}},
+                   {27, {0xA4, 0x00, 0x10, 0xFF, 0xFF, 0x00, 0x01, 0x00, 0x02, 0xFF, 0x01}}});
+  Harness h;
+  h.Feed(enc::Block(62, {record}), 7);
+  ASSERT_EQ(h.tracks.size(), 1u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  const AsterixSystemTrack& t = h.tracks[0];
+  EXPECT_EQ(t.sac, 7);
+  EXPECT_EQ(t.sic, 8);
+  EXPECT_DOUBLE_EQ(*t.time_of_track_s, 0.5);
+  EXPECT_DOUBLE_EQ(*t.latitude_deg, 90.0);
+  EXPECT_DOUBLE_EQ(*t.longitude_deg, -90.0);
+  EXPECT_DOUBLE_EQ(*t.x_m, -0.5);
+  EXPECT_DOUBLE_EQ(*t.y_m, 4194303.5);
+  EXPECT_DOUBLE_EQ(*t.vx_mps, -8192.0);
+  EXPECT_DOUBLE_EQ(*t.vy_mps, 1.0);
+  EXPECT_EQ(t.mode3a->code, 07777);
+  EXPECT_TRUE(t.mode3a->not_validated);
+  EXPECT_TRUE(t.mode3a->garbled);
+  EXPECT_TRUE(t.mode3a->changed);
+  EXPECT_DOUBLE_EQ(*t.flight_level, -25.0);
+  EXPECT_EQ(*t.address, 0x123456u);
+  EXPECT_EQ(t.callsign, "TEST1");
+  EXPECT_EQ(*t.track_number, 0xFFFF);
+  ASSERT_TRUE(t.status);
+  const AsterixTrackStatus& s = *t.status;
+  EXPECT_EQ(s.octets, 7);
+  EXPECT_TRUE(s.mono_sensor && s.spi && s.geometric_height_reliable && s.tentative);
+  EXPECT_EQ(s.altitude_source, 7);
+  EXPECT_TRUE(s.simulated && s.last_message && s.first_message && s.flight_plan_correlated &&
+              s.adsb_inconsistent && s.slave_track_promotion && s.background_service);
+  EXPECT_TRUE(s.amalgamated && s.military_emergency && s.military_identification);
+  EXPECT_EQ(s.mode4, 3);
+  EXPECT_EQ(s.mode5, 3);
+  EXPECT_TRUE(s.coasting && s.psr_coasting && s.ssr_coasting && s.mode_s_coasting &&
+              s.adsb_coasting && s.special_used_code && s.assigned_code_conflict);
+  EXPECT_EQ(s.surveillance_data_source, 2);  // 0xB6 = 10'110'1'1'0
+  EXPECT_EQ(s.emergency, 6);
+  EXPECT_TRUE(s.potential_false_track && s.flight_plan_data);
+  EXPECT_TRUE(s.duplicate_mode3a && s.duplicate_flight_plan && s.duplicate_manual && s.surface &&
+              s.duplicate_flight_id && s.inconsistent_emergency && s.mlat_coasting);
+  EXPECT_TRUE(s.mode5_coasting);
+  ASSERT_TRUE(t.accuracy);
+  EXPECT_DOUBLE_EQ(*t.accuracy->sigma_x_m, 8.0);
+  EXPECT_DOUBLE_EQ(*t.accuracy->sigma_y_m, 32767.5);
+  EXPECT_DOUBLE_EQ(*t.accuracy->sigma_latitude_deg, kLat25);
+  EXPECT_DOUBLE_EQ(*t.accuracy->sigma_longitude_deg, 2 * kLat25);
+  EXPECT_DOUBLE_EQ(*t.accuracy->sigma_vx_mps, 63.75);
+  EXPECT_DOUBLE_EQ(*t.accuracy->sigma_vy_mps, 0.25);
+  EXPECT_EQ(t.items_skipped, 0);
+  EXPECT_EQ(t.received_ns, 7);
+  EXPECT_EQ(h.decoder.counters().system_tracks, 1);
+}
+
+TEST(AsterixCat062, EncodedTrackRoundTripsAtTheLimits) {
+  AsterixSystemTrack low = FullTrack();
+  low.latitude_deg = -90.0;
+  low.longitude_deg = -180.0;
+  low.x_m = -4194304.0;
+  low.y_m = -0.5;
+  low.vx_mps = -8192.0;
+  low.vy_mps = -0.25;
+  low.flight_level = -15.0;
+  low.time_of_track_s = 0.0;
+  low.track_number = 0;
+  low.status->octets = 7;  // the whole FX chain
+  low.status->mode5_coasting = true;
+  low.status->mlat_coasting = true;
+  AsterixSystemTrack high = FullTrack();
+  high.latitude_deg = 90.0;
+  high.longitude_deg = 180.0;  // fits the 32-bit field: 2^25 × 180/2^25
+  high.x_m = 4194303.5;
+  high.vx_mps = 8191.75;
+  high.flight_level = 8191.75;
+  high.time_of_track_s = 86399.9921875;
+  high.track_number = 65535;
+  high.accuracy->sigma_x_m = 32767.5;
+  high.accuracy->sigma_vx_mps = 63.75;
+  high.status = AsterixTrackStatus{};  // the first part only
+  high.status->tentative = true;
+  high.status->altitude_source = 7;
+  // A track with only some subfields: no ID, no APW or ATV.
+  AsterixSystemTrack sparse;
+  sparse.sac = 1;
+  sparse.sic = 2;
+  sparse.address = 0xA00001;
+  sparse.accuracy = AsterixTrackAccuracy{};
+  sparse.accuracy->sigma_x_m = 1.0;
+  sparse.accuracy->sigma_y_m = 1.5;
+  Harness h;
+  h.Feed(enc::Block(62, {enc::TrackRecord(low), enc::TrackRecord(high), enc::TrackRecord(sparse)}));
+  ASSERT_EQ(h.tracks.size(), 3u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  ExpectSameTrack(h.tracks[0], low);
+  ExpectSameTrack(h.tracks[1], high);
+  ExpectSameTrack(h.tracks[2], sparse);
+  EXPECT_TRUE(h.tracks[2].callsign.empty());
+}
+
+TEST(AsterixCat062, SkipsEveryItemAndSubfieldNotDecoded) {
+  const AsterixSystemTrack want = FullTrack();
+  auto items = enc::TrackItems(want);
+  for (const auto& [frn, bytes] : Cat062Others()) items[frn] = bytes;
+  // 380 with all 28 subfields, ADR and ID among them; 500 with all 8.
+  auto sub380 = Cat062_380Others();
+  sub380[0] = {0x48, 0x40, 0xD6};
+  sub380[1] = enc::Callsign("KLM605");
+  items[11] = enc::Compound(sub380);
+  EXPECT_EQ(items[11][3], 0xFE);  // 4 primary octets, the last with subfields 22..28
+  const AsterixTrackAccuracy& a = *want.accuracy;
+  const auto u16 = [](double v, double lsb) {
+    const auto n = static_cast<unsigned>(std::lround(v / lsb));
+    return Bytes{static_cast<std::uint8_t>(n >> 8), static_cast<std::uint8_t>(n)};
+  };
+  items[27] = enc::Compound(
+      {{0, enc::Concat({u16(*a.sigma_x_m, 0.5), u16(*a.sigma_y_m, 0.5)})},
+       {1, {0xFF, 0x00}},
+       {2, enc::Concat({u16(*a.sigma_latitude_deg, kLat25), u16(*a.sigma_longitude_deg, kLat25)})},
+       {3, {0x10}},
+       {4, {0x08}},
+       {5,
+        {static_cast<std::uint8_t>(*a.sigma_vx_mps * 4),
+         static_cast<std::uint8_t>(*a.sigma_vy_mps * 4)}},
+       {6, {0x01, 0x02}},
+       {7, {0x20}}});
+  Harness h;
+  h.Feed(enc::Block(62, {enc::Record(items), enc::TrackRecord(want)}));
+  ASSERT_EQ(h.tracks.size(), 2u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  ExpectSameTrack(h.tracks[0], want);
+  ExpectSameTrack(h.tracks[1], want);
+  EXPECT_EQ(h.tracks[0].items_skipped, 18);  // 35 FRNs − 6 spare − 11 decoded
+  // Each item alone among the decoded ones.
+  for (const auto& [frn, bytes] : Cat062Others()) {
+    auto one = enc::TrackItems(want);
+    one[frn] = bytes;
+    Harness g;
+    g.Feed(enc::Block(62, {enc::Record(one), enc::TrackRecord(want)}));
+    ASSERT_EQ(g.tracks.size(), 2u)
+        << "FRN " << frn << (g.rejects.empty() ? "" : ": " + g.rejects[0].first.message);
+    ExpectSameTrack(g.tracks[0], want);
+    EXPECT_EQ(g.tracks[0].items_skipped, 1) << "FRN " << frn;
+  }
+  // Each other I062/380 subfield alone with ADR and ID: a wrong length
+  // would shift the items after I062/380 and the next record.
+  for (const auto& [index, bytes] : Cat062_380Others()) {
+    auto one = enc::TrackItems(want);
+    one[11] =
+        enc::Compound({{0, {0x48, 0x40, 0xD6}}, {1, enc::Callsign("KLM605")}, {index, bytes}});
+    Harness g;
+    g.Feed(enc::Block(62, {enc::Record(one), enc::TrackRecord(want)}));
+    ASSERT_EQ(g.tracks.size(), 2u) << "I062/380 subfield " << index + 1
+                                   << (g.rejects.empty() ? "" : ": " + g.rejects[0].first.message);
+    ExpectSameTrack(g.tracks[0], want);
+  }
+}
+
+TEST(AsterixEncode, RefusesWhatTheFieldsCannotHoldAndNamesIt) {
+  auto refused = [](const auto& value, const std::string& part) {
+    auto r = EncodeAsterixRecord(value);
+    if (r) {
+      ADD_FAILURE() << "accepted, expected a refusal naming " << part;
+      return;
+    }
+    EXPECT_NE(r.error().message.find(part), std::string::npos) << r.error().message;
+  };
+  AsterixAdsbReport r = FullAdsb();
+  r.latitude_deg = 90.5;
+  refused(r, "CAT021 record 1: I021/130 latitude 90.5");
+  r = FullAdsb();
+  r.longitude_hr_deg = std::nan("");
+  refused(r, "I021/131 longitude nan");
+  r = FullAdsb();
+  r.callsign = "dlh1";
+  refused(r, "I021/170 call sign \"dlh1\"");
+  r = FullAdsb();
+  r.callsign = "ABCDEFGHI";
+  refused(r, "more than 8");
+  r = FullAdsb();
+  r.position_time_s = 86400.0;
+  refused(r, "I021/071 time of day 86400");
+  r = FullAdsb();
+  r.position_received_s = -0.5;
+  refused(r, "I021/073");
+  r = FullAdsb();
+  r.flight_level = 8192.0;
+  refused(r, "I021/145 FL 8192");
+  r = FullAdsb();
+  r.address = 0x1000000;
+  refused(r, "I021/080 address 16777216");
+  r = FullAdsb();
+  r.quality->nac_p = 16;
+  refused(r, "I021/090 NACp 16");
+  r = FullAdsb();
+  r.ground_speed_kt = -1.0;
+  refused(r, "I021/160 GS");
+  r = FullAdsb();
+  r.track_deg.reset();
+  refused(r, "I021/160: GS and TA go together");
+  AsterixSystemTrack t = FullTrack();
+  t.x_m = 4194304.0;
+  refused(t, "CAT062 record 1: I062/100 X (m) 4.1943e+06");
+  t = FullTrack();
+  t.vy_mps = -8192.25;
+  refused(t, "I062/185 VY");
+  t = FullTrack();
+  t.accuracy->sigma_vx_mps = 64.0;
+  refused(t, "I062/500 ATV X");
+  t = FullTrack();
+  t.mode3a->code = 010000;
+  refused(t, "I062/060 Mode-3/A 4096");
+  t = FullTrack();
+  t.status->emergency = 8;
+  refused(t, "I062/080 EMS 8");
+  AsterixPlot p = FullPlot();
+  p.rho_nm = 256.0;
+  refused(p, "CAT048 record 1: I048/040 RHO 256");
+  p = FullPlot();
+  p.flight_level->flight_level = 2048.0;
+  refused(p, "I048/090 FL 2048");
+  p = FullPlot();
+  p.track_number = 4096;
+  refused(p, "I048/161 TRN 4096");
+  AsterixServiceMessage m = NorthMarker();
+  m.source_latitude_deg.reset();
+  refused(m, "I034/120");
+  // A block names the record; no record, or more than LEN holds, is no block.
+  std::vector<AsterixAdsbReport> reports(3, FullAdsb());
+  reports[2].latitude_deg = -91.0;
+  const auto block = EncodeAsterixBlock(reports);
+  ASSERT_FALSE(block);
+  EXPECT_NE(block.error().message.find("CAT021 record 3: I021/130 latitude -91"),
+            std::string::npos);
+  EXPECT_FALSE(EncodeAsterixBlock(std::span<const AsterixSystemTrack>{}));
+  std::vector<AsterixSystemTrack> many(2000, FullTrack());
+  const auto big = EncodeAsterixBlock(many);
+  ASSERT_FALSE(big);
+  EXPECT_NE(big.error().message.find("65535"), std::string::npos);
+}
+
+TEST(AsterixEncode, RoundsWrapsAndFillsAsDocumented) {
+  // Angles modulo 360 °; +180 ° in a 24-bit longitude is −180 °; a time
+  // rounding up to 86400 s is midnight, 0.
+  AsterixAdsbReport r = FullAdsb();
+  r.track_deg = -90.0;
+  r.longitude_deg = 180.0;
+  r.position_time_s = 86399.999;
+  AsterixPlot p = FullPlot();
+  p.heading_deg = 720.5;
+  p.theta_deg = 360.0;
+  Harness h;
+  h.Feed(enc::Concat({enc::Block(21, {enc::AdsbRecord(r)}), enc::Block(48, {enc::PlotRecord(p)})}));
+  ASSERT_EQ(h.adsb.size(), 1u);
+  ASSERT_EQ(h.plots.size(), 1u);
+  EXPECT_DOUBLE_EQ(*h.adsb[0].track_deg, 270.0);
+  EXPECT_DOUBLE_EQ(*h.adsb[0].longitude_deg, -180.0);
+  EXPECT_DOUBLE_EQ(*h.adsb[0].position_time_s, 0.0);
+  EXPECT_NEAR(*h.plots[0].heading_deg, 0.5, kAngleLsb / 2);
+  EXPECT_DOUBLE_EQ(*h.plots[0].theta_deg, 0.0);
+  // Extended items get the parts their flags need, even past `octets`.
+  AsterixSystemTrack t = FullTrack();
+  t.status = AsterixTrackStatus{};
+  t.status->octets = 1;
+  t.status->mode5_coasting = true;  // a flag of the seventh part
+  const auto items = enc::TrackItems(t);
+  EXPECT_EQ(items.at(13), (Bytes{0x01, 0x01, 0x01, 0x01, 0x01, 0x01, 0x80}));
+  // An accuracy without a subfield is an empty compound, one octet 0.
+  t.accuracy = AsterixTrackAccuracy{};
+  EXPECT_EQ(enc::TrackItems(t).at(27), (Bytes{0x00}));
+}
+
+TEST(AsterixRefusal, Cat021AndCat062BadInputIsCountedWithoutCrash) {
+  auto full21 = enc::AdsbItems(FullAdsb());
+  for (const auto& [frn, bytes] : Cat021Others()) full21[frn] = bytes;
+  auto full62 = enc::TrackItems(FullTrack());
+  for (const auto& [frn, bytes] : Cat062Others()) full62[frn] = bytes;
+  for (const auto& [cat, items] :
+       {std::pair{std::uint8_t{21}, full21}, std::pair{std::uint8_t{62}, full62}}) {
+    const Bytes block = enc::Block(cat, {enc::Record(items)});
+    for (std::size_t n = 4; n < block.size(); ++n) {  // truncated, LEN fixed up to the cut
+      Bytes cut(block.begin(), block.begin() + static_cast<std::ptrdiff_t>(n));
+      cut[1] = static_cast<std::uint8_t>(n >> 8);
+      cut[2] = static_cast<std::uint8_t>(n & 0xFF);
+      Harness g = Decoded(cut);
+      EXPECT_TRUE(g.adsb.empty() && g.tracks.empty()) << int{cat} << " cut at " << n;
+      EXPECT_EQ(g.Rejected(AsterixReject::kItemOverrun) + g.Rejected(AsterixReject::kFspecOverrun),
+                1)
+          << int{cat} << " cut at " << n;
+    }
+    Bytes long_len = block;  // LEN one past the datagram
+    long_len[2] = static_cast<std::uint8_t>(long_len[2] + 1);
+    EXPECT_EQ(Decoded(long_len).Rejected(AsterixReject::kBlockLength), 1);
+  }
+  // FSPEC past the data; more FSPEC octets than the UAP has (021: 7, 062: 5).
+  EXPECT_EQ(Decoded({21, 0, 5, 0x81, 0x01}).Rejected(AsterixReject::kFspecOverrun), 1);
+  EXPECT_EQ(Decoded({21, 0, 11, 1, 1, 1, 1, 1, 1, 1, 0}).Rejected(AsterixReject::kFspecOverrun), 1);
+  EXPECT_EQ(Decoded({62, 0, 9, 1, 1, 1, 1, 1, 0}).Rejected(AsterixReject::kFspecOverrun), 1);
+  // Undefined FRNs: 062 FRN 2, 021 FRN 43.
+  Harness u = Decoded({62, 0, 6, 0xC0, 7, 8});
+  EXPECT_EQ(u.Rejected(AsterixReject::kUndefinedItem), 1);
+  EXPECT_NE(u.rejects[0].first.message.find("CAT062 record 1"), std::string::npos);
+  EXPECT_NE(u.rejects[0].first.message.find("FRN 2"), std::string::npos);
+  EXPECT_EQ(
+      Decoded({21, 0, 12, 0x81, 1, 1, 1, 1, 1, 0x40, 1, 2}).Rejected(AsterixReject::kUndefinedItem),
+      1);
+  // I062/500 with its undefined ninth subfield bit; named in the message.
+  auto bad500 = enc::TrackItems(FullTrack());
+  bad500[27] = {0x01, 0x40, 0x00};
+  Harness b = Decoded(enc::Block(62, {enc::Record(bad500)}));
+  ASSERT_EQ(b.rejects.size(), 1u);
+  EXPECT_EQ(b.rejects[0].first.reason, AsterixReject::kUndefinedItem);
+  EXPECT_NE(b.rejects[0].first.message.find("I062/500: subfield 9"), std::string::npos);
+  // Missing I021/010 and I062/010; times of day from 86400 s.
+  auto no_source21 = enc::AdsbItems(FullAdsb());
+  no_source21.erase(1);
+  auto late21 = enc::AdsbItems(FullAdsb());
+  late21[12] = {0xA8, 0xC0, 0x00};
+  auto late62 = enc::TrackItems(FullTrack());
+  late62[4] = {0xFF, 0xFF, 0xFF};
+  auto no_source62 = enc::TrackItems(FullTrack());
+  no_source62.erase(1);
+  Harness m = Decoded(enc::Concat(
+      {enc::Block(21, {enc::Record(no_source21), enc::Record(late21), enc::AdsbRecord(FullAdsb())}),
+       enc::Block(
+           62, {enc::Record(late62), enc::Record(no_source62), enc::TrackRecord(FullTrack())})}));
+  EXPECT_EQ(m.adsb.size(), 1u);
+  EXPECT_EQ(m.tracks.size(), 1u);
+  EXPECT_EQ(m.Rejected(AsterixReject::kMissingItem), 2);
+  EXPECT_EQ(m.Rejected(AsterixReject::kValue), 2);
+  ASSERT_EQ(m.rejects.size(), 4u);
+  EXPECT_NE(m.rejects[1].first.message.find("I021/073 time of day 0xA8C000"), std::string::npos);
+  EXPECT_NE(m.rejects[2].first.message.find("CAT062 record 1: I062/070"), std::string::npos);
+  // A call sign outside Table 3-9 in I021/170 and I062/380 ID is dropped, counted.
+  auto bad_id = enc::TrackItems(FullTrack());
+  bad_id[11] = enc::Compound({{1, {0xFC, 0, 0, 0, 0, 0}}});
+  auto bad_170 = enc::AdsbItems(FullAdsb());
+  bad_170[29] = {0xFC, 0, 0, 0, 0, 0};
+  Harness c = Decoded(
+      enc::Concat({enc::Block(62, {enc::Record(bad_id)}), enc::Block(21, {enc::Record(bad_170)})}));
+  ASSERT_EQ(c.tracks.size(), 1u);
+  ASSERT_EQ(c.adsb.size(), 1u);
+  EXPECT_TRUE(c.tracks[0].callsign_dropped);
+  EXPECT_FALSE(c.tracks[0].address);
+  EXPECT_TRUE(c.adsb[0].callsign_dropped);
+  EXPECT_EQ(c.decoder.counters().callsigns_dropped, 2);
+}
+
+TEST(AsterixDatagram, AllFourCategoriesInOneDatagram) {
+  const Bytes datagram =
+      enc::Concat({enc::Block(48, {enc::PlotRecord(FullPlot())}),
+                   enc::Block(21, {enc::AdsbRecord(FullAdsb()), enc::AdsbRecord(FullAdsb())}),
+                   enc::Block(34, {enc::ServiceRecord(NorthMarker())}),
+                   enc::Block(62, {enc::TrackRecord(FullTrack())})});
+  Harness h;
+  h.Feed(datagram);
+  const auto& k = h.decoder.counters();
+  EXPECT_EQ(k.blocks, 4);
+  EXPECT_EQ(k.records, 5);
+  EXPECT_EQ(k.plots, 1);
+  EXPECT_EQ(k.adsb_reports, 2);
+  EXPECT_EQ(k.service_messages, 1);
+  EXPECT_EQ(k.system_tracks, 1);
+  EXPECT_EQ(k.rejected_total(), 0);
+  EXPECT_EQ(h.adsb.size(), 2u);
+  EXPECT_EQ(h.tracks.size(), 1u);
+  // Empty handlers are fine.
+  AsterixDecoder quiet{AsterixHandlers{}};
+  quiet.Feed(datagram, 0);
+  EXPECT_EQ(quiet.counters().records, 5);
+}
+
+TEST(AsterixRefusal, Cat021AndCat062GarbageNeverCrashesAndCountersAddUp) {
+  std::mt19937 rng(2162);
+  Harness h;
+  for (int n = 0; n < 3000; ++n) {
+    Bytes d(rng() % 200);
+    for (auto& b : d) b = static_cast<std::uint8_t>(rng());
+    if (!d.empty()) d[0] = n % 2 == 0 ? 21 : 62;
+    if (d.size() >= 3) {
+      d[1] = static_cast<std::uint8_t>(d.size() >> 8);
+      d[2] = static_cast<std::uint8_t>(d.size() & 0xFF);
+    }
+    h.Feed(d);
+  }
+  const auto& k = h.decoder.counters();
+  EXPECT_EQ(k.adsb_reports, static_cast<std::int64_t>(h.adsb.size()));
+  EXPECT_EQ(k.system_tracks, static_cast<std::int64_t>(h.tracks.size()));
+  EXPECT_EQ(k.rejected_total(), static_cast<std::int64_t>(h.rejects.size()));
+  EXPECT_LE(k.adsb_reports + k.system_tracks, k.records);
+  EXPECT_GT(k.records, 0);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 # Builds the feed parsers' libFuzzer targets with clang (ASan + UBSan, any
 # finding aborts) and runs each on its seed corpus for SECONDS.
 #   tests/feeds/fuzz.sh OUT_DIR [SECONDS]     (default 30 s per target)
-# The default run gives each of the six targets 20 s (tests/feeds/CMakeLists.txt).
+# The default run gives each of the seven targets 20 s (tests/feeds/CMakeLists.txt).
 # Exit 0 when no target found a crash, leak or undefined behaviour.
 set -euo pipefail
 src="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -20,7 +20,7 @@ for source in "$src"/libs/feeds/src/*.cpp; do
   clang++ "${common[@]}" -fsanitize=fuzzer-no-link,address,undefined -c "$source" -o "$object"
   objects+=("$object")
 done
-for target in sbs aircraft_json beast mode_s gdl90 asterix; do
+for target in sbs aircraft_json beast mode_s gdl90 asterix remote_id; do
   echo "== fuzz_$target: build"
   clang++ "${common[@]}" -fsanitize=fuzzer,address,undefined "$src/tests/feeds/fuzz_$target.cpp" \
     "${objects[@]}" -o "$out/fuzz_$target"

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "feed_plots.hpp"
 #include "sbs_emitter.hpp"
 #include "surveillance_tracker_app.hpp"
 #include "tracker_config.hpp"

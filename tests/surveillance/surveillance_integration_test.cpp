@@ -23,6 +23,7 @@
 #include "../integration/fixtures.hpp"
 #include "../integration/subprocess.hpp"
 #include "../integration/temp_dir.hpp"
+#include "surveillance_observer.hpp"
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
@@ -43,42 +44,7 @@ std::string AgentConfig() {
 
 std::string TrafficConfig() { return ConvergingTrafficConfig(WELLCLEAR_SOURCE_DIR); }
 
-class Observer : public BusObserver {
- public:
-  Observer()
-      : participant_(bus::testing::TestDomain()),
-        states_(participant_),
-        truths_(participant_),
-        statuses_(participant_) {}
-
-  void Poll() override {
-    Drain(states_, [&](VehicleState& s) { states[s.vehicle_id].push_back(s); });
-    Drain(truths_, [&](TruthState& t) { truths[t.object_id].push_back(t); });
-    Drain(statuses_, [&](ServiceStatus& s) { last_status[s.kind] = s; });
-  }
-  [[nodiscard]] bool InMode(const std::string& id, VehicleMode mode) const {
-    const auto it = states.find(id);
-    return it != states.end() && !it->second.empty() && it->second.back().mode == mode;
-  }
-
-  std::map<std::string, std::vector<VehicleState>> states;
-  std::map<std::string, std::vector<TruthState>> truths;
-  std::map<std::string, ServiceStatus> last_status;  // by kind
-
- private:
-  template <typename T, typename F>
-  static void Drain(bus::Reader<T>& reader, F&& f) {
-    while (true) {
-      Result<std::vector<T>> taken = reader.Take();
-      if (!taken || taken.value().empty()) return;
-      for (T& m : taken.value()) f(m);
-    }
-  }
-  bus::Participant participant_;
-  bus::Reader<VehicleState> states_;
-  bus::Reader<TruthState> truths_;
-  bus::Reader<ServiceStatus> statuses_;
-};
+using Observer = SurveillanceObserver;
 
 TEST(SurveillanceIntegration, AgentFliesTheConvergingEncounterOnRadarTracks) {
   TempDir dir;

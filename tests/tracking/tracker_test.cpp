@@ -193,6 +193,27 @@ TEST(Identity, AnotherIdentityInTheGateStartsItsOwnTrack) {
             FindByExternal(tracker, "cccccc")->track_id);
 }
 
+// A Remote ID drone heard first by its MAC, then with its Basic ID: one
+// track, which takes the UAS ID and its operator's position; the MAC is
+// free again afterwards.
+TEST(Identity, ATrackTakesTheNewIdentityItsPreviousOneBecame) {
+  Tracker tracker;
+  for (int k = 0; k < 3; ++k) Scan(tracker, k, {PlotAt(Vec2(k, 0.0), ScanTime(k), "02:AA")});
+  Plot named = PlotAt(Vec2(3.0, 0.0), ScanTime(3), "SERIAL1");
+  named.previous_external_id = "02:AA";
+  named.operator_position = Vec2(-50.0, 10.0);
+  Scan(tracker, 3, {named});
+  ASSERT_EQ(tracker.Tracks().size(), 1U);
+  const Track& t = tracker.Tracks().front();
+  EXPECT_EQ(t.external_id, "SERIAL1");
+  ASSERT_TRUE(t.operator_position);
+  EXPECT_EQ(*t.operator_position, Vec2(-50.0, 10.0));
+  named.stamp_ns = ScanTime(4);
+  Scan(tracker, 4, {named});
+  EXPECT_EQ(tracker.Tracks().size(), 1U) << "the new identity finds the track directly";
+  EXPECT_EQ(FindByExternal(tracker, "02:AA"), nullptr);
+}
+
 // An unidentified plot may join an identified track through gating (the
 // primary radar return of a transponder aircraft), and an identity that no
 // track carries yet is taken by the unidentified track it gates with.

@@ -41,6 +41,8 @@ Track ToBusTrack(const tracking::Track& track) {
   out.status = track.status;
   out.quality = track.quality;
   out.source_stamp_ns = track.source_stamp_ns;
+  out.operator_known = track.operator_position.has_value();
+  out.operator_position = track.operator_position.value_or(Vec2::Zero());
   return out;
 }
 

@@ -3,28 +3,98 @@
 #include <cstdio>
 #include <utility>
 
+#include "asterix_items.hpp"
+
 #include "wellclear/core/format.hpp"
 
 namespace wellclear::feeds {
+namespace asterix_detail {
+
+std::string Hex(unsigned value, int digits) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%0*X", digits, value);
+  return text;
+}
+
 namespace {
 
-using Class = AsterixItemClass;
-using Bytes = std::span<const std::uint8_t>;
-
-constexpr std::uint8_t kFx = 0x01;  // [P1 record], [P1 items]: bit 1 of an FSPEC or extended octet
-constexpr int kBitsPerFspecOctet = 7;
-constexpr double kSecondsPerTimeUnit = 1.0 / 128.0;  // I048/140, I034/030, I034/041
-constexpr double kSecondsPerDay = 86400.0;           // [048] 140: "< 86400"
-constexpr double kDegreesPer16 = 360.0 / 65536.0;    // I048/040 THETA, I048/200 HDG
-constexpr double kSecondsPerHour = 3600.0;
-
-constexpr AsterixItemSpec Fixed(std::string_view name, std::uint8_t size) {
-  return {name, Class::kFixed, size, {}};
+AsterixError Overrun(const AsterixItemSpec& spec, std::size_t want, std::size_t have) {
+  return {AsterixReject::kItemOverrun, std::string(spec.name) + " of " + std::to_string(want) +
+                                           " bytes: only " + std::to_string(have) +
+                                           " left in the block"};
 }
-constexpr AsterixItemSpec Of(std::string_view name, Class item_class, std::uint8_t size = 0) {
-  return {name, item_class, size, {}};
+
+// [048] 240: ICAO Annex 10 Vol IV Table 3-9 six-bit characters.
+char IcaoChar(unsigned code) {
+  if (code >= 1 && code <= 26) return static_cast<char>('A' + code - 1);
+  if (code == 32) return ' ';
+  if (code >= 48 && code <= 57) return static_cast<char>('0' + code - 48);
+  return '\0';
 }
-constexpr AsterixItemSpec kSpare{"spare", Class::kSpare, 0, {}};
+
+}  // namespace
+
+// [P1 items] compound: a primary subfield of FX-extended octets, bit 8 of
+// the first octet for the first subitem, then the subitems present in order.
+std::variant<std::size_t, AsterixError> WalkCompound(const AsterixItemSpec& spec, Bytes bytes,
+                                                     std::span<Bytes> subitems) {
+  const auto primary = FxChain(bytes);
+  if (!primary) {
+    return AsterixError{AsterixReject::kItemOverrun,
+                        std::string(spec.name) + ": primary subfield runs past the block"};
+  }
+  std::size_t length = *primary;
+  for (std::size_t octet = 0; octet < *primary; ++octet) {
+    for (int bit = 0; bit < kBitsPerFspecOctet; ++bit) {
+      if ((bytes[octet] & (0x80 >> bit)) == 0) continue;
+      const std::size_t index = octet * kBitsPerFspecOctet + static_cast<std::size_t>(bit);
+      if (index >= spec.subitems.size() || spec.subitems[index].item_class == Class::kSpare) {
+        return AsterixError{AsterixReject::kUndefinedItem,
+                            std::string(spec.name) + ": subfield " + std::to_string(index + 1) +
+                                " (primary octet " + Hex(bytes[octet], 2) + ") is not defined"};
+      }
+      auto sub = AsterixItemLength(spec.subitems[index], bytes.subspan(length));
+      if (auto* e = std::get_if<AsterixError>(&sub)) return *e;
+      const std::size_t n = std::get<std::size_t>(sub);
+      if (index < subitems.size()) subitems[index] = bytes.subspan(length, n);
+      length += n;
+    }
+  }
+  return length;
+}
+
+std::optional<std::string> DecodeCallsign(Bytes six) {
+  const std::uint64_t bits = (static_cast<std::uint64_t>(Be(six, 0, 3)) << 24) | Be(six, 3, 3);
+  std::array<unsigned, 8> codes{};
+  for (int i = 0; i < 8; ++i) codes[static_cast<std::size_t>(i)] = (bits >> (42 - 6 * i)) & 0x3F;
+  std::size_t end = codes.size();
+  while (end > 0 && (codes[end - 1] == 32 || codes[end - 1] == 0)) --end;
+  std::string text;
+  for (std::size_t i = 0; i < end; ++i) {
+    const char c = IcaoChar(codes[i]);
+    if (c == '\0') return std::nullopt;
+    text.push_back(c);
+  }
+  return text;
+}
+
+std::optional<double> TimeOfDay(Bytes b) {
+  const double t = Be(b, 0, 3) * kSecondsPerTimeUnit;
+  if (t >= kSecondsPerDay) return std::nullopt;
+  return t;
+}
+
+AsterixError TimeError(std::string_view item, Bytes b) {
+  return {AsterixReject::kValue, std::string(item) + " time of day " + Hex(Be(b, 0, 3), 6) + " (" +
+                                     FormatNumber(Be(b, 0, 3) * kSecondsPerTimeUnit) +
+                                     " s): must be below 86400 s"};
+}
+
+}  // namespace asterix_detail
+
+namespace {
+
+using namespace asterix_detail;
 
 // [048] 130: SRL SRR SAM PRL PAM RPD APD, one byte each.
 constexpr std::array<AsterixItemSpec, 7> k048_130 = {
@@ -52,7 +122,7 @@ constexpr std::array<AsterixItemSpec, 28> kUap048 = {
     Fixed("I048/200", 4),                         // 13: GSP, HDG
     Of("I048/170", Class::kExtended),             // 14: track status
     Fixed("I048/210", 4),                         // 15: track quality
-    Of("I048/030", Class::kRepetitiveFx),         // 16: warning/error conditions ("repetitive fx")
+    Of("I048/030", Class::kRepetitiveFx, 1),      // 16: warning/error conditions ("repetitive fx")
     Fixed("I048/080", 2),                         // 17: Mode-3/A confidence
     Fixed("I048/100", 4),                         // 18: Mode-C code and confidence
     Fixed("I048/110", 2),                         // 19: 3D height
@@ -114,91 +184,6 @@ enum Frn034 : int {
   k034_041 = 5,
   k034_120 = 11,
 };
-constexpr std::size_t kMaxFrn = 28;
-
-std::string Hex(unsigned value, int digits) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%0*X", digits, value);
-  return text;
-}
-
-std::uint32_t Be(Bytes b, std::size_t at, int n) {
-  std::uint32_t v = 0;
-  for (int i = 0; i < n; ++i) v = (v << 8) | b[at + static_cast<std::size_t>(i)];
-  return v;
-}
-
-std::int32_t SignExtend(std::uint32_t value, int bits) {
-  const std::uint32_t sign = 1u << (bits - 1);
-  return static_cast<std::int32_t>((value ^ sign) - sign);
-}
-
-AsterixError Overrun(const AsterixItemSpec& spec, std::size_t want, std::size_t have) {
-  return {AsterixReject::kItemOverrun, std::string(spec.name) + " of " + std::to_string(want) +
-                                           " bytes: only " + std::to_string(have) +
-                                           " left in the block"};
-}
-
-// Octets up to and including the first with FX clear, or nothing when the
-// bytes end first.
-std::optional<std::size_t> FxChain(Bytes bytes) {
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    if ((bytes[i] & kFx) == 0) return i + 1;
-  }
-  return std::nullopt;
-}
-
-// [P1 items] compound: a primary subfield of FX-extended octets, bit 8 of
-// the first octet for the first subitem, then the subitems present in order.
-std::variant<std::size_t, AsterixError> CompoundLength(const AsterixItemSpec& spec, Bytes bytes) {
-  const auto primary = FxChain(bytes);
-  if (!primary) {
-    return AsterixError{AsterixReject::kItemOverrun,
-                        std::string(spec.name) + ": primary subfield runs past the block"};
-  }
-  std::size_t length = *primary;
-  for (std::size_t octet = 0; octet < *primary; ++octet) {
-    for (int bit = 0; bit < kBitsPerFspecOctet; ++bit) {
-      if ((bytes[octet] & (0x80 >> bit)) == 0) continue;
-      const std::size_t index = octet * kBitsPerFspecOctet + static_cast<std::size_t>(bit);
-      if (index >= spec.subitems.size() || spec.subitems[index].item_class == Class::kSpare) {
-        return AsterixError{AsterixReject::kUndefinedItem,
-                            std::string(spec.name) + ": subfield " + std::to_string(index + 1) +
-                                " (primary octet " + Hex(bytes[octet], 2) + ") is not defined"};
-      }
-      auto sub = AsterixItemLength(spec.subitems[index], bytes.subspan(length));
-      if (auto* e = std::get_if<AsterixError>(&sub)) return *e;
-      length += std::get<std::size_t>(sub);
-    }
-  }
-  return length;
-}
-
-// [048] 240: ICAO Annex 10 Vol IV Table 3-9 six-bit characters.
-char IcaoChar(unsigned code) {
-  if (code >= 1 && code <= 26) return static_cast<char>('A' + code - 1);
-  if (code == 32) return ' ';
-  if (code >= 48 && code <= 57) return static_cast<char>('0' + code - 48);
-  return '\0';
-}
-
-// Eight characters, trailing spaces (and NUL codes, as some encoders pad)
-// dropped; nullopt when a character is outside the table.
-std::optional<std::string> DecodeCallsign(Bytes six) {
-  const std::uint64_t bits = (static_cast<std::uint64_t>(Be(six, 0, 3)) << 24) | Be(six, 3, 3);
-  std::array<unsigned, 8> codes{};
-  for (int i = 0; i < 8; ++i) codes[static_cast<std::size_t>(i)] = (bits >> (42 - 6 * i)) & 0x3F;
-  std::size_t end = codes.size();
-  while (end > 0 && (codes[end - 1] == 32 || codes[end - 1] == 0)) --end;
-  std::string text;
-  for (std::size_t i = 0; i < end; ++i) {
-    const char c = IcaoChar(codes[i]);
-    if (c == '\0') return std::nullopt;
-    text.push_back(c);
-  }
-  return text;
-}
-
 AsterixTargetDescriptor DecodeDescriptor(Bytes b) {
   AsterixTargetDescriptor d;
   d.type = static_cast<AsterixTargetType>(b[0] >> 5);
@@ -216,22 +201,6 @@ AsterixTargetDescriptor DecodeDescriptor(Bytes b) {
     d.foe_fri = (b[1] >> 1) & 0x03;
   }
   return d;
-}
-
-// Time of day, 24 bits × 1/128 s; nullopt from 86400 s on.
-std::optional<double> TimeOfDay(Bytes b) {
-  const double t = Be(b, 0, 3) * kSecondsPerTimeUnit;
-  if (t >= kSecondsPerDay) return std::nullopt;
-  return t;
-}
-
-using Items = std::array<Bytes, kMaxFrn + 1>;  // by FRN; empty = absent
-using Present = std::array<bool, kMaxFrn + 1>;
-
-AsterixError TimeError(std::string_view item, Bytes b) {
-  return {AsterixReject::kValue, std::string(item) + " time of day " + Hex(Be(b, 0, 3), 6) + " (" +
-                                     FormatNumber(Be(b, 0, 3) * kSecondsPerTimeUnit) +
-                                     " s): must be below 86400 s"};
 }
 
 std::variant<AsterixPlot, AsterixError> Decode048(const Items& item, const Present& present) {
@@ -276,12 +245,9 @@ std::variant<AsterixPlot, AsterixError> Decode048(const Items& item, const Prese
     p.ground_speed_kt = Be(b, 0, 2) / 16384.0 * kSecondsPerHour;  // 2^-14 NM/s
     p.heading_deg = Be(b, 2, 2) * kDegreesPer16;
   }
-  for (std::size_t frn = 1; frn < present.size(); ++frn) {
-    const bool decoded = frn == k048_010 || frn == k048_140 || frn == k048_020 || frn == k048_040 ||
-                         frn == k048_070 || frn == k048_090 || frn == k048_220 || frn == k048_240 ||
-                         frn == k048_161 || frn == k048_200;
-    if (present[frn] && !decoded) ++p.items_skipped;
-  }
+  p.items_skipped =
+      SkippedItems(present, FrnMask({k048_010, k048_140, k048_020, k048_040, k048_070, k048_090,
+                                     k048_220, k048_240, k048_161, k048_200}));
   return p;
 }
 
@@ -309,11 +275,8 @@ std::variant<AsterixServiceMessage, AsterixError> Decode034(const Items& item,
     m.source_latitude_deg = SignExtend(Be(b, 2, 3), 24) * kDegreesPer24;
     m.source_longitude_deg = SignExtend(Be(b, 5, 3), 24) * kDegreesPer24;
   }
-  for (std::size_t frn = 1; frn < present.size(); ++frn) {
-    const bool decoded = frn == k034_010 || frn == k034_000 || frn == k034_030 || frn == k034_020 ||
-                         frn == k034_041 || frn == k034_120;
-    if (present[frn] && !decoded) ++m.items_skipped;
-  }
+  m.items_skipped =
+      SkippedItems(present, FrnMask({k034_010, k034_000, k034_030, k034_020, k034_041, k034_120}));
   return m;
 }
 
@@ -364,6 +327,10 @@ std::span<const AsterixItemSpec> AsterixUap(std::uint8_t category) {
       return kUap048;
     case kAsterixCat034:
       return kUap034;
+    case kAsterixCat021:
+      return Uap021();
+    case kAsterixCat062:
+      return Uap062();
     default:
       return {};
   }
@@ -427,10 +394,18 @@ std::variant<std::size_t, AsterixError> AsterixItemLength(const AsterixItemSpec&
       if (bytes.size() < spec.size) return Overrun(spec, spec.size, bytes.size());
       return std::size_t{spec.size};
     case Class::kExtended:
-    case Class::kRepetitiveFx:
       if (auto n = FxChain(bytes)) return *n;
       return AsterixError{AsterixReject::kItemOverrun,
                           std::string(spec.name) + ": FX set up to the block's end"};
+    case Class::kRepetitiveFx: {
+      // Elements of `size` bytes until one whose last byte has FX clear.
+      const std::size_t size = spec.size == 0 ? 1 : spec.size;
+      for (std::size_t n = size; n <= bytes.size(); n += size) {
+        if ((bytes[n - 1] & kFx) == 0) return n;
+      }
+      return AsterixError{AsterixReject::kItemOverrun,
+                          std::string(spec.name) + ": FX set up to the block's end"};
+    }
     case Class::kRepetitive: {
       if (bytes.empty()) return Overrun(spec, 1, 0);
       const std::size_t n = 1 + std::size_t{bytes[0]} * spec.size;  // REP octet, REP × size
@@ -448,7 +423,7 @@ std::variant<std::size_t, AsterixError> AsterixItemLength(const AsterixItemSpec&
       return n;
     }
     case Class::kCompound:
-      return CompoundLength(spec, bytes);
+      return WalkCompound(spec, bytes, {});
   }
   return AsterixError{AsterixReject::kUndefinedItem, std::string(spec.name) + ": bad class"};
 }
@@ -459,15 +434,12 @@ std::int64_t AsterixCounters::rejected_total() const {
   return total;
 }
 
-AsterixDecoder::AsterixDecoder(OnPlot on_plot, OnServiceMessage on_service, OnReject on_reject)
-    : on_plot_(std::move(on_plot)),
-      on_service_(std::move(on_service)),
-      on_reject_(std::move(on_reject)) {}
+AsterixDecoder::AsterixDecoder(AsterixHandlers handlers) : handlers_(std::move(handlers)) {}
 
 void AsterixDecoder::Reject(const AsterixError& error) {
   std::int64_t& n = counters_.rejected[static_cast<std::size_t>(error.reason)];
   ++n;
-  if (on_reject_) on_reject_(error, n);
+  if (handlers_.reject) handlers_.reject(error, n);
 }
 
 void AsterixDecoder::Feed(std::string_view datagram, StampNs received_ns) {
@@ -478,12 +450,13 @@ void AsterixDecoder::Feed(std::string_view datagram, StampNs received_ns) {
 void AsterixDecoder::Feed(Bytes datagram, StampNs received_ns) {
   ++counters_.datagrams;
   std::size_t at = 0;
+  // Messages are only built for a refusal: the good path allocates nothing.
+  const auto where = [&] { return " at byte " + std::to_string(at); };
   while (at < datagram.size()) {
     const std::size_t left = datagram.size() - at;
-    const std::string where = " at byte " + std::to_string(at);
     if (left < kAsterixBlockHeader) {
       Reject({AsterixReject::kShortBlock,
-              std::to_string(left) + " bytes" + where + ": too few for CAT and LEN"});
+              std::to_string(left) + " bytes" + where() + ": too few for CAT and LEN"});
       counters_.dropped_bytes += static_cast<std::int64_t>(left);
       return;
     }
@@ -491,7 +464,7 @@ void AsterixDecoder::Feed(Bytes datagram, StampNs received_ns) {
     const std::uint8_t category = datagram[at];
     const std::size_t length = Be(datagram, at + 1, 2);
     if (length < kAsterixBlockHeader || length > left) {
-      Reject({AsterixReject::kBlockLength, "CAT" + std::to_string(category) + " block" + where +
+      Reject({AsterixReject::kBlockLength, "CAT" + std::to_string(category) + " block" + where() +
                                                ": LEN " + std::to_string(length) + " with " +
                                                std::to_string(left) + " bytes left"});
       counters_.dropped_bytes += static_cast<std::int64_t>(left);
@@ -499,10 +472,10 @@ void AsterixDecoder::Feed(Bytes datagram, StampNs received_ns) {
     }
     if (length == kAsterixBlockHeader) {
       Reject({AsterixReject::kEmptyBlock,
-              "CAT" + std::to_string(category) + " block" + where + ": LEN 3, no record"});
+              "CAT" + std::to_string(category) + " block" + where() + ": LEN 3, no record"});
     } else if (AsterixUap(category).empty()) {
-      Reject({AsterixReject::kUnknownCategory, "CAT" + std::to_string(category) + " block" + where +
-                                                   " of " + std::to_string(length) +
+      Reject({AsterixReject::kUnknownCategory, "CAT" + std::to_string(category) + " block" +
+                                                   where() + " of " + std::to_string(length) +
                                                    " bytes: category not decoded"});
       counters_.dropped_bytes += static_cast<std::int64_t>(length);
     } else {
@@ -513,16 +486,39 @@ void AsterixDecoder::Feed(Bytes datagram, StampNs received_ns) {
   }
 }
 
+namespace {
+
+// "CAT048" for 48.
+std::string CategoryName(std::uint8_t category) {
+  char text[8];
+  std::snprintf(text, sizeof text, "CAT%03u", static_cast<unsigned>(category));
+  return text;
+}
+
+}  // namespace
+
 void AsterixDecoder::Block(std::uint8_t category, Bytes records, StampNs received_ns) {
   const auto uap = AsterixUap(category);
-  const std::string cat = category == kAsterixCat048 ? "CAT048" : "CAT034";
   Items item{};
   Present present{};
   std::size_t at = 0;
+  // A record decoded to `value` or refused: counts it and hands it out.
+  const auto deliver = [&](int index, auto&& value, std::int64_t& count, const auto& handler) {
+    if (auto* e = std::get_if<AsterixError>(&value)) {
+      e->message = CategoryName(category) + " record " + std::to_string(index) + ": " + e->message;
+      Reject(*e);
+      return;
+    }
+    auto& r = std::get<0>(value);
+    r.received_ns = received_ns;
+    counters_.items_skipped += r.items_skipped;
+    ++count;
+    if (handler) handler(r);
+  };
   for (int index = 1; at < records.size(); ++index) {
     auto walked = WalkRecord(uap, records.subspan(at), item, present);
     if (auto* e = std::get_if<AsterixError>(&walked)) {
-      e->message = cat + " record " + std::to_string(index) + " at block byte " +
+      e->message = CategoryName(category) + " record " + std::to_string(index) + " at block byte " +
                    std::to_string(at + kAsterixBlockHeader) + ": " + e->message +
                    "; rest of the block dropped";
       counters_.dropped_bytes += static_cast<std::int64_t>(records.size() - at);
@@ -531,31 +527,36 @@ void AsterixDecoder::Block(std::uint8_t category, Bytes records, StampNs receive
     }
     at += std::get<std::size_t>(walked);
     ++counters_.records;
-    if (category == kAsterixCat048) {
-      auto plot = Decode048(item, present);
-      if (auto* e = std::get_if<AsterixError>(&plot)) {
-        e->message = cat + " record " + std::to_string(index) + ": " + e->message;
-        Reject(*e);
-        continue;
+    switch (category) {
+      case kAsterixCat048: {
+        auto plot = Decode048(item, present);
+        if (auto* p = std::get_if<AsterixPlot>(&plot); p && p->callsign_dropped) {
+          ++counters_.callsigns_dropped;
+        }
+        deliver(index, plot, counters_.plots, handlers_.plot);
+        break;
       }
-      AsterixPlot& p = std::get<AsterixPlot>(plot);
-      p.received_ns = received_ns;
-      counters_.items_skipped += p.items_skipped;
-      if (p.callsign_dropped) ++counters_.callsigns_dropped;
-      ++counters_.plots;
-      if (on_plot_) on_plot_(p);
-    } else {
-      auto message = Decode034(item, present);
-      if (auto* e = std::get_if<AsterixError>(&message)) {
-        e->message = cat + " record " + std::to_string(index) + ": " + e->message;
-        Reject(*e);
-        continue;
+      case kAsterixCat034:
+        deliver(index, Decode034(item, present), counters_.service_messages, handlers_.service);
+        break;
+      case kAsterixCat021: {
+        auto report = Decode021(item, present);
+        if (auto* r = std::get_if<AsterixAdsbReport>(&report); r && r->callsign_dropped) {
+          ++counters_.callsigns_dropped;
+        }
+        deliver(index, report, counters_.adsb_reports, handlers_.adsb);
+        break;
       }
-      AsterixServiceMessage& m = std::get<AsterixServiceMessage>(message);
-      m.received_ns = received_ns;
-      counters_.items_skipped += m.items_skipped;
-      ++counters_.service_messages;
-      if (on_service_) on_service_(m);
+      case kAsterixCat062: {
+        auto track = Decode062(item, present);
+        if (auto* t = std::get_if<AsterixSystemTrack>(&track); t && t->callsign_dropped) {
+          ++counters_.callsigns_dropped;
+        }
+        deliver(index, track, counters_.system_tracks, handlers_.system_track);
+        break;
+      }
+      default:
+        break;  // AsterixUap gave no UAP: Feed skipped the block
     }
   }
 }

@@ -292,25 +292,13 @@ void Gdl90Deframer::Restart() {
 }
 
 StampNs Gdl90TimeOfDayToStampNs(std::uint32_t seconds_since_midnight, StampNs near_ns) {
-  constexpr std::int64_t kDayNs = 86'400 * kNsPerSecond;
-  const std::int64_t midnight = near_ns - (((near_ns % kDayNs) + kDayNs) % kDayNs);
-  const StampNs same_day =
-      midnight + static_cast<std::int64_t>(seconds_since_midnight) * kNsPerSecond;
-  // Of the day before, the same day and the day after, the nearest.
-  StampNs best = same_day;
-  for (const StampNs candidate : {same_day - kDayNs, same_day + kDayNs}) {
-    const auto distance = [&](StampNs t) { return t > near_ns ? t - near_ns : near_ns - t; };
-    if (distance(candidate) < distance(best)) best = candidate;
-  }
-  return best;
+  return StampFromTimeOfDay(seconds_since_midnight, near_ns);
 }
 
 std::string Gdl90TargetId(std::uint8_t address_type, std::uint32_t address) {
-  char text[8];
-  std::snprintf(text, sizeof text, "%06X", static_cast<unsigned>(address & 0xFFFFFF));
   const bool icao = address_type == static_cast<std::uint8_t>(Gdl90AddressType::kAdsbIcao) ||
                     address_type == static_cast<std::uint8_t>(Gdl90AddressType::kTisbIcao);
-  return icao ? std::string(text) : "~" + std::string(text);
+  return icao ? IcaoHex(address) : "~" + IcaoHex(address);
 }
 
 AircraftReport ToAircraftReport(const Gdl90Traffic& t, StampNs received_ns) {

@@ -260,9 +260,7 @@ void ModeSDecoder::Refuse(ModeSReject reason, std::uint32_t address, const char*
 ModeSAircraft& ModeSDecoder::Entry(std::uint32_t address) {
   auto [it, inserted] = aircraft_.try_emplace(address);
   if (inserted) {
-    char hex[8];
-    std::snprintf(hex, sizeof hex, "%06X", static_cast<unsigned>(address));
-    it->second.report.icao = hex;
+    it->second.report.icao = IcaoHex(address);
     it->second.address = address;
   }
   return it->second;

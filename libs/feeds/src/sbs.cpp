@@ -87,6 +87,12 @@ std::variant<std::optional<bool>, SbsError> Flag(std::string_view text, std::siz
 
 }  // namespace
 
+std::string IcaoHex(std::uint32_t address) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "%06X", static_cast<unsigned>(address & 0xFFFFFF));
+  return hex;
+}
+
 const char* SbsRejectName(SbsReject reason) {
   switch (reason) {
     case SbsReject::kEmpty:

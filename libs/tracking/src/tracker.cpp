@@ -79,6 +79,9 @@ double DefaultRadii::For(TrackSource source) const {
       return fused_m;
     case TrackSource::kSimulated:
       return simulated_m;
+    case TrackSource::kMlat:    // transponder-equipped aircraft, like ADS-B ones
+    case TrackSource::kSystem:  // another processor's tracks: of transponder aircraft mostly
+      return adsb_m;
   }
   return radar_m;
 }
@@ -193,7 +196,18 @@ void Tracker::ProcessGroup(std::span<const Plot> plots, std::span<const int> gro
   for (const int index : group) {
     const Plot& plot = plots[static_cast<std::size_t>(index)];
     if (!plot.external_id.empty()) {
-      const auto it = by_external_id_.find(plot.external_id);
+      auto it = by_external_id_.find(plot.external_id);
+      if (it == by_external_id_.end() && !plot.previous_external_id.empty()) {
+        // The object's identity became known (a Remote ID Basic ID after
+        // the MAC): its track takes the new one.
+        if (const auto old = by_external_id_.find(plot.previous_external_id);
+            old != by_external_id_.end()) {
+          const std::size_t i = old->second;
+          by_external_id_.erase(old);
+          tracks_[i].track.external_id = plot.external_id;
+          it = by_external_id_.emplace(plot.external_id, i).first;
+        }
+      }
       if (it != by_external_id_.end()) {
         ApplyPlot(tracks_[it->second], plot);
         ++counters_.plots_used;
@@ -334,6 +348,7 @@ void Tracker::ApplyPlot(Entry& entry, const Plot& plot) {
   if (!plot.callsign.empty()) t.callsign = plot.callsign;
   if (plot.altitude_m) t.altitude_m = plot.altitude_m;
   if (plot.radius_m) t.radius_m = *plot.radius_m;
+  if (plot.operator_position) t.operator_position = plot.operator_position;
 }
 
 void Tracker::StartTrack(const Plot& plot) {
@@ -353,6 +368,7 @@ void Tracker::StartTrack(const Plot& plot) {
   t.source = plot.source;
   t.callsign = plot.callsign;
   t.altitude_m = plot.altitude_m;
+  t.operator_position = plot.operator_position;
   t.radius_m = plot.radius_m ? *plot.radius_m : config_.default_radius.For(plot.source);
   t.status = TrackStatus::kTentative;
   if (!plot.external_id.empty()) {

@@ -318,7 +318,10 @@ const map = (() => {
     };
     for (const v of snapshot.vehicles || []) add(v.position, v.avoidance_radius_m || 0);
     for (const m of snapshot.missions || []) for (const w of m.waypoints || []) add(w, 2);
-    for (const t of snapshot.tracks || []) add(t.position, t.radius_m || 0);
+    for (const t of snapshot.tracks || []) {
+      add(t.position, t.radius_m || 0);
+      if (t.operator_known) add(t.operator_position, 4);
+    }
     for (const t of snapshot.truth || []) add(t.position, t.radius_m || 0);
     return b;
   }
@@ -483,6 +486,16 @@ const map = (() => {
       ctx.beginPath();
       ctx.moveTo(sx, sy - 5); ctx.lineTo(sx + 5, sy); ctx.lineTo(sx, sy + 5); ctx.lineTo(sx - 5, sy);
       ctx.closePath(); ctx.fill();
+      if (t.operator_known) {
+        // A Remote ID drone's operator: a square, a dashed line to the drone.
+        const [ox, oy] = toScreen(t.operator_position.x, t.operator_position.y);
+        ctx.setLineDash([3, 3]);
+        ctx.beginPath(); ctx.moveTo(ox, oy); ctx.lineTo(sx, sy); ctx.stroke();
+        ctx.setLineDash([]);
+        ctx.fillRect(ox - 4, oy - 4, 8, 8);
+        label(ctx, ['operator of ' + (t.external_id || t.track_id)], ox + 7, oy + 4,
+              () => INK.muted);
+      }
       const name = t.callsign ? t.callsign + ' (' + t.track_id + ')' : t.track_id;
       const r = t.radius_m * view.scale;
       label(ctx, [name, t.source + (t.status === 'CONFIRMED' ? '' : ' · ' + t.status)],

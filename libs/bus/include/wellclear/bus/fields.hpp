@@ -121,7 +121,9 @@ struct Fields<Track> {
       MakeField("radius_m", &D::radius_m, &S::radius_m),
       MakeField("altitude_m", &D::altitude_m, &S::altitude_m),
       MakeField("status", &D::status, &S::status), MakeField("quality", &D::quality, &S::quality),
-      MakeField("source_stamp_ns", &D::source_stamp_ns, &S::source_stamp_ns));
+      MakeField("source_stamp_ns", &D::source_stamp_ns, &S::source_stamp_ns),
+      MakeField("operator_known", &D::operator_known, &S::operator_known),
+      MakeField("operator_position", &D::operator_position, &S::operator_position));
 };
 
 template <>
@@ -210,8 +212,8 @@ struct EnumNames<ServiceState> {
 // tables cover them all.
 static_assert(static_cast<int>(VehicleMode::kPilot) == wellclear_PILOT &&
               EnumNames<VehicleMode>::kNames.size() == wellclear_PILOT + 1);
-static_assert(static_cast<int>(TrackSource::kSimulated) == wellclear_SIMULATED &&
-              EnumNames<TrackSource>::kNames.size() == wellclear_SIMULATED + 1);
+static_assert(static_cast<int>(TrackSource::kSystem) == wellclear_SYSTEM &&
+              EnumNames<TrackSource>::kNames.size() == wellclear_SYSTEM + 1);
 static_assert(static_cast<int>(TrackStatus::kDeleted) == wellclear_DELETED &&
               EnumNames<TrackStatus>::kNames.size() == wellclear_DELETED + 1);
 static_assert(static_cast<int>(AlertLevel::kCollision) == wellclear_COLLISION &&

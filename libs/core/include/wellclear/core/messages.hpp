@@ -32,7 +32,15 @@ enum class VehicleMode : std::int32_t {
 };
 
 /// Where a track comes from.
-enum class TrackSource : std::int32_t { kRadar, kAdsb, kRemoteId, kFused, kSimulated };
+enum class TrackSource : std::int32_t {
+  kRadar,
+  kAdsb,
+  kRemoteId,
+  kFused,
+  kSimulated,
+  kMlat,
+  kSystem
+};
 
 /// Track life cycle.
 enum class TrackStatus : std::int32_t { kTentative, kConfirmed, kCoasting, kDeleted };
@@ -47,8 +55,8 @@ enum class ServiceState : std::int32_t { kStarting, kRunning, kDegraded, kStoppi
 /// libs/bus checks them against the generated IDL enums).
 inline constexpr std::array<std::string_view, 7> kVehicleModeNames = {
     "IDLE", "EN_ROUTE", "AVOIDING", "ARRIVED", "FAILSAFE", "LINK_LOST", "PILOT"};
-inline constexpr std::array<std::string_view, 5> kTrackSourceNames = {"RADAR", "ADSB", "REMOTE_ID",
-                                                                      "FUSED", "SIMULATED"};
+inline constexpr std::array<std::string_view, 7> kTrackSourceNames = {
+    "RADAR", "ADSB", "REMOTE_ID", "FUSED", "SIMULATED", "MLAT", "SYSTEM"};
 inline constexpr std::array<std::string_view, 4> kTrackStatusNames = {"TENTATIVE", "CONFIRMED",
                                                                       "COASTING", "DELETED"};
 inline constexpr std::array<std::string_view, 5> kAlertLevelNames = {"CLEAR", "ADVISORY", "WARNING",
@@ -123,6 +131,8 @@ struct Track {
   double quality = 0.0;  ///< 0..1
   /// Plot::stamp_ns of the newest plot that updated the track; 0 = none.
   StampNs source_stamp_ns = 0;
+  bool operator_known = false;            ///< Remote ID: the operator's position is known
+  Vec2 operator_position = Vec2::Zero();  ///< m; meaningful when operator_known
 
   bool operator==(const Track&) const = default;
 };

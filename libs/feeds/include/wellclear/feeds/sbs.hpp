@@ -95,6 +95,10 @@ class LineSplitter {
   bool skipping_ = false;
 };
 
+/// A 24-bit ICAO address as every feed's AircraftReport::icao gives it: 6
+/// upper-case hex digits ("4CA1FA").
+std::string IcaoHex(std::uint32_t address);
+
 /// One aircraft as the feed knows it: the newest position and the newest
 /// velocity, each with the time it was received.
 struct AircraftReport {

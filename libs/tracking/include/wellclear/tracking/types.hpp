@@ -32,14 +32,20 @@ struct Plot {
   Vec2 position = Vec2::Zero();              ///< m
   Mat2 covariance = Mat2::Identity();        ///< m², measurement noise R
   std::string external_id;                   ///< e.g. ICAO hex; empty = unidentified
-  std::string callsign;                      ///< empty = unknown
-  std::optional<double> altitude_m;          ///< not used by the 2D filter, carried over
-  std::optional<double> radius_m;            ///< size reported by the sensor, if any
+  /// The identity the same object was reported under before, when it
+  /// changed (a Remote ID drone: its MAC until its Basic ID arrived). The
+  /// track of that identity takes the new one.
+  std::string previous_external_id;
+  std::string callsign;              ///< empty = unknown
+  std::optional<double> altitude_m;  ///< not used by the 2D filter, carried over
+  std::optional<double> radius_m;    ///< size reported by the sensor, if any
   /// Ground velocity the sensor reported with the position (ADS-B ground
   /// speed and track), m/s east/north, measured at stamp_ns with noise
   /// velocity_covariance: the filter updates position and velocity together.
   std::optional<Vec2> velocity;
   Mat2 velocity_covariance = Mat2::Identity();  ///< (m/s)²
+  /// Where the drone's operator is (Remote ID System message), m.
+  std::optional<Vec2> operator_position;
 };
 
 /// The tracker's estimate of one object (topic wellclear/track).
@@ -59,6 +65,7 @@ struct Track {
   TrackStatus status = TrackStatus::kTentative;
   double quality = 0.0;         ///< 0..1: fraction of the last N scans that updated the track
   StampNs source_stamp_ns = 0;  ///< stamp_ns of the newest plot that updated it (latency probes)
+  std::optional<Vec2> operator_position;  ///< the newest a plot reported (Remote ID), m
 };
 
 /// A cooperative vehicle's report of itself (from wellclear/vehicle_state).

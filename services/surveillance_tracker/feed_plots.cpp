@@ -1,0 +1,215 @@
+#include "feed_plots.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "wellclear/geo/radar_polar.hpp"
+#include "wellclear/geo/units.hpp"
+
+namespace wellclear::surveillance {
+namespace {
+
+// [048] 040: RHO in NM; the stretch from slant to ground range is capped
+// (a target nearly overhead has no meaningful ground range direction).
+constexpr double kMaxGroundStretch = 10.0;
+// EPU (95 % horizontal position bound) of NACp 1..11, m: < 10, 4, 2, 1,
+// 0.5, 0.3, 0.1, 0.05 NM, then < 30, 10, 3 m (the NACp categories of RTCA
+// DO-260B and ICAO Doc 9871, which I021/090 NACp carries). NACp 0: unknown.
+constexpr std::array<double, 12> kNacpEpuM = {0.0,   18520.0, 7408.0, 3704.0, 1852.0, 926.0,
+                                              555.6, 185.2,   92.6,   30.0,   10.0,   3.0};
+
+StampNs RecordStamp(const std::optional<double>& time_of_day_s, StampNs received_ns) {
+  return time_of_day_s ? StampFromTimeOfDay(*time_of_day_s, received_ns) : received_ns;
+}
+
+}  // namespace
+
+FeedPlacement::FeedPlacement(const FeedOptions& options)
+    : frame(options.origin),
+      layer(options.altitude_layer),
+      sigma_m(options.position_sigma_m),
+      velocity_sigma_mps(options.velocity_sigma_mps) {}
+
+bool FeedPlacement::OutsideLayer(const std::optional<double>& altitude_m) const {
+  if (!layer) return false;
+  if (!altitude_m) return layer->drop_unknown_altitude;
+  return std::abs(*altitude_m - layer->altitude_m) > layer->band_m;
+}
+
+ReportToPlot::ReportToPlot(const FeedOptions& options) : at_(options) {}
+
+std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftReport& report,
+                                                       const std::string& sensor_id) const {
+  std::optional<double> altitude_m;
+  if (report.altitude_ft)
+    altitude_m = geo::FeetToMetres(*report.altitude_ft) - at_.frame.origin().height_m;
+  if (at_.OutsideLayer(altitude_m)) return std::nullopt;
+  const geo::LocalPoint local =
+      at_.frame.ToLocal({report.latitude_deg, report.longitude_deg,
+                         at_.frame.origin().height_m + altitude_m.value_or(0.0)});
+  tracking::Plot plot;
+  plot.sensor_id = sensor_id;
+  plot.stamp_ns = report.position_ns;
+  plot.source = TrackSource::kAdsb;
+  plot.position = local.horizontal();
+  plot.covariance = Mat2::Identity() * (at_.sigma_m * at_.sigma_m);
+  plot.external_id = report.icao;
+  plot.callsign = report.callsign;
+  plot.altitude_m = altitude_m;
+  constexpr StampNs kVelocityWithPositionNs = 2 * kNsPerSecond;
+  if (report.ground_speed_kt && report.track_deg && report.velocity_ns != 0 &&
+      std::abs(report.velocity_ns - report.position_ns) <= kVelocityWithPositionNs) {
+    plot.velocity =
+        geo::VelocityFromTrack(geo::KnotsToMps(*report.ground_speed_kt), *report.track_deg);
+    plot.velocity_covariance = Mat2::Identity() * (at_.velocity_sigma_mps * at_.velocity_sigma_mps);
+  }
+  return plot;
+}
+
+RemoteIdToPlot::RemoteIdToPlot(const FeedOptions& options) : at_(options) {}
+
+std::optional<tracking::Plot> RemoteIdToPlot::operator()(const feeds::RemoteIdReport& report,
+                                                         const std::string& sensor_id) const {
+  const feeds::RemoteIdLocation& l = report.location;
+  const double origin_height = at_.frame.origin().height_m;
+  std::optional<double> altitude_m;
+  if (l.geodetic_altitude_m) {
+    altitude_m = *l.geodetic_altitude_m - origin_height;
+  } else if (l.pressure_altitude_m) {
+    altitude_m = *l.pressure_altitude_m - origin_height;
+  }
+  if (at_.OutsideLayer(altitude_m)) return std::nullopt;
+  const geo::LocalPoint local =
+      at_.frame.ToLocal({l.latitude_deg.value_or(0.0), l.longitude_deg.value_or(0.0),
+                         origin_height + altitude_m.value_or(0.0)});
+  tracking::Plot plot;
+  plot.sensor_id = sensor_id;
+  plot.stamp_ns =
+      l.timestamp_s ? StampFromTimeOfHour(*l.timestamp_s, report.received_ns) : report.received_ns;
+  plot.source = TrackSource::kRemoteId;
+  plot.position = local.horizontal();
+  const double sigma = feeds::RemoteIdHorizontalSigmaM(l.horizontal_accuracy).value_or(at_.sigma_m);
+  plot.covariance = Mat2::Identity() * (sigma * sigma);
+  plot.external_id = report.uas_id.empty() ? report.mac_text : report.uas_id;
+  if (!report.uas_id.empty()) plot.previous_external_id = report.mac_text;
+  plot.altitude_m = altitude_m;
+  if (l.speed_mps && l.direction_deg) {
+    plot.velocity = geo::VelocityFromTrack(*l.speed_mps, *l.direction_deg);
+    const double v =
+        feeds::RemoteIdSpeedSigmaMps(l.speed_accuracy).value_or(at_.velocity_sigma_mps);
+    plot.velocity_covariance = Mat2::Identity() * (v * v);
+  }
+  if (report.system && report.system->operator_latitude_deg &&
+      report.system->operator_longitude_deg) {
+    plot.operator_position =
+        at_.frame
+            .ToLocal({*report.system->operator_latitude_deg, *report.system->operator_longitude_deg,
+                      report.system->operator_altitude_m.value_or(origin_height)})
+            .horizontal();
+  }
+  return plot;
+}
+
+AsterixToPlot::AsterixToPlot(const AsterixFeedOptions& feed, const FeedOptions& feeds)
+    : feed_(feed), at_(feeds), report_to_plot_(feeds) {}
+
+const AsterixSensorOptions* AsterixToPlot::Sensor(std::uint8_t sac, std::uint8_t sic) const {
+  for (const AsterixSensorOptions& s : feed_.sensors) {
+    if (s.sac == sac && s.sic == sic) return &s;
+  }
+  return nullptr;
+}
+
+AsterixOutcome AsterixToPlot::Radar(const feeds::AsterixPlot& r) const {
+  AsterixOutcome out;
+  out.sensor = Sensor(r.sac, r.sic);
+  if (out.sensor == nullptr) {
+    out.dropped = "unknown_source";
+    return out;
+  }
+  const AsterixSensorOptions& sensor = *out.sensor;
+  if (!sensor.site) {
+    out.dropped = "no_site";
+    return out;
+  }
+  if (!r.rho_nm || !r.theta_deg) {
+    out.dropped = "no_position";
+    return out;
+  }
+  // The target's height: a valid flight level's (barometric altitude taken
+  // as height, as for every feed), else the layer's, else the origin's.
+  const double origin_height = at_.frame.origin().height_m;
+  std::optional<double> altitude_m;  // above the origin
+  if (r.flight_level && !r.flight_level->garbled && !r.flight_level->not_validated)
+    altitude_m = geo::FeetToMetres(r.flight_level->flight_level * 100.0) - origin_height;
+  if (at_.OutsideLayer(altitude_m)) {
+    out.dropped = "outside_layer";
+    return out;
+  }
+  const double height =
+      origin_height + altitude_m.value_or(at_.layer ? at_.layer->altitude_m : 0.0);
+  const double slant_m = *r.rho_nm * geo::kMetresPerNauticalMile;
+  bool clamped = false;
+  const geo::Geodetic point =
+      geo::PolarToGeodetic(*sensor.site, {slant_m, *r.theta_deg}, height, &clamped);
+  if (clamped) {
+    out.dropped = "range_below_height";
+    return out;
+  }
+  const Vec2 position = at_.frame.ToLocal(point).horizontal();
+  const Vec2 site = at_.frame.ToLocal(*sensor.site).horizontal();
+
+  // Along and across the line of sight, in the local frame.
+  const Vec2 from_site = position - site;
+  const double ground = from_site.norm();
+  const double azimuth = geo::DegreesToRadians(*r.theta_deg);
+  const Vec2 along =
+      ground > 1.0 ? Vec2(from_site / ground) : Vec2(std::sin(azimuth), std::cos(azimuth));
+  const Vec2 across(along.y(), -along.x());
+  const double stretch = std::min(slant_m / std::max(ground, 1.0), kMaxGroundStretch);
+  const double sigma_along = sensor.range_sigma_m * std::max(stretch, 1.0);
+  const double sigma_across = geo::DegreesToRadians(sensor.azimuth_sigma_deg) * ground;
+
+  tracking::Plot plot;
+  plot.sensor_id = sensor.name;
+  plot.stamp_ns = RecordStamp(r.time_of_day_s, r.received_ns);
+  plot.source = TrackSource::kRadar;
+  plot.position = position;
+  plot.covariance = sigma_along * sigma_along * along * along.transpose() +
+                    sigma_across * sigma_across * across * across.transpose();
+  if (r.address) plot.external_id = feeds::IcaoHex(*r.address);
+  plot.callsign = r.callsign;
+  plot.altitude_m = altitude_m;
+  out.plot = std::move(plot);
+  return out;
+}
+
+AsterixOutcome AsterixToPlot::Adsb(const feeds::AsterixAdsbReport& r) const {
+  AsterixOutcome out;
+  out.sensor = Sensor(r.sac, r.sic);
+  if (out.sensor == nullptr) {
+    out.dropped = "unknown_source";
+    return out;
+  }
+  const std::optional<double>& time = r.position_time_s ? r.position_time_s : r.position_received_s;
+  const std::optional<feeds::AircraftReport> report =
+      feeds::AsterixAdsbToReport(r, RecordStamp(time, r.received_ns));
+  if (!report) {
+    out.dropped = "no_position";
+    return out;
+  }
+  std::optional<tracking::Plot> plot = report_to_plot_(*report, out.sensor->name);
+  if (!plot) {
+    out.dropped = "outside_layer";
+    return out;
+  }
+  double sigma = out.sensor->position_sigma_m.value_or(at_.sigma_m);
+  if (r.quality && r.quality->nac_p > 0 && r.quality->nac_p < static_cast<int>(kNacpEpuM.size()))
+    sigma = kNacpEpuM[static_cast<std::size_t>(r.quality->nac_p)] / feeds::kRemoteIdCircular95;
+  plot->covariance = Mat2::Identity() * (sigma * sigma);
+  out.plot = std::move(plot);
+  return out;
+}
+
+}  // namespace wellclear::surveillance
