@@ -212,4 +212,65 @@ AsterixOutcome AsterixToPlot::Adsb(const feeds::AsterixAdsbReport& r) const {
   return out;
 }
 
+std::optional<tracking::SystemTrack> AsterixToPlot::System(const feeds::AsterixSystemTrack& r,
+                                                           std::string& dropped) const {
+  const AsterixSensorOptions* sensor = Sensor(r.sac, r.sic);
+  if (sensor == nullptr) {
+    dropped = "unknown_source";
+    return std::nullopt;
+  }
+  if (!r.track_number) {
+    dropped = "no_track_number";
+    return std::nullopt;
+  }
+  tracking::SystemTrack t;
+  t.key =
+      std::to_string(r.sac) + "-" + std::to_string(r.sic) + "-" + std::to_string(*r.track_number);
+  t.sensor_id = sensor->name;
+  t.stamp_ns = RecordStamp(r.time_of_track_s, r.received_ns);
+  const double origin_height = at_.frame.origin().height_m;
+  if (r.flight_level) t.altitude_m = geo::FeetToMetres(*r.flight_level * 100.0) - origin_height;
+  const double height = origin_height + t.altitude_m.value_or(0.0);
+  if (r.latitude_deg && r.longitude_deg) {
+    t.position = at_.frame.ToLocal({*r.latitude_deg, *r.longitude_deg, height}).horizontal();
+  } else if (r.x_m && r.y_m) {
+    if (!sensor->site) {
+      dropped = "no_site";
+      return std::nullopt;
+    }
+    const geo::Geodetic point = geo::LocalFrame(*sensor->site).ToGeodetic({*r.x_m, *r.y_m, 0.0});
+    t.position = at_.frame.ToLocal(point).horizontal();
+  } else {
+    dropped = "no_position";
+    return std::nullopt;
+  }
+  if (r.vx_mps && r.vy_mps) t.velocity = Vec2(*r.vx_mps, *r.vy_mps);
+  const double sigma = sensor->position_sigma_m.value_or(at_.sigma_m);
+  Vec2 sigma_xy(sigma, sigma);
+  Vec2 sigma_v(at_.velocity_sigma_mps, at_.velocity_sigma_mps);
+  if (r.accuracy) {
+    const feeds::AsterixTrackAccuracy& a = *r.accuracy;
+    constexpr double kMetresPerDegree = 111'195.0;  // on the Gaussian sphere, near enough for a σ
+    if (a.sigma_x_m && a.sigma_y_m) {
+      sigma_xy = {*a.sigma_x_m, *a.sigma_y_m};
+    } else if (a.sigma_latitude_deg && a.sigma_longitude_deg) {
+      const double cos_lat = std::cos(geo::DegreesToRadians(at_.frame.origin().latitude_deg));
+      sigma_xy = {*a.sigma_longitude_deg * kMetresPerDegree * cos_lat,
+                  *a.sigma_latitude_deg * kMetresPerDegree};
+    }
+    if (a.sigma_vx_mps && a.sigma_vy_mps) sigma_v = {*a.sigma_vx_mps, *a.sigma_vy_mps};
+  }
+  // A σ of 0 (an item at its LSB's floor) would make the fusion trust it
+  // absolutely: at least 0.5 m and 0.25 m/s, the items' resolutions.
+  sigma_xy = sigma_xy.cwiseMax(0.5);
+  sigma_v = sigma_v.cwiseMax(0.25);
+  if (!(r.vx_mps && r.vy_mps)) sigma_v = Vec2(100.0, 100.0);  // no velocity: unknown
+  t.position_covariance = sigma_xy.cwiseProduct(sigma_xy).asDiagonal();
+  t.velocity_covariance = sigma_v.cwiseProduct(sigma_v).asDiagonal();
+  if (r.address) t.external_id = feeds::IcaoHex(*r.address);
+  t.callsign = r.callsign;
+  t.ended = r.status && r.status->last_message;
+  return t;
+}
+
 }  // namespace wellclear::surveillance

@@ -29,6 +29,7 @@
 #include "wellclear/feeds/remote_id.hpp"
 #include "wellclear/feeds/sbs.hpp"
 #include "wellclear/geo/local_frame.hpp"
+#include "wellclear/tracking/system_tracks.hpp"
 #include "wellclear/tracking/types.hpp"
 
 namespace wellclear::surveillance {
@@ -97,6 +98,13 @@ class AsterixToPlot {
 
   [[nodiscard]] AsterixOutcome Radar(const feeds::AsterixPlot& record) const;
   [[nodiscard]] AsterixOutcome Adsb(const feeds::AsterixAdsbReport& record) const;
+  /// A CAT062 system track in the local frame: the WGS-84 position
+  /// (I062/105), else the Cartesian one (I062/100) from the source's `site`
+  /// taken as the system's reference point; σ from I062/500 (APC, else APW;
+  /// ATV), else the source's or the feeds' σ; keyed SAC-SIC-track number;
+  /// `dropped` set instead when it cannot be placed.
+  [[nodiscard]] std::optional<tracking::SystemTrack> System(const feeds::AsterixSystemTrack& record,
+                                                            std::string& dropped) const;
 
  private:
   const AsterixFeedOptions& feed_;

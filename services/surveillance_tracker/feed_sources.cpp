@@ -104,6 +104,11 @@ struct FeedSourcesState {
       ++shared_.status[index_].plots;
       shared_.plots.push_back(std::move(plot));
     }
+    // A system track for the fusion (ASTERIX CAT062).
+    void SystemTrack(tracking::SystemTrack track) {
+      std::lock_guard lock(shared_.mutex);
+      shared_.system_tracks.push_back(std::move(track));
+    }
     // A decoder whose reports and refusals go to this feed.
     feeds::SbsDecoder Decoder() {
       return feeds::SbsDecoder([this](const feeds::AircraftReport& r) { Report(r); },
@@ -138,6 +143,7 @@ struct FeedSourcesState {
   mutable std::mutex mutex;        // guards status and plots
   std::vector<FeedStatus> status;
   std::vector<tracking::Plot> plots;
+  std::vector<tracking::SystemTrack> system_tracks;
   std::vector<std::jthread> threads;  // last member: joined first
 };
 
@@ -405,10 +411,17 @@ class AsterixFeed {
       counters_[prefix + "rotation_period_ms"] = std::llround(*m.rotation_period_s * 1000.0);
     }
   }
-  void System(const feeds::AsterixSystemTrack& t) {
-    // System tracks are not taken as plots (they are another tracker's
-    // output): counted until track-to-track fusion takes them.
-    Count(convert_.Sensor(t.sac, t.sic), "system_tracks_ignored");
+  // System tracks are another tracker's output: not plots, but tracks to
+  // fuse with ours (tracking/system_tracks.hpp).
+  void System(const feeds::AsterixSystemTrack& r) {
+    std::string dropped;
+    std::optional<tracking::SystemTrack> t = convert_.System(r, dropped);
+    if (!t) {
+      Count(convert_.Sensor(r.sac, r.sic), dropped);
+      return;
+    }
+    Count(convert_.Sensor(r.sac, r.sic), "system_tracks");
+    feed_.SystemTrack(std::move(*t));
   }
 
   Feed& feed_;
@@ -640,6 +653,11 @@ FeedSources::~FeedSources() {
 std::vector<tracking::Plot> FeedSources::TakePlots() {
   std::lock_guard lock(shared_->mutex);
   return std::exchange(shared_->plots, {});
+}
+
+std::vector<tracking::SystemTrack> FeedSources::TakeSystemTracks() {
+  std::lock_guard lock(shared_->mutex);
+  return std::exchange(shared_->system_tracks, {});
 }
 
 std::vector<FeedStatus> FeedSources::Status() const {

@@ -22,6 +22,7 @@
 #include "feed_options.hpp"
 
 #include "wellclear/feeds/sbs.hpp"
+#include "wellclear/tracking/system_tracks.hpp"
 #include "wellclear/tracking/types.hpp"
 
 namespace wellclear::surveillance {
@@ -71,6 +72,8 @@ class FeedSources {
 
   /// The plots that arrived since the last call, in arrival order.
   std::vector<tracking::Plot> TakePlots();
+  /// The system tracks (ASTERIX CAT062) that arrived since the last call.
+  std::vector<tracking::SystemTrack> TakeSystemTracks();
   /// One entry per feed, in configuration order.
   [[nodiscard]] std::vector<FeedStatus> Status() const;
 

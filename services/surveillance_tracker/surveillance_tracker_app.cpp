@@ -47,6 +47,16 @@ void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
   }
 }
 
+// The fusion of system tracks: the tracker's gate and q, the radius of
+// their source.
+tracking::SystemTrackConfig SystemTrackOptions(const TrackerOptions& o) {
+  tracking::SystemTrackConfig c;
+  c.gate = o.tracker.gate;
+  c.process_noise_q = o.tracker.process_noise_q;
+  c.radius_m = o.tracker.default_radius.For(TrackSource::kSystem);
+  return c;
+}
+
 // The tracker's status counters.
 void PublishTrackerCounters(const tracking::TrackerCounters& n, bus::StatusPublisher& status) {
   status.SetCounter("scans", n.scans);
@@ -67,7 +77,11 @@ void PublishTrackerCounters(const tracking::TrackerCounters& n, bus::StatusPubli
 class TrackerLoop {
  public:
   TrackerLoop(const TrackerOptions& options, service::Runtime& runtime)
-      : options_(options), runtime_(runtime), log_(runtime.log()), tracker_(options.tracker) {
+      : options_(options),
+        runtime_(runtime),
+        log_(runtime.log()),
+        tracker_(options.tracker),
+        system_tracks_(SystemTrackOptions(options)) {
     if (options.dds_plots) {
       runtime.Subscribe<Plot>(
           [this](Plot&& p) { batch_.push_back(FromBusPlot(p)); },
@@ -99,6 +113,7 @@ class TrackerLoop {
   void Tick(const service::Cycle& cycle) {
     if (feeds_) {
       for (tracking::Plot& p : feeds_->TakePlots()) batch_.push_back(std::move(p));
+      for (const tracking::SystemTrack& t : feeds_->TakeSystemTracks()) system_tracks_.Update(t);
     }
     std::stable_sort(
         batch_.begin(), batch_.end(),
@@ -109,7 +124,12 @@ class TrackerLoop {
     }
     batch_.clear();
     FuseVehicles(cycle.now);
-    for (const tracking::Track& t : tracker_.Tracks()) PublishTrack(t);
+    if (system_tracks_.size() > 0 || system_tracks_.counters().updates > 0) {
+      for (const tracking::Track& t : system_tracks_.Fuse(tracker_.Tracks(), cycle.now))
+        PublishTrack(t);
+    } else {
+      for (const tracking::Track& t : tracker_.Tracks()) PublishTrack(t);
+    }
   }
 
   void FillStatus(bus::StatusPublisher& status) const {
@@ -129,6 +149,16 @@ class TrackerLoop {
     status.SetCounter("tracks_live", static_cast<std::int64_t>(tracker_.Tracks().size()));
     status.SetCounter("tracks_on_bus", static_cast<std::int64_t>(published_.size()));
     status.SetCounter("vehicles_reporting", static_cast<std::int64_t>(reports_.size()));
+    if (system_tracks_.counters().updates > 0) {
+      const tracking::SystemTrackCounters& c = system_tracks_.counters();
+      status.SetCounter("system_tracks.live", static_cast<std::int64_t>(system_tracks_.size()));
+      status.SetCounter("system_tracks.fused_by_identity", c.fused_by_identity);
+      status.SetCounter("system_tracks.fused_by_gate", c.fused_by_gate);
+      status.SetCounter("system_tracks.published_alone", c.published_alone);
+      status.SetCounter("system_tracks.ended", c.ended);
+      status.SetCounter("system_tracks.expired", c.expired);
+      status.SetCounter("system_tracks.rejected", c.rejected);
+    }
   }
 
   // Disposes every track on the bus.
@@ -175,6 +205,7 @@ class TrackerLoop {
   const service::Runtime& runtime_;
   spdlog::logger& log_;
   tracking::Tracker tracker_;
+  tracking::SystemTrackFusion system_tracks_;  // ASTERIX CAT062 tracks, fused when published
   std::optional<FeedSources> feeds_;
   bus::Writer<Track>* track_writer_ = nullptr;
   std::vector<tracking::Plot> batch_;

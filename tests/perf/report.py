@@ -253,7 +253,9 @@ def main():
     for name, figure, target in (
             ("BM_BeastModeSDecode", "Beast + Mode S decoding, 200 aircraft (position, velocity, "
              "identification)", 1e6),
-            ("BM_SbsDecode", "SBS-1 decoding, the same traffic as MSG 3 and MSG 4 lines", None)):
+            ("BM_SbsDecode", "SBS-1 decoding, the same traffic as MSG 3 and MSG 4 lines", None),
+            ("BM_AsterixCat048Decode", "ASTERIX CAT048 decoding, records of 25-record datagrams",
+             1e6)):
         t.add(figure, value_of(fds, name, "frames"), None, "frames/s", target, False,
               f"{rel_bin}/feeds_bench --benchmark_filter='{name}$'",
               (f"{a.bin}/feeds_bench", name))

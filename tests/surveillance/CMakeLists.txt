@@ -30,5 +30,5 @@ wellclear_add_process_test(dump1090_peer_test SOURCES dump1090_peer_test.cpp
 # into a tracker on those feeds only, an agent on the converging encounter.
 wellclear_add_process_test(asterix_remote_id_integration_test
   SOURCES asterix_remote_id_integration_test.cpp SOURCE_DIR
-  LIBRARIES wellclear::net LABELS integration
+  LIBRARIES wellclear::feeds wellclear::geo wellclear::net LABELS integration
   SERVICES wellclear-agent wellclear-traffic wellclear-tracker DOMAIN 62 TIMEOUT 240)

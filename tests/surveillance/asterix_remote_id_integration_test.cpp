@@ -31,6 +31,8 @@
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
+#include "wellclear/feeds/asterix_encode.hpp"
+#include "wellclear/geo/local_frame.hpp"
 #include "wellclear/net/udp.hpp"
 
 namespace wellclear::integration {
@@ -183,6 +185,67 @@ TEST(AsterixIntegration, AgentFliesTheConvergingEncounterOnAsterixTracks) {
   for (Subprocess* p : {agent.get(), &traffic, &tracker}) p->Signal(SIGTERM);
   EXPECT_EQ(agent->Wait(10s), 0) << Logs(*agent);
   EXPECT_EQ(traffic.Wait(10s), 0) << Logs(traffic);
+  EXPECT_EQ(tracker.Wait(10s), 0) << Logs(tracker);
+}
+
+// An SDPS's CAT062 system track of an aircraft nobody else sees: published
+// as a SYSTEM track with its identity, until its last message.
+TEST(AsterixIntegration, ASystemTrackIsPublishedUntilItsLastMessage) {
+  TempDir dir;
+  Observer bus;
+  const std::uint16_t port = FreeUdpPort();
+  ASSERT_NE(port, 0);
+  Subprocess tracker(
+      {WELLCLEAR_TRACKER_EXE, "--config",
+       dir.File("tracker.textproto",
+                std::string("dds_plots: false\n") + kOrigin +
+                    "asterix { listen { host: \"127.0.0.1\" port: " + std::to_string(port) +
+                    " } name: \"sdps\"\n  sensors { sac: 0 sic: 9 name: \"sdps1\" } }\n")
+           .string(),
+       "--domain", Domain()});
+  ASSERT_TRUE(tracker.WaitForStderr("listening on udp", 10s)) << Logs(tracker);
+  Result<net::UdpSocket> sender = net::UdpSocket::Connect("127.0.0.1", port);
+  ASSERT_TRUE(sender.ok()) << sender.error().message;
+  const geo::LocalFrame frame(geo::Geodetic{48.3538, 11.7861, 453.0});
+  const auto send = [&](double east_m, bool last) {
+    feeds::AsterixSystemTrack t;
+    t.sac = 0;
+    t.sic = 9;
+    t.track_number = 12;
+    const StampNs now = WallClockNowNs();
+    t.time_of_track_s = NsToSeconds(now % (86400 * kNsPerSecond));
+    const geo::Geodetic at = frame.ToGeodetic({east_m, 700.0, 0.0});
+    t.latitude_deg = at.latitude_deg;
+    t.longitude_deg = at.longitude_deg;
+    t.vx_mps = 40.0;
+    t.vy_mps = 0.0;
+    t.address = 0x3C4B2A;
+    t.callsign = "SDPS1";
+    if (last) t.status = feeds::AsterixTrackStatus{.last_message = true};
+    const feeds::AsterixSystemTrack records[] = {t};
+    auto block = feeds::EncodeAsterixBlock(records);
+    ASSERT_TRUE(block.ok()) << block.error().message;
+    ASSERT_TRUE(sender.value().Send(block.value()).ok());
+  };
+  for (int k = 0; k < 8; ++k) {
+    send(-400.0 + 20.0 * k, false);
+    bus.RunUntil(500ms, [] { return false; });
+  }
+  ASSERT_TRUE(bus.tracks.count("S0-9-12")) << Logs(tracker);
+  const Track& t = bus.tracks["S0-9-12"].back();
+  EXPECT_EQ(t.source, TrackSource::kSystem);
+  EXPECT_EQ(t.external_id, "3C4B2A");
+  EXPECT_EQ(t.callsign, "SDPS1");
+  EXPECT_EQ(t.status, TrackStatus::kConfirmed);
+  EXPECT_NEAR(t.velocity.x(), 40.0, 0.01);
+  EXPECT_NEAR(t.position.y(), 700.0, 1.0);
+  send(-400.0 + 20.0 * 8, true);
+  ASSERT_TRUE(bus.RunUntil(5s, [&] {
+    return bus.StatusCounter("tracker", "system_tracks.ended") == 1 &&
+           bus.StatusCounter("tracker", "system_tracks.live") == 0;
+  })) << Logs(tracker);
+  EXPECT_GE(bus.StatusCounter("tracker", "feed.sdps.sensor.sdps1.system_tracks"), 9);
+  tracker.Signal(SIGTERM);
   EXPECT_EQ(tracker.Wait(10s), 0) << Logs(tracker);
 }
 

@@ -11,6 +11,7 @@
 #include "tracker_config.hpp"
 
 #include "wellclear/feeds/asterix.hpp"
+#include "wellclear/feeds/asterix_encode.hpp"
 #include "wellclear/feeds/remote_id.hpp"
 #include "wellclear/geo/local_frame.hpp"
 #include "wellclear/geo/radar_polar.hpp"
@@ -230,6 +231,84 @@ TEST(AsterixEmitter, AdsbReportsAreIdentifiedPlotsWithTheirNacpSigma) {
   EXPECT_NEAR(p.velocity->y(), 0.0, 0.1);
   // NACp 10: EPU < 10 m, σ = 10 / 2.448.
   EXPECT_NEAR(std::sqrt(p.covariance(0, 0)), 10.0 / 2.4477, 0.001);
+}
+
+// A CAT062 system track through the encoder, the decoder and AsterixToPlot:
+// the WGS-84 position in the local frame, σ from I062/500, the key, the
+// identity, the end of the track; the Cartesian position from the site.
+TEST(AsterixToPlot, ASystemTrackIsPlacedWithItsAccuracyAndItsEnd) {
+  surveillance::FeedOptions f = Feeds();
+  f.velocity_sigma_mps = 2.0;
+  const surveillance::AsterixToPlot convert(f.asterix[0], f);
+  const geo::LocalFrame frame(kOrigin);
+  const geo::Geodetic at = frame.ToGeodetic({-1500.0, 2500.0, 300.0});
+  feeds::AsterixSystemTrack r;
+  r.sac = 7;
+  r.sic = 1;
+  r.track_number = 4711;
+  r.time_of_track_s = 43200.5;
+  r.latitude_deg = at.latitude_deg;
+  r.longitude_deg = at.longitude_deg;
+  r.vx_mps = 50.0;
+  r.vy_mps = -20.0;
+  r.flight_level = (453.0 + 300.0) / geo::kMetresPerFoot / 100.0;
+  r.address = 0x4CA2D6;
+  r.callsign = "EIN42";
+  feeds::AsterixTrackAccuracy accuracy;
+  accuracy.sigma_x_m = 15.0;
+  accuracy.sigma_y_m = 25.0;
+  accuracy.sigma_vx_mps = 1.5;
+  accuracy.sigma_vy_mps = 1.5;
+  r.accuracy = accuracy;
+  const feeds::AsterixSystemTrack tracks[] = {r};
+  auto block = feeds::EncodeAsterixBlock(tracks);
+  ASSERT_TRUE(block.ok()) << block.error().message;
+  std::vector<tracking::SystemTrack> out;
+  feeds::AsterixHandlers handlers;
+  handlers.system_track = [&](const feeds::AsterixSystemTrack& t) {
+    std::string dropped;
+    auto converted = convert.System(t, dropped);
+    ASSERT_TRUE(converted) << dropped;
+    out.push_back(*converted);
+  };
+  handlers.reject = [](const feeds::AsterixError& e, std::int64_t) { ADD_FAILURE() << e.message; };
+  feeds::AsterixDecoder decoder(handlers);
+  decoder.Feed(block.value(), kNoon + kNsPerSecond);
+  ASSERT_EQ(out.size(), 1U);
+  const tracking::SystemTrack& t = out[0];
+  EXPECT_EQ(t.key, "7-1-4711");
+  EXPECT_EQ(t.sensor_id, "radar7");
+  EXPECT_EQ(t.stamp_ns, kNoon + 500'000'000);
+  EXPECT_LT((t.position - Vec2(-1500.0, 2500.0)).norm(), 0.5) << "I062/105: 180/2^25 ° ≈ 0.6 m";
+  EXPECT_EQ(t.velocity, Vec2(50.0, -20.0));
+  EXPECT_DOUBLE_EQ(t.position_covariance(0, 0), 15.0 * 15.0);
+  EXPECT_DOUBLE_EQ(t.position_covariance(1, 1), 25.0 * 25.0);
+  EXPECT_DOUBLE_EQ(t.velocity_covariance(0, 0), 1.5 * 1.5);
+  EXPECT_EQ(t.external_id, "4CA2D6");
+  EXPECT_EQ(t.callsign, "EIN42");
+  ASSERT_TRUE(t.altitude_m);
+  EXPECT_NEAR(*t.altitude_m, 300.0, 4.0);
+  EXPECT_FALSE(t.ended);
+
+  // Cartesian only: from the source's site, 1 km south of the origin.
+  feeds::AsterixSystemTrack cartesian = r;
+  cartesian.latitude_deg.reset();
+  cartesian.longitude_deg.reset();
+  cartesian.x_m = 200.0;
+  cartesian.y_m = 400.0;
+  std::string dropped;
+  auto c = convert.System(cartesian, dropped);
+  ASSERT_TRUE(c) << dropped;
+  EXPECT_LT((c->position - Vec2(200.0, -600.0)).norm(), 0.05);
+  cartesian.sic = 2;  // the ground station: no site, no reference point
+  EXPECT_FALSE(convert.System(cartesian, dropped));
+  EXPECT_EQ(dropped, "no_site");
+  feeds::AsterixTrackStatus status;
+  status.last_message = true;
+  r.status = status;
+  auto last = convert.System(r, dropped);
+  ASSERT_TRUE(last);
+  EXPECT_TRUE(last->ended);
 }
 
 TEST(RemoteIdEmitter, ADronesPackIsATrackablePlotWithItsOperator) {
