@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -118,11 +119,22 @@ class TrackerLoop {
     std::stable_sort(
         batch_.begin(), batch_.end(),
         [](const tracking::Plot& a, const tracking::Plot& b) { return a.stamp_ns < b.stamp_ns; });
+    // Plots newer than now − reorder_window wait for a later cycle, so that
+    // a slower sensor's older plots can still come before them.
+    const StampNs hold_after = cycle.now - SecondsToNs(options_.reorder_window_s);
+    const auto held =
+        options_.reorder_window_s > 0.0
+            ? std::find_if(batch_.begin(), batch_.end(),
+                           [&](const tracking::Plot& p) { return p.stamp_ns > hold_after; })
+            : batch_.end();
+    std::vector<tracking::Plot> later(std::make_move_iterator(held),
+                                      std::make_move_iterator(batch_.end()));
+    batch_.erase(held, batch_.end());
     for (const Error& e : tracker_.Update(batch_, cycle.now)) {
       // A misordered feed repeats itself.
       if (ShouldLog(++plots_rejected_logged_)) log_.warn("plot rejected: {}", e.message);
     }
-    batch_.clear();
+    batch_ = std::move(later);
     FuseVehicles(cycle.now);
     if (system_tracks_.size() > 0 || system_tracks_.counters().updates > 0) {
       for (const tracking::Track& t : system_tracks_.Fuse(tracker_.Tracks(), cycle.now))

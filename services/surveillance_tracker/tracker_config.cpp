@@ -66,6 +66,8 @@ void ReadTrackerFields(const config::TrackerConfigFile& proto, TrackerOptions& o
     issues.Add(issue, {{FileField(issue.field)}});
   if (proto.has_dds_plots()) out.dds_plots = proto.dds_plots();
   if (proto.has_publish_on_plot()) out.publish_on_plot = proto.publish_on_plot();
+  if (proto.has_reorder_window_s()) out.reorder_window_s = proto.reorder_window_s();
+  issues.Add(CheckNonNegative("reorder_window_s", out.reorder_window_s));
   if (out.publish_on_plot && !out.dds_plots)
     issues.Add({{"publish_on_plot"}}, "publish_on_plot = true needs dds_plots = true");
 }

@@ -24,6 +24,9 @@ struct TrackerOptions {
   bool dds_plots = true;  ///< take wellclear/plot as well
   /// Also run a cycle as soon as DDS plots arrive (latency measurements).
   bool publish_on_plot = false;
+  /// Plots younger than this wait for a later cycle (sensors of different
+  /// latencies); 0 = every plot at the next cycle.
+  double reorder_window_s = 0.0;
 };
 
 /// Loads and validates the file; every problem at once, one

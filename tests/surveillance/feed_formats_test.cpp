@@ -46,7 +46,8 @@ TEST(AsterixConfig, ErrorsNameTheSensor) {
       "}\n"
       "asterix { listen { port: 8601 } }\n"
       "remote_id { listen { port: 0 } }\n"
-      "remote_id_radius_m: -1\n";
+      "remote_id_radius_m: -1\n"
+      "reorder_window_s: -0.1\n";
   auto loaded = surveillance::ParseTrackerConfig(text, "t.textproto");
   ASSERT_FALSE(loaded.ok());
   const std::string& m = loaded.error().message;
@@ -57,7 +58,7 @@ TEST(AsterixConfig, ErrorsNameTheSensor) {
         "asterix[0].sensors[1]: SAC 256 SIC 1: given twice",
         "asterix[0].sensors[1].name: name 'asterix-256-1': two sensors with one name",
         "asterix[1].sensors: sensors: none", "remote_id[0].listen.port: port = 0",
-        "remote_id_radius_m"}) {
+        "remote_id_radius_m", "reorder_window_s"}) {
     EXPECT_NE(m.find(expected), std::string::npos) << expected << "\n" << m;
   }
 }
