@@ -109,15 +109,19 @@ struct FeedSourcesState {
       std::lock_guard lock(shared_.mutex);
       shared_.system_tracks.push_back(std::move(track));
     }
+    // A decoder's refusal callback: "NAME: WHAT (REASON #N): message",
+    // rate-limited by ShouldLog.
+    template <typename DecoderError, typename Reason>
+    auto Refusals(const char* what, const char* (*reason_name)(Reason)) {
+      return [this, what, reason_name](const DecoderError& e, std::int64_t n) {
+        if (ShouldLog(n))
+          log().warn("{}: {} ({} #{}): {}", name(), what, reason_name(e.reason), n, e.message);
+      };
+    }
     // A decoder whose reports and refusals go to this feed.
     feeds::SbsDecoder Decoder() {
       return feeds::SbsDecoder([this](const feeds::AircraftReport& r) { Report(r); },
-                               [this](const feeds::SbsError& e, std::int64_t n) {
-                                 if (ShouldLog(n)) {
-                                   log().warn("{}: line refused ({} #{}): {}", name(),
-                                              feeds::SbsRejectName(e.reason), n, e.message);
-                                 }
-                               });
+                               Refusals<feeds::SbsError>("line refused", feeds::SbsRejectName));
     }
     void Counters(const feeds::SbsCounters& counters) {
       Update([&](FeedStatus& s) { s.sbs = counters; });
@@ -320,13 +324,9 @@ void RunUdp(const std::stop_token& stop, Feed& feed, const UdpFeedOptions& o, Ta
 }
 
 void RunGdl90(const std::stop_token& stop, Feed feed, const UdpFeedOptions& o) {
-  feeds::Gdl90Decoder decoder([&feed](const feeds::AircraftReport& r) { feed.Report(r); },
-                              [&feed](const feeds::Gdl90Error& e, std::int64_t n) {
-                                if (ShouldLog(n)) {
-                                  feed.log().warn("{}: frame refused ({} #{}): {}", feed.name(),
-                                                  feeds::Gdl90RejectName(e.reason), n, e.message);
-                                }
-                              });
+  feeds::Gdl90Decoder decoder(
+      [&feed](const feeds::AircraftReport& r) { feed.Report(r); },
+      feed.Refusals<feeds::Gdl90Error>("frame refused", feeds::Gdl90RejectName));
   RunUdp(stop, feed, o, [&](std::span<const std::uint8_t> datagram, StampNs now) {
     decoder.Feed(datagram, now);
     feed.Update([&](FeedStatus& s) {
@@ -350,13 +350,7 @@ class AsterixFeed {
              .service = [this](const feeds::AsterixServiceMessage& m) { Service(m); },
              .adsb = [this](const feeds::AsterixAdsbReport& r) { Take(convert_.Adsb(r), "adsb"); },
              .system_track = [this](const feeds::AsterixSystemTrack& t) { System(t); },
-             .reject =
-                 [this](const feeds::AsterixError& e, std::int64_t n) {
-                   if (ShouldLog(n)) {
-                     feed_.log().warn("{}: refused ({} #{}): {}", feed_.name(),
-                                      feeds::AsterixRejectName(e.reason), n, e.message);
-                   }
-                 }}) {}
+             .reject = feed.Refusals<feeds::AsterixError>("refused", feeds::AsterixRejectName)}) {}
 
   void Take(std::span<const std::uint8_t> datagram, StampNs now) {
     decoder_.Feed(datagram, now);
@@ -451,12 +445,7 @@ void RunRemoteId(const std::stop_token& stop, Feed feed, const UdpFeedOptions& o
           feed.Update([](FeedStatus& s) { ++s.outside_layer; });
         }
       },
-      [&feed](const feeds::RemoteIdError& e, std::int64_t n) {
-        if (ShouldLog(n)) {
-          feed.log().warn("{}: refused ({} #{}): {}", feed.name(),
-                          feeds::RemoteIdRejectName(e.reason), n, e.message);
-        }
-      });
+      feed.Refusals<feeds::RemoteIdError>("refused", feeds::RemoteIdRejectName));
   RunUdp(stop, feed, o, [&](std::span<const std::uint8_t> datagram, StampNs now) {
     decoder.Feed(datagram, now);
     decoder.Expire(now - kForgetAircraftNs);

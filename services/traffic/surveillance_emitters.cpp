@@ -1,6 +1,6 @@
 #include "surveillance_emitters.hpp"
 
-#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <functional>
 
@@ -17,16 +17,10 @@ constexpr int kNacp10Metres = 10;  // I021/090 NACp 10: EPU < 10 m
 constexpr std::int8_t kRssiDbm = -60;
 
 std::optional<std::uint32_t> Address(const std::string& hex) {
-  if (hex.empty() || hex.size() > 6) return std::nullopt;
   std::uint32_t value = 0;
-  for (const char c : hex) {
-    const int digit = std::isdigit(static_cast<unsigned char>(c)) ? c - '0'
-                      : (c >= 'a' && c <= 'f')                    ? c - 'a' + 10
-                      : (c >= 'A' && c <= 'F')                    ? c - 'A' + 10
-                                                                  : -1;
-    if (digit < 0) return std::nullopt;
-    value = value * 16 + static_cast<std::uint32_t>(digit);
-  }
+  const char* end = hex.data() + hex.size();
+  const auto [at, error] = std::from_chars(hex.data(), end, value, 16);
+  if (hex.empty() || hex.size() > 6 || error != std::errc() || at != end) return std::nullopt;
   return value;
 }
 
