@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "dashboard_server.hpp"
@@ -14,6 +15,7 @@
 
 #include "wellclear/core/format.hpp"
 #include "wellclear/monitor/monitor.hpp"
+#include "wellclear/monitor/shard.hpp"
 #include "wellclear/service/runtime.hpp"
 #include "wellclear/web/http_server.hpp"
 
@@ -61,6 +63,21 @@ using PairKey = std::pair<std::string, std::string>;
 
 PairKey KeyOf(const ConflictAlert& a) { return {a.first_id, a.second_id}; }
 
+std::optional<monitor::MonitorShard> ShardOf(const MonitorOptions& o) {
+  if (!o.shard || !o.sectors) return std::nullopt;
+  return monitor::MonitorShard(o.sectors->grid(), *o.shard);
+}
+
+// Where the monitor reads the airspace's tracks and vehicle states: a
+// shard its block and ring, else the whole airspace (every cell when the
+// airspace has sectors).
+template <typename T>
+bus::QosProfile AirspaceQos(const MonitorOptions& o,
+                            const std::optional<monitor::MonitorShard>& shard) {
+  if (shard) return bus::InSectors(bus::TopicTraits<T>::ReaderQos(), shard->ReadCells());
+  return bus::WholeAirspaceQos<T>(o.sectors.has_value());
+}
+
 // The monitor's handlers: data in, one evaluation per tick, alerts and the
 // dashboard out. The runtime owns the loop.
 class MonitorLoop {
@@ -71,15 +88,15 @@ class MonitorLoop {
         log_(runtime.log()),
         dashboard_(dashboard),
         monitor_(options.monitor),
-        // With sectors: the whole airspace, every cell.
+        shard_(ShardOf(options)),
         vehicles_(runtime.Subscribe<VehicleState>(
             [this](const VehicleState& v) { monitor_.OnVehicleState(v); }, service::Wake::kAtTick,
-            {}, bus::WholeAirspaceQos<VehicleState>(options.sectors.has_value()))),
+            {}, AirspaceQos<VehicleState>(options, shard_))),
         missions_(runtime.Subscribe<Mission>(
             [this](Mission&& m) { missions_by_vehicle_[m.vehicle_id] = std::move(m); })),
-        tracks_(runtime.Subscribe<Track>(
-            [this](const Track& t) { monitor_.OnTrack(t); }, service::Wake::kAtTick, {},
-            bus::WholeAirspaceQos<Track>(options.sectors.has_value()))),
+        tracks_(runtime.Subscribe<Track>([this](const Track& t) { monitor_.OnTrack(t); },
+                                         service::Wake::kAtTick, {},
+                                         AirspaceQos<Track>(options, shard_))),
         truths_(
             runtime.Subscribe<TruthState>([this](const TruthState& t) { monitor_.OnTruth(t); })),
         statuses_(runtime.Subscribe<ServiceStatus>(
@@ -97,7 +114,14 @@ class MonitorLoop {
     started_ = cycle.mono_ns;
     const monitor::CycleReport report = monitor_.Evaluate(now_);
     std::vector<StoredEvent> stored;
-    for (const monitor::AlertEvent& event : report.events) stored.push_back(OnEvent(event));
+    if (shard_) {
+      const monitor::ShardCycle sorted = shard_->Sort(monitor_, report);
+      for (const ConflictAlert& alert : sorted.handed_over) HandOver(alert);
+      for (const monitor::Encounter& e : sorted.taken_over) TakeOver(e);
+      for (const monitor::AlertEvent& event : sorted.events) stored.push_back(OnEvent(event));
+    } else {
+      for (const monitor::AlertEvent& event : report.events) stored.push_back(OnEvent(event));
+    }
     DisposeEnded();
     RefreshActive();
     std::string snapshot = SnapshotJson(Inputs(report)).dump();
@@ -120,11 +144,15 @@ class MonitorLoop {
     status.SetCounter("vehicles_alive", metrics_.vehicles_alive);
     status.SetCounter("tracks", metrics_.tracks);
     status.SetCounter("http_port", http_port_);
+    if (shard_) {
+      status.SetCounter("alerts_taken_over", taken_over_);
+      status.SetCounter("alerts_handed_over", handed_over_);
+    }
   }
 
   // Ends every active alert with CLEAR and disposes it and the pending ones.
   void Stop() {
-    const std::vector<monitor::Encounter> active = monitor_.ActiveEncounters();
+    const std::vector<monitor::Encounter> active = Owned(monitor_.ActiveEncounters());
     log_.info("shutting down: end and dispose {} alert(s)", active.size());
     for (monitor::Encounter e : active) {
       e.alert.level = AlertLevel::kClear;
@@ -189,8 +217,37 @@ class MonitorLoop {
     }
   }
 
+  // The encounters this monitor publishes: all, or a shard's own.
+  [[nodiscard]] std::vector<monitor::Encounter> Owned(std::vector<monitor::Encounter> all) const {
+    if (shard_) {
+      std::erase_if(all, [&](const monitor::Encounter& e) { return !shard_->Owns(e.alert); });
+    }
+    return all;
+  }
+
+  // A shard: the pair's first member left the block; the shard that owns
+  // it now goes on with the alert (no END, no dispose).
+  void HandOver(const ConflictAlert& alert) {
+    log_.info("alert handed over {} {}", PairName(alert), LevelName(alert.level));
+    if (auto u = alert_writer_.Unregister(alert); !u) log_.warn("{}", u.error().message);
+    published_mono_.erase(KeyOf(alert));
+    levels_seen_.erase(KeyOf(alert));
+    ++handed_over_;
+  }
+
+  // A shard: the pair's first member entered the block mid-encounter; its
+  // lifecycle goes on here (same begin and since).
+  void TakeOver(const monitor::Encounter& e) {
+    log_.info("alert taken over {} {} since {:.1f} s", PairName(e.alert), LevelName(e.alert.level),
+              NsToSeconds(now_ - e.alert.since_ns));
+    WriteAlert(e.alert);
+    published_mono_[KeyOf(e.alert)] = started_;
+    levels_seen_[KeyOf(e.alert)] |= 1U << static_cast<std::size_t>(e.alert.level);
+    ++taken_over_;
+  }
+
   void RefreshActive() {
-    const std::vector<monitor::Encounter> active = monitor_.ActiveEncounters();
+    const std::vector<monitor::Encounter> active = Owned(monitor_.ActiveEncounters());
     alerts_active_ = static_cast<std::int64_t>(active.size());
     metrics_.active_by_level.fill(0);
     for (const monitor::Encounter& e : active) {
@@ -241,6 +298,9 @@ class MonitorLoop {
   spdlog::logger& log_;
   DashboardState& dashboard_;
   monitor::Monitor monitor_;
+  std::optional<monitor::MonitorShard> shard_;  // set for a shard (--sectors)
+  std::int64_t taken_over_ = 0;
+  std::int64_t handed_over_ = 0;
   std::map<std::string, Mission> missions_by_vehicle_;
   std::map<std::string, PeerEntry> peers_;
   std::deque<monitor::Encounter> recent_;  // newest first
@@ -294,6 +354,11 @@ int ConflictMonitorApp::Run() {
       options_.service_id, options_.cycle_rate_hz, c.vehicle_radius_m, c.look_ahead_s,
       c.hysteresis_margin_m, c.hysteresis_hold_s, c.staleness_s, options_.stream_rate_hz,
       kWellClearProfileNames[static_cast<std::size_t>(c.manned_profile)]);
+  if (options_.shard) {
+    const SectorBlock& b = *options_.shard;
+    log_->info("shard: owns cells {}..{} x {}..{} of {} m, reads {} cells", b.low.i, b.high.i,
+               b.low.j, b.high.j, options_.sectors->side_m, b.WithRing().Cells().size());
+  }
   log_->info("dashboard: http://{}:{}/", options_.http_host, port.value());
 
   loop.AttachHttp(http, port.value());

@@ -27,6 +27,10 @@ struct MonitorOptions {
   std::uint32_t domain_id = 0;
   /// Airspace sectors: tracks and vehicle states from every cell.
   std::optional<SectorSettings> sectors;
+  /// A shard (`--sectors i0:i1,j0:j1`, needs `sectors`): reads this block
+  /// and one ring of cells, publishes the pairs whose first member is in
+  /// the block (wellclear/monitor/shard.hpp).
+  std::optional<SectorBlock> shard;
 };
 
 /// Loads and validates the file; every problem at once, one

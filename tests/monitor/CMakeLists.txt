@@ -1,5 +1,5 @@
 wellclear_add_test(monitor_test SOURCES geometry_test.cpp pairs_test.cpp well_clear_test.cpp monitor_test.cpp
-  vertical_test.cpp
+  vertical_test.cpp shard_test.cpp
   LIBRARIES wellclear::monitor LABELS unit)
 
 # The service's pieces without DDS: config file, query parsing, metrics text, snapshot.

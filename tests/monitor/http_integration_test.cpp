@@ -183,6 +183,20 @@ TEST(MonitorHttp, UsageAndConfigErrors) {
       integration::RunToCompletion({WELLCLEAR_MONITOR_EXE, "--config", bad.string()}, 10s);
   EXPECT_EQ(config.exit_code, 1);
   EXPECT_NE(config.err.find("bad.textproto:2: look_ahead_s: "), std::string::npos) << config.err;
+  // A shard (--sectors) with a block that does not parse, or without the
+  // config's sectors block.
+  const integration::Completed block = integration::RunToCompletion(
+      {WELLCLEAR_MONITOR_EXE, "--config", bad.string(), "--sectors", "0:1"}, 10s);
+  EXPECT_EQ(block.exit_code, 2) << block.err;
+  EXPECT_NE(block.err.find("--sectors: sectors '0:1': missing ','"), std::string::npos)
+      << block.err;
+  const fs::path plain = dir.File("plain.textproto", "cycle_rate_hz: 20\n");
+  const integration::Completed unsectored = integration::RunToCompletion(
+      {WELLCLEAR_MONITOR_EXE, "--config", plain.string(), "--sectors", "0:1,0:1"}, 10s);
+  EXPECT_EQ(unsectored.exit_code, 1) << unsectored.err;
+  EXPECT_NE(unsectored.err.find("plain.textproto: --sectors needs a sectors { side_m: ... } block"),
+            std::string::npos)
+      << unsectored.err;
 
   // A port in use: a clear message, exit 1.
   std::optional<MonitorProcess> first = StartMonitor();

@@ -8,7 +8,7 @@ target_compile_definitions(surveillance_config_test PRIVATE
 
 wellclear_add_process_test(surveillance_integration_test
   SOURCES surveillance_integration_test.cpp SOURCE_DIR LABELS integration
-  SERVICES wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic
+  SERVICES wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic wellclear-monitor
   DOMAIN 47 TIMEOUT 180)
 
 # SBS-1 over TCP, captures, aircraft.json over HTTP into a real tracker (issue 7).

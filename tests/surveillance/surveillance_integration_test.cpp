@@ -17,7 +17,10 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "../bus/loopback_env.hpp"
@@ -47,11 +50,54 @@ std::string TrafficConfig() { return ConvergingTrafficConfig(WELLCLEAR_SOURCE_DI
 
 using Observer = SurveillanceObserver;
 
+// "alert begin PAIR ..." and "alert end PAIR worst LEVEL after X s" lines of
+// monitor logs: per pair of an encounter that lasted at least 1 s, how many
+// began and ended (shorter ones, clutter brushing the vehicle, depend on the
+// instants each monitor happens to evaluate at).
+std::map<std::string, std::pair<int, int>> LastingEncounters(const std::string& logs) {
+  std::map<std::string, int> begins;
+  std::map<std::string, int> lasting_ends;
+  std::istringstream in(logs);
+  std::string line;
+  const auto pair_after = [&](std::size_t from) {
+    return line.substr(from, line.find(' ', from) - from);
+  };
+  while (std::getline(in, line)) {
+    if (const std::size_t at = line.find("alert begin "); at != std::string::npos) {
+      ++begins[pair_after(at + 12)];
+    } else if (const std::size_t end = line.find("alert end "); end != std::string::npos) {
+      const std::size_t after = line.find(" after ");
+      if (after != std::string::npos && std::stod(line.substr(after + 7)) >= 1.0)
+        ++lasting_ends[pair_after(end + 10)];
+    }
+  }
+  std::map<std::string, std::pair<int, int>> out;
+  for (const auto& [pair, ends] : lasting_ends) out[pair] = {begins[pair], ends};
+  return out;
+}
+
 // The converging encounter on radar tracks; `sectors` (a `sectors { }`
 // block, or nothing) goes into every service's config.
 void FlyTheConvergingEncounterOnRadarTracks(const std::string& sectors) {
   TempDir dir;
   Observer bus;
+  // With sectors: four monitor shards, a quadrant of 5 x 5 cells each around
+  // the encounter's corner, and one monitor of the whole airspace.
+  std::vector<std::unique_ptr<Subprocess>> monitors;
+  if (!sectors.empty()) {
+    for (const std::string block : {"", "-5:-1,-5:-1", "0:4,-5:-1", "-5:-1,0:4", "0:4,0:4"}) {
+      const std::string id = "monitor" + std::to_string(monitors.size());
+      // A short look-ahead keeps every pair that alerts within what a shard
+      // reads (its block, a ring of 40 m cells, and 30 m of reach).
+      const fs::path config =
+          dir.File(id + ".textproto", "service_id: \"" + id + "\"\nlook_ahead_s: 3\n" + sectors);
+      std::vector<std::string> argv = {
+          WELLCLEAR_MONITOR_EXE, "--config", config.string(), "--domain", Domain(),
+          "--http-port",         "0"};
+      if (!block.empty()) argv.insert(argv.end(), {"--sectors", block});
+      monitors.push_back(std::make_unique<Subprocess>(argv));
+    }
+  }
   std::vector<std::string> echo_argv = {
       WELLCLEAR_TOPIC_EXE, "--domain", Domain(),    "echo", "track",
       "--count",           "150",      "--timeout", "40"};
@@ -147,6 +193,32 @@ void FlyTheConvergingEncounterOnRadarTracks(const std::string& sectors) {
     EXPECT_GE(Counter(bus.last_status["agent"], "track.sectors_open"), 1);
     EXPECT_GT(Counter(bus.last_status["agent"], "track.received"), 50);
     EXPECT_GE(Counter(bus.last_status["tracker"], "track.sector_writers"), 2);
+  }
+
+  if (!monitors.empty()) {
+    std::this_thread::sleep_for(3s);  // the last encounter's END (hold 1 s)
+    for (auto& m : monitors) m->Signal(SIGTERM);
+    std::string shard_logs;
+    for (std::size_t k = 0; k < monitors.size(); ++k) {
+      EXPECT_EQ(monitors[k]->Wait(10s), 0) << Logs(*monitors[k]);
+      if (k > 0) shard_logs += monitors[k]->err();
+    }
+    // The shards together: each lasting encounter of the whole monitor,
+    // begun and ended once, by one shard.
+    const auto whole = LastingEncounters(monitors[0]->err());
+    const auto sharded = LastingEncounters(shard_logs);
+    std::size_t taken_over = 0;
+    for (std::size_t at = 0; (at = shard_logs.find("alert taken over", at)) != std::string::npos;
+         ++at) {
+      ++taken_over;
+    }
+    std::cout << whole.size() << " lasting encounter(s); " << taken_over
+              << " alert(s) taken over by another shard\n";
+    EXPECT_FALSE(whole.empty()) << Logs(*monitors[0]);
+    EXPECT_EQ(sharded, whole) << Logs(*monitors[0]) << shard_logs;
+    EXPECT_NE(Logs(*monitors[1]).find("shard: owns cells -5..-1 x -5..-1 of 40 m, reads 49 cells"),
+              std::string::npos)
+        << Logs(*monitors[1]);
   }
 
   for (Subprocess* p : {agent.get(), &traffic, &tracker}) p->Signal(SIGTERM);

@@ -83,6 +83,17 @@ std::vector<Track> Monitor::Tracks() const {
   return out;
 }
 
+std::optional<Vec2> Monitor::PositionAt(const std::string& id, StampNs now) const {
+  if (const auto v = vehicles_.find(id); v != vehicles_.end() && v->second.alive) {
+    const VehicleState& s = v->second.state;
+    return Propagate(s.position, s.velocity, s.stamp_ns, now);
+  }
+  if (const auto t = tracks_.find(id); t != tracks_.end()) {
+    return Propagate(t->second.position, t->second.velocity, t->second.stamp_ns, now);
+  }
+  return std::nullopt;
+}
+
 void Monitor::ExpireStale(StampNs now) {
   const auto stale = [&](StampNs stamp) { return NsToSeconds(now - stamp) > config_.staleness_s; };
   for (auto& [id, v] : vehicles_) {

@@ -42,6 +42,14 @@ inline QosProfile InEverySector(QosProfile profile) {
   return profile;
 }
 
+/// `profile` in the partitions of `cells` (a fixed block of the airspace:
+/// a monitor shard's).
+inline QosProfile InSectors(QosProfile profile, const std::vector<SectorCell>& cells) {
+  profile.partitions.clear();
+  for (const SectorCell& c : cells) profile.partitions.push_back(SectorGrid::PartitionName(c));
+  return profile;
+}
+
 /// The reader QoS of T for a reader of the whole airspace: in every sector
 /// when the airspace has sectors, else the default partition alone.
 template <typename T>

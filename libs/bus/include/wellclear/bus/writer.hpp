@@ -45,6 +45,17 @@ class Writer {
     return {};
   }
 
+  /// Stops writing the instance of `message`'s key without disposing it:
+  /// another writer may go on with it (a monitor shard handing an alert
+  /// over); when none does, readers see it NOT_ALIVE_NO_WRITERS.
+  Result<void> Unregister(const T& message) {
+    if (!writer_.alive()) return Gone();
+    const OwnedSample<T> sample(message);
+    const dds_return_t rc = dds_unregister_instance(writer_.handle(), &sample.get());
+    if (rc < 0) return Error{DdsMessage(std::string("unregister ") + TopicTraits<T>::kName, rc)};
+    return {};
+  }
+
   /// Waits until every matched reliable reader acknowledged what was written.
   Result<void> WaitForAcks(std::chrono::nanoseconds timeout) const {
     if (!writer_.alive()) return Gone();

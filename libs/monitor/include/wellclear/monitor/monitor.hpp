@@ -131,6 +131,9 @@ class Monitor {
   [[nodiscard]] const std::map<std::string, TruthState>& truths() const { return truths_; }
   [[nodiscard]] const TruthSummary& truth_summary() const { return truth_summary_; }
   [[nodiscard]] const MonitorConfig& config() const { return config_; }
+  /// Where object `id` (a live vehicle, else a track) is at `now`, from its
+  /// newest sample and velocity; nullopt when it is not in the picture.
+  [[nodiscard]] std::optional<Vec2> PositionAt(const std::string& id, StampNs now) const;
 
  private:
   using PairKey = std::pair<std::string, std::string>;  // first < second
