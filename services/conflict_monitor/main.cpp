@@ -16,24 +16,11 @@ int main(int argc, char** argv) {
     app.add_option("--http-port", http_port,
                    "dashboard TCP port, 0 = any free one (overrides the file)")
         ->check(CLI::Range(0, 65535));
-    app.add_option_function<std::string>(
-           "--sectors",
-           [&](const std::string& text) {
-             const wellclear::Result<wellclear::SectorBlock> b = wellclear::ParseSectorBlock(text);
-             if (!b) throw CLI::ValidationError("--sectors", b.error().message);
-             shard = b.value();
-           },
-           "run as a shard owning the cells i0..i1 x j0..j1 (\"i0:i1,j0:j1\"); needs the "
-           "config's sectors block")
-        ->type_name("BLOCK");
+    wellclear::service::AddShardFlag(app, shard,
+                                     "publishes the pairs whose first member is in the block");
   };
-  s.load = [&](const std::string& path,
-               std::vector<std::string>&) -> wellclear::Result<cm::MonitorOptions> {
-    wellclear::Result<cm::MonitorOptions> o = cm::LoadMonitorConfig(path);
-    if (o && shard && !o.value().sectors) {
-      return wellclear::Error{path + ": --sectors needs a sectors { side_m: ... } block here"};
-    }
-    return o;
+  s.load = [&](const std::string& path, std::vector<std::string>&) {
+    return wellclear::service::RequireSectorsForShard(cm::LoadMonitorConfig(path), path, shard);
   };
   s.override = [&](cm::MonitorOptions& o) {
     o.http_port = http_port.value_or(o.http_port);

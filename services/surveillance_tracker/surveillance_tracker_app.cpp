@@ -14,8 +14,10 @@
 #include "feed_sources.hpp"
 
 #include "wellclear/bus/fields.hpp"
+#include "wellclear/bus/sectored.hpp"
 #include "wellclear/core/format.hpp"
 #include "wellclear/service/runtime.hpp"
+#include "wellclear/tracking/shard.hpp"
 #include "wellclear/tracking/tracker.hpp"
 
 namespace wellclear::surveillance {
@@ -84,15 +86,31 @@ class TrackerLoop {
         runtime_(runtime),
         log_(runtime.log()),
         tracker_(options.tracker),
-        system_tracks_(SystemTrackOptions(options)) {
+        system_tracks_(SystemTrackOptions(options)),
+        plot_sensors_(options.plot_sensors.begin(), options.plot_sensors.end()) {
+    if (options.shard && options.sectors) {
+      shard_.emplace(options.sectors->grid(), *options.shard, options.tracker.track_id_prefix);
+    }
     if (options.dds_plots) {
       runtime.Subscribe<Plot>(
-          [this](const Plot& p) { batch_.push_back(FromBusPlot(p)); },
+          [this](const Plot& p) {
+            if (!plot_sensors_.empty() && plot_sensors_.count(p.sensor_id) == 0) {
+              ++plots_other_sensors_;
+              return;
+            }
+            batch_.push_back(FromBusPlot(p));
+          },
           options.publish_on_plot ? service::Wake::kOnData : service::Wake::kAtTick);
     }
     // With sectors: every cell's vehicles (to fuse them), each track into
     // the cells around it.
     runtime.KeepNewestStates(latest_, options.sectors.has_value());
+    if (shard_) {
+      // The other shards' tracks around the block: the border rule's.
+      runtime.Subscribe<Track>(
+          [this](const Track& t) { shard_->OnBusTrack(t); }, service::Wake::kAtTick, {},
+          bus::InSectors(bus::TopicTraits<Track>::ReaderQos(), shard_->block().WithRing().Cells()));
+    }
     track_writer_ = runtime.PublishAirspace<Track>(options.sectors, &Track::track_id);
   }
 
@@ -131,6 +149,8 @@ class TrackerLoop {
   // A tick for data (publish_on_plot) only uses the plots that came and
   // publishes the tracks they updated.
   void Tick(const service::Cycle& cycle) {
+    now_ = cycle.now;
+    if (shard_) shard_->Expire(now_);
     if (feeds_) {
       for (tracking::Plot& p : feeds_->TakePlots()) batch_.push_back(std::move(p));
       for (const tracking::SystemTrack& t : feeds_->TakeSystemTracks()) system_tracks_.Update(t);
@@ -202,6 +222,11 @@ class TrackerLoop {
     status.SetCounter("tracks_live", static_cast<std::int64_t>(tracker_.Tracks().size()));
     status.SetCounter("tracks_on_bus", static_cast<std::int64_t>(published_.size()));
     status.SetCounter("vehicles_reporting", static_cast<std::int64_t>(reports_.size()));
+    if (!plot_sensors_.empty()) status.SetCounter("plots_other_sensors", plots_other_sensors_);
+    if (shard_) {
+      status.SetCounter("tracks_yielded", tracks_yielded_);
+      status.SetCounter("peer_tracks", static_cast<std::int64_t>(shard_->peers()));
+    }
     if (system_tracks_.counters().updates > 0) {
       const tracking::SystemTrackCounters& c = system_tracks_.counters();
       status.SetCounter("system_tracks.live", static_cast<std::int64_t>(system_tracks_.size()));
@@ -242,10 +267,18 @@ class TrackerLoop {
     const bool on_bus = published_.count(t.track_id) != 0;
     if (t.status == TrackStatus::kTentative && !options_.publish_tentative) return false;
     if (t.status == TrackStatus::kDeleted && !on_bus) return false;  // never shown
-    const Track out = ToBusTrack(t);
+    Track out = ToBusTrack(t);
+    if (out.status != TrackStatus::kDeleted && shard_ && !shard_->Publishes(t, now_)) {
+      if (!on_bus) return false;
+      // The border rule (tracking/shard.hpp): deleted on the bus, the
+      // neighbour shard's track of it goes on; published again should it
+      // come back.
+      out.status = TrackStatus::kDeleted;
+      ++tracks_yielded_;
+    }
     if (auto w = track_writer_.Write(out, out.position); !w) log_.warn("{}", w.error().message);
     ++tracks_published_;
-    if (t.status == TrackStatus::kDeleted) {
+    if (out.status == TrackStatus::kDeleted) {
       if (auto d = track_writer_.Dispose(out); !d) log_.warn("{}", d.error().message);
       published_.erase(t.track_id);
     } else if (!on_bus) {
@@ -272,6 +305,11 @@ class TrackerLoop {
   std::unordered_map<std::string, TrackStatus> published_since_scan_;
   std::int64_t plots_rejected_logged_ = 0;
   std::int64_t tracks_published_ = 0;
+  std::set<std::string> plot_sensors_;         // empty: every sensor's plots
+  std::optional<tracking::TrackShard> shard_;  // set for a shard (--sectors)
+  StampNs now_ = 0;
+  std::int64_t plots_other_sensors_ = 0;
+  std::int64_t tracks_yielded_ = 0;
 };
 
 }  // namespace
@@ -289,6 +327,16 @@ int SurveillanceTrackerApp::Run() {
              c.confirm_hits, c.confirm_window, c.coast_time_s,
              options_.publish_tentative ? ", tentative tracks published" : "",
              options_.publish_on_plot ? ", plots used and tracks published as they arrive" : "");
+  if (options_.shard) {
+    const SectorBlock& b = *options_.shard;
+    log_->info("shard: publishes the tracks in cells {}..{} x {}..{} of {} m, ids {}<n>", b.low.i,
+               b.high.i, b.low.j, b.high.j, options_.sectors->side_m, c.track_id_prefix);
+  }
+  if (!options_.plot_sensors.empty()) {
+    std::string names;
+    for (const std::string& n : options_.plot_sensors) names += (names.empty() ? "" : ", ") + n;
+    log_->info("plots of {} only", names);
+  }
   loop.StartFeeds();
 
   service::LoopHandlers handlers =

@@ -71,6 +71,11 @@ void ReadTrackerFields(const config::TrackerConfigFile& proto, TrackerOptions& o
   for (const Issue& issue : tracking::CheckTrackerConfig(c))
     issues.Add(issue, {{FileField(issue.field)}});
   if (proto.has_dds_plots()) out.dds_plots = proto.dds_plots();
+  for (int i = 0; i < proto.plot_sensors_size(); ++i) {
+    issues.Add(CheckNotEmpty("plot_sensors[" + std::to_string(i) + "]", proto.plot_sensors(i)),
+               {{"plot_sensors", i}});
+    out.plot_sensors.push_back(proto.plot_sensors(i));
+  }
   if (proto.has_publish_on_plot()) out.publish_on_plot = proto.publish_on_plot();
   if (proto.has_receive_in_listener()) out.receive_in_listener = proto.receive_in_listener();
   if (proto.has_reorder_window_s()) out.reorder_window_s = proto.reorder_window_s();

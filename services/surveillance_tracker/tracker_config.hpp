@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "feed_options.hpp"
 
@@ -33,6 +34,12 @@ struct TrackerOptions {
   double reorder_window_s = 0.0;
   /// Airspace sectors; none: the default partition.
   std::optional<SectorSettings> sectors;
+  /// DDS plots of these sensors only (Plot.sensor_id); empty: every sensor.
+  std::vector<std::string> plot_sensors;
+  /// A shard (`--sectors i0:i1,j0:j1`, needs `sectors`): publishes a track
+  /// while it is in the block, deletes it on the bus when it leaves; track
+  /// ids "<service_id>/<n>".
+  std::optional<SectorBlock> shard;
 };
 
 /// Loads and validates the file; every problem at once, one

@@ -105,6 +105,18 @@ TEST(TrackerConfig, LatencyFirstByDefaultThePeriodicCycleOneLineAway) {
   EXPECT_FALSE(periodic.value().publish_on_plot);
 }
 
+TEST(TrackerConfig, PlotSensorsNameTheSensorsWhosePlotsAreTaken) {
+  auto two = surveillance::ParseTrackerConfig(
+      "plot_sensors: \"radar1\"\nplot_sensors: \"radar2\"\n", "t.txt");
+  ASSERT_TRUE(two.ok()) << two.error().message;
+  EXPECT_EQ(two.value().plot_sensors, (std::vector<std::string>{"radar1", "radar2"}));
+  auto empty =
+      surveillance::ParseTrackerConfig("plot_sensors: \"radar1\"\nplot_sensors: \"\"\n", "t.txt");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("t.txt:2: plot_sensors[1]: "), std::string::npos)
+      << empty.error().message;
+}
+
 TEST(TrackerConfig, ShippedSbsFileReadsTheReceiverOnPort30003) {
   auto loaded = surveillance::LoadTrackerConfig(kSource + "/deploy/configs/tracker_sbs.textproto");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -76,6 +77,26 @@ std::map<std::string, std::pair<int, int>> LastingEncounters(const std::string& 
   return out;
 }
 
+// uav1's smallest true clearance from obstacle1: each truth sample of the
+// obstacle against the vehicle's position at that time; when (s after t0),
+// and over how many samples.
+std::tuple<double, double, int> TrueClearance(SurveillanceObserver& bus, StampNs t0) {
+  const std::vector<VehicleState>& own = bus.states["uav1"];
+  double min_clearance = 1e9, when_s = 0.0;
+  int compared = 0;
+  for (const TruthState& t : bus.truths["obstacle1"]) {
+    const auto p = PositionAt(own, t.stamp_ns);
+    if (!p) continue;
+    ++compared;
+    const double clearance = (*p - t.position).norm() - t.radius_m;
+    if (clearance < min_clearance) {
+      min_clearance = clearance;
+      when_s = NsToSeconds(t.stamp_ns - t0);
+    }
+  }
+  return {min_clearance, when_s, compared};
+}
+
 // The converging encounter on radar tracks; `sectors` (a `sectors { }`
 // block, or nothing) goes into every service's config.
 void FlyTheConvergingEncounterOnRadarTracks(const std::string& sectors) {
@@ -123,23 +144,9 @@ void FlyTheConvergingEncounterOnRadarTracks(const std::string& sectors) {
   const bool arrived = bus.RunUntil(45s, [&] { return bus.InMode("uav1", VehicleMode::kArrived); });
   ASSERT_TRUE(arrived) << all_logs();
 
-  // True clearance: each truth sample of the obstacle against the vehicle's
-  // position at that time.
   const std::vector<VehicleState>& own = bus.states["uav1"];
-  const std::vector<TruthState>& truth = bus.truths["obstacle1"];
-  ASSERT_GT(truth.size(), 50U) << all_logs();
-  double min_clearance = 1e9, when_s = 0.0;
-  int compared = 0;
-  for (const TruthState& t : truth) {
-    const auto p = PositionAt(own, t.stamp_ns);
-    if (!p) continue;
-    ++compared;
-    const double clearance = (*p - t.position).norm() - t.radius_m;
-    if (clearance < min_clearance) {
-      min_clearance = clearance;
-      when_s = NsToSeconds(t.stamp_ns - t0);
-    }
-  }
+  ASSERT_GT(bus.truths["obstacle1"].size(), 50U) << all_logs();
+  const auto [min_clearance, when_s, compared] = TrueClearance(bus, t0);
   bool avoided = false;
   double min_filtered = 1e9;  // what the agent published: ‖ξ − ξ_k‖ − r_k on the track
   for (const VehicleState& s : own) {
@@ -238,6 +245,123 @@ TEST(SurveillanceIntegration, AgentFliesTheConvergingEncounterOnRadarTracks) {
 // and the encounter is flown as without sectors.
 TEST(SurveillanceIntegration, WithSectorsTheEncounterAtACornerOfFourCellsIsFlownTheSame) {
   FlyTheConvergingEncounterOnRadarTracks("sectors { side_m: 40 reach_m: 30 }\n");
+}
+
+// Two tracker shards, each with its own radar covering the whole scene: the
+// south one owns the cells j ≤ 0 of 15 m (y < 15), the north one j ≥ 1. The
+// obstacle comes down from y = 30 across their border, the vehicle flies on
+// their tracks. On the bus: every track id names its shard, each shard
+// publishes within its block and ring only, and the obstacle has a track
+// throughout — one, but for the moments of a handover.
+TEST(SurveillanceIntegration, TwoTrackerShardsGiveTheObstacleOneTrackAcrossTheirBorder) {
+  const std::string sectors = "sectors { side_m: 15 reach_m: 30 }\n";
+  TempDir dir;
+  Observer bus;
+  auto agent = std::make_unique<Subprocess>(std::vector<std::string>{
+      WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto", AgentConfig() + sectors).string(),
+      "--domain", Domain()});
+  ASSERT_TRUE(bus.RunUntil(20s, [&] { return bus.InMode("uav1", VehicleMode::kIdle); }))
+      << Logs(*agent);
+  std::vector<std::unique_ptr<Subprocess>> trackers;
+  for (const auto& [id, radar, block] : {std::tuple{"south", "radar1", "-20:19,-20:0"},
+                                         std::tuple{"north", "radar2", "-20:19,1:20"}}) {
+    const fs::path config = dir.File(
+        std::string(id) + ".textproto",
+        std::string("service_id: \"") + id + "\"\nplot_sensors: \"" + radar + "\"\n" + sectors);
+    trackers.push_back(std::make_unique<Subprocess>(
+        std::vector<std::string>{WELLCLEAR_TRACKER_EXE, "--config", config.string(), "--domain",
+                                 Domain(), "--sectors", block}));
+  }
+  const StampNs t0 = WallClockNowNs();
+  Subprocess traffic(
+      {WELLCLEAR_TRAFFIC_EXE, "--config",
+       dir.File("traffic.textproto",
+                TrafficConfig() + sectors +
+                    "radars { sensor_id: \"radar2\" site { x: 20 y: 40 } range_m: 2000\n"
+                    "  update_period_s: 0.1 position_sigma_m: 2 detection_probability: 0.9\n"
+                    "  false_plots_per_scan: 3 latency_s: 0.05 }\n")
+           .string(),
+       "--domain", Domain()});
+  auto all_logs = [&] {
+    return Logs(*agent) + Logs(traffic) + Logs(*trackers[0]) + Logs(*trackers[1]);
+  };
+  ASSERT_TRUE(bus.RunUntil(45s, [&] { return bus.InMode("uav1", VehicleMode::kArrived); }))
+      << all_logs();
+
+  // Each shard's tracks: its prefix, and within its block and ring.
+  std::size_t samples = 0;
+  for (const auto& [id, history] : bus.tracks) {
+    const bool south = id.starts_with("south/");
+    ASSERT_TRUE(south || id.starts_with("north/")) << id;
+    for (const Track& t : history) {
+      if (t.status == TrackStatus::kDeleted) continue;
+      ++samples;
+      if (south) {
+        EXPECT_LT(t.position.y(), 30.0) << id;  // cells j ≤ 1
+      } else {
+        EXPECT_GE(t.position.y(), 0.0) << id;  // cells j ≥ 0
+      }
+    }
+  }
+  EXPECT_GT(samples, 100U);
+
+  // At each truth instant of the obstacle after its first confirmed track:
+  // its tracks on the bus (a sample within 0.3 s before, not deleted since,
+  // within 8 m of the truth).
+  const std::vector<TruthState>& truth = bus.truths["obstacle1"];
+  ASSERT_GT(truth.size(), 50U) << all_logs();
+  const auto tracks_at = [&](const TruthState& at, bool& south, bool& north) {
+    int n = 0;
+    for (const auto& [id, history] : bus.tracks) {
+      const Track* last = nullptr;
+      for (const Track& t : history) {
+        if (t.stamp_ns <= at.stamp_ns && (last == nullptr || t.stamp_ns >= last->stamp_ns))
+          last = &t;
+      }
+      if (last == nullptr || last->status == TrackStatus::kDeleted ||
+          last->status == TrackStatus::kTentative ||
+          NsToSeconds(at.stamp_ns - last->stamp_ns) > 0.3) {
+        continue;
+      }
+      const Vec2 p = last->position + last->velocity * NsToSeconds(at.stamp_ns - last->stamp_ns);
+      if ((p - at.position).norm() > 8.0) continue;
+      ++n;
+      (id.starts_with("south/") ? south : north) = true;
+    }
+    return n;
+  };
+  int instants = 0, none = 0, one = 0;
+  bool by_south = false, by_north = false;
+  for (const TruthState& at : truth) {
+    if (at.position.y() < -60.0) break;  // far beyond the border and the vehicle
+    bool south = false, north = false;
+    const int n = tracks_at(at, south, north);
+    if (instants == 0 && n == 0) continue;  // not yet confirmed
+    ++instants;
+    none += n == 0 ? 1 : 0;
+    one += n == 1 ? 1 : 0;
+    by_south = by_south || south;
+    by_north = by_north || north;
+  }
+  std::cout << "tracker shards: over " << instants << " truth instants of the obstacle, " << one
+            << " with one track, " << none << " with none, " << instants - one - none
+            << " with two\n";
+  EXPECT_GT(instants, 50);
+  EXPECT_TRUE(by_south && by_north) << "the obstacle's track did not change shards";
+  EXPECT_LE(none, instants / 50) << all_logs();  // no gap but a radar's misses
+  EXPECT_GE(one, instants * 8 / 10);
+  // And the vehicle kept clear on these tracks.
+  const auto [min_clearance, when_s, compared] = TrueClearance(bus, t0);
+  std::cout << "min true clearance " << min_clearance << " m at " << when_s << " s\n";
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(min_clearance, 5.0 - 1.0);  // r_s − 1 m
+
+  traffic.Signal(SIGTERM);
+  agent->Signal(SIGTERM);
+  for (auto& t : trackers) t->Signal(SIGTERM);
+  EXPECT_EQ(agent->Wait(10s), 0) << Logs(*agent);
+  EXPECT_EQ(traffic.Wait(10s), 0) << Logs(traffic);
+  for (auto& t : trackers) EXPECT_EQ(t->Wait(10s), 0) << Logs(*t);
 }
 
 TEST(SurveillanceIntegration, BadConfigsExitNonZeroWithOneMessage) {

@@ -11,6 +11,19 @@ void AddDomainFlag(CLI::App& app, std::optional<unsigned>& domain, const std::st
   app.add_option("--domain", domain, help)->check(CLI::Range(0, 230));
 }
 
+void AddShardFlag(CLI::App& app, std::optional<SectorBlock>& shard, const std::string& what) {
+  app.add_option_function<std::string>(
+         "--sectors",
+         [&shard](const std::string& text) {
+           const Result<SectorBlock> b = ParseSectorBlock(text);
+           if (!b) throw CLI::ValidationError("--sectors", b.error().message);
+           shard = b.value();
+         },
+         "run as a shard owning the cells i0..i1 x j0..j1 (\"i0:i1,j0:j1\"): " + what +
+             "; needs the config's sectors block")
+      ->type_name("BLOCK");
+}
+
 void AddLogLevelFlag(CLI::App& app, std::string& level) {
   app.add_option("--log-level", level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))

@@ -23,12 +23,29 @@
 #include <vector>
 
 #include "wellclear/core/result.hpp"
+#include "wellclear/core/sectors.hpp"
 
 namespace wellclear::service {
 
 /// Adds `--domain N` (0..230) into `domain`, left empty when not given.
 void AddDomainFlag(CLI::App& app, std::optional<unsigned>& domain,
                    const std::string& help = "DDS domain id (overrides the file)");
+
+/// Adds `--sectors BLOCK` ("i0:i1,j0:j1", ParseSectorBlock): the block of
+/// airspace cells a shard owns; a block that does not parse is a usage
+/// error naming the mistake. `what` says what owning means for the service.
+void AddShardFlag(CLI::App& app, std::optional<SectorBlock>& shard, const std::string& what);
+
+/// `loaded`, or when `shard` was asked for and the config at `path` has no
+/// sectors block, the error that says so.
+template <typename Options>
+Result<Options> RequireSectorsForShard(Result<Options> loaded, const std::string& path,
+                                       const std::optional<SectorBlock>& shard) {
+  if (loaded && shard && !loaded.value().sectors) {
+    return Error{path + ": --sectors needs a sectors { side_m: ... } block here"};
+  }
+  return loaded;
+}
 
 /// Adds `--log-level` (trace, debug, info, warn, error or off; default as
 /// `level` holds it).
