@@ -18,6 +18,8 @@
 #   deploy/demo.sh --feeds asterix      surveillance as ASTERIX (radar CAT048/CAT034, ADS-B
 #                                       CAT021) and Remote ID over UDP instead of DDS plots
 #                                       and SBS-1 (default: --feeds plots)
+#   deploy/demo.sh --sectors SIDE       airspace sectors of SIDE m (docs/sectors.md): tracks and
+#                                       vehicle states in the cells around each object
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -25,8 +27,8 @@ cd "$root"
 source deploy/lib.sh
 
 scenario=deploy/scenarios/demo.textproto
-agents=0 headless=0 secure=0 duration=0 http_port=8080 domain=0 run_dir="" feeds=plots
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
+agents=0 headless=0 secure=0 duration=0 http_port=8080 domain=0 run_dir="" feeds=plots sectors=0
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 need() { [[ $# -ge 2 && -n $2 ]] || { echo "demo.sh: $1 needs a value (see --help)" >&2; exit 2; }; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -39,11 +41,12 @@ while [[ $# -gt 0 ]]; do
     --domain) need "$@"; domain=$2; shift 2 ;;
     --run-dir) need "$@"; run_dir=$2; shift 2 ;;
     --feeds) need "$@"; feeds=$2; shift 2 ;;
+    --sectors) need "$@"; sectors=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "demo.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-for n in agents duration http_port domain; do
+for n in agents duration http_port domain sectors; do
   [[ ${!n} =~ ^[0-9]+$ ]] || { echo "demo.sh: --${n//_/-} '${!n}': expected a whole number" >&2; exit 2; }
 done
 [[ -f $scenario ]] || { echo "demo.sh: --scenario '$scenario': no such file" >&2; exit 2; }
@@ -114,8 +117,9 @@ if [[ $secure -eq 1 ]]; then
   # identity is missing, and must pass check-pki.sh (two separate CAs).
   export WELLCLEAR_PKI_DIR=${WELLCLEAR_PKI_DIR:-$root/deploy/security/pki}
   ids=(traffic tracker monitor recorder operator "${vehicles[@]}")
-  bash deploy/security/check-pki.sh --pki "$WELLCLEAR_PKI_DIR" "${ids[@]}" >/dev/null 2>&1 ||
-    bash deploy/security/make-pki.sh --out "$WELLCLEAR_PKI_DIR" --scenario "$scenario" >/dev/null
+  # make-pki.sh keeps what exists and signs again only the documents whose
+  # text changed (a newer make-pki.sh's permissions, e.g. sector partitions).
+  bash deploy/security/make-pki.sh --out "$WELLCLEAR_PKI_DIR" --scenario "$scenario" >/dev/null
   bash deploy/security/check-pki.sh --pki "$WELLCLEAR_PKI_DIR" "${ids[@]}" | sed 's/^check-pki/demo/'
   CYCLONEDDS_URI+=",file://$root/deploy/cyclonedds/secure.xml"
 fi
@@ -148,13 +152,30 @@ stop_all() {
 trap 'stop_all' EXIT
 trap 'echo; echo "demo: stopping"; exit 130' INT TERM
 
+# With --sectors, each service's config with the sectors block, in the run
+# folder (the scenario named by its absolute path).
+monitor_config=deploy/configs/monitor.textproto agent_config=deploy/configs/agent_demo.textproto
+record_flags=()
+if [[ $sectors -gt 0 ]]; then
+  mkdir -p "$run_dir/configs"
+  sectored() {  # sectored FILE: its copy with the sectors block, printed
+    local copy=$run_dir/configs/$(basename "$1")
+    sed "s|^scenario: .*|scenario: \"$scenario\"|" "$1" >"$copy"
+    echo "sectors { side_m: $sectors }" >>"$copy"
+    echo "$copy"
+  }
+  traffic_config=$(sectored "$traffic_config") tracker_config=$(sectored "$tracker_config")
+  monitor_config=$(sectored "$monitor_config") agent_config=$(sectored "$agent_config")
+  record_flags=(--sectors)
+fi
+
 common=(--domain "$domain")
 start traffic "$bin/wellclear-traffic" --config "$traffic_config" \
   --scenario "$scenario" "${common[@]}"
 start tracker "$bin/wellclear-tracker" --config "$tracker_config" "${common[@]}"
-start monitor "$bin/wellclear-monitor" --config deploy/configs/monitor.textproto \
+start monitor "$bin/wellclear-monitor" --config "$monitor_config" \
   --http-port "$http_port" "${common[@]}"
-start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${common[@]}"
+start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${record_flags[@]}" "${common[@]}"
 # Every ConflictAlert sample on the bus, for the verdict and for the record.
 start conflicts "$bin/wellclear-topic" "${common[@]}" echo conflict
 # The routes as Missions (transient local): the dashboard draws them, and a
@@ -166,7 +187,7 @@ while IFS= read -r mission; do
     --count 1 --linger -1
 done < <("$bin/wellclear-sim" vehicles --missions "$scenario")
 for id in "${vehicles[@]}"; do
-  start "agent-$id" "$bin/wellclear-agent" --config deploy/configs/agent_demo.textproto \
+  start "agent-$id" "$bin/wellclear-agent" --config "$agent_config" \
     --scenario "$scenario" --id "$id" "${common[@]}"
 done
 
@@ -175,7 +196,7 @@ touch "$run_dir/monitor.log"
 tail -n +1 -F --pid=$$ "$run_dir/monitor.log" 2>/dev/null |
   grep --line-buffered -E 'alert (begin|end)' | sed -u 's/^.*\] \[info\] /demo: /' &
 
-echo "demo: ${#vehicles[@]} agents (${vehicles[*]}), scenario $(basename "$scenario"), feeds $feeds, DDS domain $domain"
+echo "demo: ${#vehicles[@]} agents (${vehicles[*]}), scenario $(basename "$scenario"), feeds $feeds, DDS domain $domain$([[ $sectors -gt 0 ]] && echo ", sectors of $sectors m")"
 echo "demo: logs and recording in $run_dir"
 echo "demo: dashboard http://127.0.0.1:$http_port/"
 if [[ $headless -eq 0 ]]; then

@@ -19,7 +19,10 @@
 #   operator  wellclear/mission
 #   recorder  wellclear/status (its own health only)
 # and subscribe: each service the topics it reads plus status; operator and
-# recorder every wellclear topic.
+# recorder every wellclear topic. Partitions: wellclear/track and
+# wellclear/vehicle_state in the default partition and every airspace
+# sector's ("sector/*", docs/sectors.md), every other topic in the default
+# partition only.
 #
 # Idempotent: what exists is kept (the CAs, keys, certificates), a document
 # is signed again only when its text changed. Prints what it made. Ends with
@@ -35,7 +38,7 @@ while [[ $# -gt 0 ]]; do
     --out) need "$@"; out=$2; shift 2 ;;
     --scenario) need "$@"; scenario=$2; shift 2 ;;
     --identity) need "$@"; extra+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "make-pki.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -56,7 +59,7 @@ publishes() {
 subscribes() {
   case "$1" in
     traffic) echo vehicle_state status ;;
-    tracker) echo plot vehicle_state status ;;
+    tracker) echo plot track vehicle_state status ;;
     agent) echo track vehicle_state mission status ;;
     monitor) echo vehicle_state mission track truth status ;;
     operator | recorder) echo vehicle_state mission plot track conflict truth status ;;
@@ -147,6 +150,27 @@ sign "$out/governance.xml" "<?xml version=\"1.0\" encoding=\"UTF-8\"?>
 </dds>"
 
 topics() { for t in "$@"; do printf '<topic>wellclear/%s</topic>' "$t"; done; }
+# The topics that airspace sectors split over the partitions sector/<i>/<j>
+# (docs/sectors.md): granted in the default partition and every sector's.
+# Every other topic is granted in the default partition only (a criteria
+# without <partitions> is the default partition, DDS Security 9.4.1.3.2.3.1.4).
+sectored=" track vehicle_state "
+# criteria publish|subscribe TOPIC...: the grant of those topics, one
+# element for the default partition's and one for the sectored ones.
+criteria() {
+  local kind=$1 t plain=() split=()
+  shift
+  for t in "$@"; do
+    if [[ $sectored == *" $t "* ]]; then split+=("$t"); else plain+=("$t"); fi
+  done
+  if [[ ${#plain[@]} -gt 0 ]]; then
+    printf '<%s><topics>%s</topics></%s>' "$kind" "$(topics "${plain[@]}")" "$kind"
+  fi
+  if [[ ${#split[@]} -gt 0 ]]; then
+    printf '<%s><topics>%s</topics><partitions><partition></partition><partition>sector/*</partition></partitions></%s>' \
+      "$kind" "$(topics "${split[@]}")" "$kind"
+  fi
+}
 for entry in "${identities[@]}"; do
   name=${entry%%:*} role=${entry#*:}
   dir=$out/identities/$name
@@ -170,8 +194,8 @@ for entry in "${identities[@]}"; do
       <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>
       <allow_rule>
         $domains
-        <publish><topics>$(topics $(publishes "$role"))</topics></publish>
-        <subscribe><topics>$(topics $(subscribes "$role"))</topics></subscribe>
+        $(criteria publish $(publishes "$role"))
+        $(criteria subscribe $(subscribes "$role"))
       </allow_rule>
       <default>DENY</default>
     </grant>

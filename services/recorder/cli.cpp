@@ -73,7 +73,23 @@ void DefineReplayCommandLine(CLI::App& app, ReplayCommandLine& line) {
   auto* domain =
       app.add_option("--domain", options.domain, "DDS domain id (default: Cyclone's default)")
           ->check(CLI::Range(0, 230));
+  auto* sectors = app.add_option_function<double>(
+                         "--sectors",
+                         [&options](double side_m) {
+                           if (!options.sectors) options.sectors.emplace();
+                           options.sectors->side_m = side_m;
+                         },
+                         "publish tracks and vehicle states into airspace sectors of this side, m "
+                         "(docs/sectors.md), the cells within --sector-reach of each object")
+                      ->check(CLI::PositiveNumber)
+                      ->type_name("SIDE");
+  app.add_option("--sector-reach", line.sector_reach_m,
+                 "with --sectors: how far from an object its cells reach, m")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(sectors)
+      ->capture_default_str();
   print->excludes(rate)->excludes(loop)->excludes(restamp)->excludes(wait)->excludes(domain);
+  print->excludes(sectors);
   service::AddLogLevelFlag(app, line.log_level);
 }
 

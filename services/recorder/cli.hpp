@@ -23,6 +23,7 @@ struct ReplayCommandLine {
   ReplayOptions options;
   bool print = false;
   std::string log_level = "info";
+  double sector_reach_m = SectorSettings{}.reach_m;  ///< --sector-reach, into options.sectors
 };
 
 /// wellclear-replay's flags into `line`.

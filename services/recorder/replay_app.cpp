@@ -10,6 +10,7 @@
 #include <ostream>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -17,6 +18,7 @@
 
 #include "wellclear/bus/json.hpp"
 #include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/sectored.hpp"
 #include "wellclear/bus/status.hpp"
 #include "wellclear/bus/topics.hpp"
 #include "wellclear/bus/waitset.hpp"
@@ -156,6 +158,15 @@ struct ReplaySession {
       using T = typename decltype(tag)::type;
       const auto count = f.per_topic.find(bus::TopicTraits<T>::kShortName);
       if (count == f.per_topic.end()) return;
+      if constexpr (std::is_same_v<T, Track> || std::is_same_v<T, VehicleState>) {
+        if (o.sectors) {
+          std::get<std::optional<bus::SectoredWriter<T>>>(sectored).emplace(
+              participant, o.sectors->grid(), o.sectors->reach_m, KeyOf<T>());
+          topics += fmt::format("{}{} {} (sectors)", topics.empty() ? "" : ", ",
+                                bus::TopicTraits<T>::kShortName, count->second);
+          return;
+        }
+      }
       auto& writer = std::get<std::optional<bus::Writer<T>>>(writers);
       writer.emplace(participant, bus::TopicTraits<T>::WriterQos());
       status.Watch(*writer);
@@ -175,9 +186,22 @@ struct ReplaySession {
     if (o.wait_match_s > 0) (void)waitset.Wait(kReaderMatchSettle);
   }
 
+  template <typename T>
+  static std::string T::*KeyOf() {
+    if constexpr (std::is_same_v<T, Track>) {
+      return &Track::track_id;
+    } else {
+      return &VehicleState::vehicle_id;
+    }
+  }
+
   const bus::Participant participant;
   bus::StatusPublisher status;
   Writers writers;
+  /// With sectors, the airspace topics' writers instead of theirs in `writers`.
+  std::tuple<std::optional<bus::SectoredWriter<Track>>,
+             std::optional<bus::SectoredWriter<VehicleState>>>
+      sectored;
   std::string topics;  ///< "short_name count, ..." for the log
   const bus::WaitSet waitset;
   const bus::ShutdownSignals signals;
@@ -232,6 +256,17 @@ class Replayer {
     std::visit(
         [&](const auto& m) {
           using T = std::decay_t<decltype(m)>;
+          if constexpr (std::is_same_v<T, Track> || std::is_same_v<T, VehicleState>) {
+            auto& cells = std::get<std::optional<bus::SectoredWriter<T>>>(session_.sectored);
+            if (cells) {
+              written = cells->Write(m, m.position);
+              if constexpr (std::is_same_v<T, Track>) {
+                // A track that ended leaves every cell, as the tracker's does.
+                if (written && m.status == TrackStatus::kDeleted) written = cells->Dispose(m);
+              }
+              return;
+            }
+          }
           written = std::get<std::optional<bus::Writer<T>>>(session_.writers)->Write(m);
         },
         entry.sample);

@@ -7,10 +7,12 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "wellclear/core/result.hpp"
+#include "wellclear/core/sectors.hpp"
 
 namespace wellclear::recorder {
 
@@ -23,6 +25,10 @@ struct ReplayOptions {
   double wait_match_s = 2.0;        ///< wait this long for a reader of every replayed topic
   std::int64_t domain = -1;         ///< DDS domain id; -1 = Cyclone's default
   double progress_interval_s = 5.0;
+  /// Airspace sectors (`--sectors SIDE`, `--sector-reach M`): tracks and
+  /// vehicle states into the cells within reach of their positions (as a
+  /// sectored tracker and agents write them), not the default partition.
+  std::optional<SectorSettings> sectors;
 };
 
 /// Prints each entry of the selected topics as one JSON line on `out`:

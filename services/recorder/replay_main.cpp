@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   rec::ReplayCommandLine line;
   rec::DefineReplayCommandLine(app, line);
   if (const auto code = svc::ParseOrExit(app, argc, argv, "wellclear-replay")) return *code;
+  if (line.options.sectors) line.options.sectors->reach_m = line.sector_reach_m;
   return svc::RunWithLogger("wellclear-replay", line.log_level, [&](const auto& log) {
     const rec::ReplayOptions& o = line.options;
     return svc::ExitCodeOf(

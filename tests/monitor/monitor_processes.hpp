@@ -66,17 +66,14 @@ struct MonitorProcess {
   int port = 0;
 };
 
-/// Starts the monitor with the shipped config on this test's domain and an
-/// OS-chosen port, and waits for its "dashboard:" line.
-inline std::optional<MonitorProcess> StartMonitor(std::vector<std::string> extra = {}) {
-  std::vector<std::string> argv = {
-      WELLCLEAR_MONITOR_EXE,
-      "--config",
-      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/configs/monitor.textproto",
-      "--domain",
-      Domain(),
-      "--http-port",
-      "0"};
+/// Starts the monitor with the shipped config (or `config`) on this test's
+/// domain and an OS-chosen port, and waits for its "dashboard:" line.
+inline std::optional<MonitorProcess> StartMonitor(
+    std::vector<std::string> extra = {},
+    const std::string& config = std::string(WELLCLEAR_SOURCE_DIR) +
+                                "/deploy/configs/monitor.textproto") {
+  std::vector<std::string> argv = {WELLCLEAR_MONITOR_EXE, "--config", config, "--domain", Domain(),
+                                   "--http-port",         "0"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   MonitorProcess m{std::make_unique<Subprocess>(argv), 0};
   const std::string marker = "dashboard: http://127.0.0.1:";

@@ -33,6 +33,7 @@
 
 #include "wellclear/bus/json.hpp"
 #include "wellclear/bus/participant.hpp"
+#include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/sectored.hpp"
 #include "wellclear/bus/writer.hpp"
 #include "wellclear/record/log_file.hpp"
@@ -236,7 +237,7 @@ TEST(RecordReplayIntegration, ReplayAtRateTwoDeliversTheSameSamplesInHalfTheTime
 // 3.
 // Airspace sectors (docs/sectors.md): a track written into a sector's
 // partition is recorded by `--sectors`, and not without it.
-TEST(RecordReplayIntegration, WithSectorsTheRecorderReadsEverySector) {
+TEST(RecordReplayIntegration, WithSectorsTheRecorderReadsEverySectorAndTheReplayWritesIntoThem) {
   TempDir dir;
   auto every = StartRecorder(dir.Path("every.wclog"), "track", {"--sectors"});
   auto plain = StartRecorder(dir.Path("plain.wclog"), "track");
@@ -261,6 +262,34 @@ TEST(RecordReplayIntegration, WithSectorsTheRecorderReadsEverySector) {
   }
   EXPECT_GE(SamplesOf<Track>(ReadRecording(dir.Path("every.wclog"))).size(), 10U);
   EXPECT_TRUE(SamplesOf<Track>(ReadRecording(dir.Path("plain.wclog"))).empty());
+
+  // wellclear-replay --sectors writes them back into the cells: a reader of
+  // sector/0/0 gets them, one of the default partition none.
+  bus::Reader<Track> cell(participant, bus::InSector(bus::TopicTraits<Track>::ReaderQos(), {0, 0}));
+  bus::Reader<Track> default_partition(participant);
+  auto replay = std::make_unique<Subprocess>(
+      std::vector<std::string>{WELLCLEAR_REPLAY_EXE, dir.Path("every.wclog"), "--domain", Domain(),
+                               "--sectors", "100", "--sector-reach", "10", "--wait-match", "0"});
+  std::size_t in_cell = 0, in_default = 0;
+  const auto drain = [&] {
+    if (auto t = cell.Take(); t.ok()) in_cell += t.value().size();
+    if (auto t = default_partition.Take(); t.ok()) in_default += t.value().size();
+  };
+  ASSERT_TRUE(bus::PollUntil(
+      [&] {
+        drain();
+        return replay->Wait(10ms).has_value();
+      },
+      20s))
+      << Logs(*replay);
+  std::this_thread::sleep_for(200ms);
+  drain();
+  EXPECT_NE(replay->err().find("track 1"), std::string::npos) << Logs(*replay);
+  EXPECT_NE(replay->err().find("(sectors)"), std::string::npos) << Logs(*replay);
+  // (The cell's writer is made at the first sample: the first may go before
+  // the reader matched it.)
+  EXPECT_GE(in_cell, 5U) << Logs(*replay);
+  EXPECT_EQ(in_default, 0U);
 }
 
 TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {

@@ -69,8 +69,11 @@ grep -q '<allow_unauthenticated_participants>false<' "$pki/governance.xml" || fa
 grep -q '<enable_join_access_control>true<' "$pki/governance.xml" || fail "governance: no join access control"
 grep -q '<data_protection_kind>ENCRYPT<' "$pki/governance.xml" || fail "governance: data not encrypted"
 
-# Grants: who publishes what (the <publish> element of each identity).
-publishes() { sed -n 's:.*<publish><topics>\(.*\)</topics></publish>.*:\1:p' "$pki/identities/$1/permissions.xml"; }
+# Grants: who publishes what (the topics of each identity's <publish> elements).
+publishes() {
+  grep -o '<publish>.*</publish>' "$pki/identities/$1/permissions.xml" |
+    grep -o '<topic>[^<]*</topic>' | tr -d '\n'
+}
 only_tracker=1
 for id in "${ids[@]}"; do
   p=$(publishes "$id")
@@ -83,6 +86,16 @@ done
 [[ $(publishes monitor) == *wellclear/conflict* ]] || fail "monitor may not publish conflict"
 [[ $(publishes operator) == "<topic>wellclear/mission</topic>" ]] || fail "operator: $(publishes operator)"
 [[ $(publishes recorder) == "<topic>wellclear/status</topic>" ]] || fail "recorder: $(publishes recorder)"
+# Partitions: track and vehicle_state in "" and every sector's, the others
+# in the default partition only (no <partitions>).
+tracker_xml=$(cat "$pki/identities/tracker/permissions.xml")
+[[ $tracker_xml == *'<publish><topics><topic>wellclear/status</topic></topics></publish>'* ]] ||
+  fail "tracker: status not granted in the default partition only"
+[[ $tracker_xml == *'<topic>wellclear/track</topic></topics><partitions><partition></partition><partition>sector/*</partition></partitions></publish>'* ]] ||
+  fail "tracker: track not granted in every sector"
+[[ $(cat "$pki/identities/uav7/permissions.xml") == *'<topic>wellclear/vehicle_state</topic></topics><partitions><partition></partition><partition>sector/*</partition></partitions></publish>'* ]] ||
+  fail "uav7: vehicle_state not granted in every sector"
+pass "sectored topics granted in every sector's partition, the others in the default one"
 grep -q '<subject_name>CN=uav1,O=wellclear</subject_name>' "$pki/identities/uav1/permissions.xml" ||
   fail "uav1's grant is not for its certificate's subject"
 [[ $(openssl x509 -in "$pki/identities/uav1/cert.pem" -noout -subject) == "subject=O = wellclear, CN = uav1" ]] ||

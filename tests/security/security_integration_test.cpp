@@ -17,7 +17,9 @@
 // through.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -351,6 +353,83 @@ TEST_F(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFl
       EXPECT_NE(ReadFile(trace(victim)).find(refusal), std::string::npos)
           << victim << " does not say: " << refusal;
     }
+  }
+}
+
+// Airspace sectors on the secure domain: the permissions make-pki.sh writes
+// grant wellclear/track and wellclear/vehicle_state in "" and "sector/*"
+// (and every other topic in the default partition only), so the agent reads
+// its cells' tracks and writes its state into its cells, the tracker writes
+// tracks into cells and the monitor reads every cell — each writer and
+// reader allowed by Cyclone's access control, none refused.
+TEST_F(SecurityIntegration, WithSectorsEveryCellIsGrantedAndCarriesTheTraffic) {
+  TempDir dir("wellclear_security");
+  const fs::path pki = Pki();
+  const std::string sectors = "sectors { side_m: 40 reach_m: 30 }\n";
+  const std::string permissions =
+      ReadFile((pki / "identities" / "uav1" / "permissions.xml").string());
+  EXPECT_NE(permissions.find("<topic>wellclear/vehicle_state</topic></topics><partitions>"
+                             "<partition></partition><partition>sector/*</partition>"),
+            std::string::npos)
+      << permissions;
+  EXPECT_NE(permissions.find("<topic>wellclear/status</topic></topics></publish>"),
+            std::string::npos)
+      << permissions;
+
+  auto trace = [&](const std::string& name) { return dir.Path(name + ".trace"); };
+  const auto with_sectors = [&](const std::string& name, const std::string& file) {
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return dir.File(name, text + sectors).string();
+  };
+  std::optional<MonitorProcess> monitor;
+  {
+    ScopedEnv env(SecureEnv(pki, "monitor", trace("monitor")));
+    monitor = StartMonitor(
+        {}, with_sectors("monitor.textproto", kSource + "/deploy/configs/monitor.textproto"));
+  }
+  ASSERT_TRUE(monitor) << "the monitor did not start";
+  std::unique_ptr<Subprocess> agent, tracker, traffic;
+  {
+    ScopedEnv env(SecureEnv(pki, "uav1", trace("agent")));
+    agent = std::make_unique<Subprocess>(std::vector<std::string>{
+        WELLCLEAR_AGENT_EXE, "--config",
+        dir.File("uav1.textproto", AgentConfig(true) + sectors).string(), "--domain", Domain()});
+  }
+  {
+    ScopedEnv env(SecureEnv(pki, "tracker", trace("tracker")));
+    tracker = std::make_unique<Subprocess>(std::vector<std::string>{
+        WELLCLEAR_TRACKER_EXE, "--config", with_sectors("tracker.textproto", TrackerConfig()),
+        "--domain", Domain()});
+  }
+  {
+    ScopedEnv env(SecureEnv(pki, "traffic", trace("traffic")));
+    traffic = std::make_unique<Subprocess>(std::vector<std::string>{
+        WELLCLEAR_TRAFFIC_EXE, "--config",
+        dir.File("traffic.textproto", TrafficConfig() + sectors).string(), "--domain", Domain()});
+  }
+  auto logs = [&] {
+    return Logs(*monitor->process) + Logs(*agent) + Logs(*tracker) + Logs(*traffic);
+  };
+  // The monitor sees uav1 (its state from the cells) and tracks (from the
+  // cells), and uav1's nearest obstacle is a track it read from its cells.
+  Seen seen;
+  ASSERT_TRUE(PollUntil(40s, [&] {
+    const nlohmann::json s = GetJson(monitor->port, "/api/snapshot");
+    seen.Add(s);
+    return !seen.track_ids.empty() && !seen.nearest_obstacles.empty() &&
+           std::any_of(seen.nearest_obstacles.begin(), seen.nearest_obstacles.end(),
+                       [&](const std::string& id) { return seen.track_ids.count(id) > 0; });
+  })) << logs();
+  for (Subprocess* p : {monitor->process.get(), agent.get(), tracker.get(), traffic.get()}) {
+    p->Signal(SIGTERM);
+    EXPECT_EQ(p->Wait(10s), 0) << Logs(*p);
+    EXPECT_EQ(p->err().find("Not Allowed By Security"), std::string::npos) << Logs(*p);
+  }
+  for (const char* name : {"monitor", "agent", "tracker", "traffic"}) {
+    const std::string t = ReadFile(trace(name));
+    EXPECT_EQ(t.find("not permitted"), std::string::npos) << name;
+    EXPECT_EQ(t.find("denied"), std::string::npos) << name;
   }
 }
 
