@@ -12,7 +12,7 @@ add_dependencies(sim_cli_test wellclear-sim)
 
 # The grid neighbour search against brute force, snapshot by snapshot.
 wellclear_add_test(sim_neighbour_search_test SOURCES neighbour_search_test.cpp
-  LIBRARIES wellclear_sim_app LABELS unit)
+  sectored_view_test.cpp LIBRARIES wellclear_sim_app LABELS unit)
 target_compile_definitions(sim_neighbour_search_test PRIVATE
   WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
