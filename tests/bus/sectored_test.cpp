@@ -147,6 +147,20 @@ TEST(Sectors, ObjectsAndReadersMoveFromCellToCell) {
   EXPECT_EQ(TakeIds(reader, 1, 6), (std::set<std::string>{"mover"}));
 }
 
+// Sectors split vehicle states and tracks only: a whole-airspace reader of
+// any other topic stays in the default partition (where the DDS Security
+// permissions grant it: a recorder of every sector was refused its mission
+// reader).
+TEST(Sectors, OnlyVehicleStatesAndTracksAreReadInEverySector) {
+  const std::vector<std::string> every = {"", "sector/*"};
+  EXPECT_EQ(WholeAirspaceQos<Track>(true).partitions, every);
+  EXPECT_EQ(WholeAirspaceQos<VehicleState>(true).partitions, every);
+  EXPECT_TRUE(WholeAirspaceQos<Track>(false).partitions.empty());
+  EXPECT_TRUE(WholeAirspaceQos<Mission>(true).partitions.empty());
+  EXPECT_TRUE(WholeAirspaceQos<ServiceStatus>(true).partitions.empty());
+  EXPECT_TRUE(WholeAirspaceQos<ConflictAlert>(true).partitions.empty());
+}
+
 // A reader of the whole airspace (partitions "" and "sector/*") gets what
 // is written without sectors and into any sector, not other partitions.
 TEST(Sectors, AWholeAirspaceReaderGetsTheDefaultPartitionAndEverySector) {

@@ -33,3 +33,8 @@ target_link_libraries(mavlink_bench PRIVATE wellclear::mavlink benchmark::benchm
 # The receiver feeds' decoders: Beast + Mode S against SBS-1 lines.
 add_executable(feeds_bench feeds_bench.cpp)
 target_link_libraries(feeds_bench PRIVATE wellclear::feeds benchmark::benchmark)
+
+# A model by simulation of the per-agent receive rate in a city's airspace,
+# with and without sectors (issue 23; BENCHMARKS.md).
+add_executable(sector_model sector_model.cpp)
+target_link_libraries(sector_model PRIVATE wellclear::core CLI11::CLI11)

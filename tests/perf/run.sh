@@ -61,7 +61,8 @@ if [[ $build -eq 1 ]]; then
   (cd "$root" && cmake --preset release -B "$build_dir" -DCMAKE_RUNTIME_OUTPUT_DIRECTORY="$bin" \
     "${launcher[@]}") > "$work/configure.log" 2>&1 ||
     { cat "$work/configure.log" >&2; echo "run.sh: configure failed" >&2; exit 1; }
-  targets=("${benches[@]}" wellclear-agent wellclear-tracker wellclear-monitor wellclear-traffic)
+  targets=("${benches[@]}" wellclear-agent wellclear-tracker wellclear-monitor wellclear-traffic
+    wellclear-topic sector_model)
   # Not a pipe into grep -q: under pipefail its early exit fails the pipe.
   help=$(cmake --build "$build_dir" --target help 2>/dev/null)
   [[ $help == *" e2e_probe"* ]] && targets+=(e2e_probe)
@@ -115,7 +116,7 @@ fi
 # row when a script fails, so the rest of the table is kept. The setpoint
 # stream first, while the machine is quietest (before 44 processes).
 : > "$work/system.rows"
-for s in mavlink_setpoints e2e_latency many_agents; do
+for s in mavlink_setpoints e2e_latency many_agents sector_scale; do
   script=$root/tests/perf/$s.sh
   [[ -x $script ]] || { log "$s.sh not there: skipped"; continue; }
   log "running tests/perf/$s.sh --bin $bin"

@@ -20,6 +20,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "wellclear/bus/reader.hpp"
@@ -50,12 +51,20 @@ inline QosProfile InSectors(QosProfile profile, const std::vector<SectorCell>& c
   return profile;
 }
 
+/// Whether sectors split topic T: vehicle states and tracks. Every other
+/// topic (missions, plots, truth, alerts, statuses) stays in the default
+/// partition, and the DDS Security permissions grant it there only.
+template <typename T>
+inline constexpr bool kSectoredTopic =
+    std::is_same_v<T, VehicleState> || std::is_same_v<T, Track>;
+
 /// The reader QoS of T for a reader of the whole airspace: in every sector
-/// when the airspace has sectors, else the default partition alone.
+/// when the airspace has sectors and sectors split T, else the default
+/// partition alone.
 template <typename T>
 QosProfile WholeAirspaceQos(bool sectored) {
   QosProfile q = TopicTraits<T>::ReaderQos();
-  return sectored ? InEverySector(std::move(q)) : q;
+  return sectored && kSectoredTopic<T> ? InEverySector(std::move(q)) : q;
 }
 
 /// Writes the instances of T (keyed by the string member `key`) into the
