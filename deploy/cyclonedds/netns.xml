@@ -1,11 +1,12 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Cyclone DDS 0.10 configuration of tests/integration/netns_test.sh: three
-  "hosts" (network namespaces) on one bridge, 10.77.0.1-3 on each one's eth0.
+  Cyclone DDS 0.10 configuration of tests/integration/netns_test.sh and
+  netns_sectors_test.sh: three or four "hosts" (network namespaces) on one
+  bridge, 10.77.0.1-4 on each one's eth0.
   The test creates the namespaces, the bridge and the veth pairs itself, in
   namespaces of its own: nothing here touches the host's interfaces.
 
-  - eth0 only, no multicast: discovery is unicast to the three addresses,
+  - eth0 only, no multicast: discovery is unicast to the four addresses,
     the way hosts on a network without multicast find each other; a real
     deployment lists its own hosts here.
   - ParticipantIndex auto, up to 20 participants per host.
@@ -31,6 +32,7 @@
         <Peer Address="10.77.0.1" />
         <Peer Address="10.77.0.2" />
         <Peer Address="10.77.0.3" />
+        <Peer Address="10.77.0.4" />
       </Peers>
       <LeaseDuration>2 s</LeaseDuration>
     </Discovery>

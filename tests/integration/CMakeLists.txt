@@ -24,13 +24,21 @@ add_dependencies(discovery_integration_test bus_peer)
 # the monitor in three network namespaces on one bridge, DDS over
 # deploy/cyclonedds/netns.xml; the agent's link goes down for 5 s. Needs root;
 # the script creates and removes every namespace, bridge and veth it uses.
-add_test(NAME netns_integration_test
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh
-    --agent $<TARGET_FILE:wellclear-agent> --traffic $<TARGET_FILE:wellclear-traffic>
-    --tracker $<TARGET_FILE:wellclear-tracker> --monitor $<TARGET_FILE:wellclear-monitor>
-    --topic $<TARGET_FILE:wellclear-topic>
-    --source-dir ${PROJECT_SOURCE_DIR})
-set_tests_properties(netns_integration_test PROPERTIES LABELS netns TIMEOUT 120)
+# Airspace sectors across four such hosts (issue 23): a tracker shard and a
+# monitor shard per host, the converging encounter on their borders, one
+# host's link down for 5 s during it.
+foreach(it netns_integration_test:netns_test netns_sectors_test:netns_sectors_test)
+  string(REPLACE ":" ";" parts ${it})
+  list(GET parts 0 name)
+  list(GET parts 1 script)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh
+      --agent $<TARGET_FILE:wellclear-agent> --traffic $<TARGET_FILE:wellclear-traffic>
+      --tracker $<TARGET_FILE:wellclear-tracker> --monitor $<TARGET_FILE:wellclear-monitor>
+      --topic $<TARGET_FILE:wellclear-topic>
+      --source-dir ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS netns TIMEOUT 120)
+endforeach()
 
 # The end-to-end latency's source stamp through traffic -> tracker -> agent
 # (issue 11, item 5; the measurement itself is tests/perf/e2e_latency.sh).

@@ -17,111 +17,19 @@
 # created there, so nothing is added to the host's own namespace (no host
 # interface, route or firewall rule is involved). Needs root. Everything is
 # removed on exit, also on failure; namespaces left by a killed run are
-# removed by the next one.
+# removed by the next one (tests/integration/netns_lib.sh).
 #
 #   netns_test.sh --agent EXE --traffic EXE --tracker EXE --monitor EXE
 #                 --topic EXE [--source-dir DIR]
 set -euo pipefail
-# shellcheck source=deploy/lib.sh
-source "$(dirname "$0")/../../deploy/lib.sh"
-
-source_dir=$(cd "$(dirname "$0")/../.." && pwd)
-agent_exe="" traffic_exe="" tracker_exe="" monitor_exe="" topic_exe=""
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --agent) agent_exe=$2; shift 2 ;;
-    --traffic) traffic_exe=$2; shift 2 ;;
-    --tracker) tracker_exe=$2; shift 2 ;;
-    --monitor) monitor_exe=$2; shift 2 ;;
-    --topic) topic_exe=$2; shift 2 ;;
-    --source-dir) source_dir=$2; shift 2 ;;
-    -h | --help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "netns_test: unknown option '$1' (see --help)" >&2; exit 2 ;;
-  esac
-done
-for exe in "$agent_exe" "$traffic_exe" "$tracker_exe" "$monitor_exe" "$topic_exe"; do
-  [[ -x $exe ]] || { echo "netns_test: not an executable: '$exe' (see --help)" >&2; exit 2; }
-done
-[[ $(id -u) -eq 0 ]] || { echo "netns_test: needs root (ip netns)" >&2; exit 1; }
-for tool in ip curl jq; do
-  command -v "$tool" >/dev/null || { echo "netns_test: needs $tool" >&2; exit 1; }
-done
-
+test_name=netns_test usage_lines=2,23
+# shellcheck source=tests/integration/netns_lib.sh
+source "$(dirname "$0")/netns_lib.sh"
+netns_parse_args "$@"
 readonly link_down_s=5
-readonly prefix=wcnt
-tag="$prefix$$"
-ns_sw="$tag-sw"
-declare -A ns=([trk]="$tag-trk" [agt]="$tag-agt" [mon]="$tag-mon")
-declare -A address=([trk]=10.77.0.1 [agt]=10.77.0.2 [mon]=10.77.0.3)
-work=$(mktemp -d /tmp/wellclear-netns.XXXXXX)
-pids=()
-declare -A pid_of=()
-
-log() { echo "netns_test: $*"; }
-
-cleanup() {
-  local rc=$?
-  trap - EXIT
-  terminate_all 50 "${pids[@]}"
-  wait 2>/dev/null || true
-  # Deleting a namespace deletes the veth ends and the bridge inside it.
-  for n in "${ns[@]}" "$ns_sw"; do ip netns delete "$n" 2>/dev/null || true; done
-  if [[ $rc -ne 0 ]]; then
-    for f in "$work"/*.log; do
-      [[ -e $f ]] || continue
-      echo "---- last lines of $(basename "$f")"
-      tail -n 25 "$f"
-    done
-  fi
-  rm -rf "$work"
-  exit "$rc"
-}
-trap cleanup EXIT
-trap 'exit 130' INT TERM
-
-fail() { echo "netns_test: FAIL: $*" >&2; exit 1; }
-
-# Waits until FILE has a line matching the extended regex, at most S seconds.
-wait_for_line() {
-  local file=$1 regex=$2 seconds=$3 what=$4
-  local deadline=$((SECONDS + seconds))
-  until grep -q -E "$regex" "$file" 2>/dev/null; do
-    [[ $SECONDS -lt $deadline ]] || fail "no $what within ${seconds} s ($(basename "$file"))"
-    sleep 0.2
-  done
-}
-
-# Namespaces of a run that was killed before its cleanup (its pid is gone).
-for stale in $(ip netns list | awk '{print $1}' | grep -E "^$prefix[0-9]+-" || true); do
-  pid=${stale#"$prefix"}
-  pid=${pid%%-*}
-  kill -0 "$pid" 2>/dev/null || ip netns delete "$stale" 2>/dev/null || true
-done
 
 # ---- the network: a bridge in the switch namespace, one veth per host
-ip netns add "$ns_sw"
-ip -n "$ns_sw" link add br0 type bridge
-ip -n "$ns_sw" link set br0 up
-for host in trk agt mon; do
-  ip netns add "${ns[$host]}"
-  ip -n "$ns_sw" link add "v-$host" type veth peer name eth0 netns "${ns[$host]}"
-  ip -n "$ns_sw" link set "v-$host" master br0 up
-  ip -n "${ns[$host]}" addr add "${address[$host]}/24" dev eth0
-  ip -n "${ns[$host]}" link set eth0 up
-  ip -n "${ns[$host]}" link set lo up
-done
-log "namespaces ${ns[*]} on $ns_sw/br0 (${address[*]})"
-
-# Starts a program in a host's namespace with the netns DDS configuration;
-# stdout to WORK/NAME.out, stderr to WORK/NAME.log.
-start() {
-  local host=$1 name=$2
-  shift 2
-  ip netns exec "${ns[$host]}" env CYCLONEDDS_URI="file://$source_dir/deploy/cyclonedds/netns.xml" \
-    "$@" >"$work/$name.out" 2>"$work/$name.log" &
-  pids+=($!)
-  pid_of[$name]=$!
-}
+netns_up trk=10.77.0.1 agt=10.77.0.2 mon=10.77.0.3
 
 # The shipped agent configuration, except that it waits for the tracker: the
 # first EN_ROUTE proves the tracker's heartbeat crossed the bridge.
@@ -167,9 +75,8 @@ log "discovered across the bridge: tracker -> agent, agent -> tracker, all -> mo
 grep -q 'mode ARRIVED' "$work/agent.log" && fail "uav1 arrived before the link went down"
 
 # ---- the agent's link goes down for 5 s
-now_ms() { echo $(($(date +%s%N) / 1000000)); }
 sleep 1
-ip -n "$ns_sw" link set v-agt down
+link agt down
 down_ms=$(now_ms)
 log "agent link down"
 # Until the link returns: when the agent enters FAILSAFE, and when the
@@ -187,7 +94,7 @@ while [[ $(($(now_ms) - down_ms)) -lt $((link_down_s * 1000)) ]]; do
 done
 left_ms=$((link_down_s * 1000 - ($(now_ms) - down_ms)))
 [[ $left_ms -le 0 ]] || sleep "$((left_ms / 1000)).$(printf '%03d' $((left_ms % 1000)))"
-ip -n "$ns_sw" link set v-agt up
+link agt up
 up_ms=$(now_ms)
 log "agent link up after $(($(now_ms) - down_ms)) ms; FAILSAFE after ${failsafe_after_ms:-never} ms," \
   "the monitor lost uav1 after ${lost_after_ms:-never} ms"

@@ -3,7 +3,7 @@
 # repetitions, and writes BENCHMARKS.md at the repository root: one table of
 # figure, value, baseline, ratio, target, met?, command (issue 11), then the
 # system figures of tests/perf/mavlink_setpoints.sh, e2e_latency.sh and
-# many_agents.sh when they are there, and a callgrind summary (top functions)
+# many_agents.sh and sector_scale.sh when they are there, and a callgrind summary (top functions)
 # for each figure that misses its target. The MAVLink codec's baseline is
 # npm's node-mavlink (tests/perf/mavlink_node_rate.js), installed into
 # DIR/mavlink-peer by tests/mavlink/peer/setup.sh when it is not there (its

@@ -65,15 +65,20 @@ int main(int argc, char** argv) {
   double area_km = 10, side_m = 2000, reach_m = 200, state_rate_hz = 20, track_rate_hz = 10;
   double speed_mps = 10;
   std::uint64_t seed = 1;
-  CLI::App app{"sector_model: per-agent receive rates in a city's airspace, with and without "
-               "sectors (a model by simulation; see the header of tests/perf/sector_model.cpp)"};
+  CLI::App app{
+      "sector_model: per-agent receive rates in a city's airspace, with and without "
+      "sectors (a model by simulation; see the header of tests/perf/sector_model.cpp)"};
   app.add_option("--vehicles", vehicles)->check(CLI::Range(2, 1000000))->capture_default_str();
   app.add_option("--area-km", area_km)->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--side-m", side_m)->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--reach-m", reach_m)->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--state-rate-hz", state_rate_hz)->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--state-rate-hz", state_rate_hz)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--tracks", tracks)->check(CLI::Range(0, 1000000))->capture_default_str();
-  app.add_option("--track-rate-hz", track_rate_hz)->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--track-rate-hz", track_rate_hz)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--speed-mps", speed_mps)->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--seconds", seconds)->check(CLI::Range(1, 3600))->capture_default_str();
   app.add_option("--seed", seed)->capture_default_str();
@@ -85,7 +90,8 @@ int main(int argc, char** argv) {
   std::vector<Mover> fleet = Spread(vehicles, extent_m, speed_mps, rng);
   std::vector<Mover> objects = Spread(tracks, extent_m, speed_mps, rng);
   std::vector<wellclear::SectorSubscription> reads(
-      static_cast<std::size_t>(vehicles), wellclear::SectorSubscription(grid, reach_m, 2 * reach_m));
+      static_cast<std::size_t>(vehicles),
+      wellclear::SectorSubscription(grid, reach_m, 2 * reach_m));
 
   std::vector<double> rates;  // per agent and sample instant, samples/s
   double open_sum = 0;
@@ -127,10 +133,11 @@ int main(int argc, char** argv) {
   const double instants = static_cast<double>(seconds + 1) * vehicles;
   std::cout << "{\"vehicles\": " << vehicles << ", \"tracks\": " << tracks
             << ", \"area_km\": " << area_km << ", \"side_m\": " << side_m
-            << ", \"reach_m\": " << reach_m << ", \"per_agent_samples_per_s\": {\"sectors_mean\": "
-            << mean << ", \"sectors_p99\": " << p99 << ", \"sectors_max\": " << rates.back()
-            << ", \"without_sectors\": " << without << "}, \"cells_open\": {\"mean\": "
-            << open_sum / instants << ", \"max\": " << open_max
+            << ", \"reach_m\": " << reach_m
+            << ", \"per_agent_samples_per_s\": {\"sectors_mean\": " << mean
+            << ", \"sectors_p99\": " << p99 << ", \"sectors_max\": " << rates.back()
+            << ", \"without_sectors\": " << without
+            << "}, \"cells_open\": {\"mean\": " << open_sum / instants << ", \"max\": " << open_max
             << "}, \"ratio_without_over_with\": " << without / mean << "}\n";
   return 0;
 }

@@ -46,11 +46,17 @@ scenario() {
   }' >"$2"
 }
 
-# received_counts FILE: "uavK count" per agent from a status echo.
-received_counts() {
-  jq -r 'select(.kind == "agent") | [.service_id, ((.counters // [])[] |
+# mean_rate FILE T1 T2: per agent, the growth of its vehicle_state.received
+# counter per second of its status stamps between its first status after T1
+# and its last before T2 (ns); prints "mean agents".
+mean_rate() {
+  jq -r 'select(.kind == "agent") | [.service_id, .stamp_ns, ((.counters // [])[] |
     select(.name == "vehicle_state.received") | .value)] | @tsv' "$1" |
-    awk 'NF == 2 { last[$1] = $2 } END { for (k in last) print k, last[k] }' | sort
+    awk -v t1="$2" -v t2="$3" 'NF == 3 && $2 >= t1 && $2 <= t2 {
+        if (!($1 in s0)) { s0[$1] = $2; c0[$1] = $3 }
+        s1[$1] = $2; c1[$1] = $3 }
+      END { for (k in s0) if (s1[k] > s0[k]) { sum += (c1[k] - c0[k]) / ((s1[k] - s0[k]) / 1e9); n++ }
+            if (n > 0) printf "%.0f %d\n", sum / n, n; else print "0 0" }'
 }
 cpu_ticks() { for pid in "$@"; do awk '{ print $14 + $15 }' "/proc/$pid/stat"; done; }
 
@@ -63,6 +69,9 @@ for mode in plain sectors; do
     [[ $mode == sectors ]] &&
       echo "sectors { side_m: $side_m reach_m: $reach_m }" >>"$work/agent_$mode.textproto"
     log "$n agents, $mode"
+    # One status reader for the whole run: discovery of 40 participants
+    # takes seconds, longer than a short echo would listen.
+    start status "$bin_dir/wellclear-topic" --domain "$domain" --log-level warn echo status
     agent_pids=()
     for i in $(seq "$n"); do
       start "agent$i" "$bin_dir/wellclear-agent" --config "$work/agent_$mode.textproto" \
@@ -71,20 +80,13 @@ for mode in plain sectors; do
     done
     sleep "$settle_s"
     check_alive
-    "$bin_dir/wellclear-topic" --domain "$domain" echo status --timeout 1.5 >"$work/s1.json" 2>/dev/null
     t1=$(date +%s%N)
     mapfile -t before < <(cpu_ticks "${agent_pids[@]}")
     sleep "$window_s"
     mapfile -t after < <(cpu_ticks "${agent_pids[@]}")
     t2=$(date +%s%N)
-    "$bin_dir/wellclear-topic" --domain "$domain" echo status --timeout 1.5 >"$work/s2.json" 2>/dev/null
     check_alive
-    # Samples per second per agent: the counter's growth over the time
-    # between the two status echoes (each lasts 1.5 s: ±0.25 s status period).
-    r=$(join <(received_counts "$work/s1.json") <(received_counts "$work/s2.json") |
-      awk -v s=$(((t2 - t1) / 1000000 + 1500)) '{ sum += ($3 - $2) / (s / 1000); n++ }
-        END { if (n > 0) printf "%.0f %d", sum / n, n; else print "0 0" }')
-    read -r mean_rate agents_seen <<<"$r"
+    read -r mean_rate agents_seen < <(mean_rate "$work/status.out" "$t1" "$t2")
     ((agents_seen >= n * 9 / 10)) || die "$n agents, $mode: only $agents_seen agents' statuses heard"
     c=0
     for i in "${!before[@]}"; do

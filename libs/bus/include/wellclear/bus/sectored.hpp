@@ -55,8 +55,7 @@ inline QosProfile InSectors(QosProfile profile, const std::vector<SectorCell>& c
 /// topic (missions, plots, truth, alerts, statuses) stays in the default
 /// partition, and the DDS Security permissions grant it there only.
 template <typename T>
-inline constexpr bool kSectoredTopic =
-    std::is_same_v<T, VehicleState> || std::is_same_v<T, Track>;
+inline constexpr bool kSectoredTopic = std::is_same_v<T, VehicleState> || std::is_same_v<T, Track>;
 
 /// The reader QoS of T for a reader of the whole airspace: in every sector
 /// when the airspace has sectors and sectors split T, else the default
