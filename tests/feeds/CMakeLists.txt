@@ -2,8 +2,8 @@ wellclear_add_test(feeds_test SOURCES sbs_test.cpp aircraft_json_test.cpp feed_i
   beast_test.cpp mode_s_test.cpp gdl90_test.cpp asterix_test.cpp remote_id_test.cpp
   LIBRARIES wellclear::feeds LABELS unit)
 
-# 20 s of libFuzzer on each of the seven feed decoders (clang, ASan+UBSan).
-wellclear_add_fuzz_test(feeds_fuzz SECONDS 20 TIMEOUT 600)
+# 12 s of libFuzzer on each of the seven feed decoders (clang, ASan+UBSan).
+wellclear_add_fuzz_test(feeds_fuzz SECONDS 12 TIMEOUT 600)
 
 # Field by field against Wireshark's ASTERIX dissector (tshark, a peer
 # decoder that deploy/install-deps.sh installs); fails without tshark unless

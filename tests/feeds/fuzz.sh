@@ -2,7 +2,8 @@
 # Builds the feed parsers' libFuzzer targets with clang (ASan + UBSan, any
 # finding aborts) and runs each on its seed corpus for SECONDS.
 #   tests/feeds/fuzz.sh OUT_DIR [SECONDS]     (default 30 s per target)
-# The default run gives each of the seven targets 20 s (tests/feeds/CMakeLists.txt).
+# The default run gives each of the seven targets 12 s (tests/feeds/CMakeLists.txt;
+# it was 20 s until the default run neared its 50 min budget).
 # Exit 0 when no target found a crash, leak or undefined behaviour.
 set -euo pipefail
 src="$(cd "$(dirname "$0")/../.." && pwd)"
