@@ -106,6 +106,28 @@ Topics SubscribeTopics(const bus::Participant& participant, bus::StatusPublisher
     if constexpr (std::is_same_v<T, ServiceStatus>) {
       ignore = [service_id](const ServiceStatus& s) { return s.service_id == service_id; };
     }
+    if constexpr (bus::kSectoredTopic<T>) {
+      // In every sector, an object near a cell border arrives once per cell
+      // it is written into: a sample equal to the last one recorded of its
+      // object is that copy.
+      if (every_sector) {
+        auto last = std::make_shared<std::map<std::string, T>>();
+        ignore = [last](const T& m) {
+          const std::string& key = [&]() -> const std::string& {
+            if constexpr (std::is_same_v<T, Track>) {
+              return m.track_id;
+            } else {
+              return m.vehicle_id;
+            }
+          }();
+          const auto [it, inserted] = last->try_emplace(key, m);
+          if (inserted) return false;
+          if (it->second == m) return true;
+          it->second = m;
+          return false;
+        };
+      }
+    }
     topics.push_back(std::make_unique<TopicRecorderOf<T>>(participant, status, reader_options,
                                                           std::move(ignore), every_sector));
   });

@@ -245,9 +245,13 @@ TEST(RecordReplayIntegration, WithSectorsTheRecorderReadsEverySectorAndTheReplay
   bus::SectoredWriter<Track> writer(participant, SectorGrid(100), 10, &Track::track_id);
   Result<Track> rock = bus::FromJson<Track>(nlohmann::json::parse(kRockJson));
   ASSERT_TRUE(rock.ok()) << rock.error().message;
+  // 5 m from the corner of four cells: written into each of the four.
+  rock.value().position = Vec2(96, 97);
   rock.value().stamp_ns = WallClockNowNs();
-  ASSERT_TRUE(writer.Write(rock.value(), rock.value().position).ok());  // creates sector/0/0's
-  ASSERT_TRUE(bus::PollUntil([&] { return writer.matched_readers() >= 1; }, 10s)) << Logs(*every);
+  ASSERT_TRUE(
+      writer.Write(rock.value(), rock.value().position).ok());  // creates the cells' writers
+  ASSERT_EQ(writer.cell_writers(), 4U);
+  ASSERT_TRUE(bus::PollUntil([&] { return writer.matched_readers() >= 4; }, 10s)) << Logs(*every);
   std::this_thread::sleep_for(500ms);  // the reader's side of the match
   for (int i = 0; i < 10; ++i) {
     rock.value().stamp_ns = WallClockNowNs();
@@ -255,12 +259,15 @@ TEST(RecordReplayIntegration, WithSectorsTheRecorderReadsEverySectorAndTheReplay
     std::this_thread::sleep_for(50ms);
   }
   std::this_thread::sleep_for(500ms);  // the recorders flush
-  EXPECT_EQ(writer.matched_readers(), 1U) << "only the --sectors recorder reads sector/0/0";
+  EXPECT_EQ(writer.matched_readers(), 4U) << "only the --sectors recorder reads the cells";
   for (auto* r : {every.get(), plain.get()}) {
     r->Signal(SIGINT);
     EXPECT_EQ(r->Wait(10s), 0) << Logs(*r);
   }
-  EXPECT_GE(SamplesOf<Track>(ReadRecording(dir.Path("every.wclog"))).size(), 10U);
+  // Each sample once, not once per cell (the recorder drops the copies).
+  const std::size_t recorded = SamplesOf<Track>(ReadRecording(dir.Path("every.wclog"))).size();
+  EXPECT_GE(recorded, 10U);
+  EXPECT_LE(recorded, 11U);
   EXPECT_TRUE(SamplesOf<Track>(ReadRecording(dir.Path("plain.wclog"))).empty());
 
   // wellclear-replay --sectors writes them back into the cells: a reader of
