@@ -113,14 +113,7 @@ Topics SubscribeTopics(const bus::Participant& participant, bus::StatusPublisher
       if (every_sector) {
         auto last = std::make_shared<std::map<std::string, T>>();
         ignore = [last](const T& m) {
-          const std::string& key = [&]() -> const std::string& {
-            if constexpr (std::is_same_v<T, Track>) {
-              return m.track_id;
-            } else {
-              return m.vehicle_id;
-            }
-          }();
-          const auto [it, inserted] = last->try_emplace(key, m);
+          const auto [it, inserted] = last->try_emplace(m.*bus::AirspaceKey<T>(), m);
           if (inserted) return false;
           if (it->second == m) return true;
           it->second = m;

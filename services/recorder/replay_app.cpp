@@ -158,10 +158,10 @@ struct ReplaySession {
       using T = typename decltype(tag)::type;
       const auto count = f.per_topic.find(bus::TopicTraits<T>::kShortName);
       if (count == f.per_topic.end()) return;
-      if constexpr (std::is_same_v<T, Track> || std::is_same_v<T, VehicleState>) {
+      if constexpr (bus::kSectoredTopic<T>) {
         if (o.sectors) {
           std::get<std::optional<bus::SectoredWriter<T>>>(sectored).emplace(
-              participant, o.sectors->grid(), o.sectors->reach_m, KeyOf<T>());
+              participant, o.sectors->grid(), o.sectors->reach_m, bus::AirspaceKey<T>());
           topics += fmt::format("{}{} {} (sectors)", topics.empty() ? "" : ", ",
                                 bus::TopicTraits<T>::kShortName, count->second);
           return;
@@ -184,15 +184,6 @@ struct ReplaySession {
     // until it has, the reader drops what the writer sends (without this pause
     // record_replay_integration_test lost the first sample in one run of six).
     if (o.wait_match_s > 0) (void)waitset.Wait(kReaderMatchSettle);
-  }
-
-  template <typename T>
-  static std::string T::*KeyOf() {
-    if constexpr (std::is_same_v<T, Track>) {
-      return &Track::track_id;
-    } else {
-      return &VehicleState::vehicle_id;
-    }
   }
 
   const bus::Participant participant;
@@ -256,7 +247,7 @@ class Replayer {
     std::visit(
         [&](const auto& m) {
           using T = std::decay_t<decltype(m)>;
-          if constexpr (std::is_same_v<T, Track> || std::is_same_v<T, VehicleState>) {
+          if constexpr (bus::kSectoredTopic<T>) {
             auto& cells = std::get<std::optional<bus::SectoredWriter<T>>>(session_.sectored);
             if (cells) {
               written = cells->Write(m, m.position);

@@ -90,6 +90,13 @@ std::map<std::string, std::string> SecureEnv(const fs::path& pki, const std::str
           {"WELLCLEAR_DDS_IDENTITY", identity}};
 }
 
+/// Starts `argv` with the environment `vars` (SecureEnv, or an attacker's).
+std::unique_ptr<Subprocess> StartAs(const std::map<std::string, std::string>& vars,
+                                    std::vector<std::string> argv) {
+  ScopedEnv env(vars);
+  return std::make_unique<Subprocess>(std::move(argv));
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -224,24 +231,17 @@ TEST_F(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFl
     monitor = StartMonitor();
   }
   ASSERT_TRUE(monitor) << "the monitor did not start";
-  std::unique_ptr<Subprocess> agent, tracker, traffic;
-  {
-    ScopedEnv env(SecureEnv(pki, "uav1", trace("agent")));
-    agent = std::make_unique<Subprocess>(std::vector<std::string>{
-        WELLCLEAR_AGENT_EXE, "--config", dir.File("uav1.textproto", AgentConfig(true)).string(),
-        "--domain", Domain()});
-  }
-  {
-    ScopedEnv env(SecureEnv(pki, "tracker", trace("tracker")));
-    tracker = std::make_unique<Subprocess>(std::vector<std::string>{
-        WELLCLEAR_TRACKER_EXE, "--config", TrackerConfig(), "--domain", Domain()});
-  }
-  {
-    ScopedEnv env(SecureEnv(pki, "traffic", trace("traffic")));
-    traffic = std::make_unique<Subprocess>(std::vector<std::string>{
-        WELLCLEAR_TRAFFIC_EXE, "--config", dir.File("traffic.textproto", TrafficConfig()).string(),
-        "--domain", Domain()});
-  }
+  auto agent =
+      StartAs(SecureEnv(pki, "uav1", trace("agent")),
+              {WELLCLEAR_AGENT_EXE, "--config",
+               dir.File("uav1.textproto", AgentConfig(true)).string(), "--domain", Domain()});
+  auto tracker =
+      StartAs(SecureEnv(pki, "tracker", trace("tracker")),
+              {WELLCLEAR_TRACKER_EXE, "--config", TrackerConfig(), "--domain", Domain()});
+  auto traffic =
+      StartAs(SecureEnv(pki, "traffic", trace("traffic")),
+              {WELLCLEAR_TRAFFIC_EXE, "--config",
+               dir.File("traffic.textproto", TrafficConfig()).string(), "--domain", Domain()});
   auto logs = [&] {
     return Logs(*monitor->process) + Logs(*agent) + Logs(*tracker) + Logs(*traffic);
   };
@@ -258,13 +258,10 @@ TEST_F(SecurityIntegration, AttackersGetNoSampleAcceptedWhileLegitimateTrafficFl
   // The attack: every attacker publishes 50 tracks and 50 plots in 5 s.
   std::map<std::string, std::unique_ptr<Subprocess>> attackers;
   auto attack = [&](const std::string& name, const std::map<std::string, std::string>& vars) {
-    ScopedEnv env(vars);
-    attackers[name + "-track"] =
-        std::make_unique<Subprocess>(Publish("track", AttackTrack("ATTACK-" + name)));
+    attackers[name + "-track"] = StartAs(vars, Publish("track", AttackTrack("ATTACK-" + name)));
   };
   auto attack_plots = [&](const std::string& name, const std::map<std::string, std::string>& vars) {
-    ScopedEnv env(vars);
-    attackers[name + "-plot"] = std::make_unique<Subprocess>(Publish("plot", AttackPlot()));
+    attackers[name + "-plot"] = StartAs(vars, Publish("plot", AttackPlot()));
   };
   auto no_identity = [&](const std::string& name) {
     return std::map<std::string, std::string>{
@@ -389,25 +386,18 @@ TEST_F(SecurityIntegration, WithSectorsEveryCellIsGrantedAndCarriesTheTraffic) {
         {}, with_sectors("monitor.textproto", kSource + "/deploy/configs/monitor.textproto"));
   }
   ASSERT_TRUE(monitor) << "the monitor did not start";
-  std::unique_ptr<Subprocess> agent, tracker, traffic;
-  {
-    ScopedEnv env(SecureEnv(pki, "uav1", trace("agent")));
-    agent = std::make_unique<Subprocess>(std::vector<std::string>{
-        WELLCLEAR_AGENT_EXE, "--config",
-        dir.File("uav1.textproto", AgentConfig(true) + sectors).string(), "--domain", Domain()});
-  }
-  {
-    ScopedEnv env(SecureEnv(pki, "tracker", trace("tracker")));
-    tracker = std::make_unique<Subprocess>(std::vector<std::string>{
-        WELLCLEAR_TRACKER_EXE, "--config", with_sectors("tracker.textproto", TrackerConfig()),
-        "--domain", Domain()});
-  }
-  {
-    ScopedEnv env(SecureEnv(pki, "traffic", trace("traffic")));
-    traffic = std::make_unique<Subprocess>(std::vector<std::string>{
-        WELLCLEAR_TRAFFIC_EXE, "--config",
-        dir.File("traffic.textproto", TrafficConfig() + sectors).string(), "--domain", Domain()});
-  }
+  auto agent = StartAs(
+      SecureEnv(pki, "uav1", trace("agent")),
+      {WELLCLEAR_AGENT_EXE, "--config",
+       dir.File("uav1.textproto", AgentConfig(true) + sectors).string(), "--domain", Domain()});
+  auto tracker =
+      StartAs(SecureEnv(pki, "tracker", trace("tracker")),
+              {WELLCLEAR_TRACKER_EXE, "--config",
+               with_sectors("tracker.textproto", TrackerConfig()), "--domain", Domain()});
+  auto traffic = StartAs(
+      SecureEnv(pki, "traffic", trace("traffic")),
+      {WELLCLEAR_TRAFFIC_EXE, "--config",
+       dir.File("traffic.textproto", TrafficConfig() + sectors).string(), "--domain", Domain()});
   auto logs = [&] {
     return Logs(*monitor->process) + Logs(*agent) + Logs(*tracker) + Logs(*traffic);
   };
@@ -460,18 +450,11 @@ TEST_F(SecurityIntegration, OneCaForBothLetsSelfSignedPermissionsThrough) {
       30s);
   ASSERT_EQ(self_signed.exit_code, 0) << self_signed.err;
 
-  std::unique_ptr<Subprocess> victim;
-  {
-    ScopedEnv env(SecureEnv(pki, "uav1", dir.Path("victim.trace")));
-    victim = std::make_unique<Subprocess>(
-        std::vector<std::string>{WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "echo", "track",
-                                 "--count", "1", "--timeout", "20"});
-  }
-  std::unique_ptr<Subprocess> attacker;
-  {
-    ScopedEnv env(SecureEnv(pki, "intruder", dir.Path("attacker.trace")));
-    attacker = std::make_unique<Subprocess>(Publish("track", AttackTrack("ATTACK-ONE-CA")));
-  }
+  auto victim = StartAs(SecureEnv(pki, "uav1", dir.Path("victim.trace")),
+                        {WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "echo", "track", "--count", "1",
+                         "--timeout", "20"});
+  auto attacker = StartAs(SecureEnv(pki, "intruder", dir.Path("attacker.trace")),
+                          Publish("track", AttackTrack("ATTACK-ONE-CA")));
   const std::optional<std::string> line = victim->ReadLine(25s);
   ASSERT_TRUE(line) << Logs(*victim) << Logs(*attacker);
   EXPECT_NE(line->find(R"("track_id":"ATTACK-ONE-CA")"), std::string::npos) << *line;

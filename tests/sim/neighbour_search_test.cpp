@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim_app.hpp"
+#include "test_scenarios.hpp"
 
 #include "wellclear/config/scenario_file.hpp"
 #include "wellclear/sim/simulator.hpp"
@@ -69,25 +70,12 @@ void ExpectSameRun(const Scenario& scenario) {
   }
 }
 
-Scenario Generated(int vehicles, double area_m, int obstacles, double duration_s) {
-  sim_app::GenerateSpec spec;
-  spec.vehicles = vehicles;
-  spec.area_m = area_m;
-  spec.seed = 7;
-  spec.obstacles = obstacles;
-  spec.duration_s = duration_s;
-  return sim_app::GenerateScenario(spec);
-}
+using testing::Generated;
 
 TEST(NeighbourSearch, SuperConflictGridEqualsBruteForce) {
   // Given the paper's 41 vehicles, at 20 Hz to keep the test short (the
   // first 90 s: both circles meet in the centre)
-  const Result<config::LoadedScenario> loaded = config::LoadScenarioFile(
-      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/scenarios/paper_super_conflict.textproto");
-  ASSERT_TRUE(loaded) << loaded.error().message;
-  Scenario scenario = loaded.value().scenario;
-  scenario.duration_s = 90.0;
-  scenario.control_period_s = 0.05;
+  const Scenario scenario = testing::ShortSuperConflict();
   // Then the grid run is the brute-force run
   ExpectSameRun(scenario);
 }

@@ -18,9 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "sim_app.hpp"
+#include "test_scenarios.hpp"
 
-#include "wellclear/config/scenario_file.hpp"
 #include "wellclear/core/sectors.hpp"
 #include "wellclear/guidance/step.hpp"
 #include "wellclear/guidance/world.hpp"
@@ -137,26 +136,14 @@ TEST(SectoredView, SuperConflictOverFourCellsFliesAsWithoutSectors) {
   // The paper's 41 vehicles on a circle of 400 m around the corner of four
   // cells of 450 m, 90 s at 20 Hz (they meet in the centre); reach 100 m:
   // r_a 22.5 + r_s 15 + 2 × 5.25 m/s × 6 s.
-  const Result<config::LoadedScenario> loaded = config::LoadScenarioFile(
-      std::string(WELLCLEAR_SOURCE_DIR) + "/deploy/scenarios/paper_super_conflict.textproto");
-  ASSERT_TRUE(loaded) << loaded.error().message;
-  Scenario scenario = loaded.value().scenario;
-  scenario.duration_s = 90.0;
-  scenario.control_period_s = 0.05;
-  ExpectSameLawWithSectors(scenario, 450.0, 100.0);
+  ExpectSameLawWithSectors(testing::ShortSuperConflict(), 450.0, 100.0);
 }
 
 TEST(SectoredView, GeneratedAirspaceWithObstaclesFliesAsWithoutSectors) {
   // 80 vehicles and 20 moving obstacles in 400 m × 400 m over cells of
   // 100 m, obstacles combined and not.
   for (const bool combine : {false, true}) {
-    sim_app::GenerateSpec spec;
-    spec.vehicles = 80;
-    spec.area_m = 400.0;
-    spec.seed = 7;
-    spec.obstacles = 20;
-    spec.duration_s = 10.0;
-    Scenario scenario = sim_app::GenerateScenario(spec);
+    Scenario scenario = testing::Generated(80, 400.0, 20, 10.0);
     scenario.control_period_s = 0.05;
     scenario.combine_parallel_obstacles = combine;
     SCOPED_TRACE(combine ? "combined" : "uncombined");

@@ -57,6 +57,17 @@ inline QosProfile InSectors(QosProfile profile, const std::vector<SectorCell>& c
 template <typename T>
 inline constexpr bool kSectoredTopic = std::is_same_v<T, VehicleState> || std::is_same_v<T, Track>;
 
+/// The key member of a sectored topic's messages: the object they are of.
+template <typename T>
+requires kSectoredTopic<T>
+constexpr std::string T::*AirspaceKey() {
+  if constexpr (std::is_same_v<T, Track>) {
+    return &Track::track_id;
+  } else {
+    return &VehicleState::vehicle_id;
+  }
+}
+
 /// The reader QoS of T for a reader of the whole airspace: in every sector
 /// when the airspace has sectors and sectors split T, else the default
 /// partition alone.

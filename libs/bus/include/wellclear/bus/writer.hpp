@@ -37,23 +37,13 @@ class Writer {
   }
 
   /// Disposes the instance whose key fields `message` carries.
-  Result<void> Dispose(const T& message) {
-    if (!writer_.alive()) return Gone();
-    const OwnedSample<T> sample(message);
-    const dds_return_t rc = dds_dispose(writer_.handle(), &sample.get());
-    if (rc < 0) return Error{DdsMessage(std::string("dispose ") + TopicTraits<T>::kName, rc)};
-    return {};
-  }
+  Result<void> Dispose(const T& message) { return OnInstance(dds_dispose, "dispose", message); }
 
   /// Stops writing the instance of `message`'s key without disposing it:
   /// another writer may go on with it (a monitor shard handing an alert
   /// over); when none does, readers see it NOT_ALIVE_NO_WRITERS.
   Result<void> Unregister(const T& message) {
-    if (!writer_.alive()) return Gone();
-    const OwnedSample<T> sample(message);
-    const dds_return_t rc = dds_unregister_instance(writer_.handle(), &sample.get());
-    if (rc < 0) return Error{DdsMessage(std::string("unregister ") + TopicTraits<T>::kName, rc)};
-    return {};
+    return OnInstance(dds_unregister_instance, "unregister", message);
   }
 
   /// Waits until every matched reliable reader acknowledged what was written.
@@ -85,6 +75,16 @@ class Writer {
   [[nodiscard]] dds_entity_t handle() const { return writer_.handle(); }
 
  private:
+  // `op` (dds_dispose, dds_unregister_instance) on the instance of `message`.
+  Result<void> OnInstance(dds_return_t (*op)(dds_entity_t, const void*), const char* what,
+                          const T& message) {
+    if (!writer_.alive()) return Gone();
+    const OwnedSample<T> sample(message);
+    const dds_return_t rc = op(writer_.handle(), &sample.get());
+    if (rc < 0) return Error{DdsMessage(std::string(what) + " " + TopicTraits<T>::kName, rc)};
+    return {};
+  }
+
   static Error Gone() {
     return Error{std::string(TopicTraits<T>::kName) + ": writer was deleted with its participant"};
   }
