@@ -7,12 +7,15 @@
 //   (b) its SBS-1 output with our SbsDecoder (dump1090's own decoding),
 //   (c) the aircraft.json file it writes, with our ParseAircraftJson,
 //   (d) its raw AVR output with our AvrSplitter + ModeSDecoder;
-// all four give the same positions (≤ 1 m), altitudes, velocities (≤ 1 kt)
+// each gives a position within 1 m of one dump1090 reported (a held aircraft
+// decodes to an even and an odd place up to a CPR cell apart), the same
+// altitudes, velocities (≤ 1 kt)
 // and callsigns, within the CPR resolution (≈ 5 m) of the truth. And end to
 // end: a wellclear-tracker on dump1090's Beast output with an altitude layer
 // tracks the low aircraft within 15 m of the truth and drops the one at FL350.
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -189,8 +192,17 @@ TEST(Dump1090Peer, OurFourReadersAndTheTrackerAgreeWithDump1090) {
   feeds::ModeSConfig modes;
   modes.reference = feeds::LatLon{kOrigin.latitude_deg, kOrigin.longitude_deg};
   std::map<std::string, std::map<std::string, feeds::AircraftReport>> seen;  // reader → icao
+  // Every position dump1090 itself reported (SBS): the even and odd frames of
+  // a held aircraft decode to places up to a CPR cell apart, and a reader that
+  // samples at another moment (the JSON file, written once a second) may hold
+  // the other one; each reader must agree with one of dump1090's.
+  std::map<std::string, std::vector<feeds::LatLon>> dump1090_positions;
   auto keep = [&](const char* reader) {
-    return [&seen, reader](const feeds::AircraftReport& r) { seen[reader][r.icao] = r; };
+    return [&seen, &dump1090_positions, reader](const feeds::AircraftReport& r) {
+      seen[reader][r.icao] = r;
+      if (std::string_view(reader) == "sbs")
+        dump1090_positions[r.icao].push_back({r.latitude_deg, r.longitude_deg});
+    };
   };
   const auto ignore_modes = [](const feeds::ModeSError&, std::int64_t) {};
   feeds::ModeSDecoder beast_decoder(modes, keep("beast"), ignore_modes);
@@ -239,17 +251,17 @@ TEST(Dump1090Peer, OurFourReadersAndTheTrackerAgreeWithDump1090) {
 
   for (const Aircraft* a : {&kLow, &kHigh}) {
     const geo::Geodetic truth = Where(a->position);
-    const feeds::AircraftReport* reference = nullptr;  // dump1090's own: its SBS output
     for (const char* reader : {"sbs", "beast", "raw", "json"}) {
       SCOPED_TRACE(std::string(reader) + " " + a->icao);
       ASSERT_TRUE(seen[reader].count(a->icao)) << Logs(dump1090);
       const feeds::AircraftReport& r = seen[reader][a->icao];
-      if (reference == nullptr) reference = &r;
+      double from_dump1090 = INFINITY;  // the nearest of dump1090's own positions
+      for (const feeds::LatLon& p : dump1090_positions[a->icao])
+        from_dump1090 = std::min(from_dump1090, Metres(r, {p.latitude_deg, p.longitude_deg, 0}));
       std::cout << reader << " " << a->icao << ": " << Metres(r, truth) << " m from the truth, "
-                << Metres(r, {reference->latitude_deg, reference->longitude_deg, 0})
-                << " m from dump1090's\n";
+                << from_dump1090 << " m from dump1090's nearest\n";
       EXPECT_LT(Metres(r, truth), 5.0);  // CPR: 17 bits, ≈ 5 m cells
-      EXPECT_LT(Metres(r, {reference->latitude_deg, reference->longitude_deg, 0}), 1.0);
+      EXPECT_LT(from_dump1090, 1.0);
       ASSERT_TRUE(r.altitude_ft);
       EXPECT_NEAR(*r.altitude_ft, a->altitude_ft, 12.5);  // 25 ft steps
       ASSERT_TRUE(r.ground_speed_kt && r.track_deg);
