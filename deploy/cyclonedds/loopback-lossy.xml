@@ -15,6 +15,7 @@
     (9) would cap a host at 10 processes, 120 leaves room for large demos.
   - A participant lease of 2 s makes a crashed process disappear from its
     peers (and its instances become NOT_ALIVE) within 2 s instead of 10 s.
+  - Writer heartbeats every 300 ms (loopback.xml says why).
 -->
 <CycloneDDS xmlns="https://cdds.io/config"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -36,6 +37,7 @@
       <LeaseDuration>2 s</LeaseDuration>
     </Discovery>
     <Internal>
+      <HeartbeatInterval>300 ms</HeartbeatInterval>
       <Test>
         <XmitLossiness>200</XmitLossiness>
       </Test>

@@ -12,6 +12,17 @@
     (9) would cap a host at 10 processes, 120 leaves room for large demos.
   - A participant lease of 2 s makes a crashed process disappear from its
     peers (and its instances become NOT_ALIVE) within 2 s instead of 10 s.
+  - Writer heartbeats every 300 ms instead of Cyclone's 100 ms. Without
+    multicast a reliable writer sends each heartbeat to each matched reader
+    on its own and each is answered; while many processes discover each
+    other, the discovery writers of all of them hold data not yet
+    acknowledged, and on a loaded host the answers lag, so faster heartbeats
+    only bring more heartbeats, acknowledgements and repeated
+    retransmissions. 40 agents with tracker, monitor and traffic were all
+    matched 2.6-2.9 s after the last start at 300 ms and 1 s, 3.3-4.9 s at
+    100 ms, 8-11 s at 20 ms (tests/perf/many_agents.sh, 3 runs each; see
+    docs/latency.md);
+    a lost reliable sample waits up to 300 ms for its repair.
 -->
 <CycloneDDS xmlns="https://cdds.io/config"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -32,5 +43,8 @@
       </Peers>
       <LeaseDuration>2 s</LeaseDuration>
     </Discovery>
+    <Internal>
+      <HeartbeatInterval>300 ms</HeartbeatInterval>
+    </Internal>
   </Domain>
 </CycloneDDS>

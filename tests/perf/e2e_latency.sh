@@ -9,7 +9,8 @@
 #
 # Four measurements, one after the other, every process on
 # deploy/cyclonedds/loopback.xml and domain 61 (--domain):
-#   1. ddsperf ping/pong at 200 Hz for 10 s: one-way = round trip / 2.
+#   1. ddsperf ping/pong at 200 Hz for 10 s and at the radar's 10.67 Hz for
+#      30 s: one-way = round trip / 2 (each chain beside its own rate).
 #   2. the default configuration, 300 samples: the tracker uses plots as
 #      they arrive and publishes the tracks they updated (publish_on_plot),
 #      the agent steps on each track arrival at most every 10 ms
@@ -28,12 +29,12 @@
 # Appends Markdown rows | figure | value | baseline | ratio | target | met? |
 # command | to ROWS_FILE and the decomposition to ROWS_FILE.notes. Progress
 # on stderr; exits 1 when a measurement fails (the target missed is a "no"
-# in the table, not a failure). About 2 minutes; every process it started is
+# in the table, not a failure). About 2.5 minutes; every process it started is
 # stopped on exit.
 set -euo pipefail
 
 name=e2e_latency
-usage_lines=2,29
+usage_lines=2,30
 domain=61
 # shellcheck source=tests/perf/e2e_lib.sh
 source "$(dirname "$0")/e2e_lib.sh"
@@ -42,22 +43,37 @@ command -v ddsperf >/dev/null || die "needs ddsperf (cyclonedds-tools)"
 readonly samples=10000 side_samples=3000 periodic_samples=300
 cmd="tests/perf/e2e_latency.sh --bin $bin_dir --out $out"
 
-# 1. ddsperf: per-second lines "... 50% 121.500us 90% ... 99% 586.975us ...";
-# the median over the seconds of each percentile, halved.
-log "ddsperf ping/pong at 200 Hz, 10 s, domain $domain"
-start ddsperf_pong ddsperf -i "$domain" -D 13 pong waitset
-sleep 1
-ddsperf -i "$domain" -D 10 ping 200Hz waitset >"$work/ping.out" 2>&1 ||
-  die "ddsperf ping failed: $(tail -n 3 "$work/ping.out")"
-stop_all
-one_way_us() { # PERCENTILE_LABEL: median of the per-second values / 2
-  grep -o " $1 [0-9.]*us" "$work/ping.out" | grep -o '[0-9.]*us' | tr -d 'us' | sort -g |
+# 1. ddsperf at each chain's message rate: an idle process woken 10 times a
+# second takes far longer per hop than one woken 200 times (caches, CPU idle
+# states, the scheduler), so each chain is set beside ddsperf at its own rate.
+# Per-second lines "... 50% 121.500us 90% ... 99% 586.975us ..."; the median
+# over the seconds of each percentile, halved.
+one_way_us() { # PERCENTILE_LABEL FILE: median of the per-second values / 2
+  grep -o " $1 [0-9.]*us" "$2" | grep -o '[0-9.]*us' | tr -d 'us' | sort -g |
     awk '{ v[NR] = $1 } END { if (NR) printf "%.1f", v[int((NR + 1) / 2)] / 2 }'
 }
-dds_p50=$(one_way_us "50%")
-dds_p99=$(one_way_us "99%")
-[[ -n $dds_p50 && -n $dds_p99 ]] || die "no latency lines in ddsperf's output: $(tail -n 3 "$work/ping.out")"
-log "ddsperf one-way p50 $dds_p50 us, p99 $dds_p99 us"
+# ddsperf_one_way LABEL RATE SECONDS: sets LABEL_p50 and LABEL_p99 (µs, one way).
+ddsperf_one_way() {
+  log "ddsperf ping/pong at $2, $3 s, domain $domain"
+  start ddsperf_pong ddsperf -i "$domain" -D $(($3 + 3)) pong waitset
+  sleep 1
+  ddsperf -i "$domain" -D "$3" ping "$2" waitset >"$work/ping_$1.out" 2>&1 ||
+    die "ddsperf ping failed: $(tail -n 3 "$work/ping_$1.out")"
+  stop_all
+  local p50 p99
+  p50=$(one_way_us "50%" "$work/ping_$1.out") p99=$(one_way_us "99%" "$work/ping_$1.out")
+  [[ -n $p50 && -n $p99 ]] || die "no latency lines in ddsperf's output: $(tail -n 3 "$work/ping_$1.out")"
+  printf -v "$1_p50" '%s' "$p50"
+  printf -v "$1_p99" '%s' "$p99"
+  log "ddsperf at $2: one-way p50 $p50 us, p99 $p99 us"
+}
+readonly radar_period_s=0.0937
+radar_hz=$(awk -v p="$radar_period_s" 'BEGIN { printf "%.2f", 1 / p }')
+ddsperf_one_way dds 200Hz 10
+# At the radar's rate a second holds ~10 round trips: 30 s of them; the
+# per-second "99%" is then nearly that second's maximum, and their median
+# about the p90-p95 of the whole (a low p99 baseline: a strict ratio).
+ddsperf_one_way slow "${radar_hz}Hz" 30
 
 # run_chain LABEL RADAR_PERIOD_S TRACKER_EXTRA AGENT_EXTRA SAMPLES MAX_RUN_S AGENTS [PROBE_ARGS]:
 # probe, AGENTS (1 or 2) hovering agents, tracker, traffic; the probe's JSON
@@ -96,7 +112,7 @@ measure() {
 }
 readonly pure="min_step_interval_s: 0" listener="receive_in_listener: false"
 measure default "default configuration: 93.7 ms radar, $periodic_samples samples" \
-  0.0937 "" "" "$periodic_samples" 60 1 --no-stages
+  "$radar_period_s" "" "" "$periodic_samples" 60 1 --no-stages
 measure event "event-driven chain: 200 Hz radar, $pure, $samples samples" \
   0.005 "" "$pure" "$samples" 100 1 --no-stages
 measure stages "event-driven chain, the probe reading plots and tracks too, $side_samples samples" \
@@ -104,12 +120,12 @@ measure stages "event-driven chain, the probe reading plots and tracks too, $sid
 measure event2 "event-driven chain with a second agent, $side_samples samples" \
   0.005 "" "$pure" "$side_samples" 60 2 --no-stages
 measure default_listener "default configuration with $listener on tracker and agent, $periodic_samples samples" \
-  0.0937 "$listener" "$listener" "$periodic_samples" 60 1 --no-stages
+  "$radar_period_s" "$listener" "$listener" "$periodic_samples" 60 1 --no-stages
 measure event_listener "event-driven chain with $listener, $side_samples samples" \
   0.005 "$listener" "$pure
 $listener" "$side_samples" 60 1 --no-stages
 measure periodic "periodic chain: tracker 10 Hz, agents 20 Hz, $periodic_samples samples" \
-  0.0937 "publish_on_plot: false" "tick_on_track: false" "$periodic_samples" 60 1 --no-stages
+  "$radar_period_s" "publish_on_plot: false" "tick_on_track: false" "$periodic_samples" 60 1 --no-stages
 
 field() { jq -r ".$2" <<<"$1"; }
 ev_p50=$(field "$event" p50_us) ev_p99=$(field "$event" p99_us) ev_max=$(field "$event" max_us)
@@ -128,16 +144,23 @@ df_n=$(field "$default" samples)
 at_most() { awk -v r="$1" -v b="$2" 'BEGIN { print (r <= b ? "yes" : "no") }'; }
 p50_ratio=$(ratio "$ev_p50" "$hops_p50")
 met=$(at_most "$p50_ratio" 1.5)
-df_ratio=$(ratio "$df_p50" "$hops_p50")
-df99_ratio=$(ratio "$df_p99" "$hops_p99")
+slow_hops_p50=$(awk -v x="$slow_p50" 'BEGIN { printf "%.1f", 3 * x }')
+slow_hops_p99=$(awk -v x="$slow_p99" 'BEGIN { printf "%.1f", 3 * x }')
+df_ratio=$(ratio "$df_p50" "$slow_hops_p50")
+df99_ratio=$(ratio "$df_p99" "$slow_hops_p99")
+df_fast_ratio=$(ratio "$df_p50" "$hops_p50")
 f1() { awk -v x="$1" 'BEGIN { printf "%.1f", x }'; }
 
 row "ddsperf one-way latency p50 / p99 (ping/pong 200 Hz, round trip / 2, loopback.xml)" \
   "$dds_p50 / $dds_p99 µs" "—" "—" "—" "—" "$cmd"
-row "End-to-end latency p50, default configuration (plot stamp → agent command → probe, 93.7 ms radar, $df_n samples)" \
-  "$(f1 "$df_p50") µs" "3 hops of ddsperf p50: $hops_p50 µs" "$df_ratio" "≤ 2" "$(at_most "$df_ratio" 2)" "$cmd"
+row "ddsperf one-way latency p50 / p99 at the radar's rate (ping/pong $radar_hz Hz, 30 s, round trip / 2, loopback.xml)" \
+  "$slow_p50 / $slow_p99 µs" "—" "—" "—" "—" "$cmd"
+row "End-to-end latency p50, default configuration (plot stamp → agent command → probe, $radar_hz Hz radar, $df_n samples)" \
+  "$(f1 "$df_p50") µs" "3 hops of ddsperf p50 at $radar_hz Hz: $slow_hops_p50 µs" "$df_ratio" "≤ 2" "$(at_most "$df_ratio" 2)" "$cmd"
 row "End-to-end latency p99 / max, default configuration" "$(f1 "$df_p99") / $(f1 "$df_max") µs" \
-  "3 hops of ddsperf p99: $hops_p99 µs" "$df99_ratio" "≤ 3" "$(at_most "$df99_ratio" 3)" "$cmd"
+  "3 hops of ddsperf p99 at $radar_hz Hz: $slow_hops_p99 µs" "$df99_ratio" "≤ 3" "$(at_most "$df99_ratio" 3)" "$cmd"
+row "End-to-end latency p50, default configuration, beside ddsperf at 200 Hz instead of its own rate" \
+  "$(f1 "$df_p50") µs" "3 hops of ddsperf p50 at 200 Hz: $hops_p50 µs" "$df_fast_ratio" "—" "—" "$cmd"
 row "End-to-end latency p50, pure event-driven (min_step_interval_s 0, 200 Hz radar, $ev_n samples)" \
   "$(f1 "$ev_p50") µs" "3 hops of ddsperf p50: $hops_p50 µs" "$p50_ratio" "≤ 1.5" "$met" "$cmd"
 dl_p50=$(field "$default_listener" p50_us) dl_p99=$(field "$default_listener" p99_us)
@@ -167,13 +190,19 @@ stamp_ns to the probe's reception of the first VehicleState whose command
 used it, through wellclear-traffic → wellclear-tracker → wellclear-agent → the
 probe: three DDS hops on loopback.xml. ddsperf ping/pong at 200 Hz in the same
 run gives $dds_p50 µs one way at p50 ($dds_p99 µs at p99), so three hops take
-$hops_p50 µs ($hops_p99 µs at p99).
+$hops_p50 µs ($hops_p99 µs at p99); at the radar's $radar_hz Hz, the default
+configuration's message rate, ddsperf gives $slow_p50 µs one way at p50 ($slow_p99 µs
+at p99): three hops $slow_hops_p50 µs ($slow_hops_p99 µs). A process woken ten times a
+second starts each hop cold (caches, CPU idle states, the scheduler's
+wake-up), which a 200 Hz ping-pong never does, so each chain is set beside
+ddsperf at its own rate: the default configuration beside the $radar_hz Hz figure,
+the event-driven 200 Hz chains beside the 200 Hz one.
 With the default configuration — the tracker uses each plot as it arrives and
 publishes the track it updated (publish_on_plot), the agent steps as soon as
 a track that may matter arrives, at most every 10 ms (tick_on_track,
 min_step_interval_s), its 20 Hz period a bound on the time between steps —
-the p50 is $(f1 "$df_p50") µs ($df_ratio × the three hops, target ≤ 2:
-$(at_most "$df_ratio" 2)) and the p99 $(f1 "$df_p99") µs ($df99_ratio × their p99, target ≤ 3:
+the p50 is $(f1 "$df_p50") µs ($df_ratio × the three hops at $radar_hz Hz, target ≤ 2:
+$(at_most "$df_ratio" 2); $df_fast_ratio × the 200 Hz ones) and the p99 $(f1 "$df_p99") µs ($df99_ratio × their p99, target ≤ 3:
 $(at_most "$df99_ratio" 3)), max $(f1 "$df_max") µs over $df_n commands (93.7 ms radar: the scans
 sweep the phases of the tracker's 10 Hz scan and of the agent's period).
 Tracker and agent handle their data on Cyclone's receive thread
