@@ -3,6 +3,7 @@
 // compute the command (AgentCore::OnTrack × N + Tick) — and, in the second
 // benchmark, take them from a DDS reader first (same process, loopback
 // configuration). Reported as time per tick. Run: build/release/bin/agent_bench
+#include <array>
 #include <benchmark/benchmark.h>
 #include <cstdlib>
 #include <random>
@@ -68,11 +69,49 @@ BENCHMARK(BM_AgentTick)
     ->ArgNames({"tracks", "grid"})
     ->Unit(benchmark::kMicrosecond);
 
+// How far a sample goes in RunDdsTake.
+enum class Stage {
+  kCyclone,  // dds_take into reused samples alone: Cyclone's part
+  kConvert,  // Reader::TakeAll with a handler that does nothing: + conversion, validation
+  kAgent,    // + AgentCore::OnTrack
+  kTick,     // + one AgentCore::Tick after the take
+};
+
+// dds_take of everything waiting into reused IDL samples, as Reader does,
+// without converting them.
+class RawTaker {
+ public:
+  static constexpr std::size_t kBatch = bus::Reader<Track>::kMaxBatch;
+  RawTaker() {
+    for (std::size_t i = 0; i < kBatch; ++i) pointers_[i] = &samples_[i];
+  }
+  ~RawTaker() {
+    for (auto& sample : samples_)
+      dds_sample_free(&sample, bus::TopicTraits<Track>::Descriptor(), DDS_FREE_CONTENTS);
+  }
+  RawTaker(const RawTaker&) = delete;
+  RawTaker& operator=(const RawTaker&) = delete;
+  // Returns the valid samples taken.
+  std::size_t TakeAll(dds_entity_t reader) {
+    std::size_t valid = 0;
+    for (;;) {
+      const dds_return_t n = dds_take(reader, pointers_.data(), infos_.data(), kBatch, kBatch);
+      for (dds_return_t i = 0; i < n; ++i) valid += infos_[static_cast<std::size_t>(i)].valid_data;
+      if (n < static_cast<dds_return_t>(kBatch)) return valid;
+    }
+  }
+
+ private:
+  std::array<bus::TopicTraits<Track>::Sample, kBatch> samples_{};
+  std::array<void*, kBatch> pointers_{};
+  std::array<dds_sample_info_t, kBatch> infos_{};
+};
+
 // N tracks through DDS on one participant (loopback.xml): written before
 // each timed part, taken the agent's way (Reader::TakeAll into the reader's
 // reused buffers: Cyclone's deserialisation, conversion, validation) into
-// AgentCore::OnTrack; with `tick`, one Tick after. Returns the samples taken.
-std::size_t RunDdsTake(benchmark::State& state, bool tick) {
+// AgentCore::OnTrack, as far as `stage`. Returns the samples taken.
+std::size_t RunDdsTake(benchmark::State& state, Stage stage) {
   setenv("CYCLONEDDS_URI", "file://" WELLCLEAR_LOOPBACK_XML, 1);
   const std::vector<Track> tracks = RandomTracks(static_cast<int>(state.range(0)));
   // tests/perf/run.sh sets the domain (59); 77 when run alone.
@@ -80,6 +119,7 @@ std::size_t RunDdsTake(benchmark::State& state, bool tick) {
   bus::Participant participant(domain != nullptr ? std::atoi(domain) : 77);
   bus::Writer<Track> writer(participant);
   bus::Reader<Track> reader(participant);
+  RawTaker raw;
   AgentCore core(Settings());
   core.SetRoute({Vec2(1000.0, 0.0)});
   const avoidance::Kinematics own{Vec2::Zero(), Vec2(3.0, 0.0)};
@@ -90,10 +130,16 @@ std::size_t RunDdsTake(benchmark::State& state, bool tick) {
     for (const Track& t : tracks) (void)writer.Write(t);
     now += 50'000'000;
     state.ResumeTiming();
+    if (stage == Stage::kCyclone) {
+      taken += raw.TakeAll(reader.handle());
+      continue;
+    }
     const Result<std::size_t> n =
-        reader.TakeAll([&](const Track& t) { core.OnTrack(t, now); }, 1 << 20);
+        stage == Stage::kConvert
+            ? reader.TakeAll([&](const Track& t) { benchmark::DoNotOptimize(&t); }, 1 << 20)
+            : reader.TakeAll([&](const Track& t) { core.OnTrack(t, now); }, 1 << 20);
     taken += n ? n.value() : 0;
-    if (tick) {
+    if (stage == Stage::kTick) {
       const TickResult r = core.Tick(own, now);
       benchmark::DoNotOptimize(r.command);
     }
@@ -104,18 +150,24 @@ std::size_t RunDdsTake(benchmark::State& state, bool tick) {
 }
 
 // The agent's tick with the samples coming through DDS.
-void BM_AgentTickWithDdsTake(benchmark::State& state) { (void)RunDdsTake(state, true); }
+void BM_AgentTickWithDdsTake(benchmark::State& state) { (void)RunDdsTake(state, Stage::kTick); }
 BENCHMARK(BM_AgentTickWithDdsTake)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 // The agent's part of a sample alone (issue 23's ≤ 0.2 µs target): the take
 // and OnTrack without the tick, per sample.
-void BM_AgentTakePerSample(benchmark::State& state) {
-  const std::size_t taken = RunDdsTake(state, false);
+void TakePerSample(benchmark::State& state, Stage stage) {
+  const std::size_t taken = RunDdsTake(state, stage);
   state.SetItemsProcessed(static_cast<std::int64_t>(taken));
   state.counters["per_sample_us"] = benchmark::Counter(
       static_cast<double>(taken) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+void BM_AgentTakePerSample(benchmark::State& state) { TakePerSample(state, Stage::kAgent); }
 BENCHMARK(BM_AgentTakePerSample)->Arg(1000)->Unit(benchmark::kMicrosecond);
+// Its parts: Cyclone's take alone, then with our conversion and validation.
+void BM_CycloneTakePerSample(benchmark::State& state) { TakePerSample(state, Stage::kCyclone); }
+BENCHMARK(BM_CycloneTakePerSample)->Arg(1000)->Unit(benchmark::kMicrosecond);
+void BM_ReaderTakePerSample(benchmark::State& state) { TakePerSample(state, Stage::kConvert); }
+BENCHMARK(BM_ReaderTakePerSample)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace wellclear::guidance

@@ -94,7 +94,7 @@ p99_us=$(jq -r .p99_us <<<"$result") p50_us=$(jq -r .p50_us <<<"$result")
 n=$(jq -r .samples <<<"$result")
 
 row "$agents agents + tracker + monitor + traffic: time until every agent matched every other (after the last start; ±0.25 s)" \
-  "$discovery_s s" "—" "—" "—" "—" "$cmd"
+  "$discovery_s s" "—" "—" "≤ 5 s" "$(awk -v s="$discovery_s" 'BEGIN { print (s <= 5 ? "yes" : "no") }')" "$cmd"
 row "CPU per agent process, $agents agents (mean / max, ${window_s} s window)" \
   "$cpu_mean / $cpu_max % of a core" "—" "—" "—" "—" "$cmd"
 row "End-to-end latency p99 with $agents agents (default configuration: agents far from the obstacle use its track at their 20 Hz step, $n samples)" \
@@ -107,8 +107,11 @@ flying vehicles 1-$agents of the paper's super conflict, with wellclear-traffic
 $((agents + 4)) participants on one host, below loopback.xml's
 MaxAutoParticipantIndex of $max_index. Every agent's vehicle_state reader had
 matched all $agents writers $discovery_s s after the last process started
-(Cyclone's unicast discovery to 127.0.0.1; the agents' status counters are
-published every 250 ms, which bounds the resolution). Each agent used
+(target ≤ 5 s; Cyclone's unicast discovery to 127.0.0.1 with loopback.xml's
+writer heartbeats every 300 ms: at Cyclone's default 100 ms the heartbeats,
+acknowledgements and repeated retransmissions of 44 processes discovering
+each other on two cores took 3.3-4.9 s, at 20 ms 8-11 s; the agents' status
+counters are published every 250 ms, which bounds the resolution). Each agent used
 $cpu_mean % of a core on average (max $cpu_max %) in a ${window_s} s window: the 20 Hz
 control loop taking the other $((agents - 1)) vehicles' states at 20 Hz each; the tracker
 used $tracker_cpu % and the monitor $monitor_cpu %. The end-to-end latency from a

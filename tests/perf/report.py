@@ -281,6 +281,13 @@ def main():
           value_of(agent, "BM_AgentTakePerSample/1000", "per_sample_us"), None, "µs", 0.2, True,
           f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTakePerSample/1000$'",
           (f"{a.bin}/agent_bench", "BM_AgentTakePerSample/1000$"))
+    for name, figure in (
+            ("BM_CycloneTakePerSample", "of which Cyclone's dds_take alone (into reused samples, "
+             "no conversion), per sample"),
+            ("BM_ReaderTakePerSample", "of which dds_take + conversion + validation "
+             "(bus::Reader::TakeAll, no OnTrack), per sample")):
+        t.add(figure, value_of(agent, f"{name}/1000", "per_sample_us"), None, "µs", None, True,
+              f"{rel_bin}/agent_bench --benchmark_filter='{name}/1000$'")
 
     profiles = []
     if not a.quick:
