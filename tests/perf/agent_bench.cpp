@@ -3,6 +3,8 @@
 // compute the command (AgentCore::OnTrack × N + Tick) — and, in the second
 // benchmark, take them from a DDS reader first (same process, loopback
 // configuration). Reported as time per tick. Run: build/release/bin/agent_bench
+#include <dds/ddsi/ddsi_serdata.h>
+
 #include <array>
 #include <benchmark/benchmark.h>
 #include <cstdlib>
@@ -71,6 +73,7 @@ BENCHMARK(BM_AgentTick)
 
 // How far a sample goes in RunDdsTake.
 enum class Stage {
+  kCdr,      // dds_takecdr: Cyclone's take without deserialising (the floor)
   kCyclone,  // dds_take into reused samples alone: Cyclone's part
   kConvert,  // Reader::TakeAll with a handler that does nothing: + conversion, validation
   kAgent,    // + AgentCore::OnTrack
@@ -91,6 +94,22 @@ class RawTaker {
   }
   RawTaker(const RawTaker&) = delete;
   RawTaker& operator=(const RawTaker&) = delete;
+  // Takes everything waiting as serialised samples, released at once.
+  // Returns the valid ones.
+  std::size_t TakeAllSerialised(dds_entity_t reader) {
+    std::array<ddsi_serdata*, kBatch> serdata{};
+    std::size_t valid = 0;
+    for (;;) {
+      const dds_return_t n =
+          dds_takecdr(reader, serdata.data(), kBatch, infos_.data(), DDS_ANY_STATE);
+      for (dds_return_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        valid += infos_[k].valid_data;
+        ddsi_serdata_unref(serdata[k]);
+      }
+      if (n < static_cast<dds_return_t>(kBatch)) return valid;
+    }
+  }
   // Returns the valid samples taken.
   std::size_t TakeAll(dds_entity_t reader) {
     std::size_t valid = 0;
@@ -130,8 +149,9 @@ std::size_t RunDdsTake(benchmark::State& state, Stage stage) {
     for (const Track& t : tracks) (void)writer.Write(t);
     now += 50'000'000;
     state.ResumeTiming();
-    if (stage == Stage::kCyclone) {
-      taken += raw.TakeAll(reader.handle());
+    if (stage == Stage::kCyclone || stage == Stage::kCdr) {
+      taken += stage == Stage::kCdr ? raw.TakeAllSerialised(reader.handle())
+                                    : raw.TakeAll(reader.handle());
       continue;
     }
     const Result<std::size_t> n =
@@ -168,6 +188,10 @@ void BM_CycloneTakePerSample(benchmark::State& state) { TakePerSample(state, Sta
 BENCHMARK(BM_CycloneTakePerSample)->Arg(1000)->Unit(benchmark::kMicrosecond);
 void BM_ReaderTakePerSample(benchmark::State& state) { TakePerSample(state, Stage::kConvert); }
 BENCHMARK(BM_ReaderTakePerSample)->Arg(1000)->Unit(benchmark::kMicrosecond);
+// Cyclone's take of the serialised samples, not deserialised: what any
+// reader of Cyclone pays before it has a field.
+void BM_CdrTakePerSample(benchmark::State& state) { TakePerSample(state, Stage::kCdr); }
+BENCHMARK(BM_CdrTakePerSample)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace wellclear::guidance

@@ -285,7 +285,9 @@ def main():
             ("BM_CycloneTakePerSample", "of which Cyclone's dds_take alone (into reused samples, "
              "no conversion), per sample"),
             ("BM_ReaderTakePerSample", "of which dds_take + conversion + validation "
-             "(bus::Reader::TakeAll, no OnTrack), per sample")):
+             "(bus::Reader::TakeAll, no OnTrack), per sample"),
+            ("BM_CdrTakePerSample", "Cyclone's dds_takecdr (serialised samples, not "
+             "deserialised: the floor of any take), per sample")):
         t.add(figure, value_of(agent, f"{name}/1000", "per_sample_us"), None, "µs", None, True,
               f"{rel_bin}/agent_bench --benchmark_filter='{name}/1000$'")
 
