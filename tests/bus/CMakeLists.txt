@@ -1,7 +1,8 @@
 set(loopback_xml "${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml")
 
 wellclear_add_test(bus_test
-  SOURCES conversion_test.cpp validation_test.cpp json_test.cpp dds_test.cpp sectored_test.cpp loopback_env.cpp
+  SOURCES conversion_test.cpp validation_test.cpp json_test.cpp dds_test.cpp sectored_test.cpp cdr_test.cpp
+          loopback_env.cpp
   LIBRARIES wellclear::bus LABELS unit)
 target_compile_definitions(bus_test PRIVATE WELLCLEAR_LOOPBACK_XML="${loopback_xml}")
 # Every DDS test runs on the loopback configuration (the binary sets it too)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <dds/ddsi/ddsi_serdata.h>
 #include <spdlog/logger.h>
 
 #include <array>
@@ -8,11 +9,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "wellclear/bus/cdr.hpp"
 #include "wellclear/bus/error.hpp"
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/qos.hpp"
@@ -115,6 +118,9 @@ class Reader {
 
   /// Valid samples taken, accepted or rejected.
   [[nodiscard]] std::uint64_t received() const { return received_; }
+  /// Of those, the ones cdr::FromCdrInto did not decode (Cyclone's
+  /// deserialiser did): 0 for every sample our own writers wrote.
+  [[nodiscard]] std::uint64_t decoded_by_cyclone() const { return decoded_by_cyclone_; }
   [[nodiscard]] const RejectionLog& rejections() const { return rejections_; }
   /// Triggers while samples are waiting (attach it to a WaitSet).
   [[nodiscard]] dds_entity_t condition() const { return condition_.handle(); }
@@ -134,9 +140,9 @@ class Reader {
                 std::string("set a filter on ") + TopicTraits<T>::kName);
   }
 
-  // One dds_take of up to kMaxBatch samples; each valid message, converted
-  // into the reused buffers_, goes to `handle(T&)`. Returns how many were
-  // handled; `taken` (if given) counts every sample Cyclone returned.
+  // One take of up to kMaxBatch samples; each valid message, converted into
+  // the reused buffer_, goes to `handle(T&)`. Returns how many were handled;
+  // `taken` (if given) counts every sample Cyclone returned.
   template <typename F>
   Result<std::size_t> TakeBatch(F&& handle, std::size_t* taken = nullptr) {
     if (!reader_.alive()) {
@@ -144,28 +150,79 @@ class Reader {
                    ": reader was deleted with its participant"};
     }
     std::array<dds_sample_info_t, kMaxBatch> infos{};
-    // Into the reader's own samples, not loans: Cyclone's deserialiser then
-    // reuses their strings' memory instead of allocating and freeing each.
-    const dds_return_t n =
-        dds_take(reader_.handle(), samples_->pointers.data(), infos.data(), kMaxBatch, kMaxBatch);
-    if (n < 0) return Error{DdsMessage(std::string("take ") + TopicTraits<T>::kName, n)};
-    if (taken != nullptr) *taken = static_cast<std::size_t>(n);
     std::size_t handled = 0;
     std::int64_t now_ns = 0;
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+    // The message converted: validated, then handled or rejected.
+    auto deliver = [&](T& message) {
       ++received_;
-      T& message = buffer_;
-      FromSampleInto<T>(samples_->samples[static_cast<std::size_t>(i)], message);
       if (auto rejection = Validate(message)) {
         if (now_ns == 0) now_ns = MonotonicNowNs();
         rejections_.Record(*rejection, now_ns);
-        continue;
+        return;
       }
       handle(message);
       ++handled;
+    };
+    if constexpr (cdr::kDecodable<T>) {
+      // The serialised samples, decoded once into buffer_ (cdr.hpp).
+      SerialisedBatch batch;
+      batch.n = dds_takecdr(reader_.handle(), batch.serdata.data(), kMaxBatch, infos.data(),
+                            DDS_ANY_STATE);
+      if (batch.n < 0)
+        return Error{DdsMessage(std::string("take ") + TopicTraits<T>::kName, batch.n)};
+      if (taken != nullptr) *taken = static_cast<std::size_t>(batch.n);
+      for (dds_return_t i = 0; i < batch.n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (!infos[k].valid_data) continue;
+        if (Decode(*batch.serdata[k], buffer_)) deliver(buffer_);
+      }
+    } else {
+      // Into the reader's own samples, not loans: Cyclone's deserialiser then
+      // reuses their strings' memory instead of allocating and freeing each.
+      const dds_return_t n =
+          dds_take(reader_.handle(), samples_->pointers.data(), infos.data(), kMaxBatch, kMaxBatch);
+      if (n < 0) return Error{DdsMessage(std::string("take ") + TopicTraits<T>::kName, n)};
+      if (taken != nullptr) *taken = static_cast<std::size_t>(n);
+      for (dds_return_t i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (!infos[k].valid_data) continue;
+        FromSampleInto<T>(samples_->samples[k], buffer_);
+        deliver(buffer_);
+      }
     }
     return handled;
+  }
+
+  // Serialised samples of one dds_takecdr, released with the batch.
+  struct SerialisedBatch {
+    std::array<ddsi_serdata*, kMaxBatch> serdata{};
+    dds_return_t n = 0;
+    SerialisedBatch() = default;
+    ~SerialisedBatch() {
+      for (dds_return_t i = 0; i < n; ++i) ddsi_serdata_unref(serdata[static_cast<std::size_t>(i)]);
+    }
+    SerialisedBatch(const SerialisedBatch&) = delete;
+    SerialisedBatch& operator=(const SerialisedBatch&) = delete;
+  };
+
+  // One serialised sample into `message`: decoded here, or by Cyclone's
+  // deserialiser (into samples_) when cdr::FromCdrInto does not take it.
+  // False only when neither can.
+  bool Decode(ddsi_serdata& serdata, T& message) {
+    const std::uint32_t size = ddsi_serdata_size(&serdata);
+    ddsrt_iovec_t bytes{};
+    ddsi_serdata* ref = ddsi_serdata_to_ser_ref(&serdata, 0, size, &bytes);
+    const bool decoded =
+        cdr::FromCdrInto(std::span<const unsigned char>(
+                             static_cast<const unsigned char*>(bytes.iov_base), bytes.iov_len),
+                         message);
+    ddsi_serdata_to_ser_unref(ref, &bytes);
+    if (decoded) return true;
+    ++decoded_by_cyclone_;
+    Sample& sample = samples_->samples[0];
+    if (!ddsi_serdata_to_sample(&serdata, &sample, nullptr, nullptr)) return false;
+    FromSampleInto<T>(sample, message);
+    return true;
   }
 
   // kMaxBatch samples that dds_take fills, their contents freed with them.
@@ -189,6 +246,7 @@ class Reader {
   ChildEntity condition_;
   RejectionLog rejections_;
   std::uint64_t received_ = 0;
+  std::uint64_t decoded_by_cyclone_ = 0;
   std::unique_ptr<SampleBuffers> samples_ = std::make_unique<SampleBuffers>();
   T buffer_;  // the message being handled, its capacity reused
 };
