@@ -23,3 +23,6 @@ if(VALGRIND_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")  # valgrind c
     ENVIRONMENT "CYCLONEDDS_URI=file://${loopback_xml};WELLCLEAR_TEST_DOMAIN=43"
     TIMEOUT 300)
 endif()
+
+# The readers' CDR decoder under libFuzzer (tests/bus/fuzz.sh), label fuzz.
+wellclear_add_fuzz_test(bus_fuzz SECONDS 10 TIMEOUT 300)

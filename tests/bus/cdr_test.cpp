@@ -26,6 +26,7 @@
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
+#include "wellclear/bus/validation.hpp"
 #include "wellclear/bus/writer.hpp"
 
 namespace wellclear::bus {
@@ -227,6 +228,24 @@ TEST(CdrDecodingBodies, MalformedBodiesAreRefusedNotReadPast) {
     b.resize(cut);  // cut inside the header, the DHEADER or the first members
     EXPECT_FALSE(decodes(b)) << cut;
   }
+}
+
+TEST(CdrDecodingBodies, AnEnumValueThatIsNoEnumeratorIsDecodedForValidationToRefuse) {
+  // (libFuzzer found it: the value went through the C enum type, which
+  // cannot hold it.)
+  std::vector<unsigned char> b = SerialisedTrack(testing::FullTrack());
+  ASSERT_FALSE(b.empty());
+  std::uint32_t id_length = 0;
+  std::memcpy(&id_length, b.data() + 8, 4);
+  const std::size_t source_at = 4 + (4 + 4 + id_length + 3) / 4 * 4 + 8;  // after id and stamp
+  std::int32_t source = 0;
+  std::memcpy(&source, b.data() + source_at, 4);
+  ASSERT_EQ(source, static_cast<std::int32_t>(TrackSource::kAdsb));
+  PutU32(b, source_at, 55);
+  Track decoded;
+  ASSERT_TRUE(cdr::FromCdrInto(std::span<const unsigned char>(b), decoded));
+  EXPECT_EQ(static_cast<std::int32_t>(decoded.source), 55);
+  EXPECT_TRUE(Validate(decoded).has_value());
 }
 
 TEST(CdrDecodingReader, DecodesEverySampleOfOurWritersItself) {

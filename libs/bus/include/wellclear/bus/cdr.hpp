@@ -128,9 +128,13 @@ bool ReadMember(Input& in, D& value) {
     detail::Get(v, value);
     return true;
   } else if constexpr (std::is_enum_v<S>) {
+    // Straight into the domain enum (int32, as on the wire): a value outside
+    // the C enum's range may not be held in S. Validation refuses values
+    // that are not enumerators.
+    static_assert(std::is_same_v<std::underlying_type_t<D>, std::int32_t>);
     std::int32_t v = 0;
     if (!in.Read(v)) return false;
-    detail::Get(static_cast<S>(v), value);
+    value = static_cast<D>(v);
     return true;
   } else if constexpr (std::is_same_v<S, wellclear_Vec2>) {
     wellclear_Vec2 v{};
