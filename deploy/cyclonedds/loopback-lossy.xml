@@ -15,7 +15,12 @@
     (9) would cap a host at 10 processes, 120 leaves room for large demos.
   - A participant lease of 2 s makes a crashed process disappear from its
     peers (and its instances become NOT_ALIVE) within 2 s instead of 10 s.
-  - Writer heartbeats every 300 ms (loopback.xml says why).
+  - Writer heartbeats at Cyclone's 100 ms, not loopback.xml's 300 ms: a
+    lost sample is repaired after the next heartbeat, and on a keep-last-1
+    topic a later sample of the same instance replaces one not yet
+    repaired. With 300 ms this test lost an alert's BEGIN that its END
+    followed within the repair time (faults_lossy_test). Where packets are
+    lost, repair matters more than discovery time.
 -->
 <CycloneDDS xmlns="https://cdds.io/config"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -37,7 +42,6 @@
       <LeaseDuration>2 s</LeaseDuration>
     </Discovery>
     <Internal>
-      <HeartbeatInterval>300 ms</HeartbeatInterval>
       <Test>
         <XmitLossiness>200</XmitLossiness>
       </Test>

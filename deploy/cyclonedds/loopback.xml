@@ -21,8 +21,9 @@
     retransmissions. 40 agents with tracker, monitor and traffic were all
     matched 2.6-2.9 s after the last start at 300 ms and 1 s, 3.3-4.9 s at
     100 ms, 8-11 s at 20 ms (tests/perf/many_agents.sh, 3 runs each; see
-    docs/latency.md);
-    a lost reliable sample waits up to 300 ms for its repair.
+    docs/latency.md). A lost reliable sample would wait up to 300 ms for
+    its repair; loopback loses none, but on a network that does keep
+    Cyclone's 100 ms (loopback-lossy.xml, netns.xml, compose.xml).
 -->
 <CycloneDDS xmlns="https://cdds.io/config"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"

@@ -6,6 +6,7 @@
 // API (tests/monitor/monitor_processes.hpp: StartMonitor, Get, GetJson,
 // PollUntil; tests/integration/fixtures.hpp: AgentSpec).
 
+#include <algorithm>
 #include <csignal>
 #include <map>
 #include <memory>
@@ -117,6 +118,15 @@ class BusLog : public integration::BusObserver {
   /// A counter of a service's newest status; -1 when not (yet) there.
   [[nodiscard]] std::int64_t Counter(const std::string& service, const std::string& name) const {
     return integration::Counter(status, service, name);
+  }
+  /// Whether this log's conflict reader and a service's conflict writer (the
+  /// monitor's) have matched each other, at both ends: under loss one end of
+  /// discovery can lag the other by seconds.
+  [[nodiscard]] bool ConflictsMatched() const {
+    if (conflicts_.matched_writers() < 1) return false;
+    return std::any_of(status.begin(), status.end(), [](const auto& kv) {
+      return integration::Counter(kv.second, "conflict.matched_readers") >= 1;
+    });
   }
   /// Publishes missions (reliable, transient local: the writer lives as
   /// long as this log, so agents started later still get them).
