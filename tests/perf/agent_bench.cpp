@@ -74,28 +74,20 @@ BENCHMARK(BM_AgentTick)
 // How far a sample goes in RunDdsTake.
 enum class Stage {
   kCdr,      // dds_takecdr: Cyclone's take without deserialising (the floor)
-  kCyclone,  // dds_take into reused samples alone: Cyclone's part
-  kConvert,  // Reader::TakeAll with a handler that does nothing: + conversion, validation
+  kCyclone,  // dds_take into reused samples alone (the path of types cdr.hpp does not decode)
+  kConvert,  // Reader::TakeAll with a handler that does nothing: take, decoding, validation
   kAgent,    // + AgentCore::OnTrack
   kTick,     // + one AgentCore::Tick after the take
 };
 
-// dds_take of everything waiting into reused IDL samples, as Reader does,
-// without converting them.
+// Cyclone's part of a take alone: dds_take of everything waiting into
+// reused idlc samples (what Reader did for every type before it decoded the
+// serialised samples itself, cdr.hpp, and still does for the others), or
+// dds_takecdr of the serialised samples, released at once.
 class RawTaker {
  public:
   static constexpr std::size_t kBatch = bus::Reader<Track>::kMaxBatch;
-  RawTaker() {
-    for (std::size_t i = 0; i < kBatch; ++i) pointers_[i] = &samples_[i];
-  }
-  ~RawTaker() {
-    for (auto& sample : samples_)
-      dds_sample_free(&sample, bus::TopicTraits<Track>::Descriptor(), DDS_FREE_CONTENTS);
-  }
-  RawTaker(const RawTaker&) = delete;
-  RawTaker& operator=(const RawTaker&) = delete;
-  // Takes everything waiting as serialised samples, released at once.
-  // Returns the valid ones.
+  // Returns the valid samples taken.
   std::size_t TakeAllSerialised(dds_entity_t reader) {
     std::array<ddsi_serdata*, kBatch> serdata{};
     std::size_t valid = 0;
@@ -114,21 +106,21 @@ class RawTaker {
   std::size_t TakeAll(dds_entity_t reader) {
     std::size_t valid = 0;
     for (;;) {
-      const dds_return_t n = dds_take(reader, pointers_.data(), infos_.data(), kBatch, kBatch);
+      const dds_return_t n =
+          dds_take(reader, samples_.pointers.data(), infos_.data(), kBatch, kBatch);
       for (dds_return_t i = 0; i < n; ++i) valid += infos_[static_cast<std::size_t>(i)].valid_data;
       if (n < static_cast<dds_return_t>(kBatch)) return valid;
     }
   }
 
  private:
-  std::array<bus::TopicTraits<Track>::Sample, kBatch> samples_{};
-  std::array<void*, kBatch> pointers_{};
+  bus::SampleBuffers<Track, kBatch> samples_;
   std::array<dds_sample_info_t, kBatch> infos_{};
 };
 
 // N tracks through DDS on one participant (loopback.xml): written before
-// each timed part, taken the agent's way (Reader::TakeAll into the reader's
-// reused buffers: Cyclone's deserialisation, conversion, validation) into
+// each timed part, taken the agent's way (Reader::TakeAll: Cyclone's take,
+// the decoding into the reader's reused message, validation) into
 // AgentCore::OnTrack, as far as `stage`. Returns the samples taken.
 std::size_t RunDdsTake(benchmark::State& state, Stage stage) {
   setenv("CYCLONEDDS_URI", "file://" WELLCLEAR_LOOPBACK_XML, 1);

@@ -282,9 +282,9 @@ def main():
           f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTakePerSample/1000$'",
           (f"{a.bin}/agent_bench", "BM_AgentTakePerSample/1000$"))
     for name, figure in (
-            ("BM_CycloneTakePerSample", "of which Cyclone's dds_take alone (into reused samples, "
-             "no conversion), per sample"),
-            ("BM_ReaderTakePerSample", "of which dds_take + conversion + validation "
+            ("BM_CycloneTakePerSample", "Cyclone's dds_take alone into reused samples, no "
+             "conversion (the reader's path for types cdr.hpp does not decode), per sample"),
+            ("BM_ReaderTakePerSample", "of which the reader: dds_takecdr + decoding + validation "
              "(bus::Reader::TakeAll, no OnTrack), per sample"),
             ("BM_CdrTakePerSample", "Cyclone's dds_takecdr (serialised samples, not "
              "deserialised: the floor of any take), per sample")):

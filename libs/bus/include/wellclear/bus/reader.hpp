@@ -152,43 +152,35 @@ class Reader {
     std::array<dds_sample_info_t, kMaxBatch> infos{};
     std::size_t handled = 0;
     std::int64_t now_ns = 0;
-    // The message converted: validated, then handled or rejected.
-    auto deliver = [&](T& message) {
+    // Decodable types: the serialised samples, decoded once into buffer_
+    // (cdr.hpp). The others: into the reader's own samples, not loans, so
+    // that Cyclone's deserialiser reuses their strings' memory instead of
+    // allocating and freeing each, then converted.
+    SerialisedBatch batch;
+    const dds_return_t n = cdr::kDecodable<T>
+                               ? dds_takecdr(reader_.handle(), batch.serdata.data(), kMaxBatch,
+                                             infos.data(), DDS_ANY_STATE)
+                               : dds_take(reader_.handle(), samples_->pointers.data(), infos.data(),
+                                          kMaxBatch, kMaxBatch);
+    if (n < 0) return Error{DdsMessage(std::string("take ") + TopicTraits<T>::kName, n)};
+    if constexpr (cdr::kDecodable<T>) batch.n = n;
+    if (taken != nullptr) *taken = static_cast<std::size_t>(n);
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (!infos[k].valid_data) continue;
+      if constexpr (cdr::kDecodable<T>) {
+        if (!Decode(*batch.serdata[k], buffer_)) continue;
+      } else {
+        FromSampleInto<T>(samples_->samples[k], buffer_);
+      }
       ++received_;
-      if (auto rejection = Validate(message)) {
+      if (auto rejection = Validate(buffer_)) {
         if (now_ns == 0) now_ns = MonotonicNowNs();
         rejections_.Record(*rejection, now_ns);
-        return;
+        continue;
       }
-      handle(message);
+      handle(buffer_);
       ++handled;
-    };
-    if constexpr (cdr::kDecodable<T>) {
-      // The serialised samples, decoded once into buffer_ (cdr.hpp).
-      SerialisedBatch batch;
-      batch.n = dds_takecdr(reader_.handle(), batch.serdata.data(), kMaxBatch, infos.data(),
-                            DDS_ANY_STATE);
-      if (batch.n < 0)
-        return Error{DdsMessage(std::string("take ") + TopicTraits<T>::kName, batch.n)};
-      if (taken != nullptr) *taken = static_cast<std::size_t>(batch.n);
-      for (dds_return_t i = 0; i < batch.n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        if (!infos[k].valid_data) continue;
-        if (Decode(*batch.serdata[k], buffer_)) deliver(buffer_);
-      }
-    } else {
-      // Into the reader's own samples, not loans: Cyclone's deserialiser then
-      // reuses their strings' memory instead of allocating and freeing each.
-      const dds_return_t n =
-          dds_take(reader_.handle(), samples_->pointers.data(), infos.data(), kMaxBatch, kMaxBatch);
-      if (n < 0) return Error{DdsMessage(std::string("take ") + TopicTraits<T>::kName, n)};
-      if (taken != nullptr) *taken = static_cast<std::size_t>(n);
-      for (dds_return_t i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        if (!infos[k].valid_data) continue;
-        FromSampleInto<T>(samples_->samples[k], buffer_);
-        deliver(buffer_);
-      }
     }
     return handled;
   }
@@ -225,21 +217,6 @@ class Reader {
     return true;
   }
 
-  // kMaxBatch samples that dds_take fills, their contents freed with them.
-  struct SampleBuffers {
-    std::array<Sample, kMaxBatch> samples{};
-    std::array<void*, kMaxBatch> pointers{};
-    SampleBuffers() {
-      for (std::size_t i = 0; i < kMaxBatch; ++i) pointers[i] = &samples[i];
-    }
-    ~SampleBuffers() {
-      for (Sample& sample : samples)
-        dds_sample_free(&sample, TopicTraits<T>::Descriptor(), DDS_FREE_CONTENTS);
-    }
-    SampleBuffers(const SampleBuffers&) = delete;
-    SampleBuffers& operator=(const SampleBuffers&) = delete;
-  };
-
   std::unique_ptr<Filter> filter_;  // its address is the Cyclone filter's argument
   Topic<T> topic_;
   ChildEntity reader_;
@@ -247,7 +224,10 @@ class Reader {
   RejectionLog rejections_;
   std::uint64_t received_ = 0;
   std::uint64_t decoded_by_cyclone_ = 0;
-  std::unique_ptr<SampleBuffers> samples_ = std::make_unique<SampleBuffers>();
+  // Cyclone's deserialiser fills these: every sample of a type cdr.hpp does
+  // not decode, and any sample it refuses (into the first).
+  std::unique_ptr<SampleBuffers<T, kMaxBatch>> samples_ =
+      std::make_unique<SampleBuffers<T, kMaxBatch>>();
   T buffer_;  // the message being handled, its capacity reused
 };
 

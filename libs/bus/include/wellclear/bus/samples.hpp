@@ -5,6 +5,8 @@
 
 #include <dds/dds.h>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -148,6 +150,24 @@ template <typename T>
 void FromSampleInto(const typename TopicTraits<T>::Sample& sample, T& value) {
   detail::Get(sample, value);
 }
+
+/// N idlc samples of T's topic with the pointer array dds_take fills them
+/// through; their contents (strings, sequences Cyclone allocated) freed with
+/// them.
+template <typename T, std::size_t N>
+struct SampleBuffers {
+  std::array<typename TopicTraits<T>::Sample, N> samples{};
+  std::array<void*, N> pointers{};
+  SampleBuffers() {
+    for (std::size_t i = 0; i < N; ++i) pointers[i] = &samples[i];
+  }
+  ~SampleBuffers() {
+    for (auto& sample : samples)
+      dds_sample_free(&sample, TopicTraits<T>::Descriptor(), DDS_FREE_CONTENTS);
+  }
+  SampleBuffers(const SampleBuffers&) = delete;
+  SampleBuffers& operator=(const SampleBuffers&) = delete;
+};
 
 /// A sample built from a domain value, freed on destruction.
 template <typename T>
