@@ -21,6 +21,12 @@ struct SbsFeedOptions {
   double reconnect_max_s = 10.0;
 };
 
+/// A Mode S feed (Beast, raw): a TCP feed and what its decoder takes.
+struct ModeSFeedOptions : SbsFeedOptions {
+  bool allow_surface = false;  ///< decode surface positions (TC 5–8)
+  bool accept_mlat = true;     ///< take multilateration frames (tracks of source MLAT)
+};
+
 /// A feed of datagrams: GDL 90, Remote ID.
 struct UdpFeedOptions {
   std::string name;
@@ -68,8 +74,8 @@ struct AltitudeLayer {
 struct FeedOptions {
   geo::Geodetic origin;
   std::vector<SbsFeedOptions> sbs;
-  std::vector<SbsFeedOptions> beast;        ///< Beast binary over TCP (30005)
-  std::vector<SbsFeedOptions> raw;          ///< AVR raw text over TCP (30002)
+  std::vector<ModeSFeedOptions> beast;      ///< Beast binary over TCP (30005)
+  std::vector<ModeSFeedOptions> raw;        ///< AVR raw text over TCP (30002)
   std::vector<UdpFeedOptions> gdl90;        ///< GDL 90 over UDP (4000)
   std::vector<AsterixFeedOptions> asterix;  ///< ASTERIX over UDP (8600)
   std::vector<UdpFeedOptions> remote_id;    ///< Remote ID over UDP, wellclear's framing (4090)

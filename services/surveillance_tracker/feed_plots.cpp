@@ -16,7 +16,8 @@ namespace {
 constexpr double kMaxGroundStretch = 10.0;
 // EPU (95 % horizontal position bound) of NACp 1..11, m: < 10, 4, 2, 1,
 // 0.5, 0.3, 0.1, 0.05 NM, then < 30, 10, 3 m (the NACp categories of RTCA
-// DO-260B and ICAO Doc 9871, which I021/090 NACp carries). NACp 0: unknown.
+// DO-260B and ICAO Doc 9871, which ADS-B operational status, aircraft.json
+// `nac_p`, GDL 90 and I021/090 carry). NACp 0: unknown.
 constexpr std::array<double, 12> kNacpEpuM = {0.0,   18520.0, 7408.0, 3704.0, 1852.0, 926.0,
                                               555.6, 185.2,   92.6,   30.0,   10.0,   3.0};
 
@@ -25,6 +26,11 @@ StampNs RecordStamp(const std::optional<double>& time_of_day_s, StampNs received
 }
 
 }  // namespace
+
+std::optional<double> NacpSigmaM(std::optional<int> nac_p) {
+  if (!nac_p || *nac_p <= 0 || *nac_p >= static_cast<int>(kNacpEpuM.size())) return std::nullopt;
+  return kNacpEpuM[static_cast<std::size_t>(*nac_p)] / feeds::kRemoteIdCircular95;
+}
 
 FeedPlacement::FeedPlacement(const FeedOptions& options)
     : frame(options.origin),
@@ -84,9 +90,10 @@ std::optional<tracking::Plot> ReportToPlot::operator()(const feeds::AircraftRepo
   tracking::Plot plot;
   plot.sensor_id = sensor_id;
   plot.stamp_ns = report.position_ns;
-  plot.source = TrackSource::kAdsb;
+  plot.source = report.mlat ? TrackSource::kMlat : TrackSource::kAdsb;
   plot.position = local.horizontal();
-  plot.covariance = Mat2::Identity() * (at_.sigma_m * at_.sigma_m);
+  const double sigma = NacpSigmaM(report.nac_p).value_or(at_.sigma_m);
+  plot.covariance = Mat2::Identity() * (sigma * sigma);
   plot.external_id = report.icao;
   plot.callsign = report.callsign;
   plot.altitude_m = altitude_m;
@@ -239,21 +246,24 @@ AsterixOutcome AsterixToPlot::Adsb(const feeds::AsterixAdsbReport& r) const {
     return out;
   }
   const std::optional<double>& time = r.position_time_s ? r.position_time_s : r.position_received_s;
-  const std::optional<feeds::AircraftReport> report =
+  std::optional<feeds::AircraftReport> report =
       feeds::AsterixAdsbToReport(r, RecordStamp(time, r.received_ns));
   if (!report) {
     out.dropped = "no_position";
     return out;
   }
+  // I021/090's NACp: σ from it as for every ADS-B report (NacpSigmaM);
+  // without one, the source's σ, else the feeds'.
+  if (r.quality && r.quality->octets >= 2) report->nac_p = r.quality->nac_p;
   std::optional<tracking::Plot> plot = report_to_plot_(*report, out.sensor->name);
   if (!plot) {
     out.dropped = "outside_layer";
     return out;
   }
-  double sigma = out.sensor->position_sigma_m.value_or(at_.sigma_m);
-  if (r.quality && r.quality->nac_p > 0 && r.quality->nac_p < static_cast<int>(kNacpEpuM.size()))
-    sigma = kNacpEpuM[static_cast<std::size_t>(r.quality->nac_p)] / feeds::kRemoteIdCircular95;
-  plot->covariance = Mat2::Identity() * (sigma * sigma);
+  if (!NacpSigmaM(report->nac_p) && out.sensor->position_sigma_m) {
+    const double sigma = *out.sensor->position_sigma_m;
+    plot->covariance = Mat2::Identity() * (sigma * sigma);
+  }
   out.plot = std::move(plot);
   return out;
 }

@@ -13,8 +13,8 @@
 //     layer). Covariance: σ_range × ρ/s (the slant-to-ground stretch, at
 //     most ×10) along the line of sight and σ_azimuth × s across it. A record
 //     with an aircraft address becomes an identified plot.
-//   - ASTERIX CAT021 ADS-B reports: as ReportToPlot, σ from NACp when the
-//     record has it.
+//   - ASTERIX CAT021 ADS-B reports: as ReportToPlot (σ from NACp when the
+//     record has it), else the source's position_sigma_m.
 //   - Remote ID: RemoteIdToPlot.
 // ASTERIX records are stamped with their time of day on the day nearest to
 // the receive time, or the receive time when they have none.
@@ -67,9 +67,16 @@ struct FeedPlacement {
   double geoid_undulation_m;
 };
 
+/// σ per axis of a position with NACp `nac_p` (1–11): its 95 % bound (EPU)
+/// / 2.448, the circular 95 % factor; empty for NACp 0 (unknown), out of
+/// range or absent. Every ADS-B path's σ (ReportToPlot, CAT021).
+std::optional<double> NacpSigmaM(std::optional<int> nac_p);
+
 /// A report → an identified plot in the local frame, or nothing when its
 /// altitude is outside the layer. Altitudes: FeedPlacement::Altitude, m
 /// above the origin's height, with their datum; the category the report says.
+/// Source MLAT for a multilateration position, else ADSB; σ from the
+/// report's NACp (NacpSigmaM), else feed_position_sigma_m.
 /// A ground speed and track received within 2 s of the position become the
 /// plot's velocity (east = v sin χ, north = v cos χ).
 class ReportToPlot {

@@ -93,6 +93,7 @@ struct FeedSourcesState {
       {
         std::lock_guard lock(shared_.mutex);
         FeedStatus& s = shared_.status[index_];
+        if (report.mlat) ++s.mlat;
         if (!plot) {
           ++s.outside_layer;
           return;
@@ -202,9 +203,13 @@ class SbsStream final : public TcpStream {
 // Beast binary or AVR text → frames → the Mode S decoder → reports.
 class ModeSStream final : public TcpStream {
  public:
-  ModeSStream(FeedSourcesState::Feed& feed, bool beast,
+  ModeSStream(FeedSourcesState::Feed& feed, bool beast, const ModeSFeedOptions& o,
               const std::optional<geo::Geodetic>& reference)
-      : feed_(feed), beast_(beast), decoder_(Config(reference), Reports(feed), Rejects(feed)) {}
+      : feed_(feed),
+        beast_(beast),
+        beast_splitter_(feed.Refusals<feeds::BeastError>("framing", feeds::BeastRejectName)),
+        avr_splitter_(feed.Refusals<feeds::AvrError>("line refused", feeds::AvrRejectName)),
+        decoder_(Config(o, reference), Reports(feed), Rejects(feed)) {}
   void Take(std::string_view bytes, StampNs now) override {
     const auto on_frame = [&](const feeds::RawFrame& f) {
       if (f.type != '1') decoder_.Decode(f.payload(), now, f.mlat);  // Mode A/C: no address
@@ -219,14 +224,18 @@ class ModeSStream final : public TcpStream {
       const feeds::ModeSCounters& c = decoder_.counters();
       s.frames = c.frames;
       s.frame_reports = c.reports;
+      s.counters["mlat_frames"] = c.mlat;
       CopyRefusals(c.rejected, feeds::ModeSRejectName, "", s.frame_refused);
       if (beast_) {
         const feeds::BeastCounters& b = beast_splitter_.counters();
         for (const auto& [name, n] : {std::pair{"beast_receiver_id", b.receiver_id},
                                       {"beast_unknown_type", b.unknown_type},
-                                      {"beast_broken", b.broken}}) {
+                                      {"beast_broken", b.broken},
+                                      {"beast_garbage", b.garbage_runs}}) {
           if (n > 0) s.frame_refused[name] = n;
         }
+        s.counters["garbage_bytes"] = b.garbage_bytes;
+        s.counters["mode_ac"] = b.mode_ac;
       } else {
         CopyRefusals(avr_splitter_.counters().rejected, feeds::AvrRejectName, "avr_",
                      s.frame_refused);
@@ -240,9 +249,12 @@ class ModeSStream final : public TcpStream {
   [[nodiscard]] std::int64_t received() const override { return decoder_.counters().frames; }
 
  private:
-  static feeds::ModeSConfig Config(const std::optional<geo::Geodetic>& reference) {
+  static feeds::ModeSConfig Config(const ModeSFeedOptions& o,
+                                   const std::optional<geo::Geodetic>& reference) {
     feeds::ModeSConfig c;
     if (reference) c.reference = feeds::LatLon{reference->latitude_deg, reference->longitude_deg};
+    c.allow_surface = o.allow_surface;
+    c.accept_mlat = o.accept_mlat;
     return c;
   }
   static feeds::ModeSDecoder::OnReport Reports(FeedSourcesState::Feed& feed) {
@@ -312,9 +324,9 @@ void RunSbs(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o) {
   RunTcp(stop, feed, o, stream);
 }
 
-void RunModeS(const std::stop_token& stop, Feed feed, const SbsFeedOptions& o, bool beast,
+void RunModeS(const std::stop_token& stop, Feed feed, const ModeSFeedOptions& o, bool beast,
               const std::optional<geo::Geodetic>& reference) {
-  ModeSStream stream(feed, beast, reference);
+  ModeSStream stream(feed, beast, o, reference);
   RunTcp(stop, feed, o, stream);
 }
 
@@ -518,6 +530,9 @@ void RunJson(const std::stop_token& stop, Feed feed, const JsonFeedOptions& o) {
   JsonSource source(o);
   std::map<std::string, StampNs> last_position;  // per ICAO: skip repeated positions
   std::int64_t failures = 0, refused = 0;
+  // Aircraft entries refused, by reason, logged as every decoder's refusals.
+  std::array<std::int64_t, feeds::kSbsRejectCount> refused_aircraft{};
+  const auto log_refused = feed.Refusals<feeds::SbsError>("aircraft refused", feeds::SbsRejectName);
   while (!stop.stop_requested()) {
     const Result<std::string> body = source.Get();
     std::string problem;
@@ -536,9 +551,12 @@ void RunJson(const std::stop_token& stop, Feed feed, const JsonFeedOptions& o) {
       });
       failures = 0;
       for (const feeds::SbsError& e : doc.value().refused) {
-        feed.Update([](FeedStatus& s) { ++s.aircraft_refused; });
-        if (ShouldLog(++refused))
-          feed.log().warn("{}: aircraft refused: {}", feed.name(), e.message);
+        const std::int64_t n = ++refused_aircraft[static_cast<std::size_t>(e.reason)];
+        feed.Update([&](FeedStatus& s) {
+          ++s.aircraft_refused;
+          s.aircraft_refused_by[feeds::SbsRejectName(e.reason)] = n;
+        });
+        log_refused(e, n);
       }
       for (const feeds::AircraftReport& r : doc.value().reports) {
         StampNs& last = last_position[r.icao];

@@ -42,10 +42,12 @@ struct FeedStatus {
   std::map<std::string, std::int64_t> frame_refused;  ///< Mode S and framing refusals by reason
   std::int64_t connects = 0;       ///< connections made (TCP) or polls answered (HTTP)
   std::int64_t refused_whole = 0;  ///< aircraft.json documents or capture lines (bad time) refused
-  std::int64_t aircraft_refused = 0;             ///< aircraft entries refused inside documents
-  std::int64_t plots = 0;                        ///< plots handed to the tracker
-  std::int64_t outside_layer = 0;                ///< reports dropped by the altitude layer
-  std::string json_schema;                       ///< aircraft.json: the schema of the last document
+  std::int64_t aircraft_refused = 0;  ///< aircraft entries refused inside documents
+  std::map<std::string, std::int64_t> aircraft_refused_by;  ///< the same, by SbsReject name
+  std::int64_t mlat = 0;           ///< reports whose position is a multilateration result
+  std::int64_t plots = 0;          ///< plots handed to the tracker
+  std::int64_t outside_layer = 0;  ///< reports dropped by the altitude layer
+  std::string json_schema;         ///< aircraft.json: the schema of the last document
   std::map<std::string, std::int64_t> unusable;  ///< aircraft.json: unusable fields by name
   /// What else a feed counts, published as feed.NAME.KEY (ASTERIX: per
   /// sensor, unknown sources; Remote ID: drones).

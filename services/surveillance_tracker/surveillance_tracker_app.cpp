@@ -40,6 +40,10 @@ void PublishFeedCounters(const FeedStatus& f, bus::StatusPublisher& status) {
   }
   status.SetCounter(prefix + "refused",
                     f.sbs.rejected_total() + f.refused_whole + f.aircraft_refused + frame_refused);
+  // aircraft.json entries by reason (a JSON feed has no SBS-1 lines).
+  for (const auto& [reason, n] : f.aircraft_refused_by)
+    status.SetCounter(prefix + "refused." + reason, n);
+  status.SetCounter(prefix + "mlat", f.mlat);
   // aircraft.json: the schema as a counter of its own name, the unusable
   // fields by name.
   if (!f.json_schema.empty()) status.SetCounter(prefix + "schema." + f.json_schema, 1);

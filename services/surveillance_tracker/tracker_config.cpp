@@ -103,8 +103,10 @@ class FeedNames {
   std::set<std::string> names_;
 };
 
-// A TCP feed (`block` sbs, beast or raw): host, port, reconnect delays, name.
-SbsFeedOptions ReadTcpFeed(const char* block, const config::SbsFeed& f, int i, FeedNames& name,
+// A TCP feed (`block` sbs, beast or raw: SbsFeed or ModeSFeed): host, port,
+// reconnect delays, name.
+template <typename Proto>
+SbsFeedOptions ReadTcpFeed(const char* block, const Proto& f, int i, FeedNames& name,
                            config::FileIssues& issues) {
   SbsFeedOptions o;
   o.host = f.host();
@@ -123,6 +125,16 @@ SbsFeedOptions ReadTcpFeed(const char* block, const config::SbsFeed& f, int i, F
              {{block, i}, {"reconnect_max_s"}});
   o.name = name({{block, i}}, f.name(),
                 std::string(block) + "-" + o.host + ":" + std::to_string(f.port()));
+  return o;
+}
+
+// A Mode S feed: the TCP fields and what its decoder takes.
+ModeSFeedOptions ReadModeSFeed(const char* block, const config::ModeSFeed& f, int i,
+                               FeedNames& name, config::FileIssues& issues) {
+  ModeSFeedOptions o;
+  static_cast<SbsFeedOptions&>(o) = ReadTcpFeed(block, f, i, name, issues);
+  if (f.has_allow_surface()) o.allow_surface = f.allow_surface();
+  if (f.has_accept_mlat()) o.accept_mlat = f.accept_mlat();
   return o;
 }
 
@@ -321,9 +333,9 @@ Result<TrackerOptions> ParseTrackerConfig(const std::string& text, const std::st
         for (int i = 0; i < proto.sbs_size(); ++i)
           out.feeds.sbs.push_back(ReadTcpFeed("sbs", proto.sbs(i), i, names, issues));
         for (int i = 0; i < proto.beast_size(); ++i)
-          out.feeds.beast.push_back(ReadTcpFeed("beast", proto.beast(i), i, names, issues));
+          out.feeds.beast.push_back(ReadModeSFeed("beast", proto.beast(i), i, names, issues));
         for (int i = 0; i < proto.raw_size(); ++i)
-          out.feeds.raw.push_back(ReadTcpFeed("raw", proto.raw(i), i, names, issues));
+          out.feeds.raw.push_back(ReadModeSFeed("raw", proto.raw(i), i, names, issues));
         for (int i = 0; i < proto.gdl90_size(); ++i)
           out.feeds.gdl90.push_back(ReadGdl90Feed(proto.gdl90(i), i, names, issues));
         for (int i = 0; i < proto.asterix_size(); ++i)

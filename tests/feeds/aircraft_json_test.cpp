@@ -44,6 +44,38 @@ TEST(AircraftJson, TakesPositionsTimesAndVelocities) {
   EXPECT_EQ(doc.schema, JsonSchema::kReadsb);
 }
 
+// readsb says where an aircraft's data came from: `type` (the best source:
+// "mlat", "adsb_icao", "tisb_icao", ...) and `mlat[]`, the fields computed by
+// multilateration (dump1090-fa and dump1090-mutability write `mlat[]` too).
+// A multilaterated position carries no NIC/NACp: they are the aircraft's.
+TEST(AircraftJson, MultilateratedPositionsAreMarkedAndCarryNoCategories) {
+  const Result<AircraftJson> r = ParseAircraftJson(R"({"now":1700000000,"aircraft":[
+    {"hex":"4ca2d6","type":"adsb_icao","lat":51.1,"lon":-0.9,"seen_pos":0.1,"nic":8,"nac_p":9,
+     "mlat":[],"tisb":[]},
+    {"hex":"4ca2d7","type":"mlat","lat":51.2,"lon":-0.9,"seen_pos":0.1,"nic":0,"nac_p":0},
+    {"hex":"4ca2d8","lat":51.3,"lon":-0.9,"seen_pos":0.1,"mlat":["lat","lon","track","gs"]},
+    {"hex":"4ca2d9","type":7,"lat":51.4,"lon":-0.9,"seen_pos":0.1,"mlat":"lat","nac_p":12}]})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const std::vector<AircraftReport>& a = r.value().reports;
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_FALSE(a[0].mlat);
+  EXPECT_EQ(a[0].nic, 8);
+  EXPECT_EQ(a[0].nac_p, 9);
+  EXPECT_TRUE(a[1].mlat);
+  EXPECT_FALSE(a[1].nac_p.has_value());
+  EXPECT_TRUE(a[2].mlat);
+  EXPECT_FALSE(a[3].mlat);
+  EXPECT_FALSE(a[3].nac_p.has_value());
+  EXPECT_EQ(r.value().unusable,
+            (std::map<std::string, int>{{"type", 1}, {"mlat", 1}, {"nac_p", 1}}));
+  // dump1090-mutability's `nucp` is a NUCp, not a NACp: not taken.
+  const Result<AircraftJson> old = ParseAircraftJson(
+      R"({"now":1700000000,"aircraft":[{"hex":"3c6dd4","altitude":3000,"nucp":7,"lat":48.3,"lon":11.7,"seen_pos":1}]})");
+  ASSERT_TRUE(old.ok());
+  ASSERT_EQ(old.value().reports.size(), 1u);
+  EXPECT_FALSE(old.value().reports[0].nac_p.has_value());
+}
+
 TEST(AircraftJson, AnUnusableFieldIsCountedByNameAndTheAircraftKept) {
   // 150000 ft is no altitude: the aircraft stays, its altitude unknown (the
   // altitude layer keeps it, the safe side).

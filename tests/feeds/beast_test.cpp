@@ -108,6 +108,33 @@ TEST(Beast, GarbageAndCutFramesResync) {
   EXPECT_EQ(s.counters().garbage_bytes, 8);
 }
 
+// A broken frame and a run of garbage are handed out with their reason and
+// its count so far, for the feed's rate-limited log.
+TEST(Beast, BrokenFramesAndGarbageRunsAreHandedOutForTheLog) {
+  std::vector<std::pair<BeastError, std::int64_t>> got;
+  BeastSplitter s([&](const BeastError& e, std::int64_t n) { got.emplace_back(e, n); });
+  std::string wire = "garbage!";
+  wire += enc::ToBeast(kIdent, 3).substr(0, 10);  // cut short by the next frame's 0x1A
+  wire += enc::ToBeast(kIdent, 4);
+  wire += "xy";
+  wire += enc::ToBeast(kIdent, 5);
+  const auto frames = Split(s, wire);
+  ASSERT_EQ(frames.size(), 2u);
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].first.reason, BeastReject::kGarbage);
+  EXPECT_EQ(got[0].first.message, "8 bytes outside any frame before a 0x1A");
+  EXPECT_EQ(got[0].second, 1);
+  EXPECT_EQ(got[1].first.reason, BeastReject::kBroken);
+  EXPECT_EQ(got[1].first.message, "type '3' frame cut short after 8 of 21 bytes by a 0x1A");
+  EXPECT_EQ(got[1].second, 1);
+  EXPECT_EQ(got[2].first.reason, BeastReject::kGarbage);
+  EXPECT_EQ(got[2].second, 2);
+  EXPECT_EQ(s.counters().garbage_runs, 2);
+  EXPECT_EQ(s.counters().garbage_bytes, 10);
+  EXPECT_STREQ(BeastRejectName(BeastReject::kBroken), "beast_broken");
+  EXPECT_STREQ(BeastRejectName(BeastReject::kGarbage), "beast_garbage");
+}
+
 TEST(Beast, EverySplitGivesTheSameFrames) {
   std::string wire = Bytes({0x00, 0x1A, 0x1A, 0x33});  // garbage, an escaped byte outside frames
   wire += Bytes({0x1A, 0xE3, 0, 0, 0, 0, 0, 0, 0x1A, 0x1A, 1});
@@ -228,6 +255,21 @@ TEST(Avr, SplitterHandlesCrLfAnySplitAndOverlongLines) {
     EXPECT_EQ(s.counters().rejected[static_cast<std::size_t>(AvrReject::kUnknownPrefix)], 1);
   }
   EXPECT_STREQ(AvrRejectName(AvrReject::kHexDigit), "hex_digit");
+}
+
+TEST(Avr, RefusedLinesAreHandedOutForTheLogPrintable) {
+  std::vector<std::pair<AvrError, std::int64_t>> got;
+  AvrSplitter s([&](const AvrError& e, std::int64_t n) { got.emplace_back(e, n); });
+  s.Feed("bad;\n*12\x01;\n" + std::string(100, 'x') + "\nugly;\n", nullptr);
+  ASSERT_EQ(got.size(), 4u);
+  EXPECT_EQ(got[0].first.reason, AvrReject::kUnknownPrefix);
+  EXPECT_EQ(got[0].first.message, "line 'bad;'");
+  EXPECT_EQ(got[1].first.reason, AvrReject::kLength);
+  EXPECT_EQ(got[1].first.message, "line '*12?;'");
+  EXPECT_EQ(got[2].first.reason, AvrReject::kLength);
+  EXPECT_EQ(got[2].first.message, "line over 64 bytes: ...");
+  EXPECT_EQ(got[2].second, 2);
+  EXPECT_EQ(got[3].second, 2);  // the second unknown prefix
 }
 
 }  // namespace

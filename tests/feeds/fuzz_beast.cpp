@@ -14,8 +14,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   wellclear::StampNs t = 0;
   auto decode = [&](const RawFrame& f) { decoder.Decode(f.payload(), t += 1'000'000, f.mlat); };
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  BeastSplitter beast;
-  AvrSplitter avr;
+  // The refusal callbacks build their messages: fuzzed too.
+  std::size_t message_bytes = 0;
+  BeastSplitter beast(
+      [&](const BeastError& e, std::int64_t) { message_bytes += e.message.size(); });
+  AvrSplitter avr([&](const AvrError& e, std::int64_t) { message_bytes += e.message.size(); });
   for (const std::string_view chunk : {bytes.substr(0, size / 2), bytes.substr(size / 2)}) {
     beast.Feed(chunk, decode);
     avr.Feed(chunk, decode);

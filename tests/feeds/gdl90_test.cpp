@@ -678,6 +678,20 @@ TEST(Gdl90Decoder, VelocityNeedsASpeedAndATrueDirection) {
   EXPECT_FALSE(report(ground).altitude_ft.has_value());
 }
 
+// §3.5.1.6: NIC and NACp ("i", "a") reach the report, whose NACp gives the
+// tracker's σ as every ADS-B feed's does.
+TEST(Gdl90Decoder, NicAndNacpGoIntoTheReport) {
+  Gdl90Traffic t = Traffic(0xA00004, 45.02, -122.0);
+  t.nic = 8;
+  t.nacp = 9;
+  Harness h;
+  h.Feed(enc::EncodeTrafficReport(t));
+  ASSERT_EQ(h.reports.size(), 1u);
+  EXPECT_EQ(h.reports[0].nic, 8);
+  EXPECT_EQ(h.reports[0].nac_p, 9);
+  EXPECT_FALSE(h.reports[0].mlat);
+}
+
 TEST(Gdl90Decoder, IgnoredAndRefusedIdsAndDroppedCallsignsAreCounted) {
   Harness h;
   Bytes bad_callsign = kSpecTrafficExample;

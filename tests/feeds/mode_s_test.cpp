@@ -53,6 +53,11 @@ struct Harness {
     decoder.Decode(bytes, t);
   }
   std::int64_t Count(ModeSReject r) const { return decoder.counters().count(r); }
+  /// The frame `hex` at `t`, then what the decoder keeps of `address`.
+  const ModeSAircraft* Heard(const std::string& hex, StampNs t, std::uint32_t address) {
+    Feed(hex, t);
+    return decoder.Aircraft(address);
+  }
   ModeSDecoder decoder;
   std::vector<AircraftReport> reports;
   std::vector<ModeSReject> rejects;
@@ -329,11 +334,86 @@ TEST(ModeSVelocity, RiddleGroundSpeedExample) {
   EXPECT_TRUE(h.reports.empty());  // velocity alone is no new position
 }
 
-TEST(ModeSVelocity, AirspeedSubtypeIsRefused) {
+// Subtypes 3–4, airspeed and heading ([B] §2.2.3.2.6.3–4; ICAO Doc 9871
+// §A.2.3.5.3–4 has the same fields): heading status bit 14, heading bits
+// 15–24 in 360/1024°, airspeed type bit 25 (1 TAS), airspeed bits 26–35 as
+// (field − 1) kt (×4 in subtype 4), then the vertical rate and the GNSS −
+// baro difference as in subtypes 1–2.
+TEST(ModeSVelocity, RiddleAirspeedExampleGivesHeadingTasAndVerticalRate) {
+  // The Riddle's "Airborne velocity" subtype 3 example: heading field 694
+  // → 243.984375°, TAS field 376 → 375 kt, VrSrc 1 (baro), down, rate field
+  // 37 → (37 − 1) · 64 = 2304 ft/min, difference field 0 (not available).
   Harness h;
-  h.Feed("8DA05F219B06B6AF189400CBC33F", kT0);  // subtype 3, 375 kt TAS
-  EXPECT_EQ(h.Count(ModeSReject::kAirspeedOnly), 1);
-  EXPECT_FALSE(h.decoder.Aircraft(0xA05F21)->report.ground_speed_kt.has_value());
+  h.Feed(enc::EncodeAirborneVelocity(0xA05F21, 100, 100, 0), kT0 - 1);  // an older ground velocity
+  const ModeSAircraft* a = h.Heard("8DA05F219B06B6AF189400CBC33F", kT0, 0xA05F21);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(h.decoder.counters().rejected_total(), 0);
+  EXPECT_EQ(a->heading_deg, 243.984375);
+  EXPECT_EQ(a->airspeed_kt, 375.0);
+  EXPECT_EQ(a->airspeed_is_true, true);
+  EXPECT_EQ(a->airspeed_ns, kT0);
+  EXPECT_EQ(a->report.vertical_rate_fpm, -2304.0);
+  EXPECT_EQ(a->vertical_rate_is_baro, true);
+  EXPECT_FALSE(a->gnss_minus_baro_ft.has_value());
+  // An airspeed is no ground velocity: the older one is no longer current,
+  // the vertical rate is, from this frame's time.
+  EXPECT_FALSE(a->report.ground_speed_kt.has_value());
+  EXPECT_FALSE(a->report.track_deg.has_value());
+  EXPECT_EQ(a->report.velocity_ns, kT0);
+}
+
+TEST(ModeSVelocity, SupersonicAirspeedSubtypeByHand) {
+  // Written bit by bit: TC 19, subtype 4; heading status 1, heading field
+  // 256 → 90°; IAS (bit 25 = 0), airspeed field 101 → (101 − 1) · 4 = 400
+  // kt; VrSrc 0 (GNSS), up, rate field 17 → 1024 ft/min; difference sign 1
+  // (GNSS below baro), field 5 → −100 ft. Parity from CRC-24.
+  std::uint64_t me = 0;
+  enc::PutBits(me, 1, 5, 19);
+  enc::PutBits(me, 6, 8, 4);
+  enc::PutBits(me, 14, 14, 1);
+  enc::PutBits(me, 15, 24, 256);
+  enc::PutBits(me, 26, 35, 101);
+  enc::PutBits(me, 38, 46, 17);
+  enc::PutBits(me, 49, 49, 1);
+  enc::PutBits(me, 50, 56, 5);
+  const enc::LongFrame frame = enc::EncodeExtendedSquitter(0x3C6DD4, me);
+  EXPECT_EQ(enc::Hex(frame), "8D3C6DD49C05000CA04485C649EA");  // computed by hand (Python)
+  Harness h;
+  h.Feed(frame, kT0);
+  const ModeSAircraft* a = h.decoder.Aircraft(0x3C6DD4);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->heading_deg, 90.0);
+  EXPECT_EQ(a->airspeed_kt, 400.0);
+  EXPECT_EQ(a->airspeed_is_true, false);
+  EXPECT_EQ(a->report.vertical_rate_fpm, 1024.0);
+  EXPECT_EQ(a->vertical_rate_is_baro, false);
+  EXPECT_EQ(a->gnss_minus_baro_ft, -100.0);
+  // The difference makes the next barometric position geometric.
+  const auto position = enc::EncodeAirbornePosition(0x3C6DD4, 48.35, 11.78, 3000, false);
+  ModeSConfig with_reference;
+  with_reference.reference = LatLon{48.35, 11.78};
+  Harness placed(with_reference);
+  placed.Feed(frame, kT0);
+  placed.Feed(position, kT0 + 1);
+  ASSERT_EQ(placed.reports.size(), 1u);
+  EXPECT_EQ(placed.reports[0].gnss_minus_baro_ft, -100.0);
+  EXPECT_EQ(placed.reports[0].vertical_rate_fpm, 1024.0);
+}
+
+TEST(ModeSVelocity, AirspeedSubtypeWithoutHeadingOrWithNothing) {
+  Harness h;
+  // Subtype 3, heading status 0, TAS field 251 → 250 kt, rate not
+  // available, difference field 9 → +200 ft.
+  const ModeSAircraft* a = h.Heard("8D3C6DD49B00009F600009EC20B2", kT0, 0x3C6DD4);
+  ASSERT_NE(a, nullptr);
+  EXPECT_FALSE(a->heading_deg.has_value());
+  EXPECT_EQ(a->airspeed_kt, 250.0);
+  EXPECT_FALSE(a->report.vertical_rate_fpm.has_value());
+  EXPECT_EQ(a->gnss_minus_baro_ft, 200.0);
+  // Subtype 3 with every field "not available": nothing to take.
+  h.Feed("8D3C6DD49B0000000000001180C8", kT0 + 1);
+  EXPECT_EQ(h.Count(ModeSReject::kNoVelocity), 1);
+  EXPECT_EQ(a->airspeed_kt, 250.0);
 }
 
 TEST(ModeSVelocity, VerticalRateSignsFromPyModeS) {
@@ -371,6 +451,33 @@ TEST(ModeSStatus, NicSupplementAndNacpAreStored) {
   EXPECT_EQ(a->nac_p, 10);
   EXPECT_EQ(a->sil, 3);
   EXPECT_EQ(a->nic_baro, 1);
+}
+
+// NIC and NACp reach the report: NACp from the status, NIC from the
+// position's type code and the supplements (A from the status, B from the
+// position's bit 8).
+TEST(ModeSStatus, NicAndNacpGoIntoTheReport) {
+  ModeSConfig config;
+  config.reference = LatLon{48.35, 11.78};
+  Harness h(config);
+  // Before any status (version unknown): no categories.
+  h.Feed(enc::EncodeAirbornePosition(0x666666, 48.35, 11.78, 3000, false), kT0);
+  ASSERT_EQ(h.reports.size(), 1u);
+  EXPECT_FALSE(h.reports[0].nic.has_value());
+  EXPECT_FALSE(h.reports[0].nac_p.has_value());
+  EXPECT_FALSE(h.reports[0].mlat);
+  h.Feed(enc::EncodeOperationalStatus(0x666666, 2, 0, 10, 3, 1), kT0 + 1);
+  h.Feed(enc::EncodeAirbornePosition(0x666666, 48.35, 11.78, 3000, true), kT0 + 2);  // TC 11
+  ASSERT_EQ(h.reports.size(), 2u);
+  EXPECT_EQ(h.reports[1].nac_p, 10);
+  EXPECT_EQ(h.reports[1].nic, 8);  // TC 11 with A = 0: Rc < 0.1 NM
+  EXPECT_EQ(PositionNic(11, 1, 1), 9);
+  EXPECT_EQ(PositionNic(9, 0, 0), 11);
+  EXPECT_EQ(PositionNic(20, 0, 0), 11);
+  EXPECT_EQ(PositionNic(16, 1, 0), 2);
+  EXPECT_EQ(PositionNic(18, 0, 0), 0);
+  EXPECT_EQ(PositionNic(7, 1, 0), 9);
+  EXPECT_FALSE(PositionNic(19, 0, 0).has_value());
 }
 
 // --- DF18 control field ------------------------------------------------------
@@ -474,6 +581,21 @@ TEST(ModeSDecoder, MlatFramesAreMarkedAndOptionallyRefused) {
   ASSERT_EQ(h.reports.size(), 1u);
   EXPECT_TRUE(h.decoder.Aircraft(0x999999)->position_is_mlat);
   EXPECT_EQ(h.decoder.counters().mlat, 2);
+  // The report says so (the tracker makes it a plot of source MLAT), and
+  // carries no integrity or accuracy category: they are the aircraft's,
+  // not the multilateration server's.
+  EXPECT_TRUE(h.reports[0].mlat);
+  h.Feed(enc::EncodeOperationalStatus(0x999999, 2, 1, 10, 3, 1), kT0 + 2);
+  h.Feed(enc::EncodeAirbornePosition(0x999999, 10, 10, 1000, false), kT0 + 3, true);
+  ASSERT_EQ(h.reports.size(), 2u);
+  EXPECT_TRUE(h.reports[1].mlat);
+  EXPECT_FALSE(h.reports[1].nac_p.has_value());
+  EXPECT_FALSE(h.reports[1].nic.has_value());
+  // Its own ADS-B next: no longer MLAT, with its categories.
+  h.Feed(enc::EncodeAirbornePosition(0x999999, 10, 10, 1000, true), kT0 + 4);
+  ASSERT_EQ(h.reports.size(), 3u);
+  EXPECT_FALSE(h.reports[2].mlat);
+  EXPECT_EQ(h.reports[2].nac_p, 10);
   ModeSConfig no_mlat;
   no_mlat.accept_mlat = false;
   Harness refusing(no_mlat);

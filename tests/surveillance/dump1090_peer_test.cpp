@@ -8,11 +8,12 @@
 //   (c) the aircraft.json file it writes, with our ParseAircraftJson,
 //   (d) its raw AVR output with our AvrSplitter + ModeSDecoder;
 // each gives a position within 1 m of one dump1090 reported (a held aircraft
-// decodes to an even and an odd place up to a CPR cell apart), the same
-// altitudes, velocities (≤ 1 kt)
-// and callsigns, within the CPR resolution (≈ 5 m) of the truth. And end to
-// end: a wellclear-tracker on dump1090's Beast output with an altitude layer
-// tracks the low aircraft within 15 m of the truth and drops the one at FL350.
+// decodes to an even and an odd place up to a CPR cell apart), the altitude
+// and vertical rate dump1090 gives, its speed within 1 kt, and callsigns; all
+// within the CPR resolution (≈ 5 m) and the fields' steps of the truth. And
+// end to end: a wellclear-tracker on dump1090's Beast output with an altitude
+// layer tracks the low aircraft within 15 m of the truth and drops the one at
+// FL350, its Beast feed's counters saying what it decoded.
 #include <signal.h>
 
 #include <algorithm>
@@ -131,15 +132,22 @@ double Metres(const feeds::AircraftReport& a, const geo::Geodetic& b) {
 
 class TrackObserver : public BusObserver {
  public:
-  TrackObserver() : participant_(bus::testing::TestDomain()), tracks_(participant_) {}
+  TrackObserver()
+      : participant_(bus::testing::TestDomain()), tracks_(participant_), statuses_(participant_) {}
   void Poll() override {
     (void)tracks_.TakeAll([&](Track&& t) { tracks[t.external_id] = std::move(t); });
+    (void)statuses_.TakeAll([&](ServiceStatus&& s) { status[s.service_id] = std::move(s); });
+  }
+  [[nodiscard]] std::int64_t Counter(const std::string& name) const {
+    return integration::Counter(status, "tracker-beast", name);
   }
   std::map<std::string, Track> tracks;  // the newest per identity
+  std::map<std::string, ServiceStatus> status;
 
  private:
   bus::Participant participant_;
   bus::Reader<Track> tracks_;
+  bus::Reader<ServiceStatus> statuses_;
 };
 
 TEST(Dump1090Peer, OurFourReadersAndTheTrackerAgreeWithDump1090) {
@@ -251,6 +259,8 @@ TEST(Dump1090Peer, OurFourReadersAndTheTrackerAgreeWithDump1090) {
 
   for (const Aircraft* a : {&kLow, &kHigh}) {
     const geo::Geodetic truth = Where(a->position);
+    ASSERT_TRUE(seen["sbs"].count(a->icao)) << Logs(dump1090);
+    const feeds::AircraftReport dump1090_says = seen["sbs"][a->icao];  // its own decoding
     for (const char* reader : {"sbs", "beast", "raw", "json"}) {
       SCOPED_TRACE(std::string(reader) + " " + a->icao);
       ASSERT_TRUE(seen[reader].count(a->icao)) << Logs(dump1090);
@@ -262,11 +272,21 @@ TEST(Dump1090Peer, OurFourReadersAndTheTrackerAgreeWithDump1090) {
                 << from_dump1090 << " m from dump1090's nearest\n";
       EXPECT_LT(Metres(r, truth), 5.0);  // CPR: 17 bits, ≈ 5 m cells
       EXPECT_LT(from_dump1090, 1.0);
-      ASSERT_TRUE(r.altitude_ft);
+      ASSERT_TRUE(r.altitude_ft && dump1090_says.altitude_ft);
       EXPECT_NEAR(*r.altitude_ft, a->altitude_ft, 12.5);  // 25 ft steps
-      ASSERT_TRUE(r.ground_speed_kt && r.track_deg);
+      EXPECT_EQ(*r.altitude_ft, *dump1090_says.altitude_ft);
+      ASSERT_TRUE(r.ground_speed_kt && r.track_deg && dump1090_says.ground_speed_kt);
       const double speed = std::hypot(a->east_kt, a->north_kt);
       EXPECT_NEAR(*r.ground_speed_kt, speed, 1.0);
+      EXPECT_NEAR(*r.ground_speed_kt, *dump1090_says.ground_speed_kt, 1.0);  // it rounds to 1 kt
+      ASSERT_TRUE(r.vertical_rate_fpm && dump1090_says.vertical_rate_fpm);
+      EXPECT_NEAR(*r.vertical_rate_fpm, a->vrate_fpm, 32.0);  // 64 ft/min steps
+      EXPECT_EQ(*r.vertical_rate_fpm, *dump1090_says.vertical_rate_fpm);
+      std::cout << reader << " " << a->icao << ": " << *r.altitude_ft << " ft, "
+                << *r.ground_speed_kt << " kt, " << *r.vertical_rate_fpm
+                << " ft/min (dump1090: " << *dump1090_says.altitude_ft << ", "
+                << *dump1090_says.ground_speed_kt << ", " << *dump1090_says.vertical_rate_fpm
+                << ")\n";
       EXPECT_NEAR(*r.track_deg,
                   geo::RadiansToDegrees(std::atan2(a->east_kt, a->north_kt)) +
                       (a->east_kt < 0 ? 360.0 : 0.0),
@@ -286,6 +306,27 @@ TEST(Dump1090Peer, OurFourReadersAndTheTrackerAgreeWithDump1090) {
   EXPECT_EQ(low.source, TrackSource::kAdsb);
   EXPECT_EQ(low.callsign, kMover.callsign);
   EXPECT_EQ(bus.tracks.count(kHigh.icao), 0u);
+  // Its Beast feed's counters (published at 4 Hz): dump1090 passes on good
+  // frames only, none multilaterated; both aircraft's positions reported,
+  // the FL350 one's dropped by the layer.
+  ASSERT_TRUE(bus.RunUntil(5s, [&] {
+    return bus.Counter("feed.dump1090.frames") > 0 &&
+           bus.Counter("feed.dump1090.outside_layer") > 0;
+  })) << Logs(tracker);
+  const std::int64_t frames = bus.Counter("feed.dump1090.frames"),
+                     reports = bus.Counter("feed.dump1090.reports");
+  std::cout << "tracker's Beast feed: " << frames << " frames, " << reports << " reports, "
+            << bus.Counter("feed.dump1090.plots") << " plots, "
+            << bus.Counter("feed.dump1090.outside_layer") << " outside the layer\n";
+  EXPECT_EQ(bus.Counter("feed.dump1090.connected"), 1);
+  EXPECT_GT(reports, 10);
+  EXPECT_GT(frames, reports);  // velocities and identifications besides the positions
+  EXPECT_EQ(bus.Counter("feed.dump1090.plots") + bus.Counter("feed.dump1090.outside_layer"),
+            reports);
+  EXPECT_EQ(bus.Counter("feed.dump1090.mlat"), 0);
+  EXPECT_EQ(bus.Counter("feed.dump1090.mlat_frames"), 0);
+  EXPECT_EQ(bus.Counter("feed.dump1090.refused.bad_crc"), -1);  // never counted
+  EXPECT_EQ(bus.Counter("feed.dump1090.refused.beast_broken"), -1);
   tracker.Signal(SIGTERM);
   EXPECT_EQ(tracker.Wait(10s), 0) << Logs(tracker);
   dump1090.Signal(SIGTERM);

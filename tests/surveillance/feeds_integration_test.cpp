@@ -4,6 +4,8 @@
 // HTTP, and wellclear-traffic's own SBS-1 server. Tracks are observed over
 // DDS on the loopback configuration and compared with the positions the
 // feeds carried, converted WGS-84 → local with GeographicLib.
+#include <signal.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -21,12 +23,14 @@
 
 #include "../bus/loopback_env.hpp"
 #include "../feeds/gdl90_encoder.hpp"
+#include "../feeds/mode_s_encoder.hpp"
 #include "../integration/fixtures.hpp"
 #include "../integration/subprocess.hpp"
 #include "../integration/temp_dir.hpp"
 
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
+#include "wellclear/feeds/beast.hpp"
 #include "wellclear/feeds/capture.hpp"
 #include "wellclear/feeds/sbs.hpp"
 #include "wellclear/geo/local_frame.hpp"
@@ -383,6 +387,9 @@ TEST(FeedsIntegration, AircraftJsonIsPolledOverHttp) {
   std::cout << "aircraft.json: track error " << (t.position - expected).norm() << " m\n";
   EXPECT_LT((t.position - expected).norm(), 1.0);
   EXPECT_GT(bus.Counter("tracker-json", "feed.readsb.connects"), 10);
+  // The entry "zzz" of every good document is refused for its address, and
+  // counted by that reason.
+  EXPECT_GE(bus.Counter("tracker-json", "feed.readsb.refused.address"), 1);
 }
 
 // dump1090-mutability only writes aircraft.json files, in the old schema
@@ -510,6 +517,116 @@ TEST(FeedsIntegration, Gdl90OverUdpBecomesAnIdentifiedTrack) {
   std::cout << "GDL 90: track error " << (t.position - expected).norm() << " m\n";
   EXPECT_LT((t.position - expected).norm(), 10.0);
   EXPECT_GT(bus.Counter("tracker-gdl90", "feed.stratux.frames"), 10);
+}
+
+// Mode S frames over TCP into the tracker's own decoder, as a receiver
+// serves them: raw AVR text ("*HEX;", port 30002) with an aircraft's ADS-B
+// and a vehicle's surface positions (allow_surface), one frame with a bad
+// CRC and one line that is no hex; Beast binary (30005) with a
+// multilaterated aircraft (readsb's MLAT timestamp), a receiver-id frame and
+// garbage. Frames encoded from the specification (tests/feeds/mode_s_encoder.hpp).
+TEST(FeedsIntegration, ModeSRawAndBeastOverTcpGiveAdsbAndMlatTracksAndTheirCounters) {
+  namespace enc = feeds::encoder;
+  TempDir dir("wellclear_feeds_it");
+  const geo::LocalFrame frame(kOrigin);
+  Result<net::TcpLineServer> raw = net::TcpLineServer::Listen("127.0.0.1", 0);
+  Result<net::TcpLineServer> beast = net::TcpLineServer::Listen("127.0.0.1", 0);
+  ASSERT_TRUE(raw.ok() && beast.ok());
+  const std::string config =
+      std::string(kOriginText) + "service_id: \"tracker-modes\"\n" +
+      "raw { host: \"127.0.0.1\" port: " + std::to_string(raw.value().port()) +
+      " name: \"raw\" allow_surface: true reconnect_initial_s: 0.25 }\n" +
+      "beast { host: \"127.0.0.1\" port: " + std::to_string(beast.value().port()) +
+      " name: \"beast\" reconnect_initial_s: 0.25 }\n" +
+      "reorder_window_s: 0.1\n";  // two feeds' receive stamps interleave
+  Subprocess tracker({WELLCLEAR_TRACKER_EXE, "--config",
+                      dir.File("tracker.textproto", config).string(), "--domain", Domain()});
+  Observer bus;
+  constexpr std::uint32_t kMlatAddress = 0x4CA2D6, kSurfaceAddress = 0xC0FFEE;
+  const Vec2 mlat_at(800.0, 300.0), surface_at(-50.0, 20.0);
+  auto geodetic = [&](const Vec2& p, double up_m) {
+    return frame.ToGeodetic({p.x(), p.y(), up_m});
+  };
+  const StampNs start = WallClockNowNs();
+  int round = 0, bad_round = -1;  // the bad frames 1 s after both feeds connected
+  const std::string raw_feed = "feed.raw.", beast_feed = "feed.beast.";
+  auto counter = [&](const std::string& name) { return bus.Counter("tracker-modes", name); };
+  const bool seen = bus.RunUntil(25s, [&] {
+    const double t = NsToSeconds(WallClockNowNs() - start);
+    if (t * 4 >= round) {  // 4 rounds per second
+      raw.value().Accept();
+      beast.value().Accept();
+      if (bad_round < 0 && raw.value().clients() > 0 && beast.value().clients() > 0)
+        bad_round = round + 4;
+      const bool odd = round % 2 == 1;
+      const geo::Geodetic a = geodetic(AircraftAt(t), kAltitudeM);
+      std::string avr;
+      auto line = [&](std::span<const std::uint8_t> f) { avr += enc::ToAvr(f) + "\r\n"; };
+      line(enc::EncodeAirbornePosition(0x3C6DD4, a.latitude_deg, a.longitude_deg,
+                                       (kOrigin.height_m + kAltitudeM) / geo::kMetresPerFoot, odd));
+      line(enc::EncodeAirborneVelocity(0x3C6DD4, 71, 33, 0));  // 36, 17 m/s
+      if (round % 4 == 0) line(enc::EncodeIdentification(0x3C6DD4, kCallsign));
+      const geo::Geodetic g = geodetic(surface_at, 0.0);
+      line(enc::EncodeSurfacePosition(kSurfaceAddress, g.latitude_deg, g.longitude_deg, 0.0, 0.0,
+                                      odd));
+      if (round == bad_round) {
+        enc::LongFrame broken = enc::EncodeIdentification(0x3C6DD4, kCallsign);
+        broken[6] ^= 0x10;
+        line(broken);
+        avr += "*8D3C6DD4ZZ000000000000000000;\r\n";  // 28 digits, two not hex
+      }
+      raw.value().Broadcast(avr);
+      const geo::Geodetic m = geodetic(mlat_at, kAltitudeM);
+      std::string wire;
+      if (round == bad_round) {
+        wire += std::string("\x1a\xe3", 2) + std::string(8, '\x01');  // readsb's receiver id
+        wire += "noise";
+      }
+      wire += enc::ToBeast(
+          enc::EncodeAirbornePosition(kMlatAddress, m.latitude_deg, m.longitude_deg, 1500.0, odd),
+          feeds::kMlatTimestamp);
+      beast.value().Broadcast(wire);
+      ++round;
+    }
+    const auto adsb = bus.Latest(kIcao);
+    const auto mlat = bus.Latest("4CA2D6");
+    return adsb && adsb->callsign == kCallsign && mlat && bus.Latest("C0FFEE") &&
+           counter(raw_feed + "refused.bad_crc") == 1 &&
+           counter(raw_feed + "refused.avr_hex_digit") == 1 &&
+           counter(beast_feed + "refused.beast_receiver_id") == 1 &&
+           counter(beast_feed + "refused.beast_garbage") >= 1 && counter(beast_feed + "mlat") > 4;
+  });
+  ASSERT_TRUE(seen) << "tracks " << bus.Latest(kIcao).has_value()
+                    << bus.Latest("4CA2D6").has_value() << bus.Latest("C0FFEE").has_value()
+                    << ", bad_crc " << counter(raw_feed + "refused.bad_crc") << ", hex_digit "
+                    << counter(raw_feed + "refused.avr_hex_digit") << ", receiver_id "
+                    << counter(beast_feed + "refused.beast_receiver_id") << ", garbage "
+                    << counter(beast_feed + "refused.beast_garbage") << ", mlat "
+                    << counter(beast_feed + "mlat") << "\n"
+                    << Logs(tracker);
+  const Track adsb = *bus.Latest(kIcao);
+  EXPECT_EQ(adsb.source, TrackSource::kAdsb);
+  EXPECT_NEAR(adsb.altitude_m, kAltitudeM, 8.0);  // 25 ft steps
+  const double error_m = (adsb.position - AircraftAt(NsToSeconds(adsb.stamp_ns - start))).norm();
+  std::cout << "raw AVR feed: track error " << error_m << " m\n";
+  EXPECT_LT(error_m, 6.0);  // CPR cells ≈ 5 m; a few ms between sending and the receive stamp
+  const Track mlat = *bus.Latest("4CA2D6");
+  EXPECT_EQ(mlat.source, TrackSource::kMlat);
+  EXPECT_LT((mlat.position - mlat_at).norm(), 6.0);
+  EXPECT_LT((bus.Latest("C0FFEE")->position - surface_at).norm(), 3.0);  // surface CPR ≈ 1.3 m
+  // The counters, as docs/feeds.md lists them.
+  EXPECT_GT(counter(raw_feed + "reports"), 2);  // both aircraft's positions
+  EXPECT_GT(counter(raw_feed + "frames"), counter(raw_feed + "reports"));  // and velocities
+  EXPECT_EQ(counter(raw_feed + "mlat"), 0);
+  EXPECT_EQ(counter(raw_feed + "refused.surface_rejected"), -1);  // allowed: never counted
+  EXPECT_EQ(counter(raw_feed + "refused"), 2);
+  EXPECT_GT(counter(beast_feed + "frames"), 4);
+  EXPECT_EQ(counter(beast_feed + "mlat_frames"), counter(beast_feed + "frames"));
+  EXPECT_GE(counter(beast_feed + "garbage_bytes"), 5);
+  EXPECT_EQ(counter(beast_feed + "mode_ac"), 0);
+  EXPECT_EQ(counter(beast_feed + "connected"), 1);
+  tracker.Signal(SIGTERM);
+  EXPECT_EQ(tracker.Wait(10s), 0) << Logs(tracker);
 }
 
 TEST(FeedsIntegration, TrafficServesItsTransponderObstaclesAsSbs1) {

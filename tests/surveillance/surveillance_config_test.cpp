@@ -1,6 +1,7 @@
 // The configuration files of wellclear-traffic and wellclear-tracker (the
 // shipped ones load; errors name file, line and field) and the tracker's
 // conversions between bus and tracking types.
+#include <cmath>
 #include <gtest/gtest.h>
 #include <map>
 #include <set>
@@ -13,6 +14,7 @@
 #include "tracker_config.hpp"
 #include "traffic_config.hpp"
 
+#include "wellclear/feeds/remote_id.hpp"
 #include "wellclear/feeds/sbs.hpp"
 #include "wellclear/geo/altitude.hpp"
 #include "wellclear/geo/units.hpp"
@@ -155,6 +157,27 @@ TEST(TrackerConfig, ShippedBeastFileDecodesModeSAgainstTheReceiver) {
   EXPECT_NE(bad.error().message.find("raw[0].port: port = 0"), std::string::npos);
   EXPECT_NE(bad.error().message.find("receiver.latitude_deg: latitude_deg = 91"),
             std::string::npos);
+  // What the decoder takes: surface positions off and MLAT on by default,
+  // each set per feed; an SBS-1 feed has neither.
+  EXPECT_FALSE(f.beast[0].allow_surface);
+  EXPECT_TRUE(f.beast[0].accept_mlat);
+  auto set = surveillance::ParseTrackerConfig(
+      "origin { latitude_deg: 48 longitude_deg: 11 }\n"
+      "beast { host: \"h\" port: 30005 allow_surface: true accept_mlat: false }\n"
+      "raw { host: \"h\" port: 30002 allow_surface: true }\n",
+      "t.textproto");
+  ASSERT_TRUE(set.ok()) << set.error().message;
+  EXPECT_TRUE(set.value().feeds.beast[0].allow_surface);
+  EXPECT_FALSE(set.value().feeds.beast[0].accept_mlat);
+  EXPECT_EQ(set.value().feeds.beast[0].name, "beast-h:30005");
+  EXPECT_TRUE(set.value().feeds.raw[0].allow_surface);
+  EXPECT_TRUE(set.value().feeds.raw[0].accept_mlat);
+  auto sbs = surveillance::ParseTrackerConfig(
+      "origin { latitude_deg: 48 longitude_deg: 11 }\nsbs { host: \"h\" port: 30003 "
+      "allow_surface: true }\n",
+      "t.textproto");
+  ASSERT_FALSE(sbs.ok());
+  EXPECT_NE(sbs.error().message.find("allow_surface"), std::string::npos) << sbs.error().message;
 }
 
 TEST(TrackerConfig, ShippedGdl90FileListensOnPort4000) {
@@ -204,6 +227,16 @@ TEST(TrackerConfig, OriginMustBeOnTheEarth) {
   EXPECT_NE(loaded.error().message.find("origin.longitude_deg"), std::string::npos);
 }
 
+// Aircraft 3C6DD4's report of a position at `t`.
+feeds::AircraftReport ReportAt(double latitude_deg, double longitude_deg, StampNs t) {
+  feeds::AircraftReport r;
+  r.icao = "3C6DD4";
+  r.latitude_deg = latitude_deg;
+  r.longitude_deg = longitude_deg;
+  r.position_ns = t;
+  return r;
+}
+
 TEST(ReportToPlot, AnAdsbReportIsAnIdentifiedPlotInTheLocalFrameInsideTheLayer) {
   surveillance::FeedOptions options;
   options.origin = {48.3538, 11.7861, 453.0};
@@ -213,12 +246,8 @@ TEST(ReportToPlot, AnAdsbReportIsAnIdentifiedPlotInTheLocalFrameInsideTheLayer) 
   const geo::LocalFrame frame(options.origin);
   const geo::Geodetic at = frame.ToGeodetic({250.0, -400.0, 100.0});
 
-  feeds::AircraftReport r;
-  r.icao = "3C6DD4";
+  feeds::AircraftReport r = ReportAt(at.latitude_deg, at.longitude_deg, 123);
   r.callsign = "DLH7AB";
-  r.latitude_deg = at.latitude_deg;
-  r.longitude_deg = at.longitude_deg;
-  r.position_ns = 123;
   r.altitude_ft = (453.0 + 100.0) / geo::kMetresPerFoot;
   const auto plot = convert(r, "receiver");
   ASSERT_TRUE(plot.has_value());
@@ -237,6 +266,46 @@ TEST(ReportToPlot, AnAdsbReportIsAnIdentifiedPlotInTheLocalFrameInsideTheLayer) 
   EXPECT_FALSE(convert(r, "receiver").has_value());
   r.altitude_ft.reset();  // no altitude: kept
   EXPECT_TRUE(convert(r, "receiver").has_value());
+  EXPECT_FALSE(convert(r, "receiver")->altitude_m.has_value());
+
+  // drop_unknown_altitude: the same report dropped; one with an altitude in
+  // the layer still kept.
+  options.altitude_layer->drop_unknown_altitude = true;
+  const surveillance::ReportToPlot dropping(options);
+  EXPECT_FALSE(dropping(r, "receiver").has_value());
+  r.altitude_ft = (453.0 + 100.0) / geo::kMetresPerFoot;
+  EXPECT_TRUE(dropping(r, "receiver").has_value());
+}
+
+// A multilateration position is a plot of source MLAT; an ADS-B position's
+// σ comes from its NACp (its 95 % bound / 2.448, as CAT021's), else the
+// feeds' σ.
+TEST(ReportToPlot, MlatIsItsOwnSourceAndNacpGivesTheSigma) {
+  surveillance::FeedOptions options;
+  options.origin = {48.3538, 11.7861, 453.0};
+  options.position_sigma_m = 10.0;
+  const surveillance::ReportToPlot convert(options);
+  feeds::AircraftReport r = ReportAt(48.36, 11.79, 5);
+  r.nac_p = 10;  // EPU < 10 m
+  auto plot = convert(r, "receiver");
+  ASSERT_TRUE(plot);
+  EXPECT_EQ(plot->source, TrackSource::kAdsb);
+  EXPECT_NEAR(std::sqrt(plot->covariance(0, 0)), 10.0 / 2.4477, 1e-3);
+  EXPECT_DOUBLE_EQ(plot->covariance(0, 1), 0.0);
+  r.nac_p = 8;  // EPU < 0.05 NM = 92.6 m
+  EXPECT_NEAR(std::sqrt(convert(r, "receiver")->covariance(1, 1)), 92.6 / 2.4477, 1e-2);
+  for (const int unknown : {0, 12, -1}) {
+    r.nac_p = unknown;
+    EXPECT_DOUBLE_EQ(convert(r, "receiver")->covariance(0, 0), 100.0) << unknown;
+  }
+  EXPECT_FALSE(surveillance::NacpSigmaM(std::nullopt).has_value());
+  EXPECT_DOUBLE_EQ(*surveillance::NacpSigmaM(11), 3.0 / feeds::kRemoteIdCircular95);
+  r.nac_p.reset();
+  r.mlat = true;
+  plot = convert(r, "receiver");
+  EXPECT_EQ(plot->source, TrackSource::kMlat);
+  EXPECT_DOUBLE_EQ(plot->covariance(0, 0), 100.0);
+  EXPECT_EQ(plot->external_id, "3C6DD4");
 }
 
 TEST(ReportToPlot, EachDatumIsPutAboveTheOriginItsOwnWay) {
@@ -247,11 +316,7 @@ TEST(ReportToPlot, EachDatumIsPutAboveTheOriginItsOwnWay) {
   options.qnh_hpa = 1023.25;
   options.geoid_undulation_m = 47.0;
   const surveillance::ReportToPlot convert(options);
-  feeds::AircraftReport r;
-  r.icao = "3C6DD4";
-  r.latitude_deg = 48.3538;
-  r.longitude_deg = 11.7861;
-  r.position_ns = 1;
+  feeds::AircraftReport r = ReportAt(48.3538, 11.7861, 1);
   // Barometric 0 ft at QNH 1023.25: 82.91 m above mean sea level (ICAO
   // standard atmosphere, geo/altitude.hpp), + N above the ellipsoid.
   r.altitude_ft = 0.0;

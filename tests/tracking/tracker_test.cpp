@@ -441,6 +441,29 @@ TEST(Plots, AReportedVelocitySettlesTheTrackInOneReport) {
               HasSubstr("velocity_covariance [0 0; 0 0] is not positive definite"));
 }
 
+// An aircraft first multilaterated, then heard on its own ADS-B: one track,
+// whose source says where its newest position came from. A radar plot that
+// lands on it does not change its source.
+TEST(Plots, ATransponderTrackTakesTheSourceOfItsNewestIdentifiedPlot) {
+  Tracker tracker;
+  Plot mlat = PlotAt(Vec2(0.0, 0.0), ScanTime(0), "4CA2D6");
+  mlat.source = TrackSource::kMlat;
+  Scan(tracker, 0, {mlat});
+  ASSERT_NE(FindByExternal(tracker, "4CA2D6"), nullptr);
+  EXPECT_EQ(FindByExternal(tracker, "4CA2D6")->source, TrackSource::kMlat);
+  EXPECT_DOUBLE_EQ(tracker.config().default_radius.For(TrackSource::kMlat),
+                   tracker.config().default_radius.adsb_m);
+  Scan(tracker, 1, {PlotAt(Vec2(1.0, 0.0), ScanTime(1), "4CA2D6")});  // ADS-B
+  EXPECT_EQ(FindByExternal(tracker, "4CA2D6")->source, TrackSource::kAdsb);
+  mlat.stamp_ns = ScanTime(2);
+  mlat.position = Vec2(2.0, 0.0);
+  Scan(tracker, 2, {mlat});
+  EXPECT_EQ(FindByExternal(tracker, "4CA2D6")->source, TrackSource::kMlat);
+  EXPECT_EQ(tracker.Tracks().size(), 1U);
+  Scan(tracker, 3, {PlotAt(Vec2(3.0, 0.0), ScanTime(3))});  // a radar plot on it
+  EXPECT_EQ(FindByExternal(tracker, "4CA2D6")->source, TrackSource::kMlat);
+}
+
 TEST(Plots, AltitudesAreFilteredWithTheirClimbRateDatumAndCategory) {
   // A transponder track climbing 5 m/s from 100 m, exact altitudes.
   Tracker tracker;

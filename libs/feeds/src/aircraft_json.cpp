@@ -131,9 +131,35 @@ std::variant<AircraftReport, SbsError, std::monostate> ParseOne(
     r.vertical_rate_fpm = rate;
     r.velocity_ns = SecondsToNs(now_s - seen.value_or(seen_pos.value_or(0.0)));
   }
-  // Quality fields are not used yet, but a broken one is worth counting.
-  (void)e.Number("nic", 0.0, 11.0);
-  (void)e.Number(f.accuracy, 0.0, 11.0);
+  // Where the position came from: readsb's `type` ("mlat": the best source
+  // of its data is multilateration) or the fields `mlat[]` lists as
+  // multilateration's (readsb, dump1090-fa, dump1090-mutability).
+  if (const auto type = a.find("type"); type != a.end()) {
+    if (!type->is_string()) {
+      e.Unusable("type");
+    } else if (type->get<std::string>() == "mlat") {
+      r.mlat = true;
+    }
+  }
+  if (const auto mlat = a.find("mlat"); mlat != a.end()) {
+    if (!mlat->is_array()) {
+      e.Unusable("mlat");
+    } else {
+      for (const json& field : *mlat)
+        if (field.is_string() &&
+            (field.get<std::string>() == "lat" || field.get<std::string>() == "lon"))
+          r.mlat = true;
+    }
+  }
+  // NIC and NACp (readsb); dump1090-mutability's `nucp` is a version 0
+  // NUCp, not a NACp: checked, not taken. A multilateration position is not
+  // the aircraft's, nor are its categories.
+  const auto nic = e.Number("nic", 0.0, 11.0);
+  const auto accuracy = e.Number(f.accuracy, 0.0, 11.0);
+  if (!r.mlat) {
+    if (nic) r.nic = static_cast<int>(*nic);
+    if (accuracy && std::string_view(f.accuracy) == "nac_p") r.nac_p = static_cast<int>(*accuracy);
+  }
   return r;
 }
 

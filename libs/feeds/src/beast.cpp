@@ -13,6 +13,7 @@ constexpr std::size_t kMaxAvrLine = 64;  // '<' + 12 + 2 + 28 + ';' = 44, with r
 
 constexpr const char* kAvrRejectNames[kAvrRejectCount] = {"unknown_prefix", "no_terminator",
                                                           "length", "hex_digit"};
+constexpr const char* kBeastRejectNames[kBeastRejectCount] = {"beast_broken", "beast_garbage"};
 
 int HexValue(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -23,9 +24,26 @@ int HexValue(char c) {
 
 }  // namespace
 
+const char* BeastRejectName(BeastReject reason) {
+  const auto i = static_cast<std::size_t>(reason);
+  return i < static_cast<std::size_t>(kBeastRejectCount) ? kBeastRejectNames[i] : "?";
+}
+
 void BeastSplitter::Restart() {
   state_ = State::kSeek;
   have_ = need_ = 0;
+  garbage_run_ = 0;
+}
+
+void BeastSplitter::EndGarbage() {
+  if (garbage_run_ == 0) return;
+  ++counters_.garbage_runs;
+  if (on_reject_) {
+    on_reject_({BeastReject::kGarbage,
+                std::to_string(garbage_run_) + " bytes outside any frame before a 0x1A"},
+               counters_.garbage_runs);
+  }
+  garbage_run_ = 0;
 }
 
 void BeastSplitter::StartType(std::uint8_t type) {
@@ -48,6 +66,7 @@ void BeastSplitter::StartType(std::uint8_t type) {
     case kEscape:
       // 0x1A 0x1A outside a frame is an escaped data byte: still garbage.
       counters_.garbage_bytes += 2;
+      garbage_run_ += 2;
       state_ = State::kSeek;
       return;
     default:
@@ -65,9 +84,11 @@ void BeastSplitter::Feed(std::span<const std::uint8_t> bytes, const OnFrame& on_
     switch (state_) {
       case State::kSeek:
         if (b == kEscape) {
+          EndGarbage();
           state_ = State::kType;
         } else {
           ++counters_.garbage_bytes;
+          ++garbage_run_;
         }
         break;
       case State::kType:
@@ -86,7 +107,16 @@ void BeastSplitter::Feed(std::span<const std::uint8_t> bytes, const OnFrame& on_
         if ((state_ == State::kBodyEscape || state_ == State::kSkipEscape) && b != kEscape) {
           // A lone 0x1A inside a frame starts the next one: this frame was
           // cut short (a receiver restart, a lost TCP segment). Resync on it.
-          if (!skipping) ++counters_.broken;
+          if (!skipping) {
+            ++counters_.broken;
+            if (on_reject_) {
+              on_reject_(
+                  {BeastReject::kBroken, std::string("type '") + type_ +
+                                             "' frame cut short after " + std::to_string(have_) +
+                                             " of " + std::to_string(need_) + " bytes by a 0x1A"},
+                  counters_.broken);
+            }
+          }
           StartType(b);
           break;
         }
@@ -162,19 +192,23 @@ std::variant<RawFrame, AvrReject> ParseAvrLine(std::string_view line) {
   return f;
 }
 
+void AvrSplitter::Refuse(AvrReject reason, std::string_view line) {
+  std::int64_t& n = counters_.rejected[static_cast<std::size_t>(reason)];
+  ++n;
+  if (!on_reject_) return;
+  std::string text = overlong_ ? "line over 64 bytes: " : "line '";
+  for (const char c : line.substr(0, 48)) text += c >= 0x20 && c < 0x7F ? c : '?';
+  text += overlong_ ? "..." : line.size() > 48 ? "...'" : "'";
+  on_reject_({reason, std::move(text)}, n);
+}
+
 void AvrSplitter::Line(std::string_view line, const OnFrame& on_frame) {
   const bool blank = line.find_first_not_of(" \t") == std::string_view::npos;
   if (blank && !overlong_) return;  // CR LF gives an empty line between the two
   ++counters_.lines;
-  if (overlong_) {
-    ++counters_.rejected[static_cast<std::size_t>(AvrReject::kLength)];
-    return;
-  }
+  if (overlong_) return Refuse(AvrReject::kLength, line);
   auto parsed = ParseAvrLine(line);
-  if (const auto* reason = std::get_if<AvrReject>(&parsed)) {
-    ++counters_.rejected[static_cast<std::size_t>(*reason)];
-    return;
-  }
+  if (const auto* reason = std::get_if<AvrReject>(&parsed)) return Refuse(*reason, line);
   ++counters_.frames;
   if (on_frame) on_frame(std::get<RawFrame>(parsed));
 }

@@ -321,6 +321,9 @@ AircraftReport ToAircraftReport(const Gdl90Traffic& t, StampNs received_ns) {
     r.velocity_ns = received_ns;
   }
   r.on_ground = !t.airborne;
+  // §3.5.1.6 Table 10: the DO-260B NIC and NACp categories, 0 = unknown.
+  r.nic = t.nic;
+  r.nac_p = t.nacp;
   return r;
 }
 

@@ -99,10 +99,10 @@ std::optional<double> SurfaceMovementKt(std::uint32_t mov) {
 }
 
 constexpr const char* kRejectNames[kModeSRejectCount] = {
-    "length",        "bad_crc",      "unknown_df",      "unused_df",     "non_icao",
-    "unknown_addr",  "unused_tc",    "bad_callsign",    "bad_altitude",  "surface_rejected",
-    "cpr_no_pair",   "cpr_too_far",  "cpr_nl_mismatch", "position_jump", "no_velocity",
-    "airspeed_only", "mlat_rejected"};
+    "length",          "bad_crc",          "unknown_df",  "unused_df",
+    "non_icao",        "unknown_addr",     "unused_tc",   "bad_callsign",
+    "bad_altitude",    "surface_rejected", "cpr_no_pair", "cpr_too_far",
+    "cpr_nl_mismatch", "position_jump",    "no_velocity", "mlat_rejected"};
 
 }  // namespace
 
@@ -235,6 +235,42 @@ double DistanceNm(LatLon a, LatLon b) {
 const char* ModeSRejectName(ModeSReject reason) {
   const auto i = static_cast<std::size_t>(reason);
   return i < static_cast<std::size_t>(kModeSRejectCount) ? kRejectNames[i] : "?";
+}
+
+std::optional<int> PositionNic(int tc, int nic_supplement_a, int nic_supplement_b) {
+  const bool both = nic_supplement_a == 1 && nic_supplement_b == 1;
+  switch (tc) {
+    case 5:  // surface: Rc < 7.5 m
+    case 9:  // airborne: Rc < 7.5 m
+    case 20:
+      return 11;
+    case 6:  // Rc < 25 m
+    case 10:
+    case 21:
+      return 10;
+    case 7:  // Rc < 75 m with A = 1, else < 0.1 NM
+      return nic_supplement_a == 1 ? 9 : 8;
+    case 11:  // Rc < 75 m with A = B = 1, else < 0.1 NM
+      return both ? 9 : 8;
+    case 12:  // Rc < 0.2 NM
+      return 7;
+    case 13:  // Rc < 0.3, 0.5 or 0.6 NM by the supplements: NIC 6 for each
+      return 6;
+    case 14:  // Rc < 1 NM
+      return 5;
+    case 15:  // Rc < 2 NM
+      return 4;
+    case 16:  // Rc < 4 NM with A = B = 1, else < 8 NM
+      return both ? 3 : 2;
+    case 17:  // Rc < 20 NM
+      return 1;
+    case 8:  // surface, NIC by supplement C (not decoded): the lowest
+    case 18:
+    case 22:
+      return 0;
+    default:
+      return std::nullopt;
+  }
 }
 
 std::int64_t ModeSCounters::rejected_total() const {
@@ -498,6 +534,16 @@ void ModeSDecoder::Position(ModeSAircraft& a, std::uint64_t me, int tc, StampNs 
   }
   r.altitude_geometric = a.altitude_is_gnss;
   r.gnss_minus_baro_ft = a.gnss_minus_baro_ft;
+  a.position_tc = tc;
+  // A multilateration result is the server's position, not the aircraft's:
+  // the aircraft's integrity and accuracy categories do not describe it.
+  r.mlat = mlat;
+  r.nic.reset();
+  r.nac_p.reset();
+  if (!mlat && a.adsb_version.value_or(0) >= 1) {
+    r.nic = PositionNic(tc, a.nic_supplement_a.value_or(0), a.nic_supplement_b.value_or(0));
+    r.nac_p = a.nac_p;
+  }
   // TC·8 + CA of the identification: TC 4..1 are sets A..D.
   if (a.category)
     r.category = CategoryOfEmitter(static_cast<char>('A' + (4 - *a.category / 8)), *a.category % 8);
@@ -509,36 +555,64 @@ void ModeSDecoder::Position(ModeSAircraft& a, std::uint64_t me, int tc, StampNs 
 }
 
 void ModeSDecoder::Velocity(ModeSAircraft& a, std::uint64_t me, StampNs received_ns, bool) {
-  // [B] §2.2.3.2.6; [Riddle] "Airborne velocity". Subtype bits 6–8.
+  // [B] §2.2.3.2.6; [Riddle] "Airborne velocity". Subtype bits 6–8: 1–2
+  // ground speed (§2.2.3.2.6.1–2), 3–4 airspeed and heading
+  // (§2.2.3.2.6.3–4), 2 and 4 supersonic (×4 kt).
   const std::uint32_t address = a.address;
   const std::uint32_t subtype = Bits(me, 6, 8);
-  if (subtype == 3 || subtype == 4) {
-    // Airspeed and magnetic heading: not a velocity over ground, which is what
-    // the tracker needs; taken as nothing rather than mixed in.
-    return Refuse(ModeSReject::kAirspeedOnly, address, "airspeed/heading velocity (subtype 3/4)");
-  }
-  if (subtype != 1 && subtype != 2) {
+  if (subtype < 1 || subtype > 4) {
     return Refuse(ModeSReject::kNoVelocity, address, "velocity subtype not 1–4");
   }
-  // East-west: direction bit 14 (1 = west), speed bits 15–24; north-south:
-  // direction bit 25 (1 = south), speed bits 26–35. Speed field 0 = not
-  // available, else (field − 1) kt, ×4 for subtype 2 (supersonic).
-  const std::uint32_t v_ew = Bits(me, 15, 24), v_ns = Bits(me, 26, 35);
-  if (v_ew == 0 || v_ns == 0) {
-    return Refuse(ModeSReject::kNoVelocity, address, "velocity component not available");
-  }
-  const double scale = subtype == 2 ? 4.0 : 1.0;
-  const double east_kt = (Bits(me, 14, 14) != 0 ? -1.0 : 1.0) * (v_ew - 1.0) * scale;
-  const double north_kt = (Bits(me, 25, 25) != 0 ? -1.0 : 1.0) * (v_ns - 1.0) * scale;
-  double track = std::atan2(east_kt, north_kt) * 180.0 / std::numbers::pi;
-  if (track < 0.0) track += 360.0;
-
-  // Vertical rate: source bit 36 (0 GNSS, 1 baro), sign bit 37 (1 = down),
-  // rate bits 38–46 in 64 ft/min, 0 = not available.
+  const double scale = subtype == 2 || subtype == 4 ? 4.0 : 1.0;
+  // Vertical rate, the same in every subtype: source bit 36 (0 GNSS, 1
+  // baro), sign bit 37 (1 = down), rate bits 38–46 in 64 ft/min, 0 = not
+  // available. GNSS minus baro altitude: sign bit 49 (1 = GNSS below baro),
+  // bits 50–56 in 25 ft, 0 = not available.
   const std::uint32_t vr = Bits(me, 38, 46);
+  const std::uint32_t diff = Bits(me, 50, 56);
   AircraftReport& r = a.report;
-  r.ground_speed_kt = std::hypot(east_kt, north_kt);
-  r.track_deg = track;
+  if (subtype >= 3) {
+    // Heading status bit 14, heading bits 15–24 in 360/1024°; airspeed type
+    // bit 25 (0 IAS, 1 TAS), airspeed bits 26–35, 0 = not available, else
+    // (field − 1) kt.
+    const bool has_heading = Bits(me, 14, 14) != 0;
+    const std::uint32_t airspeed = Bits(me, 26, 35);
+    if (!has_heading && airspeed == 0 && vr == 0 && diff == 0) {
+      return Refuse(ModeSReject::kNoVelocity, address, "airspeed velocity with nothing available");
+    }
+    if (has_heading) {
+      a.heading_deg = Bits(me, 15, 24) * 360.0 / 1024.0;
+    } else {
+      a.heading_deg.reset();
+    }
+    if (airspeed != 0) {
+      a.airspeed_kt = (airspeed - 1.0) * scale;
+      a.airspeed_is_true = Bits(me, 25, 25) != 0;
+    } else {
+      a.airspeed_kt.reset();
+      a.airspeed_is_true.reset();
+    }
+    a.airspeed_ns = received_ns;
+    // Airspeed and heading are no velocity over ground: an aircraft that
+    // sends them has none to send (it would send subtype 1/2), so the
+    // report's ground velocity is no longer current.
+    r.ground_speed_kt.reset();
+    r.track_deg.reset();
+  } else {
+    // East-west: direction bit 14 (1 = west), speed bits 15–24; north-south:
+    // direction bit 25 (1 = south), speed bits 26–35. Speed field 0 = not
+    // available, else (field − 1) kt.
+    const std::uint32_t v_ew = Bits(me, 15, 24), v_ns = Bits(me, 26, 35);
+    if (v_ew == 0 || v_ns == 0) {
+      return Refuse(ModeSReject::kNoVelocity, address, "velocity component not available");
+    }
+    const double east_kt = (Bits(me, 14, 14) != 0 ? -1.0 : 1.0) * (v_ew - 1.0) * scale;
+    const double north_kt = (Bits(me, 25, 25) != 0 ? -1.0 : 1.0) * (v_ns - 1.0) * scale;
+    double track = std::atan2(east_kt, north_kt) * 180.0 / std::numbers::pi;
+    if (track < 0.0) track += 360.0;
+    r.ground_speed_kt = std::hypot(east_kt, north_kt);
+    r.track_deg = track;
+  }
   if (vr != 0) {
     r.vertical_rate_fpm = (Bits(me, 37, 37) != 0 ? -64.0 : 64.0) * (vr - 1.0);
     a.vertical_rate_is_baro = Bits(me, 36, 36) != 0;
@@ -546,9 +620,6 @@ void ModeSDecoder::Velocity(ModeSAircraft& a, std::uint64_t me, StampNs received
     r.vertical_rate_fpm.reset();
   }
   r.velocity_ns = received_ns;
-  // GNSS minus baro altitude: sign bit 49 (1 = GNSS below baro), bits 50–56
-  // in 25 ft, 0 = not available.
-  const std::uint32_t diff = Bits(me, 50, 56);
   if (diff != 0) {
     a.gnss_minus_baro_ft = (Bits(me, 49, 49) != 0 ? -25.0 : 25.0) * (diff - 1.0);
   }

@@ -25,6 +25,12 @@ bool UpdatePositionAndVelocity(CvState& filter, const Plot& plot) {
   return std::isfinite(UpdateFullState(filter, z, R));
 }
 
+// The sources whose positions a transponder-equipped aircraft gives: its
+// own ADS-B, or a multilateration of its replies.
+bool IsTransponderSource(TrackSource s) {
+  return s == TrackSource::kAdsb || s == TrackSource::kMlat;
+}
+
 void Require(std::vector<ConfigIssue>& issues, std::optional<ConfigIssue> issue) {
   if (issue) issues.push_back(std::move(*issue));
 }
@@ -363,7 +369,13 @@ void Tracker::ApplyPlot(Entry& entry, const Plot& plot) {
         ++counters_.tracks_confirmed;
       }
     }
-    if (t.external_id == plot.external_id) entry.identified = true;
+    if (t.external_id == plot.external_id) {
+      entry.identified = true;
+      // A transponder aircraft's positions come from its own ADS-B or from
+      // multilateration, one report to the next: the track says which its
+      // newest came from.
+      if (IsTransponderSource(t.source) && IsTransponderSource(plot.source)) t.source = plot.source;
+    }
   }
   if (!plot.callsign.empty()) t.callsign = plot.callsign;
   ApplyAltitude(entry, plot);

@@ -13,7 +13,10 @@
 //     `lat`, `lon`, `seen`, `seen_pos`;
 //   - ADS-B Exchange v2 / airplanes.live API ("adsbx-v2"): `now` in ms and
 //     `ac[]` with readsb's fields.
-// The position time is now − seen_pos. A field that is there but unusable
+// The position time is now − seen_pos. Where it came from: readsb's `type`
+// ("mlat") and the `mlat[]` every schema writes (naming "lat"/"lon") mark a
+// multilateration result (AircraftReport::mlat); otherwise `nic` and
+// `nac_p` go into the report. A field that is there but unusable
 // (not a finite number, out of range) is counted by its name and taken as
 // absent: an aircraft with no usable altitude is kept with an unknown one,
 // one with no usable position is counted without position. Only an entry

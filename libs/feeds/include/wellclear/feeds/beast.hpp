@@ -26,6 +26,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 
 namespace wellclear::feeds {
@@ -43,6 +44,19 @@ struct RawFrame {
   [[nodiscard]] std::span<const std::uint8_t> payload() const { return {bytes.data(), length}; }
 };
 
+/// Why bytes of a Beast stream gave no frame (handed to on_reject).
+enum class BeastReject {
+  kBroken,   ///< a frame cut short by an unescaped 0x1A (the next frame starts there)
+  kGarbage,  ///< a run of bytes outside any frame, ended by the next 0x1A
+};
+inline constexpr int kBeastRejectCount = 2;
+const char* BeastRejectName(BeastReject reason);  ///< "beast_broken", "beast_garbage"
+
+struct BeastError {
+  BeastReject reason;
+  std::string message;
+};
+
 struct BeastCounters {
   std::int64_t frames = 0;         ///< frames handed out (types '1', '2', '3')
   std::int64_t mode_ac = 0;        ///< of which type '1'
@@ -51,14 +65,19 @@ struct BeastCounters {
   std::int64_t unknown_type = 0;   ///< other types ('4' status, 'P' ping, ...) skipped
   std::int64_t broken = 0;         ///< frames cut short by an unescaped 0x1A (resynchronised)
   std::int64_t garbage_bytes = 0;  ///< bytes outside any frame
+  std::int64_t garbage_runs = 0;   ///< runs of them (each ended by a 0x1A)
 };
 
 /// Cuts a Beast byte stream (any split into chunks) into frames; state
 /// carries over between Feed calls. After garbage or a frame cut short it
-/// resynchronises at the next lone 0x1A.
+/// resynchronises at the next lone 0x1A. A broken frame and a run of
+/// garbage are counted and handed to `on_reject` with that reason's count so
+/// far (for rate-limited logging).
 class BeastSplitter {
  public:
   using OnFrame = std::function<void(const RawFrame&)>;
+  using OnReject = std::function<void(const BeastError&, std::int64_t reason_count)>;
+  explicit BeastSplitter(OnReject on_reject = {}) : on_reject_(std::move(on_reject)) {}
   void Feed(std::span<const std::uint8_t> bytes, const OnFrame& on_frame);
   void Feed(std::string_view bytes, const OnFrame& on_frame) {
     Feed(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()),
@@ -72,7 +91,10 @@ class BeastSplitter {
  private:
   enum class State : std::uint8_t { kSeek, kType, kBody, kBodyEscape, kSkip, kSkipEscape };
   void StartType(std::uint8_t type);
+  void EndGarbage();
+  OnReject on_reject_;
   State state_ = State::kSeek;
+  std::int64_t garbage_run_ = 0;  ///< bytes of the current run
   char type_ = 0;
   std::size_t need_ = 0;  ///< body bytes of the current frame
   std::size_t have_ = 0;
@@ -90,6 +112,11 @@ enum class AvrReject {
 inline constexpr int kAvrRejectCount = 4;
 const char* AvrRejectName(AvrReject reason);
 
+struct AvrError {
+  AvrReject reason;
+  std::string message;  ///< the line's start, non-printable bytes as '?'
+};
+
 /// Parses one AVR line (line end already removed; blanks around it allowed).
 std::variant<RawFrame, AvrReject> ParseAvrLine(std::string_view line);
 
@@ -100,11 +127,14 @@ struct AvrCounters {
 };
 
 /// Cuts an AVR byte stream (any split) at CR or LF into lines, parses them
-/// and hands out the frames; refused lines are counted by reason. Lines
-/// longer than 64 bytes are refused for their length without buffering more.
+/// and hands out the frames; refused lines are counted by reason and handed
+/// to `on_reject` with that reason's count so far. Lines longer than 64
+/// bytes are refused for their length without buffering more.
 class AvrSplitter {
  public:
   using OnFrame = std::function<void(const RawFrame&)>;
+  using OnReject = std::function<void(const AvrError&, std::int64_t reason_count)>;
+  explicit AvrSplitter(OnReject on_reject = {}) : on_reject_(std::move(on_reject)) {}
   void Feed(std::string_view bytes, const OnFrame& on_frame);
   void Restart() {
     partial_.clear();
@@ -114,6 +144,8 @@ class AvrSplitter {
 
  private:
   void Line(std::string_view line, const OnFrame& on_frame);
+  void Refuse(AvrReject reason, std::string_view line);
+  OnReject on_reject_;
   std::string partial_;
   bool overlong_ = false;
   AvrCounters counters_;

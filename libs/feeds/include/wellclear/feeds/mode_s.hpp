@@ -22,8 +22,9 @@
 // address) or CF 6 (ADS-R rebroadcast with IMF 0): identification (TC 1–4),
 // surface position (TC 5–8, only when allowed), airborne position with
 // barometric altitude (TC 9–18) or GNSS height (TC 20–22), airborne velocity
-// (TC 19), operational status (TC 31). DF4/DF20 altitude and DF5/DF21 identity
-// replies for aircraft already known from an extended squitter. Frames are
+// (TC 19: ground speed subtypes 1–2, airspeed and heading subtypes 3–4, each
+// with its vertical rate and GNSS–baro difference), operational status (TC 31). DF4/DF20 altitude
+// and DF5/DF21 identity replies for aircraft already known from an extended squitter. Frames are
 // checked by CRC-24 and dropped when it fails: no error correction.
 
 #include <array>
@@ -93,6 +94,15 @@ LatLon CprLocal(std::uint32_t lat_cpr, std::uint32_t lon_cpr, bool odd, LatLon r
 /// Great-circle distance (spherical Earth, R = 3440.065 NM).
 double DistanceNm(LatLon a, LatLon b);
 
+/// The NIC of a position of type code `tc` (airborne 9–18, 20–22; surface
+/// 5–8) with NIC supplements A and B of ADS-B version ≥ 1 ([B] §2.2.3.2.3.1
+/// and §2.2.3.2.4.1, the type code / NIC tables; [Riddle] "Airborne
+/// position", "ADS-B version 1 and 2"). Where the supplements do not pick
+/// one of a type code's NICs the lower is given (TC 11: 9 only with A = B =
+/// 1; TC 16: 3 only with A = B = 1; TC 7: 9 only with A = 1; TC 8, whose
+/// NIC needs supplement C, 0). nullopt for other type codes.
+std::optional<int> PositionNic(int tc, int nic_supplement_a, int nic_supplement_b);
+
 /// Why a frame gave nothing (counted per reason by the decoder).
 enum class ModeSReject {
   kLength,           ///< not 7 or 14 bytes, or the length the DF requires
@@ -109,11 +119,10 @@ enum class ModeSReject {
   kCprTooFar,        ///< local decode farther than the reference range from the reference
   kCprNlMismatch,    ///< even and odd latitudes in different NL zones, or |lat| > 90°
   kPositionJump,     ///< position implausibly far from the previous one
-  kNoVelocity,       ///< velocity subtype 1/2 with a component "not available", or subtype 0/5–7
-  kAirspeedOnly,     ///< velocity subtype 3/4 (airspeed + heading): not a ground velocity
+  kNoVelocity,       ///< subtype 1/2 with a component "not available", 3/4 with nothing, 0/5–7
   kMlat,             ///< a multilateration frame while accept_mlat is false
 };
-inline constexpr int kModeSRejectCount = 17;
+inline constexpr int kModeSRejectCount = 16;
 const char* ModeSRejectName(ModeSReject reason);  ///< "bad_crc", "cpr_no_pair", ...
 
 struct ModeSError {
@@ -157,12 +166,22 @@ struct ModeSAircraft {
   std::optional<int> category;    ///< emitter category: TC·8 + CA of the identification (TC 1–4)
   std::optional<bool> vertical_rate_is_baro;  ///< velocity VrSrc bit: true baro, false GNSS
   std::optional<double> gnss_minus_baro_ft;   ///< velocity "difference from baro altitude"
-  std::optional<int> adsb_version;            ///< operational status, 0–2
-  std::optional<int> nic_supplement_a;        ///< operational status (version ≥ 1)
-  std::optional<int> nic_supplement_b;        ///< airborne position bit 8 (version ≥ 1)
-  std::optional<int> nac_p;                   ///< operational status (version ≥ 1), 0–11
-  std::optional<int> sil;                     ///< operational status (version ≥ 1), 0–3
-  std::optional<int> nic_baro;                ///< operational status, airborne (version ≥ 1)
+  /// Velocity subtypes 3–4 ([B] §2.2.3.2.6.3–4): the airspeed, IAS or TAS
+  /// (`airspeed_is_true`), and the heading, clockwise from magnetic north
+  /// (true north when the operational status's HRD bit says so). Not a
+  /// velocity over ground: kept here, never put into the report's ground
+  /// speed and track.
+  std::optional<double> airspeed_kt;
+  std::optional<bool> airspeed_is_true;
+  std::optional<double> heading_deg;
+  StampNs airspeed_ns = 0;              ///< when the newest subtype 3/4 frame was received
+  std::optional<int> adsb_version;      ///< operational status, 0–2
+  std::optional<int> nic_supplement_a;  ///< operational status (version ≥ 1)
+  std::optional<int> nic_supplement_b;  ///< airborne position bit 8 (version ≥ 1)
+  std::optional<int> nac_p;             ///< operational status (version ≥ 1), 0–11
+  std::optional<int> sil;               ///< operational status (version ≥ 1), 0–3
+  std::optional<int> nic_baro;          ///< operational status, airborne (version ≥ 1)
+  int position_tc = 0;                  ///< type code of the newest position frame
   struct CprFrame {
     std::uint32_t lat = 0, lon = 0;
     StampNs received_ns = 0;

@@ -120,6 +120,16 @@ struct AircraftReport {
   /// What the feed says it is: a transponder-equipped aircraft is manned
   /// traffic unless its ADS-B emitter category says otherwise.
   ObjectCategory category = ObjectCategory::kMannedAircraft;
+  /// The position is a multilateration result (a Beast/AVR frame with
+  /// readsb's MLAT timestamp, aircraft.json `type: "mlat"` or "lat" in its
+  /// `mlat[]`), not the aircraft's own report of itself.
+  bool mlat = false;
+  /// Navigation integrity and accuracy categories the aircraft reports for
+  /// this position, 0–11, 0 = unknown ([DO-260B]: NIC from the position's
+  /// type code and NIC supplements, NACp from the operational status
+  /// §2.2.3.2.7.2); empty when the feed does not say, and for MLAT positions
+  /// (not the aircraft's own).
+  std::optional<int> nic, nac_p;
 };
 
 /// The object category of an ADS-B emitter category ([DO-260B] §2.2.3.2.5.2,
