@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 
+#include "wellclear/core/messages.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/core/vec2.hpp"
 #include "wellclear/geo/local_frame.hpp"
@@ -26,6 +27,9 @@ struct SbsTarget {
   Vec2 position = Vec2::Zero();      ///< m, local, at the `now` of Due()
   Vec2 velocity = Vec2::Zero();      ///< m/s
   std::optional<double> altitude_m;  ///< m above the origin; unset: the origin's height
+  /// What the aircraft is (the obstacle's kind), sent as the CAT021 emitter
+  /// category; SBS-1 has no field for it.
+  ObjectCategory category = ObjectCategory::kMannedAircraft;
 };
 
 class SbsEmitter {

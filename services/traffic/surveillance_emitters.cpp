@@ -24,6 +24,24 @@ std::optional<std::uint32_t> Address(const std::string& hex) {
   return value;
 }
 
+// [021] I021/020 ECAT of a category, the inverse of feeds::AsterixEmitterCategory:
+// 10 rotorcraft, 12 lighter-than-air, 13 unmanned aerial vehicle; anything
+// else 0, "no ADS-B emitter category information", which a decoder takes
+// as manned traffic (the code table has no bird, and no weight class is
+// known for a manned aircraft).
+std::uint8_t EmitterCategoryOf(ObjectCategory category) {
+  switch (category) {
+    case ObjectCategory::kRotorcraft:
+      return 10;
+    case ObjectCategory::kBalloon:
+      return 12;
+    case ObjectCategory::kUas:
+      return 13;
+    default:
+      return 0;
+  }
+}
+
 // Two blocks in one datagram [P1 block: several per datagram].
 Result<std::vector<std::uint8_t>> Join(Result<std::vector<std::uint8_t>> first,
                                        Result<std::vector<std::uint8_t>> second) {
@@ -120,6 +138,7 @@ Result<std::vector<std::uint8_t>> AsterixEmitter::Adsb(std::uint8_t sac, std::ui
     q.nac_p = kNacp10Metres;
     q.octets = 2;
     r.quality = q;
+    r.emitter_category = EmitterCategoryOf(t.category);
     reports.push_back(std::move(r));
   }
   if (reports.empty()) return std::vector<std::uint8_t>{};

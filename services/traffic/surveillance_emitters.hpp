@@ -47,8 +47,10 @@ class AsterixEmitter {
                                                        const sim::RadarScan& scan) const;
   /// CAT021 reports of `targets` at `now` from the ground station SAC/SIC:
   /// position (I021/130 and the high-resolution /131), geometric height and
-  /// flight level from the altitude, ground vector, address, callsign, and
-  /// NACp 10 (< 10 m). Empty when there are no targets.
+  /// flight level from the altitude, ground vector, address, callsign,
+  /// NACp 10 (< 10 m) and the emitter category (I021/020: 10 rotorcraft, 12
+  /// balloon, 13 UAS, else 0, no information). Empty when there are no
+  /// targets.
   [[nodiscard]] Result<std::vector<std::uint8_t>> Adsb(std::uint8_t sac, std::uint8_t sic,
                                                        StampNs now,
                                                        std::span<const SbsTarget> targets) const;

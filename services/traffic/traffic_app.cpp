@@ -224,8 +224,12 @@ class TrafficLoop {
     for (std::size_t k = 0; k < world_.states().size(); ++k) {
       const sim::ObstacleSpec& spec = world_.specs()[k];
       if (spec.transponder_id.empty()) continue;
-      targets.push_back({spec.transponder_id, spec.callsign, world_.PositionAt(k, now),
-                         world_.states()[k].velocity, world_.AltitudeAt(k, now)});
+      // A transponder of no known kind is manned traffic (sim/radar.hpp).
+      const ObjectCategory category = sim::CategoryOfKind(spec.kind);
+      targets.push_back(
+          {spec.transponder_id, spec.callsign, world_.PositionAt(k, now),
+           world_.states()[k].velocity, world_.AltitudeAt(k, now),
+           category == ObjectCategory::kUnknown ? ObjectCategory::kMannedAircraft : category});
     }
     return targets;
   }

@@ -7,6 +7,16 @@
 // row of the pair while the conflict is on, the connection live. A
 // screenshot lands in the build folder (dashboard.png).
 //
+// The map is a canvas, whose labels and fading are in no DOM: a third run
+// opens the dashboard through a small same-origin proxy of this test's
+// (every request passed on to the monitor as it is) that puts one script in
+// front of the page's own. That script sets an altitude band in
+// localStorage, as the band's inputs save it, and records each text the
+// canvas fills with the globalAlpha it is filled at into a <pre>, which
+// --dump-dom then shows: the tracks' altitude labels ("alt ?" for the radar
+// track without one, "alt ↓ 500 m" for a descending manned aircraft) and the
+// band's fading (out-of-band objects faded, a track of unknown altitude never).
+//
 // Chromium runs on virtual time (--virtual-time-budget), which does not
 // advance while a fetch is pending — an open event stream would hold it
 // for ever — so the page is opened with ?transport=poll, the fallback it
@@ -134,6 +144,75 @@ Completed RunChromium(const fs::path& chromium, const TempDir& dir, const std::s
   return RunToCompletion(argv, 75s);
 }
 
+// Put in front of the dashboard's scripts by the proxy below: the band
+// 32–100 m (uav1 at 30 m and the aircraft at 500 m outside it, uav2 at 35 m
+// inside), and each canvas text with its globalAlpha, newest draw last.
+constexpr const char* kCanvasRecorder = R"(<script>
+localStorage.setItem('wellclear.dashboard.altitude-band', JSON.stringify({min: '32', max: '100'}));
+(() => {
+  const drawn = {};
+  const fill = CanvasRenderingContext2D.prototype.fillText;
+  CanvasRenderingContext2D.prototype.fillText = function (text, ...rest) {
+    drawn[String(text)] = this.globalAlpha;
+    return fill.call(this, text, ...rest);
+  };
+  setInterval(() => {
+    let pre = document.getElementById('canvas-texts');
+    if (!pre) {
+      pre = document.createElement('pre');
+      pre.id = 'canvas-texts';
+      document.body.appendChild(pre);
+    }
+    pre.textContent = JSON.stringify(drawn);
+  }, 200);
+})();
+</script>)";
+
+/// A same-origin proxy of the monitor's dashboard on 127.0.0.1: every GET
+/// passed on as it is, the page itself with kCanvasRecorder first in <head>.
+class RecordingProxy {
+ public:
+  explicit RecordingProxy(int monitor_port) : monitor_port_(monitor_port) {
+    server_.Get(".*", [this](const httplib::Request& req, httplib::Response& res) {
+      std::string target = req.path;
+      std::string separator = "?";
+      for (const auto& [key, value] : req.params) {
+        target += separator + key + "=" + value;
+        separator = "&";
+      }
+      httplib::Client upstream("127.0.0.1", monitor_port_);
+      upstream.set_read_timeout(5s);
+      const httplib::Result r = upstream.Get(target);
+      if (!r) {
+        res.status = 502;
+        return;
+      }
+      std::string body = r->body;
+      if (req.path == "/" || req.path == "/index.html") {
+        const std::size_t head = body.find("<head>");
+        if (head != std::string::npos) body.insert(head + 6, kCanvasRecorder);
+      }
+      res.status = r->status;
+      res.set_content(body, r->get_header_value("Content-Type").c_str());
+    });
+    port_ = server_.bind_to_any_port("127.0.0.1");
+    thread_ = std::thread([this] { server_.listen_after_bind(); });
+  }
+  ~RecordingProxy() {
+    server_.stop();
+    if (thread_.joinable()) thread_.join();
+  }
+  RecordingProxy(const RecordingProxy&) = delete;
+  RecordingProxy& operator=(const RecordingProxy&) = delete;
+  [[nodiscard]] int port() const { return port_; }
+
+ private:
+  int monitor_port_;
+  httplib::Server server_;
+  std::thread thread_;
+  int port_ = -1;
+};
+
 /// The start tag of every element with attribute `name`, e.g. data-vehicle-id.
 std::vector<std::string> TagsWith(const std::string& dom, const std::string& name) {
   std::vector<std::string> tags;
@@ -185,9 +264,18 @@ TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) 
                        R"("position":{"x":22,"y":24},"radius_m":6,"status":"CONFIRMED",)"
                        R"("quality":0.9})",
                        "10", "0");
+  // A manned aircraft 500 m up, descending: under DO-365B far outside every
+  // volume (700 ft at most), so it adds no alert.
+  auto aircraft = Publish("track",
+                          R"({"track_id":"adsb-9","source":"ADSB","callsign":"N123AB",)"
+                          R"("position":{"x":60,"y":40},"radius_m":30,"status":"CONFIRMED",)"
+                          R"("quality":1,"has_altitude":true,"altitude_m":500,)"
+                          R"("vertical_speed_mps":-2,"altitude_source":"PRESSURE",)"
+                          R"("category":"MANNED_AIRCRAFT"})",
+                          "10", "0");
   auto logs = [&] {
     return Logs(monitor) + Logs(*uav1) + Logs(*uav2) + Logs(*mission1) + Logs(*mission2) +
-           Logs(*track);
+           Logs(*track) + Logs(*aircraft);
   };
 
   // The monitor reports the conflict (the agents take about 5 s to get there).
@@ -242,6 +330,59 @@ TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) 
       << "the connection indicator is not live; DOM:\n"
       << dom.out;
 
+  // The canvas, through the recording proxy: the track labels' altitude
+  // and category, and what the band 32–100 m fades.
+  {
+    RecordingProxy proxy(*port);
+    ASSERT_GT(proxy.port(), 0) << "the recording proxy could not bind 127.0.0.1";
+    const std::string recorded_url =
+        "http://127.0.0.1:" + std::to_string(proxy.port()) + "/?transport=poll";
+    const Completed canvas =
+        RunChromium(*chromium, dir, "profile-canvas", {"--dump-dom"}, recorded_url);
+    ASSERT_EQ(canvas.exit_code, 0) << "chromium --dump-dom failed; stderr:\n" << canvas.err;
+    std::smatch m;
+    ASSERT_TRUE(
+        std::regex_search(canvas.out, m, std::regex(R"(<pre id="canvas-texts">([^<]*)</pre>)")))
+        << "no canvas record; DOM:\n"
+        << canvas.out;
+    // The record is JSON in a <pre>: the DOM escapes &, < and > only.
+    std::string text = m[1].str();
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}}) {
+      for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+        text.replace(at, from.size(), to);
+    }
+    const json drawn = json::parse(text, nullptr, /*allow_exceptions=*/false);
+    ASSERT_TRUE(drawn.is_object()) << "canvas record: " << text;
+    const auto alpha_of = [&](const std::string& label) -> std::optional<double> {
+      if (!drawn.contains(label) || !drawn.at(label).is_number()) return std::nullopt;
+      return drawn.at(label).get<double>();
+    };
+    const auto expect_alpha = [&](const std::string& label, double want) {
+      const std::optional<double> got = alpha_of(label);
+      ASSERT_TRUE(got.has_value()) << "\"" << label << "\" not drawn on the map; drawn: " << text;
+      EXPECT_NEAR(*got, want, 1e-6) << "\"" << label << "\"";
+    };
+    // Track labels: name, category tag and source, altitude ("alt ?" unknown).
+    expect_alpha("BALLOON (radar-7)", 1.0);  // unknown altitude: never faded
+    expect_alpha("alt ?", 1.0);
+    expect_alpha("N123AB (adsb-9)", 0.3);  // 500 m: outside the band, faded (not hidden)
+    expect_alpha("MANNED · ADSB", 0.3);
+    expect_alpha("alt ↓ 500 m", 0.3);  // descending faster than 0.5 m/s: the arrow
+    // Vehicle labels: uav1 at 30 m below the band, uav2 at 35 m in it.
+    expect_alpha("uav1", 0.3);
+    expect_alpha("alt 30 m", 0.3);
+    expect_alpha("uav2", 1.0);
+    expect_alpha("alt 35 m", 1.0);
+    // The band says it is on.
+    EXPECT_TRUE(std::regex_search(
+        canvas.out, std::regex(R"(<form class="altitude-band active" id="altitude-band")")))
+        << "the band form is not active; DOM:\n"
+        << canvas.out;
+    EXPECT_EQ(canvas.out.find(R"(<span id="altitude-band-note" hidden)"), std::string::npos)
+        << "the band's note is hidden while a band is set";
+  }
+
   // The screenshot, for people to look at (and for the README).
   const fs::path png = fs::path(WELLCLEAR_BROWSER_OUTPUT_DIR) / "dashboard.png";
   fs::remove(png);
@@ -255,7 +396,8 @@ TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) 
   EXPECT_GT(fs::file_size(png), 20'000u) << png << " is suspiciously small";
   std::cout << "dashboard screenshot: " << png.string() << "\n";
 
-  for (Subprocess* p : {uav1.get(), uav2.get(), mission1.get(), mission2.get(), track.get()}) {
+  for (Subprocess* p :
+       {uav1.get(), uav2.get(), mission1.get(), mission2.get(), track.get(), aircraft.get()}) {
     p->Signal(SIGTERM);
   }
   monitor.Signal(SIGTERM);

@@ -21,6 +21,7 @@
 #include "wellclear/feeds/asterix.hpp"
 
 #include <gtest/gtest.h>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -586,6 +587,7 @@ AsterixAdsbReport FullAdsb() {
   r.track_deg = 93.2;
   r.address = 0x3C6586;
   r.callsign = "DLH9AB";
+  r.emitter_category = 3;  // medium aircraft
   AsterixAdsbQuality q;
   q.nuc_r_nac_v = 2;
   q.nuc_p_nic = 8;
@@ -651,6 +653,7 @@ void ExpectSameAdsb(const AsterixAdsbReport& got, const AsterixAdsbReport& want)
   }
   EXPECT_EQ(got.address, want.address);
   EXPECT_EQ(got.callsign, want.callsign);
+  EXPECT_EQ(got.emitter_category, want.emitter_category);
   ASSERT_EQ(got.quality.has_value(), want.quality.has_value());
   if (want.quality) {
     const auto &g = *got.quality, &w = *want.quality;
@@ -668,6 +671,15 @@ void ExpectSameAdsb(const AsterixAdsbReport& got, const AsterixAdsbReport& want)
   }
 }
 
+// Both absent, or both present and within half the item's LSB.
+void ExpectSameToHalfLsb(const std::optional<double>& got, const std::optional<double>& want,
+                         double lsb, const char* item) {
+  ASSERT_EQ(got.has_value(), want.has_value()) << item;
+  if (want) {
+    EXPECT_NEAR(*got, *want, lsb / 2) << item;
+  }
+}
+
 AsterixSystemTrack FullTrack() {
   AsterixSystemTrack t;
   t.sac = 25;
@@ -682,8 +694,12 @@ AsterixSystemTrack FullTrack() {
   t.vy_mps = 85.75;
   t.mode3a = AsterixTrackMode3A{01234, false, false, true};
   t.flight_level = 123.25;
+  t.geometric_altitude_ft = 12750.0;
+  t.barometric_altitude_fl = 125.5;
+  t.barometric_altitude_qnh = true;
   t.address = 0x4840D6;
   t.callsign = "KLM605";
+  t.emitter_category = 5;  // heavy aircraft
   AsterixTrackStatus s;
   s.mono_sensor = true;
   s.altitude_source = 5;
@@ -739,8 +755,12 @@ void ExpectSameTrack(const AsterixSystemTrack& got, const AsterixSystemTrack& wa
   if (want.flight_level) {
     EXPECT_NEAR(*got.flight_level, *want.flight_level, 0.125);
   }
+  ExpectSameToHalfLsb(got.geometric_altitude_ft, want.geometric_altitude_ft, 6.25, "I062/130");
+  ExpectSameToHalfLsb(got.barometric_altitude_fl, want.barometric_altitude_fl, 0.25, "I062/135");
+  EXPECT_EQ(got.barometric_altitude_qnh, want.barometric_altitude_qnh);
   EXPECT_EQ(got.address, want.address);
   EXPECT_EQ(got.callsign, want.callsign);
+  EXPECT_EQ(got.emitter_category, want.emitter_category);
   ASSERT_EQ(got.status.has_value(), want.status.has_value());
   if (want.status) {
     const auto &g = *got.status, &w = *want.status;
@@ -800,7 +820,6 @@ enc::Items Cat021Others() {
   i[25] = {0x7F, 0xF0};              // 157 geometric vertical rate
   i[27] = {0x03, 0xFF};              // 165 track angle rate
   i[28] = {0x10, 0x20, 0x30};        // 077 time of report transmission
-  i[30] = {0x0D};                    // 020 emitter category: UAV
   i[31] = enc::Compound({{0, {0, 10}}, {1, {0, 90}}, {2, {0xFF, 0xEC}}, {3, {2}}});   // 220
   i[32] = {0x85, 0xDC};                                                               // 146
   i[33] = {0x05, 0xDC};                                                               // 148
@@ -842,8 +861,6 @@ enc::Items Cat062Others() {
   std::map<int, Bytes> ages;
   for (int k = 0; k < 31; ++k) ages[k] = {static_cast<std::uint8_t>(k + 1)};
   i[16] = enc::Compound(ages);  // 295, 5 primary octets
-  i[18] = {0x01, 0x90};         // 130 geometric altitude
-  i[19] = {0x80, 0xC8};         // 135 barometric altitude, QNH
   i[20] = {0xFF, 0x00};         // 220 rate of climb/descent
   i[21] =
       enc::Compound({{0, {25, 1}},
@@ -886,7 +903,7 @@ enc::Items Cat062Others() {
   return i;
 }
 
-// The I062/380 subfields 3..28 (all but ADR and ID), by their layouts.
+// The I062/380 subfields 3..28 but EMC (all not decoded), by their layouts.
 std::map<int, Bytes> Cat062_380Others() {
   return {{2, {0x40, 0x00}},
           {3, {0x81, 0x00}},
@@ -906,7 +923,6 @@ std::map<int, Bytes> Cat062_380Others() {
           {17, {0x10, 0x00}},
           {18, {0x0A}},
           {19, {0xF0, 0, 10, 0, 90, 0xFF, 0xEC, 2}},
-          {20, {0x05}},
           {21, {0x10, 0, 0, 0x02, 0, 0}},
           {22, {0x01, 0x00}},
           {23, {0x07}},
@@ -1120,6 +1136,7 @@ TEST(AsterixCat021, RoundTripsAtTheLimits) {
   low.quality->octets = 8;  // through the Ed. 2.7 validation parts
   low.quality->pic_received = true;
   low.quality->sil_per_sample = true;
+  low.emitter_category = 0;
   AsterixAdsbReport high = FullAdsb();
   high.geometric_height_ft = 0x7FFE * 6.25;  // the largest height that is not "greater than"
   high.flight_level = 8191.75;               // the largest the bits hold
@@ -1132,6 +1149,7 @@ TEST(AsterixCat021, RoundTripsAtTheLimits) {
   high.address = 0xFFFFFF;
   high.track_number = 4095;
   high.callsign = "ZZZZ9999";
+  high.emitter_category = 255;
   const Bytes block = enc::Block(21, {enc::AdsbRecord(low), enc::AdsbRecord(high)});
   Harness h;
   h.Feed(block);
@@ -1175,7 +1193,7 @@ TEST(AsterixCat021, SkipsEveryItemNotDecodedAndKeepsTheItemsAfterThem) {
   ASSERT_EQ(h.adsb.size(), 2u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
   ExpectSameAdsb(h.adsb[0], want);
   ExpectSameAdsb(h.adsb[1], want);
-  EXPECT_EQ(h.adsb[0].items_skipped, 31);  // 49 FRNs − 5 spare − 13 decoded
+  EXPECT_EQ(h.adsb[0].items_skipped, 30);  // 49 FRNs − 5 spare − 14 decoded
   // Each one alone, between I021/010 and the items decoded after it.
   for (const auto& [frn, bytes] : Cat021Others()) {
     auto one = enc::AdsbItems(want);
@@ -1205,6 +1223,7 @@ TEST(AsterixCat021, ToAircraftReport) {
   EXPECT_DOUBLE_EQ(*a->track_deg, 93.2);
   EXPECT_EQ(a->velocity_ns, 1'700'000'000'000'000'000);
   EXPECT_EQ(a->on_ground, true);
+  EXPECT_EQ(a->category, ObjectCategory::kMannedAircraft);  // I021/020 3: medium aircraft
   // Without I021/131 the 130 position; without I021/145 the geometric
   // height I021/140, said to be geometric (the tracker converts each datum);
   // without 160 no velocity.
@@ -1214,6 +1233,7 @@ TEST(AsterixCat021, ToAircraftReport) {
   r.ground_speed_kt.reset();
   r.track_deg.reset();
   r.descriptor.reset();
+  r.emitter_category = 13;  // unmanned aerial vehicle
   const auto b = AsterixAdsbToReport(r, 5);
   ASSERT_TRUE(b);
   EXPECT_DOUBLE_EQ(b->latitude_deg, 48.3538);
@@ -1224,6 +1244,9 @@ TEST(AsterixCat021, ToAircraftReport) {
   EXPECT_FALSE(b->ground_speed_kt);
   EXPECT_EQ(b->velocity_ns, 0);
   EXPECT_FALSE(b->on_ground);
+  EXPECT_EQ(b->category, ObjectCategory::kUas);
+  r.emitter_category.reset();  // no I021/020: a transponder, manned traffic
+  EXPECT_EQ(AsterixAdsbToReport(r, 5)->category, ObjectCategory::kMannedAircraft);
   // No position or no address: no report.
   r.latitude_deg.reset();
   r.longitude_deg.reset();
@@ -1321,6 +1344,10 @@ TEST(AsterixCat062, EncodedTrackRoundTripsAtTheLimits) {
   low.status->octets = 7;  // the whole FX chain
   low.status->mode5_coasting = true;
   low.status->mlat_coasting = true;
+  low.geometric_altitude_ft = -204800.0;  // the two's complement limits
+  low.barometric_altitude_fl = -4096.0;
+  low.barometric_altitude_qnh = false;
+  low.emitter_category = 0;
   AsterixSystemTrack high = FullTrack();
   high.latitude_deg = 90.0;
   high.longitude_deg = 180.0;  // fits the 32-bit field: 2^25 × 180/2^25
@@ -1334,6 +1361,9 @@ TEST(AsterixCat062, EncodedTrackRoundTripsAtTheLimits) {
   high.status = AsterixTrackStatus{};  // the first part only
   high.status->tentative = true;
   high.status->altitude_source = 7;
+  high.geometric_altitude_ft = 0x7FFF * 6.25;
+  high.barometric_altitude_fl = 4095.75;
+  high.emitter_category = 255;  // any value the bits hold
   // A track with only some subfields: no ID, no APW or ATV.
   AsterixSystemTrack sparse;
   sparse.sac = 1;
@@ -1355,10 +1385,11 @@ TEST(AsterixCat062, SkipsEveryItemAndSubfieldNotDecoded) {
   const AsterixSystemTrack want = FullTrack();
   auto items = enc::TrackItems(want);
   for (const auto& [frn, bytes] : Cat062Others()) items[frn] = bytes;
-  // 380 with all 28 subfields, ADR and ID among them; 500 with all 8.
+  // 380 with all 28 subfields, ADR, ID and EMC among them; 500 with all 8.
   auto sub380 = Cat062_380Others();
   sub380[0] = {0x48, 0x40, 0xD6};
   sub380[1] = enc::Callsign("KLM605");
+  sub380[20] = {5};
   items[11] = enc::Compound(sub380);
   EXPECT_EQ(items[11][3], 0xFE);  // 4 primary octets, the last with subfields 22..28
   const AsterixTrackAccuracy& a = *want.accuracy;
@@ -1382,7 +1413,7 @@ TEST(AsterixCat062, SkipsEveryItemAndSubfieldNotDecoded) {
   ASSERT_EQ(h.tracks.size(), 2u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
   ExpectSameTrack(h.tracks[0], want);
   ExpectSameTrack(h.tracks[1], want);
-  EXPECT_EQ(h.tracks[0].items_skipped, 18);  // 35 FRNs − 6 spare − 11 decoded
+  EXPECT_EQ(h.tracks[0].items_skipped, 16);  // 35 FRNs − 6 spare − 13 decoded
   // Each item alone among the decoded ones.
   for (const auto& [frn, bytes] : Cat062Others()) {
     auto one = enc::TrackItems(want);
@@ -1398,8 +1429,8 @@ TEST(AsterixCat062, SkipsEveryItemAndSubfieldNotDecoded) {
   // would shift the items after I062/380 and the next record.
   for (const auto& [index, bytes] : Cat062_380Others()) {
     auto one = enc::TrackItems(want);
-    one[11] =
-        enc::Compound({{0, {0x48, 0x40, 0xD6}}, {1, enc::Callsign("KLM605")}, {index, bytes}});
+    one[11] = enc::Compound(
+        {{0, {0x48, 0x40, 0xD6}}, {1, enc::Callsign("KLM605")}, {20, {5}}, {index, bytes}});
     Harness g;
     g.Feed(enc::Block(62, {enc::Record(one), enc::TrackRecord(want)}));
     ASSERT_EQ(g.tracks.size(), 2u) << "I062/380 subfield " << index + 1
@@ -1465,6 +1496,15 @@ TEST(AsterixEncode, RefusesWhatTheFieldsCannotHoldAndNamesIt) {
   t = FullTrack();
   t.status->emergency = 8;
   refused(t, "I062/080 EMS 8");
+  t = FullTrack();
+  t.geometric_altitude_ft = 204800.0;
+  refused(t, "I062/130 altitude (ft) 204800");
+  t = FullTrack();
+  t.barometric_altitude_fl = -4096.25;
+  refused(t, "I062/135 CTB (FL) -4096.25");
+  t = FullTrack();
+  t.barometric_altitude_fl.reset();
+  refused(t, "I062/135: QNH without CTB");
   AsterixPlot p = FullPlot();
   p.rho_nm = 256.0;
   refused(p, "CAT048 record 1: I048/040 RHO 256");
@@ -1641,6 +1681,153 @@ TEST(AsterixRefusal, Cat021AndCat062GarbageNeverCrashesAndCountersAddUp) {
   EXPECT_EQ(k.rejected_total(), static_cast<std::int64_t>(h.rejects.size()));
   EXPECT_LE(k.adsb_reports + k.system_tracks, k.records);
   EXPECT_GT(k.records, 0);
+}
+
+// --- categories and altitude datums (issue 22) ----------------------------------
+
+TEST(AsterixCategory, EmitterCategoryCodesOfCat021AndCat062) {
+  // [021] Ed. 2.7 I021/020 ECAT and [062] Ed. 1.21 I062/380 #21 EMC, one
+  // table: every code 0..255 against the spec's meaning of it.
+  for (int code = 0; code < 256; ++code) {
+    ObjectCategory want = ObjectCategory::kMannedAircraft;  // 0, 1–6, 11, 15, reserved 7–9, 17–19
+    if (code == 10) want = ObjectCategory::kRotorcraft;
+    if (code == 12) want = ObjectCategory::kBalloon;
+    if (code == 13) want = ObjectCategory::kUas;
+    if (code == 14 || code == 16 || code >= 20) want = ObjectCategory::kUnknown;
+    EXPECT_EQ(AsterixEmitterCategory(static_cast<std::uint8_t>(code)), want) << "code " << code;
+  }
+}
+
+TEST(AsterixCategory, HandMadeCat021EmitterCategoryReachesTheAircraftReport) {
+  // Given I021/010, 080 0x4CA2D6, 130 LAT 0x100000 = 22.5 °, LON 0x080000 =
+  // 11.25 °, and 020 (FRN 30) ECAT 10 = rotorcraft, then 12, 13, 0 and none.
+  const auto record = [](std::optional<std::uint8_t> ecat) {
+    enc::Items items{
+        {1, {0, 2}}, {6, {0x10, 0x00, 0x00, 0x08, 0x00, 0x00}}, {11, {0x4C, 0xA2, 0xD6}}};
+    if (ecat) items[30] = {*ecat};
+    return enc::Record(items);
+  };
+  Harness h;
+  h.Feed(enc::Block(21, {record(10), record(12), record(13), record(0), record(std::nullopt)}));
+  ASSERT_EQ(h.adsb.size(), 5u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  EXPECT_EQ(h.adsb[0].emitter_category, std::optional<std::uint8_t>(10));
+  EXPECT_EQ(h.adsb[0].items_skipped, 0);
+  EXPECT_FALSE(h.adsb[4].emitter_category);
+  const ObjectCategory want[] = {ObjectCategory::kRotorcraft, ObjectCategory::kBalloon,
+                                 ObjectCategory::kUas, ObjectCategory::kMannedAircraft,
+                                 ObjectCategory::kMannedAircraft};
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto report = AsterixAdsbToReport(h.adsb[i], 1);
+    ASSERT_TRUE(report);
+    EXPECT_DOUBLE_EQ(report->latitude_deg, 22.5);
+    EXPECT_EQ(report->category, want[i]) << "record " << i + 1;
+  }
+}
+
+TEST(AsterixCategory, HandMadeCat062EmitterCategoryAndAddressSayWhatATrackIs) {
+  // Given I062/010 and 040, and 380 with EMC alone (primary subfield octets
+  // 0x01 0x01 0x02: FX, FX, bit 2 of the third = subfield #21), with ADR
+  // alone (0x80), or no 380.
+  const Bytes emc_uas = {0x01, 0x01, 0x02, 13};
+  const Bytes emc_rotorcraft = {0x01, 0x01, 0x02, 10};
+  const Bytes adr = {0x80, 0x48, 0x40, 0xD6};
+  const auto record = [](std::optional<Bytes> i380) {
+    enc::Items items{{1, {9, 9}}, {12, {0x00, 0x01}}};
+    if (i380) items[11] = *i380;
+    return enc::Record(items);
+  };
+  Harness h;
+  h.Feed(
+      enc::Block(62, {record(emc_uas), record(emc_rotorcraft), record(adr), record(std::nullopt)}));
+  ASSERT_EQ(h.tracks.size(), 4u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  EXPECT_EQ(h.tracks[0].emitter_category, std::optional<std::uint8_t>(13));
+  EXPECT_FALSE(h.tracks[0].address);
+  EXPECT_EQ(h.tracks[0].items_skipped, 0);
+  EXPECT_EQ(AsterixSystemTrackCategory(h.tracks[0]), ObjectCategory::kUas);
+  EXPECT_EQ(AsterixSystemTrackCategory(h.tracks[1]), ObjectCategory::kRotorcraft);
+  EXPECT_EQ(AsterixSystemTrackCategory(h.tracks[2]), ObjectCategory::kMannedAircraft);  // Mode S
+  EXPECT_EQ(AsterixSystemTrackCategory(h.tracks[3]), ObjectCategory::kUnknown);  // primary only
+  // EMC wins over the address: an ADS-B UAV has an address too.
+  AsterixSystemTrack both = h.tracks[2];
+  both.emitter_category = 13;
+  EXPECT_EQ(AsterixSystemTrackCategory(both), ObjectCategory::kUas);
+}
+
+TEST(AsterixAltitude, HandMadeCat062AltitudesAndTheirDatums) {
+  // Given I062/010, 040 and, bit by bit from [062] Ed. 1.21:
+  //   080 first part MON SPI MRH SRC(3) CNF FX: MRH 1 SRC 1 (GNSS) = 0x24,
+  //       MRH 0 SRC 1 = 0x04, MRH 1 SRC 6 (default height) = 0x38;
+  //   130 0x0190 = 400 × 6.25 = 2500 ft (above the WGS-84 ellipsoid);
+  //   135 0x80C8 = QNH applied, CTB 200 / 4 = FL 50; 0x00C8 without QNH;
+  //   136 0x0064 = FL 25.
+  const auto record = [](std::optional<std::uint8_t> status, bool i130,
+                         std::optional<std::uint8_t> i135_high, bool i136) {
+    enc::Items items{{1, {9, 9}}, {12, {0x00, 0x01}}};
+    if (status) items[13] = {*status};
+    if (i136) items[17] = {0x00, 0x64};
+    if (i130) items[18] = {0x01, 0x90};
+    if (i135_high) items[19] = {*i135_high, 0xC8};
+    return enc::Record(items);
+  };
+  Harness h;
+  h.Feed(enc::Block(62, {
+                            record(0x24, true, 0x80, true),           // 1: MRH, GNSS
+                            record(0x04, true, 0x80, true),           // 2: baro more reliable
+                            record(0x04, true, 0x80, false),          // 3: no 136: 135, QNH
+                            record(0x04, true, 0x00, false),          // 4: 135 without QNH
+                            record(0x04, true, std::nullopt, false),  // 5: 130 alone
+                            record(0x38, true, std::nullopt, false),  // 6: a default height
+                            record(std::nullopt, true, std::nullopt, false),   // 7: no SRC
+                            record(std::nullopt, false, std::nullopt, false),  // 8: nothing
+                        }));
+  ASSERT_EQ(h.tracks.size(), 8u) << (h.rejects.empty() ? "" : h.rejects[0].first.message);
+  EXPECT_DOUBLE_EQ(*h.tracks[0].geometric_altitude_ft, 2500.0);
+  EXPECT_DOUBLE_EQ(*h.tracks[0].barometric_altitude_fl, 50.0);
+  EXPECT_TRUE(h.tracks[0].barometric_altitude_qnh);
+  EXPECT_FALSE(h.tracks[3].barometric_altitude_qnh);
+  EXPECT_DOUBLE_EQ(*h.tracks[0].flight_level, 25.0);
+  EXPECT_EQ(h.tracks[0].items_skipped, 0);
+  struct Want {
+    double feet;
+    AltitudeSource source;
+    bool qnh;
+  };
+  const std::optional<Want> want[] = {Want{2500.0, AltitudeSource::kGeometric, false},
+                                      Want{2500.0, AltitudeSource::kPressure, false},
+                                      Want{5000.0, AltitudeSource::kPressure, true},
+                                      Want{5000.0, AltitudeSource::kPressure, false},
+                                      Want{2500.0, AltitudeSource::kGeometric, false},
+                                      std::nullopt,
+                                      std::nullopt,
+                                      std::nullopt};
+  for (std::size_t i = 0; i < 8; ++i) {
+    const auto got = AsterixSystemTrackAltitude(h.tracks[i]);
+    ASSERT_EQ(got.has_value(), want[i].has_value()) << "record " << i + 1;
+    if (!got) continue;
+    EXPECT_DOUBLE_EQ(got->altitude_ft, want[i]->feet) << "record " << i + 1;
+    EXPECT_EQ(got->source, want[i]->source) << "record " << i + 1;
+    EXPECT_EQ(got->qnh_corrected, want[i]->qnh) << "record " << i + 1;
+  }
+  // Record 2's measured flight level is FL 25: 2500 ft barometric.
+  EXPECT_DOUBLE_EQ(*h.tracks[1].flight_level * 100.0, 2500.0);
+}
+
+TEST(AsterixAltitude, EverySrcOfI062_080DecidesWhetherI062_130IsTaken) {
+  // [062] 080 SRC: 1 GNSS, 2 3D radar, 3 triangulation, 7 multilateration
+  // are measurements; 0 no source, 4 coverage, 5 speed table, 6 default are not.
+  for (int src = 0; src < 8; ++src) {
+    AsterixSystemTrack t;
+    t.geometric_altitude_ft = 1000.0;
+    t.status = AsterixTrackStatus{};
+    t.status->geometric_height_reliable = true;
+    t.status->altitude_source = src;
+    const bool measured = src == 1 || src == 2 || src == 3 || src == 7;
+    const auto got = AsterixSystemTrackAltitude(t);
+    EXPECT_EQ(got.has_value(), measured) << "SRC " << src;
+    if (got) {
+      EXPECT_EQ(got->source, AltitudeSource::kGeometric);
+    }
+  }
 }
 
 }  // namespace

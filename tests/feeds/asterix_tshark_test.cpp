@@ -215,6 +215,8 @@ std::vector<AsterixAdsbReport> AdsbReports() {
     r.track_deg = 9.1 * k;
     r.address = 0x3C0000u + 0x1357u * static_cast<std::uint32_t>(k);
     r.callsign = Callsign(k);
+    // I021/020, every code of the table (0..24) and some records without it.
+    if (k % 8 != 7) r.emitter_category = static_cast<std::uint8_t>(k % 25);
     AsterixAdsbQuality q;
     q.nuc_r_nac_v = k % 8;
     q.nuc_p_nic = k % 16;
@@ -262,6 +264,13 @@ std::vector<AsterixSystemTrack> SystemTracks() {
     t.flight_level = -15.0 + 38.25 * k;
     if (k % 4 != 3) t.address = 0x400000u + 0x2468u * static_cast<std::uint32_t>(k);
     if (k % 4 != 2) t.callsign = Callsign(k);
+    // I062/380 EMC (codes 1..24), I062/130 and /135 across their ranges.
+    if (k % 4 != 1) t.emitter_category = static_cast<std::uint8_t>(1 + (k * 7) % 24);
+    if (k % 5 != 2) t.geometric_altitude_ft = -1500.0 + 3800.0 * k;
+    if (k % 5 != 3) {
+      t.barometric_altitude_fl = -15.0 + 38.25 * k;
+      t.barometric_altitude_qnh = k % 2 == 0;
+    }
     AsterixTrackStatus s;
     s.mono_sensor = k % 2 == 0;
     s.spi = k % 3 == 0;
@@ -490,6 +499,7 @@ void Emit(const AsterixAdsbReport& r, Sink& s) {
   s.Num("021_160_GS", gs / 3600.0, 1.0 / 16384);
   s.Num("021_160_TA", *r.track_deg, kAngle16);
   s.Text("021_170_VALUE", r.callsign);
+  if (r.emitter_category) s.Num("021_020_VALUE", *r.emitter_category);
 }
 
 void Emit(const AsterixSystemTrack& t, Sink& s) {
@@ -508,6 +518,7 @@ void Emit(const AsterixSystemTrack& t, Sink& s) {
   s.Num("062_060_MODE3A", t.mode3a->code);
   if (t.address) s.Num("062_380_ADR_VALUE", *t.address);
   if (!t.callsign.empty()) s.Text("062_380_ID_VALUE", t.callsign);
+  if (t.emitter_category) s.Num("062_380_EMC_VALUE", *t.emitter_category);
   s.Num("062_040_VALUE", *t.track_number);
   const auto& st = *t.status;
   s.Flag("062_080_MON", st.mono_sensor);
@@ -555,6 +566,11 @@ void Emit(const AsterixSystemTrack& t, Sink& s) {
     s.Flag("062_080_IEC", st.inconsistent_emergency);
   }
   s.Num("062_136_VALUE", *t.flight_level, 0.25);
+  if (t.geometric_altitude_ft) s.Num("062_130_VALUE", *t.geometric_altitude_ft, 6.25);
+  if (t.barometric_altitude_fl) {
+    s.Flag("062_135_QNH", t.barometric_altitude_qnh);
+    s.Num("062_135_CTB", *t.barometric_altitude_fl, 0.25);
+  }
   const auto& a = *t.accuracy;
   if (a.sigma_x_m) {
     s.Num("062_500_APC_X", *a.sigma_x_m, 0.5);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <optional>
+#include <string>
 
 #include "../monitor/test_objects.hpp"
 
@@ -266,6 +268,111 @@ TEST(AgentCore, RequireSurveillanceWaitsIdleUntilATrackerIsHeard) {
   EXPECT_EQ(core.Tick(kAtOrigin, kT0 + 3 * kNsPerSecond).mode, VehicleMode::kIdle);
   core.OnTrackerHeartbeat(kT0 + 3 * kNsPerSecond);
   EXPECT_EQ(core.Tick(kAtOrigin, kT0 + 3 * kNsPerSecond + kTick).mode, VehicleMode::kEnRoute);
+}
+
+// --- issue 22: the law's set is the vertical band |z_i − z_k| ≤ h_a,i + h_k ---
+
+// A vehicle on the layer 30 m with h_s 10 m, h_a 20 m, flying east past a
+// rock on its way (as AvoidsAnObstacleOnItsWayAndSaysSo).
+AgentSettings Layered() {
+  AgentSettings s = Settings();
+  s.altitude_m = 30.0;
+  s.safety_half_height_m = 10.0;
+  s.avoidance_half_height_m = 20.0;
+  return s;
+}
+
+Track RockAt(std::optional<double> altitude_m, double vertical_speed_mps = 0.0) {
+  Track t = MakeTrack("rock", Vec2(12.0, 0.5), Vec2::Zero(), kT0);
+  if (altitude_m) {
+    t.has_altitude = true;
+    t.altitude_m = *altitude_m;
+    t.vertical_speed_mps = vertical_speed_mps;
+  }
+  return t;
+}
+
+TickResult TickWith(const AgentSettings& settings, const Track& track) {
+  AgentCore core(settings);
+  core.SetRoute({Vec2(100.0, 0.0)});
+  core.OnTrack(track, kT0);
+  return core.Tick(kAtOrigin, kT0);
+}
+
+void ExpectStraight(const TickResult& r) {
+  EXPECT_EQ(r.mode, VehicleMode::kEnRoute);
+  EXPECT_EQ(r.active_obstacles, 0);
+  EXPECT_TRUE(r.nearest_obstacle_id.empty()) << r.nearest_obstacle_id;
+  EXPECT_NEAR((r.command - Vec2(6.0, 0.0)).norm(), 0.0, 1e-12);
+}
+
+void ExpectAvoided(const TickResult& r, const std::string& id) {
+  EXPECT_EQ(r.mode, VehicleMode::kAvoiding);
+  EXPECT_EQ(r.active_obstacles, 1);
+  EXPECT_EQ(r.nearest_obstacle_id, id);
+}
+
+TEST(AgentCoreVertical, ATrackOutsideTheAvoidanceBandIsNotInTheLawNorTheNearest) {
+  // 60 m above the layer: |30 − 90| = 60 > h_a + h_k = 20 + 0.
+  ExpectStraight(TickWith(Layered(), RockAt(90.0)));
+  // The band's edges: 20 m below and above are in it (≤), 20.5 m is not.
+  ExpectAvoided(TickWith(Layered(), RockAt(10.0)), "rock");
+  ExpectAvoided(TickWith(Layered(), RockAt(50.0)), "rock");
+  ExpectStraight(TickWith(Layered(), RockAt(50.5)));
+  // 15 m above: avoided exactly as in the plane (the same command).
+  const TickResult near = TickWith(Layered(), RockAt(45.0));
+  const TickResult plane = TickWith(Settings(), RockAt(std::nullopt));
+  ExpectAvoided(near, "rock");
+  EXPECT_EQ(near.command, plane.command);
+  EXPECT_EQ(near.nearest_clearance_m, plane.nearest_clearance_m);
+}
+
+TEST(AgentCoreVertical, UnknownAltitudeOrUnboundedBandIsEveryAltitude) {
+  // A track without an altitude is at every altitude: avoided by a layered vehicle.
+  ExpectAvoided(TickWith(Layered(), RockAt(std::nullopt)), "rock");
+  // A vehicle without half heights (the paper's plane) avoids a track 500 m up.
+  ExpectAvoided(TickWith(Settings(), RockAt(530.0)), "rock");
+}
+
+TEST(AgentCoreVertical, ATracksAltitudeIsPropagatedWithItsVerticalSpeed) {
+  // Stamped 2 s ago at 90 m descending at 20 m/s: at 50 m now, in the band.
+  Track descending = RockAt(90.0, -20.0);
+  descending.stamp_ns = kT0 - 2 * kNsPerSecond;
+  descending.velocity = Vec2::Zero();
+  ExpectAvoided(TickWith(Layered(), descending), "rock");
+  // Climbing from 90 m: further out.
+  Track climbing = RockAt(90.0, 20.0);
+  climbing.stamp_ns = kT0 - 2 * kNsPerSecond;
+  ExpectStraight(TickWith(Layered(), climbing));
+}
+
+TEST(AgentCoreVertical, SetAltitudeMovesTheBand) {
+  AgentCore core(Layered());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  core.OnTrack(RockAt(90.0), kT0);
+  ExpectStraight(core.Tick(kAtOrigin, kT0));
+  core.SetAltitude(80.0, 0.0);  // the backend reports 80 m: 10 m below the rock
+  EXPECT_DOUBLE_EQ(core.altitude_m(), 80.0);
+  ExpectAvoided(core.Tick(kAtOrigin, kT0 + kTick), "rock");
+}
+
+TEST(AgentCoreVertical, AnotherVehicleCountsWithItsSafetyHalfHeight) {
+  // uav2 on its way; its band is h_a,1 + h_s,2 = 20 + 10 = 30 m around z_1 = 30.
+  const auto tick_with_vehicle = [](double z2, double h_s2_bus) {
+    AgentCore core(Layered());
+    core.SetRoute({Vec2(100.0, 0.0)});
+    VehicleState other = MakeVehicle("uav2", Vec2(12.0, 0.5), Vec2::Zero(), kT0);
+    other.altitude_m = z2;
+    other.safety_half_height_m = h_s2_bus;  // on the bus 0 = unbounded
+    core.OnVehicleState(other, kT0);
+    return core.Tick(kAtOrigin, kT0);
+  };
+  ExpectAvoided(tick_with_vehicle(60.0, 10.0), "uav2");  // |Δz| = 30 ≤ 30
+  ExpectStraight(tick_with_vehicle(61.0, 10.0));         // 31 > 30
+  // A vehicle that sends no altitude (altitude 0, half heights 0 on the
+  // bus: unbounded) is at every altitude, even 30 m below this layer and more.
+  ExpectAvoided(tick_with_vehicle(0.0, 0.0), "uav2");
+  ExpectAvoided(tick_with_vehicle(500.0, 0.0), "uav2");
 }
 
 }  // namespace

@@ -97,6 +97,7 @@ enum Frn021 : int {
   k021_145 = 21,
   k021_160 = 26,
   k021_170 = 29,
+  k021_020 = 30,
 };
 
 constexpr double kDegreesPer24 = 180.0 / 8388608.0;     // I021/130: 180/2^23 °
@@ -213,13 +214,32 @@ std::variant<AsterixAdsbReport, AsterixError> Decode021(const Items& item, const
       r.callsign_dropped = true;
     }
   }
+  if (present[k021_020]) r.emitter_category = item[k021_020][0];  // ECAT
   r.items_skipped = SkippedItems(
       present, FrnMask({k021_010, k021_040, k021_161, k021_071, k021_130, k021_131, k021_080,
-                        k021_073, k021_140, k021_090, k021_145, k021_160, k021_170}));
+                        k021_073, k021_140, k021_090, k021_145, k021_160, k021_170, k021_020}));
   return r;
 }
 
 }  // namespace asterix_detail
+
+ObjectCategory AsterixEmitterCategory(std::uint8_t code) {
+  // [021] 020 and [062] 380 #21 against DO-260B's sets: 1–6 are A1–A6, 10
+  // A7, 11 B1, 12 B2, 16 B3, 15 B4, 13 B6, 14 B7, 20–24 C1–C5.
+  switch (code) {
+    case 10:
+      return ObjectCategory::kRotorcraft;
+    case 12:
+      return ObjectCategory::kBalloon;
+    case 13:
+      return ObjectCategory::kUas;
+    case 14:
+    case 16:
+      return ObjectCategory::kUnknown;
+    default:
+      return code >= 20 ? ObjectCategory::kUnknown : ObjectCategory::kMannedAircraft;
+  }
+}
 
 std::optional<AircraftReport> AsterixAdsbToReport(const AsterixAdsbReport& report,
                                                   StampNs position_ns) {
@@ -245,6 +265,7 @@ std::optional<AircraftReport> AsterixAdsbToReport(const AsterixAdsbReport& repor
     a.velocity_ns = position_ns;
   }
   if (report.descriptor && report.descriptor->octets >= 2) a.on_ground = report.descriptor->ground;
+  if (report.emitter_category) a.category = AsterixEmitterCategory(*report.emitter_category);
   return a;
 }
 

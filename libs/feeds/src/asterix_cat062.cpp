@@ -152,8 +152,12 @@ enum Frn062 : int {
   k062_040 = 12,
   k062_080 = 13,
   k062_136 = 17,
+  k062_130 = 18,
+  k062_135 = 19,
   k062_500 = 27,
 };
+// I062/380 subfields decoded: ADR (#1), ID (#2), EMC (#21).
+constexpr std::size_t kSub380Adr = 0, kSub380Id = 1, kSub380Emc = 20;
 
 constexpr double kDegreesPer25 = 180.0 / 33554432.0;  // I062/105, I062/500 APW: 180/2^25 °
 
@@ -248,21 +252,29 @@ std::variant<AsterixSystemTrack, AsterixError> Decode062(const Items& item,
     t.mode3a = AsterixTrackMode3A{static_cast<std::uint16_t>(v & 0x0FFF), (v & 0x8000) != 0,
                                   (v & 0x4000) != 0, (v & 0x2000) != 0};
   }
-  if (present[k062_380]) {  // subfields ADR (1) and ID (2); the record walk checked the rest
-    std::array<Bytes, 2> sub{};
+  if (present[k062_380]) {  // subfields ADR, ID and EMC; the record walk checked the rest
+    std::array<Bytes, kSub380Emc + 1> sub{};
     WalkCompound(kUap062[k062_380 - 1], item[k062_380], sub);
-    if (!sub[0].empty()) t.address = Be(sub[0], 0, 3);
-    if (!sub[1].empty()) {
-      if (auto callsign = DecodeCallsign(sub[1])) {
+    if (!sub[kSub380Adr].empty()) t.address = Be(sub[kSub380Adr], 0, 3);
+    if (!sub[kSub380Id].empty()) {
+      if (auto callsign = DecodeCallsign(sub[kSub380Id])) {
         t.callsign = std::move(*callsign);
       } else {
         t.callsign_dropped = true;
       }
     }
+    if (!sub[kSub380Emc].empty()) t.emitter_category = sub[kSub380Emc][0];
   }
   if (present[k062_040]) t.track_number = static_cast<std::uint16_t>(Be(item[k062_040], 0, 2));
   if (present[k062_080]) t.status = DecodeStatus(item[k062_080]);
   if (present[k062_136]) t.flight_level = SignExtend(Be(item[k062_136], 0, 2), 16) / 4.0;
+  if (present[k062_130])  // 16 bits × 25/2^2 ft
+    t.geometric_altitude_ft = SignExtend(Be(item[k062_130], 0, 2), 16) * 6.25;
+  if (present[k062_135]) {  // QNH (bit 16), CTB 15 bits × 1/4 FL
+    const std::uint32_t v = Be(item[k062_135], 0, 2);
+    t.barometric_altitude_qnh = (v & 0x8000) != 0;
+    t.barometric_altitude_fl = SignExtend(v & 0x7FFF, 15) / 4.0;
+  }
   if (present[k062_500]) {  // subfields APC (1), APW (3), ATV (6)
     std::array<Bytes, 6> sub{};
     WalkCompound(kUap062[k062_500 - 1], item[k062_500], sub);
@@ -281,11 +293,37 @@ std::variant<AsterixSystemTrack, AsterixError> Decode062(const Items& item,
     }
     t.accuracy = a;
   }
-  t.items_skipped =
-      SkippedItems(present, FrnMask({k062_010, k062_070, k062_105, k062_100, k062_185, k062_060,
-                                     k062_380, k062_040, k062_080, k062_136, k062_500}));
+  t.items_skipped = SkippedItems(
+      present, FrnMask({k062_010, k062_070, k062_105, k062_100, k062_185, k062_060, k062_380,
+                        k062_040, k062_080, k062_136, k062_130, k062_135, k062_500}));
   return t;
 }
 
 }  // namespace asterix_detail
+
+ObjectCategory AsterixSystemTrackCategory(const AsterixSystemTrack& track) {
+  if (track.emitter_category) return AsterixEmitterCategory(*track.emitter_category);
+  return track.address ? ObjectCategory::kMannedAircraft : ObjectCategory::kUnknown;
+}
+
+std::optional<AsterixTrackAltitude> AsterixSystemTrackAltitude(const AsterixSystemTrack& track) {
+  // [062] 080 SRC: 1 GNSS, 2 3D radar, 3 triangulation and 7 multilateration
+  // measure the height; 4 coverage, 5 a speed look-up table and 6 a default
+  // height guess it, and 0 is no source.
+  const int src = track.status ? track.status->altitude_source : 0;
+  const bool measured = src == 1 || src == 2 || src == 3 || src == 7;
+  const bool geometric = track.geometric_altitude_ft.has_value() && measured;
+  const AsterixTrackAltitude from_geometric{track.geometric_altitude_ft.value_or(0.0),
+                                            AltitudeSource::kGeometric, false};
+  if (geometric && track.status->geometric_height_reliable) return from_geometric;
+  if (track.flight_level) {
+    return AsterixTrackAltitude{*track.flight_level * 100.0, AltitudeSource::kPressure, false};
+  }
+  if (track.barometric_altitude_fl) {
+    return AsterixTrackAltitude{*track.barometric_altitude_fl * 100.0, AltitudeSource::kPressure,
+                                track.barometric_altitude_qnh};
+  }
+  if (geometric) return from_geometric;
+  return std::nullopt;
+}
 }  // namespace wellclear::feeds

@@ -353,6 +353,7 @@ Bytes Record021(const AsterixAdsbReport& r) {
     PutBe(b, Angle("I021/160", "TA", *r.track_deg, 16), 2);
   }
   if (!r.callsign.empty()) PutCallsign(w.Item(29), "I021/170", r.callsign);
+  if (r.emitter_category) w.Item(30).push_back(*r.emitter_category);  // I021/020 ECAT
   return w.Finish();
 }
 
@@ -387,10 +388,11 @@ Bytes Record062(const AsterixSystemTrack& t) {
               Code("I062/060", "Mode-3/A", m.code, 12),
           2);
   }
-  if (t.address || !t.callsign.empty()) {  // I062/380 subfields ADR (1), ID (2)
-    CompoundWriter c;
+  if (t.address || !t.callsign.empty() || t.emitter_category) {
+    CompoundWriter c;  // I062/380 subfields ADR (#1), ID (#2), EMC (#21)
     if (t.address) PutBe(c.Sub(0), Code("I062/380", "ADR", *t.address, 24), 3);
     if (!t.callsign.empty()) PutCallsign(c.Sub(1), "I062/380 ID", t.callsign);
+    if (t.emitter_category) c.Sub(20).push_back(*t.emitter_category);
     c.Finish(w.Item(11));
   }
   if (t.track_number) PutBe(w.Item(12), *t.track_number, 2);  // I062/040
@@ -423,6 +425,17 @@ Bytes Record062(const AsterixSystemTrack& t) {
     PutExtended(w.Item(13), {p1, p2, p3, p4, p5, p6, p7}, s.octets);
   }
   if (t.flight_level) PutBe(w.Item(17), Signed("I062/136", "FL", *t.flight_level, 0.25, 16), 2);
+  if (t.geometric_altitude_ft) {  // I062/130: 16 bits × 6.25 ft
+    PutBe(w.Item(18), Signed("I062/130", "altitude (ft)", *t.geometric_altitude_ft, 6.25, 16), 2);
+  }
+  if (t.barometric_altitude_fl) {  // I062/135: QNH, CTB 15 bits × 1/4 FL
+    PutBe(w.Item(19),
+          (t.barometric_altitude_qnh ? 0x8000u : 0) |
+              Signed("I062/135", "CTB (FL)", *t.barometric_altitude_fl, 0.25, 15),
+          2);
+  } else if (t.barometric_altitude_qnh) {
+    throw Refusal{"I062/135: QNH without CTB"};
+  }
   if (t.accuracy) {  // I062/500 subfields APC (1), APW (3), ATV (6)
     const AsterixTrackAccuracy& a = *t.accuracy;
     CompoundWriter c;

@@ -27,6 +27,17 @@ double PropagateAltitude(double altitude_m, double vertical_speed_mps, StampNs s
   return altitude_m + vertical_speed_mps * NsToSeconds(now - stamp_ns);
 }
 
+// A VehicleState that says nothing of its altitude: the four fields issue 22
+// appended all read 0 (a writer older than them, whose sample lacks them, or
+// an agent configured without altitude_m or half heights). Its altitude is
+// unknown — at every altitude (the issue's contract, the safe side) — rather
+// than the origin's height: a manned profile's vertical terms, which replace
+// the (unbounded) half heights, must not clear it against traffic above 0 m.
+bool SaysNoAltitude(const VehicleState& s) {
+  return s.altitude_m == 0.0 && s.vertical_speed_mps == 0.0 && s.safety_half_height_m == 0.0 &&
+         s.avoidance_half_height_m == 0.0;
+}
+
 }  // namespace
 
 std::vector<ConfigIssue> CheckMonitorConfig(const MonitorConfig& c) {
@@ -124,7 +135,7 @@ std::vector<Object> Monitor::PropagatedObjects(StampNs now,
                   HalfHeightFromBus(s.safety_half_height_m)};
     o.avoidance_half_height_m = HalfHeightFromBus(s.avoidance_half_height_m);
     o.vertical_speed_mps = s.vertical_speed_mps;
-    o.altitude_known = true;
+    o.altitude_known = !SaysNoAltitude(s);
     objects.push_back(o);
     ids.push_back(&id);
   }

@@ -95,6 +95,7 @@ RadarScan RadarModel::Scan(StampNs stamp_ns, std::span<const RadarTarget> target
     const Vec2 noise(random_.Normal(), random_.Normal());
     if (detected) {
       RadarPlot p = plot(target.position + sigma * noise, sigma);
+      p.category = target.category;
       p.object_id = target.object_id;
       scan.plots.push_back(std::move(p));
     }
@@ -106,7 +107,9 @@ RadarScan RadarModel::Scan(StampNs stamp_ns, std::span<const RadarTarget> target
       p.external_id = target.transponder_id;
       p.callsign = target.callsign;
       p.altitude_m = target.altitude_m;
-      p.category = IsManned(target.category) ? target.category : ObjectCategory::kMannedAircraft;
+      // A transponder that says nothing of what carries it: manned traffic.
+      p.category = target.category == ObjectCategory::kUnknown ? ObjectCategory::kMannedAircraft
+                                                               : target.category;
       p.object_id = target.object_id;
       scan.plots.push_back(std::move(p));
     }

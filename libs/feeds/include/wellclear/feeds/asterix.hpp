@@ -55,6 +55,7 @@
 #include <string_view>
 #include <variant>
 
+#include "wellclear/core/messages.hpp"
 #include "wellclear/core/time.hpp"
 #include "wellclear/feeds/sbs.hpp"
 
@@ -284,13 +285,31 @@ struct AsterixAdsbReport {
   std::string callsign;
   bool callsign_dropped = false;              ///< I021/170 held a code outside the table
   std::optional<AsterixAdsbQuality> quality;  ///< I021/090
-  int items_skipped = 0;                      ///< items present and walked over but not decoded
+  /// I021/020 emitter category ECAT, [021] 020: 8 bits, the code table of
+  /// AsterixEmitterCategory below (0 = no emitter category information).
+  std::optional<std::uint8_t> emitter_category;
+  int items_skipped = 0;  ///< items present and walked over but not decoded
   StampNs received_ns = 0;
 };
 
+/// What an ASTERIX emitter category code says the object is. [021] I021/020
+/// ECAT and [062] I062/380 subfield #21 EMC share one code table (the
+/// ADS-B emitter categories of DO-260B sets A–C renumbered): 1–6 (light,
+/// small, medium, high vortex large, heavy, highly manoeuvrable) manned
+/// aircraft; 10 rotorcraft; 11 glider, 15 ultralight / hang glider /
+/// paraglider manned aircraft; 12 lighter-than-air a balloon; 13 unmanned
+/// aerial vehicle a UAS; 14 space vehicle, 16 parachutist and 20–24
+/// (surface vehicles, obstructions; reserved in [062]) unknown — the same
+/// choices as CategoryOfEmitter (sbs.hpp) for A1–A7, B1–B7 and C. 0 (no
+/// emitter category information, [021] only) and the reserved 7–9 and 17–19
+/// manned aircraft: an ADS-B emitter is a transponder, manned traffic
+/// unless its category says otherwise, as every feed takes it.
+ObjectCategory AsterixEmitterCategory(std::uint8_t code);
+
 /// `report` as a feed's AircraftReport, or nullopt without an I021/080
-/// address or a position. `icao` is the address as 6 upper-case hex digits
-/// (whatever ATP says it is); latitude/longitude the high-resolution
+/// address or a position. Its category is AsterixEmitterCategory of I021/020
+/// when sent, else manned aircraft (AircraftReport's transponder default). `icao` is the address as
+/// 6 upper-case hex digits (whatever ATP says it is); latitude/longitude the high-resolution
 /// I021/131 when present, else I021/130; `altitude_ft` the barometric
 /// flight level × 100 ft, as SBS-1 and Mode S feeds report altitude, or
 /// without I021/145 the geometric height I021/140 (above the WGS-84
@@ -394,12 +413,23 @@ struct AsterixSystemTrack {
   /// m/s each, both or neither.
   std::optional<double> vx_mps, vy_mps;
   std::optional<AsterixTrackMode3A> mode3a;  ///< I062/060
-  /// I062/136 measured flight level: 16-bit two's complement × 1/4 FL.
+  /// I062/136 measured flight level: 16-bit two's complement × 1/4 FL; the
+  /// last valid Mode C or ADS-B barometric level (not QNH corrected).
   std::optional<double> flight_level;
+  /// I062/130 calculated track geometric altitude, above the WGS-84
+  /// ellipsoid: 16-bit two's complement × 6.25 ft; its source is I062/080 SRC.
+  std::optional<double> geometric_altitude_ft;
+  /// I062/135 calculated track barometric altitude: CTB, 15-bit two's
+  /// complement × 1/4 FL, and QNH (bit 16): whether QNH correction was applied.
+  std::optional<double> barometric_altitude_fl;
+  bool barometric_altitude_qnh = false;
   std::optional<std::uint32_t> address;  ///< I062/380 subfield ADR: 24-bit target address
   /// I062/380 subfield ID: 8 characters of Table 3-9 as in I048/240.
   std::string callsign;
   bool callsign_dropped = false;
+  /// I062/380 subfield #21 EMC emitter category: 8 bits, the code table of
+  /// AsterixEmitterCategory.
+  std::optional<std::uint8_t> emitter_category;
   std::optional<AsterixTrackStatus> status;      ///< I062/080
   std::optional<AsterixTrackAccuracy> accuracy;  ///< I062/500
   /// Items present and walked over but not decoded; I062/380 and I062/500
@@ -407,6 +437,38 @@ struct AsterixSystemTrack {
   int items_skipped = 0;
   StampNs received_ns = 0;
 };
+
+/// What a system track says the object is: AsterixEmitterCategory of
+/// I062/380 EMC when sent; else manned aircraft when the track carries an
+/// aircraft address (I062/380 ADR: a Mode S transponder, as for CAT048);
+/// else unknown (a primary-only track says nothing).
+ObjectCategory AsterixSystemTrackCategory(const AsterixSystemTrack& track);
+
+/// A system track's altitude in its datum, for the tracker to put above the
+/// origin its own way (QNH, geoid undulation).
+struct AsterixTrackAltitude {
+  double altitude_ft = 0.0;
+  /// PRESSURE: a barometric altitude (a flight level × 100 ft); GEOMETRIC:
+  /// a height above the WGS-84 ellipsoid.
+  AltitudeSource source = AltitudeSource::kUnknown;
+  /// PRESSURE only: QNH correction was applied (I062/135 QNH = 1), so the
+  /// value is an altitude above mean sea level, not a pressure altitude.
+  bool qnh_corrected = false;
+};
+
+/// The altitude a system track carries, by [062] I062/080 notes 18–20 (the
+/// three items may come together; MRH says which is more reliable):
+///   1. MRH = 1 (geometric more reliable): I062/130, when its SRC is a
+///      measurement (1 GNSS, 2 3D radar, 3 triangulation, 7
+///      multilateration);
+///   2. I062/136, the measured flight level (barometric);
+///   3. I062/135, the calculated barometric altitude (with its QNH flag);
+///   4. I062/130 with a measured SRC, whatever MRH says.
+/// I062/130 whose SRC is 0 (none), 4 (height from coverage), 5 (speed
+/// look-up table) or 6 (default height) is no measurement and is not taken;
+/// without I062/080, SRC is unknown and I062/130 is not taken either.
+/// nullopt when nothing is left: the altitude is unknown (at every altitude).
+std::optional<AsterixTrackAltitude> AsterixSystemTrackAltitude(const AsterixSystemTrack& track);
 
 /// Why a block, or the rest of one, or a record was refused.
 enum class AsterixReject {

@@ -27,9 +27,10 @@
 //    infinite values, latitudes beyond ±90 °, longitudes beyond ±180 °,
 //    negative or too large ranges, speeds, periods and σs, signed values
 //    beyond the two's complement range (I048/090 FL −2048…2047.75, I021/145
-//    and I062/136 FL −8192…8191.75, I062/100 X/Y ±4194304 m, I062/185 ±8192
-//    m/s), codes wider than their field (Mode-3/A above 07777, addresses
-//    above 0xFFFFFF, I048/161 and I021/161 track numbers above 4095, the
+//    and I062/136 FL −8192…8191.75, I062/135 CTB −4096…4095.75, I062/130
+//    −204800…204793.75 ft, I062/100 X/Y ±4194304 m, I062/185 ±8192 m/s),
+//    codes wider than their field (Mode-3/A above 07777, addresses above
+//    0xFFFFFF, I048/161 and I021/161 track numbers above 4095, the
 //    I021/040 and /090 and I062/080 small integers), call signs of more
 //    than 8 characters or with one outside ICAO Annex 10 Vol IV Table 3-9
 //    ('A'–'Z', '0'–'9', space). The ranges the editions state inside those

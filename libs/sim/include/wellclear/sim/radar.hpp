@@ -11,6 +11,15 @@
 //   identified report — a plot with external_id (and the target's callsign
 //   and altitude), as Mode S / ADS-B would — with probability
 //   transponder_probability and noise σ_t;
+// - every plot of a target carries the target's category (the scenario
+//   obstacle's kind, CategoryOfKind): this radar classifies what it
+//   detects, as bird and counter-UAS radars do from micro-Doppler and track
+//   behaviour. A reply of a target of unknown kind says manned aircraft (a
+//   transponder without an emitter category, as every feed takes it); a
+//   false plot says nothing. A plain primary radar, which cannot tell, is
+//   one whose plots say CATEGORY_UNKNOWN — and since only manned categories
+//   change what the monitor does (manned_profile), telling the category
+//   can only make it judge a pair more strictly, never less;
 // - false plots: their number is Poisson with mean false_plots_per_scan,
 //   each uniform over the coverage disc (radius range_m around the site);
 // - the scan is delivered latency_s after t (delivery_stamp_ns); plots keep
@@ -62,7 +71,7 @@ struct RadarTarget {
   std::string transponder_id;    ///< e.g. ICAO hex; empty = no transponder
   std::string callsign;          ///< sent with the identified reports
   std::optional<double> altitude_m;
-  ObjectCategory category = ObjectCategory::kUnknown;  ///< from the scenario's kind
+  ObjectCategory category = ObjectCategory::kUnknown;  ///< CategoryOfKind(the scenario's kind)
 };
 
 struct RadarPlot {
@@ -73,8 +82,9 @@ struct RadarPlot {
   std::string external_id;           ///< identified report: the transponder id
   std::string callsign;              ///< identified reports carry the target's
   std::optional<double> altitude_m;  ///< identified reports carry the target's
-  /// A Mode S reply says manned traffic (rotorcraft when the scenario says
-  /// so); a primary plot says nothing.
+  /// The target's category, on primary plots and replies alike; a reply of
+  /// a target of unknown category says manned aircraft, a false plot
+  /// CATEGORY_UNKNOWN.
   ObjectCategory category = ObjectCategory::kUnknown;
   /// Truth label for tests and ground-truth displays, never published: the
   /// object_id of the target, empty for a false plot.
