@@ -1,13 +1,23 @@
 #include "autopilot_session.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <type_traits>
 #include <variant>
+
+#include "wellclear/geo/altitude.hpp"
 
 namespace wellclear::agent {
 namespace {
 
 constexpr double kHeartbeatPeriodS = 1.0;  // ours (MAVLink: 1 Hz is the convention)
-constexpr double kRetryPeriodS = 1.0;      // mode and origin requests
+constexpr double kRetryPeriodS = 1.0;      // mode, stream and origin requests
+// A stream that came is taken as stopped after this many of its intervals
+// without a message (and at least kRetryPeriodS).
+constexpr double kStreamMissedIntervals = 5.0;
+// GLOBAL_POSITION_INT is compared with a LOCAL_POSITION_NED at most this far
+// apart in the autopilot's time (carried over it at its velocity).
+constexpr double kPlacementCheckWindowS = 0.5;
 // PX4 refuses OFFBOARD before 1 s of setpoints as it counts them (from the
 // first one's arrival): 0.2 s more so that link jitter cannot make it early.
 constexpr double kPx4SetpointsBeforeOffboardS = 1.2;
@@ -39,7 +49,11 @@ bool InOffboardMode(AutopilotKind kind, const mavlink::Heartbeat& heartbeat) {
 }
 
 AutopilotSession::AutopilotSession(const AutopilotOptions& options)
-    : options_(options), frame_(options.origin), system_(options.target_system) {}
+    : options_(options),
+      frame_(options.origin),
+      system_(options.target_system),
+      local_stream_{mavlink::LocalPositionNed::kId, options.position_rate_hz},
+      global_stream_{mavlink::GlobalPositionInt::kId, kGlobalPositionRateHz} {}
 
 bool AutopilotSession::Due(StampNs last_ns, double period_s, StampNs now_ns) const {
   return last_ns == 0 || NsToSeconds(now_ns - last_ns) >= period_s;
@@ -61,43 +75,99 @@ void AutopilotSession::OnMessage(const mavlink::Received& received, StampNs now_
           if (system_ == 0) system_ = h.system_id;
           OnHeartbeat(m, now_ns);
         } else if constexpr (std::is_same_v<M, mavlink::GpsGlobalOrigin>) {
-          // The EKF origin, not HOME_POSITION (which can differ): LOCAL_POSITION_NED
-          // is relative to it.
-          ekf_offset_ =
+          OnOrigin(m);
+        } else if constexpr (std::is_same_v<M, mavlink::HomePosition>) {
+          // Read, never used to place: home can lie far from the EKF origin.
+          ++home_positions_;
+          home_current_ = true;
+          home_offset_ =
               frame_.ToLocal({m.latitude * 1e-7, m.longitude * 1e-7, options_.origin.height_m})
                   .horizontal();
-          // Its altitude (mm above MSL, taken as a height like the feeds'
-          // altitudes) above the airspace origin's.
-          ekf_height_m_ = m.altitude * 1e-3 - options_.origin.height_m;
         } else if constexpr (std::is_same_v<M, mavlink::LocalPositionNed>) {
-          if (!ekf_offset_) return;
-          // NED (x north, y east) to the airspace's east/north.
-          kinematics_ =
-              avoidance::Kinematics{Vec2(*ekf_offset_ + Vec2(m.y, m.x)), Vec2(m.vy, m.vx)};
-          altitude_m_ = ekf_height_m_ - m.z;  // NED z is down
-          vertical_speed_mps_ = -m.vz;
-          kinematics_stamp_ns_ = now_ns;
+          OnLocalPosition(m, now_ns);
+        } else if constexpr (std::is_same_v<M, mavlink::GlobalPositionInt>) {
+          global_stream_.received_ns = now_ns;
+          OnGlobalPosition(m, now_ns);
         } else if constexpr (std::is_same_v<M, mavlink::CommandAck>) {
-          if (m.result == mavlink::mav_result::kAccepted) {
-            if (m.command == mavlink::mav_cmd::kComponentArmDisarm &&
-                options_.kind == AutopilotKind::kArduPilot && !takeoff_sent_) {
-              takeoff_sent_ = true;
-              // ArduCopter climbs in GUIDED only after a take-off command.
-              SendCommand(mavlink::mav_cmd::kNavTakeoff, 0, 0, 0,
-                          static_cast<float>(options_.layer_altitude_m));
-            }
-          } else if (m.result != mavlink::mav_result::kInProgress) {
-            ++refusals_;
-            last_refusal_ =
-                "MAV_CMD " + std::to_string(m.command) + ": MAV_RESULT " + std::to_string(m.result);
-          }
+          OnCommandAck(m);
         }
       },
       received.message);
 }
 
+double AutopilotSession::HeightAboveOrigin(std::int32_t msl_mm) const {
+  return geo::EllipsoidalHeight(msl_mm * 1e-3, options_.geoid_undulation_m.value_or(0.0)) -
+         options_.origin.height_m;
+}
+
+void AutopilotSession::OnOrigin(const mavlink::GpsGlobalOrigin& m) {
+  // The EKF origin, not HOME_POSITION (which can differ): LOCAL_POSITION_NED
+  // is relative to it.
+  ekf_offset_ = frame_.ToLocal({m.latitude * 1e-7, m.longitude * 1e-7, options_.origin.height_m})
+                    .horizontal();
+  // Its altitude (mm above MSL) as a height above the airspace origin's
+  // (above the ellipsoid): h = H + N.
+  ekf_height_m_ = HeightAboveOrigin(m.altitude);
+  origin_current_ = true;
+}
+
+void AutopilotSession::OnLocalPosition(const mavlink::LocalPositionNed& m, StampNs now_ns) {
+  local_stream_.received_ns = now_ns;
+  // Not placed through an origin this autopilot may not have any more (one
+  // heard again after an outage or a reconnect may have restarted).
+  if (!ekf_offset_ || !origin_current_) return;
+  // NED (x north, y east) to the airspace's east/north.
+  kinematics_ = avoidance::Kinematics{Vec2(*ekf_offset_ + Vec2(m.y, m.x)), Vec2(m.vy, m.vx)};
+  altitude_m_ = ekf_height_m_ - m.z;  // NED z is down
+  vertical_speed_mps_ = -m.vz;
+  kinematics_stamp_ns_ = now_ns;
+  local_time_boot_ms_ = m.time_boot_ms;
+}
+
+void AutopilotSession::OnGlobalPosition(const mavlink::GlobalPositionInt& m, StampNs now_ns) {
+  if (!kinematics_ || !origin_current_) return;
+  const double dt_s =
+      (static_cast<double>(m.time_boot_ms) - static_cast<double>(local_time_boot_ms_)) * 1e-3;
+  if (std::abs(dt_s) > kPlacementCheckWindowS) return;
+  const Vec2 global =
+      frame_.ToLocal({m.lat * 1e-7, m.lon * 1e-7, options_.origin.height_m}).horizontal();
+  const Vec2 local = kinematics_->position + kinematics_->velocity * dt_s;
+  placement_difference_m_ = (global - local).norm();
+  // The EKF origin may have moved (PX4 and ArduPilot can reset it): asked
+  // for again, at most once a second; positions stay placed meanwhile.
+  if (*placement_difference_m_ > kPlacementCheckM &&
+      Due(last_origin_request_ns_, kRetryPeriodS, now_ns)) {
+    RequestOrigin(now_ns);
+  }
+}
+
+void AutopilotSession::OnCommandAck(const mavlink::CommandAck& m) {
+  if (m.result == mavlink::mav_result::kAccepted) {
+    if (m.command == mavlink::mav_cmd::kComponentArmDisarm &&
+        options_.kind == AutopilotKind::kArduPilot && !takeoff_sent_) {
+      takeoff_sent_ = true;
+      // ArduCopter climbs in GUIDED only after a take-off command.
+      SendCommand(mavlink::mav_cmd::kNavTakeoff, 0, 0, 0,
+                  static_cast<float>(options_.layer_altitude_m));
+    }
+  } else if (m.result != mavlink::mav_result::kInProgress) {
+    ++refusals_;
+    last_refusal_ =
+        "MAV_CMD " + std::to_string(m.command) + ": MAV_RESULT " + std::to_string(m.result);
+  }
+}
+
+std::optional<double> AutopilotSession::home_from_ekf_origin_m() const {
+  if (!home_offset_ || !ekf_offset_) return std::nullopt;
+  return (*home_offset_ - *ekf_offset_).norm();
+}
+
 void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs now_ns) {
   last_heartbeat_in_ns_ = now_ns;
+  if (relink_ && state_ != SessionState::kWaitingForHeartbeat) {
+    relink_ = false;
+    OnLinkUp(now_ns);
+  }
   if ((heartbeat.base_mode & mavlink::mav_mode_flag::kSafetyArmed) != 0) was_armed_ = true;
   const bool was_in_mode = in_mode_;
   in_mode_ = InOffboardMode(options_.kind, heartbeat);
@@ -137,11 +207,36 @@ void AutopilotSession::OnHeartbeat(const mavlink::Heartbeat& heartbeat, StampNs 
 
 void AutopilotSession::OnLinkUp(StampNs now_ns) {
   SendHeartbeat(now_ns);
-  // LOCAL_POSITION_NED at the position rate (param2: interval in µs).
-  SendCommand(mavlink::mav_cmd::kSetMessageInterval,
-              static_cast<float>(mavlink::LocalPositionNed::kId),
-              static_cast<float>(1e6 / options_.position_rate_hz));
+  // Whatever came before this link-up counts for nothing: a restarted
+  // autopilot streams at its defaults and may have another EKF origin.
+  origin_current_ = false;
+  home_current_ = false;
+  local_stream_.received_ns = 0;
+  global_stream_.received_ns = 0;
+  RequestStream(local_stream_, now_ns);
+  RequestStream(global_stream_, now_ns);
   RequestOrigin(now_ns);
+}
+
+void AutopilotSession::RequestStream(Stream& stream, StampNs now_ns) {
+  stream.requested_ns = now_ns;
+  ++stream_requests_;
+  // MAV_CMD_SET_MESSAGE_INTERVAL: param1 the message id, param2 the interval in µs.
+  SendCommand(mavlink::mav_cmd::kSetMessageInterval, static_cast<float>(stream.message_id),
+              static_cast<float>(1e6 / stream.rate_hz));
+}
+
+void AutopilotSession::RetryStreams(StampNs now_ns) {
+  for (Stream* stream : {&local_stream_, &global_stream_}) {
+    const double missed_s = std::max(kRetryPeriodS, kStreamMissedIntervals / stream->rate_hz);
+    const bool missing = stream->received_ns < stream->requested_ns ||
+                         NsToSeconds(now_ns - stream->received_ns) > missed_s;
+    if (missing && Due(stream->requested_ns, kRetryPeriodS, now_ns)) RequestStream(*stream, now_ns);
+  }
+}
+
+void AutopilotSession::OnLinkReopened() {
+  if (state_ != SessionState::kWaitingForHeartbeat) relink_ = true;
 }
 
 void AutopilotSession::SendHeartbeat(StampNs now_ns) {
@@ -153,7 +248,21 @@ void AutopilotSession::SendHeartbeat(StampNs now_ns) {
 
 void AutopilotSession::RequestOrigin(StampNs now_ns) {
   last_origin_request_ns_ = now_ns;
+  ++origin_requests_;
   SendCommand(mavlink::mav_cmd::kRequestMessage, static_cast<float>(mavlink::GpsGlobalOrigin::kId));
+  if (!home_current_) {
+    ++stream_requests_;
+    SendCommand(mavlink::mav_cmd::kRequestMessage, static_cast<float>(mavlink::HomePosition::kId));
+  }
+}
+
+void AutopilotSession::CheckLink(StampNs now_ns) {
+  if (state_ == SessionState::kWaitingForHeartbeat || state_ == SessionState::kLinkLost) return;
+  if (NsToSeconds(now_ns - last_heartbeat_in_ns_) > options_.link_timeout_s) {
+    state_ = SessionState::kLinkLost;
+    first_setpoint_ns_ = 0;
+    relink_ = true;  // heard again: streams and origin asked for again
+  }
 }
 
 void AutopilotSession::Tick(StampNs now_ns) {
@@ -161,13 +270,11 @@ void AutopilotSession::Tick(StampNs now_ns) {
   // UDP endpoint we connect to, a router) learns where we are from it.
   if (Due(last_heartbeat_out_ns_, kHeartbeatPeriodS, now_ns)) SendHeartbeat(now_ns);
   if (state_ == SessionState::kWaitingForHeartbeat) return;
-  if (state_ != SessionState::kLinkLost &&
-      NsToSeconds(now_ns - last_heartbeat_in_ns_) > options_.link_timeout_s) {
-    state_ = SessionState::kLinkLost;
-    first_setpoint_ns_ = 0;
-  }
+  CheckLink(now_ns);
   if (state_ == SessionState::kLinkLost) return;
-  if (!ekf_offset_ && Due(last_origin_request_ns_, kRetryPeriodS, now_ns)) RequestOrigin(now_ns);
+  if (!origin_current_ && Due(last_origin_request_ns_, kRetryPeriodS, now_ns))
+    RequestOrigin(now_ns);
+  RetryStreams(now_ns);
   const bool streamed_enough =
       options_.kind == AutopilotKind::kArduPilot ||
       (first_setpoint_ns_ != 0 &&

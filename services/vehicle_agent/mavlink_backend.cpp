@@ -9,6 +9,7 @@
 
 #include "wellclear/core/format.hpp"
 #include "wellclear/core/stop_sleep.hpp"
+#include "wellclear/geo/altitude.hpp"
 
 namespace wellclear::agent {
 namespace {
@@ -17,6 +18,9 @@ using std::chrono::milliseconds;
 
 constexpr double kReopenPeriodS = 1.0;
 constexpr std::size_t kMaxQueuedPlots = 1000;  // ~ 100 aircraft for 5 s at 2 Hz
+// HOME_POSITION's distance from the EKF origin is logged again when it moved
+// by more than this, m (an autopilot may stream HOME_POSITION).
+constexpr double kHomeLogStepM = 1.0;
 
 std::string Icao(std::uint32_t address) {
   static constexpr char kHex[] = "0123456789ABCDEF";
@@ -46,9 +50,36 @@ double IntervalHistogram::QuantileMs(double q) const {
   return max_ms();
 }
 
+ObjectCategory CategoryOfAdsbEmitter(std::uint8_t emitter_type) {
+  // ADSB_EMITTER_TYPE 0..19 is DO-260B's set A (0..7), B (8..15), C (16..19).
+  switch (emitter_type) {
+    case 0:   // NO_INFO (A0)
+    case 1:   // LIGHT
+    case 2:   // SMALL
+    case 3:   // LARGE
+    case 4:   // HIGH_VORTEX_LARGE
+    case 5:   // HEAVY
+    case 6:   // HIGHLY_MANUV
+    case 8:   // UNASSIGNED (B0: no information)
+    case 9:   // GLIDER
+    case 12:  // ULTRA_LIGHT
+      return ObjectCategory::kMannedAircraft;
+    case 7:  // ROTOCRAFT (sic)
+      return ObjectCategory::kRotorcraft;
+    case 10:  // LIGHTER_AIR
+      return ObjectCategory::kBalloon;
+    case 14:  // UAV
+      return ObjectCategory::kUas;
+    default:  // PARACHUTE, UNASSIGNED2, SPACE, surface vehicles, POINT_OBSTACLE, beyond
+      return ObjectCategory::kUnknown;
+  }
+}
+
 std::optional<Plot> AdsbToPlot(const mavlink::AdsbVehicle& report, const geo::LocalFrame& frame,
-                               const std::string& sensor_id, double sigma_m, StampNs stamp_ns) {
+                               const AdsbDatums& datums, const std::string& sensor_id,
+                               double sigma_m, StampNs stamp_ns) {
   namespace flag = mavlink::adsb_flags;
+  namespace altitude_type = mavlink::adsb_altitude_type;
   if ((report.flags & flag::kValidCoords) == 0) return std::nullopt;
   const double latitude = report.lat * 1e-7, longitude = report.lon * 1e-7;
   if (std::abs(latitude) > 90.0 || std::abs(longitude) > 180.0) return std::nullopt;
@@ -56,10 +87,24 @@ std::optional<Plot> AdsbToPlot(const mavlink::AdsbVehicle& report, const geo::Lo
   plot.sensor_id = sensor_id;
   plot.stamp_ns = stamp_ns - static_cast<StampNs>(report.tslc) * kNsPerSecond;
   plot.external_id = Icao(report.ICAO_address);
-  plot.has_altitude = (report.flags & flag::kValidAltitude) != 0;
-  const double height_m = frame.origin().height_m;
-  if (plot.has_altitude) plot.altitude_m = report.altitude * 1e-3 - height_m;
-  plot.position = frame.ToLocal({latitude, longitude, height_m + plot.altitude_m}).horizontal();
+  plot.category = CategoryOfAdsbEmitter(report.emitter_type);
+  const double origin_height_m = frame.origin().height_m;
+  const double reported_m = report.altitude * 1e-3;
+  if ((report.flags & flag::kValidAltitude) != 0) {
+    if (report.altitude_type == altitude_type::kGeometric) {
+      plot.has_altitude = true;
+      plot.altitude_m = reported_m - origin_height_m;
+    } else if (report.altitude_type == altitude_type::kPressureQnh &&
+               reported_m >= geo::kMinPressureAltitudeM &&
+               reported_m <= geo::kMaxPressureAltitudeM) {
+      plot.has_altitude = true;
+      plot.altitude_m = geo::EllipsoidalHeight(geo::QnhAltitude(reported_m, datums.qnh_hpa),
+                                               datums.geoid_undulation_m) -
+                        origin_height_m;
+    }
+  }
+  plot.position =
+      frame.ToLocal({latitude, longitude, origin_height_m + plot.altitude_m}).horizontal();
   plot.covariance = Mat2::Identity() * (sigma_m * sigma_m);
   return plot;
 }
@@ -71,6 +116,17 @@ Result<std::unique_ptr<MavlinkBackend>> MavlinkBackend::Start(const MavlinkOptio
     if (!options.link.reopens()) return link.error();
     log->warn("{}; trying again every {} s", link.error().message, kReopenPeriodS);
   }
+  const std::optional<double>& n = options.autopilot.geoid_undulation_m;
+  log->info(
+      "mavlink: altitudes above mean sea level onto the origin's ellipsoidal height with "
+      "geoid undulation {}; ADS-B barometric altitudes through QNH {} hPa",
+      n ? FormatNumber(*n) + " m" : std::string("unset (0 m)"), FormatNumber(options.qnh_hpa));
+  if (!n) {
+    log->warn(
+        "mavlink: geoid_undulation_m unset: the autopilot's altitudes (above mean sea "
+        "level) are taken as heights above the ellipsoid, the origin's datum, and are off "
+        "by the geoid undulation there");
+  }
   std::unique_ptr<MavlinkLink> opened = link ? std::move(link).value() : nullptr;
   return std::unique_ptr<MavlinkBackend>(
       new MavlinkBackend(options, std::move(log), std::move(opened)));
@@ -81,6 +137,7 @@ MavlinkBackend::MavlinkBackend(const MavlinkOptions& options, std::shared_ptr<sp
     : options_(options),
       log_(std::move(log)),
       frame_(options.autopilot.origin),
+      adsb_datums_{options.qnh_hpa, options.autopilot.geoid_undulation_m.value_or(0.0)},
       link_(std::move(link)),
       period_ns_(SecondsToNs(1.0 / options.autopilot.setpoint_rate_hz)),
       min_gap_ns_(period_ns_ / 2),
@@ -126,10 +183,14 @@ bool MavlinkBackend::Reopen(const std::stop_token& stop) {
     SleepFor(stop, kReopenPeriodS);
     return false;
   }
-  std::lock_guard lock(send_mutex_);
-  link_ = std::move(link).value();
-  parser_ = mavlink::Parser();
+  {
+    std::lock_guard lock(send_mutex_);
+    link_ = std::move(link).value();
+  }
   log_->info("mavlink: {} open", options_.link.Describe());
+  std::lock_guard lock(mutex_);
+  // Whoever answers may have restarted: streams and origin asked for again.
+  session_.OnLinkReopened();
   return true;
 }
 
@@ -158,21 +219,32 @@ bool MavlinkBackend::ReceiveFor(milliseconds timeout) {
   const StampNs now = WallClockNowNs();
   std::lock_guard lock(mutex_);
   const SessionState before = session_.state();
-  parser_.Parse(
-      std::span<const std::uint8_t>(buffer.data(), n.value()), [&](const mavlink::Received& r) {
-        session_.OnMessage(r, now);
-        const auto* adsb = std::get_if<mavlink::AdsbVehicle>(&r.message);
-        if (adsb == nullptr || !options_.adsb_from_autopilot) return;
-        std::optional<Plot> plot = AdsbToPlot(*adsb, frame_, options_.vehicle_id + "/adsb",
-                                              options_.adsb_position_sigma_m, now);
-        if (plot && plots_.size() < kMaxQueuedPlots) {
-          plots_.push_back(std::move(*plot));
-          ++adsb_plots_;
-        }
-      });
-  parser_stats_ = parser_.stats();
+  parser_.Parse(std::span<const std::uint8_t>(buffer.data(), n.value()),
+                [&](const mavlink::Received& r) { OnReceived(r, now); });
+  parser_stats_ = retired_stats_;
+  parser_stats_ += parser_.stats();
   Report(before);
   return true;
+}
+
+void MavlinkBackend::OnReceived(const mavlink::Received& r, StampNs now_ns) {
+  session_.OnMessage(r, now_ns);
+  const auto* adsb = std::get_if<mavlink::AdsbVehicle>(&r.message);
+  if (adsb == nullptr || !options_.adsb_from_autopilot) return;
+  std::optional<Plot> plot = AdsbToPlot(*adsb, frame_, adsb_datums_, options_.vehicle_id + "/adsb",
+                                        options_.adsb_position_sigma_m, now_ns);
+  if (plot && plots_.size() < kMaxQueuedPlots) {
+    plots_.push_back(std::move(*plot));
+    ++adsb_plots_;
+  }
+}
+
+void MavlinkBackend::RetireParser(StampNs now_ns) {
+  parser_.Finish();
+  while (auto r = parser_.Next()) OnReceived(*r, now_ns);
+  retired_stats_ += parser_.stats();
+  parser_stats_ = retired_stats_;
+  parser_ = mavlink::Parser();
 }
 
 void MavlinkBackend::TickSession() {
@@ -247,6 +319,32 @@ void MavlinkBackend::Report(SessionState before) {
     refusals_logged_ = session_.refusals();
     log_->warn("mavlink: refused: {}", session_.last_refusal());
   }
+  ReportPlacement();
+}
+
+void MavlinkBackend::ReportPlacement() {
+  if (const std::optional<double> home = session_.home_from_ekf_origin_m();
+      home && (!home_logged_m_ || std::abs(*home - *home_logged_m_) > kHomeLogStepM)) {
+    home_logged_m_ = home;
+    log_->info(
+        "mavlink: HOME_POSITION is {} m from the EKF origin (GPS_GLOBAL_ORIGIN); "
+        "positions are placed through the EKF origin",
+        FormatNumber(std::round(*home * 10.0) / 10.0));
+  }
+  const std::optional<double> difference = session_.placement_difference_m();
+  if (!difference) return;
+  const bool beyond = *difference > kPlacementCheckM;
+  if (beyond == placement_warned_) return;
+  placement_warned_ = beyond;
+  if (beyond) {
+    log_->warn(
+        "mavlink: GLOBAL_POSITION_INT is {} m from LOCAL_POSITION_NED placed through the "
+        "EKF origin; asking for GPS_GLOBAL_ORIGIN again",
+        FormatNumber(std::round(*difference * 10.0) / 10.0));
+  } else {
+    log_->info("mavlink: GLOBAL_POSITION_INT agrees with the placement again ({} m)",
+               FormatNumber(std::round(*difference * 10.0) / 10.0));
+  }
 }
 
 void MavlinkBackend::DropLink(const std::string& why) {
@@ -258,10 +356,17 @@ void MavlinkBackend::DropLink(const std::string& why) {
   }
   std::lock_guard lock(mutex_);
   ++link_failures_;
+  RetireParser(WallClockNowNs());
 }
 
 std::optional<avoidance::Kinematics> MavlinkBackend::Read(StampNs now_ns) {
   std::lock_guard lock(mutex_);
+  // The link timeout at the control step's own time: LINK_LOST is seen (and
+  // Override() says so) at the first step after it is due, not at the link
+  // thread's next tick up to a setpoint period later.
+  const SessionState before = session_.state();
+  session_.CheckLink(now_ns);
+  Report(before);
   std::optional<avoidance::Kinematics> k = session_.kinematics();
   // The autopilot's last report (up to a setpoint period old) carried to
   // now at its velocity, while the link is alive.
@@ -336,6 +441,20 @@ void MavlinkBackend::FillStatus(bus::StatusPublisher& status) const {
   status.SetCounter("mavlink.setpoint_jitter_p99_us", us(jitter_.QuantileMs(0.99)));
   status.SetCounter("mavlink.messages_in", static_cast<std::int64_t>(parser_stats_.messages));
   status.SetCounter("mavlink.bad_crc", static_cast<std::int64_t>(parser_stats_.bad_crc));
+  status.SetCounter("mavlink.unknown_id", static_cast<std::int64_t>(parser_stats_.unknown_id));
+  status.SetCounter("mavlink.signed_skipped",
+                    static_cast<std::int64_t>(parser_stats_.signed_skipped));
+  status.SetCounter("mavlink.incompatible", static_cast<std::int64_t>(parser_stats_.incompatible));
+  status.SetCounter("mavlink.truncated", static_cast<std::int64_t>(parser_stats_.truncated));
+  status.SetCounter("mavlink.stream_requests",
+                    static_cast<std::int64_t>(session_.stream_requests()));
+  status.SetCounter("mavlink.origin_requests",
+                    static_cast<std::int64_t>(session_.origin_requests()));
+  status.SetCounter("mavlink.home_positions", static_cast<std::int64_t>(session_.home_positions()));
+  if (const auto home = session_.home_from_ekf_origin_m())
+    status.SetCounter("mavlink.home_from_ekf_origin_m", std::lround(*home));
+  if (const auto difference = session_.placement_difference_m())
+    status.SetCounter("mavlink.placement_difference_cm", std::lround(*difference * 100.0));
   status.SetCounter("mavlink.refusals", static_cast<std::int64_t>(session_.refusals()));
   status.SetCounter("mavlink.link_losses", static_cast<std::int64_t>(link_losses_));
   status.SetCounter("mavlink.link_failures", static_cast<std::int64_t>(link_failures_));

@@ -41,6 +41,8 @@ struct MavlinkOptions {
   /// ADSB_VEHICLE from the autopilot published as plots (sensor "ID/adsb").
   bool adsb_from_autopilot = false;
   double adsb_position_sigma_m = 15.0;
+  /// ADSB_VEHICLE barometric altitudes onto mean sea level (geo::QnhAltitude).
+  double qnh_hpa = 1013.25;
   std::string vehicle_id;  ///< names the plots' sensor
 };
 
@@ -61,11 +63,33 @@ class IntervalHistogram {
   std::int64_t max_ns_ = 0;
 };
 
+/// The datums of ADSB_VEHICLE altitudes, as the tracker's feeds have them.
+struct AdsbDatums {
+  double qnh_hpa = 1013.25;         ///< barometric altitudes → mean sea level
+  double geoid_undulation_m = 0.0;  ///< N at the origin: mean sea level → ellipsoid
+};
+
 /// ADSB_VEHICLE as a plot in the local frame: ICAO hex as its identity, its
-/// altitude (mm above MSL, taken as height like the feeds' ADS-B altitudes)
-/// above the origin; nothing when it has no valid position.
+/// altitude above the origin's (ellipsoidal) height by its altitude_type —
+/// ADSB_ALTITUDE_TYPE_PRESSURE_QNH: the barometric altitude ADS-B carries
+/// (DO-260B: pressure altitude, 1013.25 hPa), through QNH and N like the
+/// tracker's feeds (services/surveillance_tracker/feed_plots.cpp);
+/// ADSB_ALTITUDE_TYPE_GEOMETRIC: the GNSS height ADS-B carries (DO-260B:
+/// above the WGS-84 ellipsoid), as the tracker takes geometric ADS-B; any
+/// other type or an out-of-range value: no altitude. Its category from
+/// emitter_type (ADSB_EMITTER_TYPE enumerates DO-260B's emitter categories
+/// A0..C7 in order). Nothing when it has no valid position.
 std::optional<Plot> AdsbToPlot(const mavlink::AdsbVehicle& report, const geo::LocalFrame& frame,
-                               const std::string& sensor_id, double sigma_m, StampNs stamp_ns);
+                               const AdsbDatums& datums, const std::string& sensor_id,
+                               double sigma_m, StampNs stamp_ns);
+
+/// ADSB_EMITTER_TYPE (common.xml) as the tracker's category: A1..A6 manned
+/// aircraft, A7 rotorcraft, B2 lighter than air a balloon, B6 UAV a UAS,
+/// B1, B4 manned; no information (A0, B0) taken as manned, as the tracker's
+/// feeds take an ADS-B emitter without a category (ADS-B out is a manned
+/// aircraft's equipment); parachutist, space vehicle, surface vehicles and
+/// obstacles, and values beyond the enum unknown.
+ObjectCategory CategoryOfAdsbEmitter(std::uint8_t emitter_type);
 
 class MavlinkBackend final : public VehicleBackend {
  public:
@@ -111,11 +135,18 @@ class MavlinkBackend final : public VehicleBackend {
   // Encodes and sends, from either thread (under send_mutex_).
   void Send(const std::vector<mavlink::Message>& messages);
   void Report(SessionState before);  // logs transitions and refusals (under mutex_)
+  void ReportPlacement();            // logs HOME_POSITION and the GLOBAL_POSITION_INT check
+  // One message from the link (under mutex_).
+  void OnReceived(const mavlink::Received& received, StampNs now_ns);
+  // The stream ended (a TCP or serial link dropped): a frame cut in the middle
+  // is counted as truncated; the parser starts over (under mutex_).
+  void RetireParser(StampNs now_ns);
   void DropLink(const std::string& why);
 
   MavlinkOptions options_;
   std::shared_ptr<spdlog::logger> log_;
   geo::LocalFrame frame_;
+  AdsbDatums adsb_datums_;
   mavlink::Parser parser_;  // the link thread's only
   std::string last_receive_error_;
 
@@ -141,7 +172,10 @@ class MavlinkBackend final : public VehicleBackend {
   std::uint64_t link_losses_ = 0;
   std::uint64_t adsb_plots_ = 0;
   std::uint64_t refusals_logged_ = 0;
-  mavlink::ParserStats parser_stats_;
+  mavlink::ParserStats parser_stats_;    // of every parser the link had
+  mavlink::ParserStats retired_stats_;   // of the parsers before the current one
+  std::optional<double> home_logged_m_;  // HOME_POSITION's distance from the EKF origin, logged
+  bool placement_warned_ = false;        // GLOBAL_POSITION_INT beyond kPlacementCheckM, warned
 
   std::jthread thread_;  // last: stopped and joined first
 };

@@ -5,8 +5,8 @@
 //
 //   node fake_autopilot.js PEER_DIR PORT [--autopilot px4|ardupilot] [--tcp]
 //        [--offboard-loss S] [--guided-timeout S] [--delay-ms D] [--omega W]
-//        [--start N,E] [--start-alt M] [--disarmed]
-//        [--adsb ICAO,N,E,VN,VE,ALT_M]... [--log FILE]
+//        [--start N,E] [--start-alt M] [--disarmed] [--origin N,E] [--home N,E]
+//        [--adsb ICAO,N,E,VN,VE,ALT_M]... [--log FILE] [--heartbeat-log FILE]
 //
 //   --autopilot px4|ardupilot  the flavour (default px4)
 //   --tcp                 TCP instead of UDP (below); PORT 0: a free port
@@ -19,9 +19,17 @@
 //   --start-alt M         initial altitude, m (default 10 ArduPilot, 0 PX4)
 //   --disarmed            ArduPilot only: start disarmed on the ground
 //                         (altitude 0, --start-alt ignored)
+//   --origin N,E          the EKF origin, m north and east of the airspace
+//                         origin (default 1000,1000)
+//   --home N,E            HOME_POSITION, m north and east of the EKF origin
+//                         (default -300,-400: 500 m from it, as home and the
+//                         EKF origin can be)
 //   --adsb ICAO,N,E,VN,VE,ALT_M  an intruder from the onboard ADS-B receiver
 //                         (below); may be repeated
 //   --log FILE            append a JSON line per 20 ms of simulated time (below)
+//   --heartbeat-log FILE  append a line per HEARTBEAT sent: the wall-clock
+//                         time (ms since the UNIX epoch, 3 decimals) when the
+//                         link took it (the send's callback)
 // Options of the other flavour are accepted and ignored; an unknown option or
 // a malformed value exits with the usage and status 2.
 //
@@ -33,13 +41,18 @@
 // unanswered) until the first disconnects, then served; nothing is sent while
 // no client is served, and the autopilot runs on between clients. HEARTBEAT
 // goes out at 1 Hz and once at start (UDP) or when a client is served (TCP);
-// LOCAL_POSITION_NED at the rate asked for (none until then). Commands are
-// answered with a COMMAND_ACK addressed to their sender.
+// LOCAL_POSITION_NED and GLOBAL_POSITION_INT at the rates asked for (none
+// until then: a new process has forgotten what the last one was asked).
+// Commands are answered with a COMMAND_ACK addressed to their sender.
+// time_boot_ms counts from the process's start.
 //
 // Both flavours:
 //   - MAV_CMD_REQUEST_MESSAGE 49 answers GPS_GLOBAL_ORIGIN: the EKF origin
-//     1 km north and 1 km east of the airspace origin 48.3538 N 11.7861 E;
-//   - MAV_CMD_SET_MESSAGE_INTERVAL 32 sets the LOCAL_POSITION_NED rate;
+//     (--origin; 453 m above MSL) from the airspace origin 48.3538 N 11.7861 E;
+//   - MAV_CMD_REQUEST_MESSAGE 242 answers HOME_POSITION (--home, 453 m);
+//   - MAV_CMD_SET_MESSAGE_INTERVAL 32 sets the LOCAL_POSITION_NED rate, 33
+//     the GLOBAL_POSITION_INT rate (its position the EKF origin plus the
+//     local x, y; alt the origin's less z);
 //   - other commands: MAV_RESULT_UNSUPPORTED.
 //
 // PX4 (HEARTBEAT type QUADROTOR, autopilot PX4, always armed and ACTIVE):
@@ -103,7 +116,8 @@
 // HEARTBEAT (the first that shows it). SIGUSR2 prints {"mode", "setpoints",
 // "setpoints_since_pilot", "mode_requests", "x", "y", "autopilot" ("PX4" or
 // "ARDUPILOT"), "armed", "z", "vx", "vy", "connections" (TCP clients served so
-// far; 0 over UDP)} on stdout, "mode" being OFFBOARD or POSCTL (PX4) or
+// far; 0 over UDP), "position_rate_hz", "global_rate_hz" (as asked; 0 before),
+// "origin_requests", "home_requests"} on stdout, "mode" being OFFBOARD or POSCTL (PX4) or
 // STABILIZE, GUIDED, LOITER, RTL or LAND (ArduPilot). SIGWINCH cuts the link
 // (nothing sent, everything received dropped, the autopilot running on) and
 // restores it; SIGSTOP/SIGCONT stop the whole process (the kernel keeps what
@@ -118,8 +132,8 @@ const path = require('path');
 
 const USAGE = 'usage: node fake_autopilot.js PEER_DIR PORT [--autopilot px4|ardupilot] [--tcp]\n' +
               '       [--offboard-loss S] [--guided-timeout S] [--delay-ms D] [--omega W]\n' +
-              '       [--start N,E] [--start-alt M] [--disarmed]\n' +
-              '       [--adsb ICAO,N,E,VN,VE,ALT_M]... [--log FILE]\n';
+              '       [--start N,E] [--start-alt M] [--disarmed] [--origin N,E] [--home N,E]\n' +
+              '       [--adsb ICAO,N,E,VN,VE,ALT_M]... [--log FILE] [--heartbeat-log FILE]\n';
 function usage(why) {
   process.stderr.write((why ? `fake_autopilot.js: ${why}\n` : '') + USAGE);
   process.exit(2);
@@ -158,8 +172,11 @@ function parseCommandLine(argv) {
     start: [0, 0],
     startAlt: null,  // the flavour's default
     disarmed: false,
+    origin: [1000, 1000],
+    home: [-300, -400],
     adsb: [],
     log: null,
+    heartbeatLog: null,
   };
   for (let i = 2; i < argv.length; ++i) {
     const name = argv[i];
@@ -194,6 +211,9 @@ function parseCommandLine(argv) {
         if (o.startAlt < 0) usage('--start-alt must not be negative');
         break;
       case '--disarmed': o.disarmed = true; break;
+      case '--origin': o.origin = numbers(name, value(), 2); break;
+      case '--home': o.home = numbers(name, value(), 2); break;
+      case '--heartbeat-log': o.heartbeatLog = value(); break;
       case '--adsb': o.adsb.push(parseAdsb(value())); break;
       case '--log': o.log = value(); break;
       default: usage(`unknown option '${name}'`);
@@ -232,6 +252,12 @@ const LANDED_ALT = 0.2;        // m: below it, ArduPilot may be disarmed
 const LOG_PERIOD_MS = 20;
 
 const now = () => Number(process.hrtime.bigint()) / 1e9;
+const bootTime = now();
+const timeBootMs = (t) => Math.round((t - bootTime) * 1000) >>> 0;
+// Degrees E7 of a point `n`, `e` m north and east of the airspace origin.
+const latE7 = (n) => Math.round((AIRSPACE_LAT + n / 1000 * LAT_DEG_PER_KM) * 1e7);
+const lonE7 = (e) => Math.round((AIRSPACE_LON + e / 1000 * LON_DEG_PER_KM) * 1e7);
+const ORIGIN_ALT_MM = 453000;
 
 // ----------------------------------------------------------------------- state
 
@@ -248,6 +274,9 @@ const state = {
   setpointsSincePilot: 0,
   modeRequests: 0,
   positionRateHz: 0,  // until asked
+  globalRateHz: 0,    // until asked
+  originRequests: 0,
+  homeRequests: 0,
   x: opts.start[0], y: opts.start[1], z: startZ, vx: 0, vy: 0, vz: 0, ax: 0, ay: 0,
   zTarget: startZ,    // ArduPilot's altitude target (NED z)
   guidedSetpoint: 0,  // ArduPilot: arrival of the last setpoint GUIDED flies (0: none yet)
@@ -267,13 +296,13 @@ let pilotPending = false;  // SIGHUP came: reset the count at the next HEARTBEAT
 let muted = false;         // SIGWINCH toggles: the link cut, nothing in or out
 const protocol = new MavLinkProtocolV2(1, 1);  // system 1, MAV_COMP_ID_AUTOPILOT1
 let seq = 0;
-let transmit;  // (frame) → void: to the agent, or nowhere
+let transmit;  // (frame, sent) → void: to the agent (sent() once the link took it), or nowhere
 
-function send(msg) {
+function send(msg, sent) {
   if (muted) return;
   const frame = protocol.serialize(msg, seq);
   seq = (seq + 1) & 0xff;
-  transmit(frame);
+  transmit(frame, sent);
 }
 
 // MAVLink bytes in, messages handled; a fresh one per TCP connection. Nothing
@@ -324,7 +353,7 @@ function onPacket(packet) {
 function openUdp() {
   const socket = dgram.createSocket('udp4');
   const reader = frameReader();
-  transmit = (frame) => socket.send(frame, opts.port, '127.0.0.1');
+  transmit = (frame, sent) => socket.send(frame, opts.port, '127.0.0.1', () => sent && sent());
   socket.on('message', (buffer) => {
     if (!muted) reader.write(buffer);
   });
@@ -334,8 +363,8 @@ function openUdp() {
 function openTcp() {
   let client = null;   // the one served
   const waiting = [];  // connected, held until it goes
-  transmit = (frame) => {
-    if (client && client.writable) client.write(frame);
+  transmit = (frame, sent) => {
+    if (client && client.writable) client.write(frame, () => sent && sent());
   };
   const serveNext = () => {
     if (client || waiting.length === 0) return;
@@ -389,7 +418,10 @@ function heartbeat() {
     h.systemStatus = 4;  // MAV_STATE_ACTIVE
   }
   h.mavlinkVersion = 3;
-  send(h);
+  send(h, opts.heartbeatLog === null ? undefined : () => {
+    const wallMs = performance.timeOrigin + performance.now();
+    fs.appendFileSync(opts.heartbeatLog, wallMs.toFixed(3) + '\n');
+  });
   if (pilotPending) {
     pilotPending = false;
     state.setpointsSincePilot = 0;
@@ -409,17 +441,42 @@ function ack(command, result, to) {
 
 function origin() {
   const o = new common.GpsGlobalOrigin();
-  // 1 km north and east of the airspace origin.
-  o.latitude = Math.round((AIRSPACE_LAT + LAT_DEG_PER_KM) * 1e7);
-  o.longitude = Math.round((AIRSPACE_LON + LON_DEG_PER_KM) * 1e7);
-  o.altitude = 453000;
+  o.latitude = latE7(opts.origin[0]);
+  o.longitude = lonE7(opts.origin[1]);
+  o.altitude = ORIGIN_ALT_MM;
   o.timeUsec = 0n;
   send(o);
 }
 
+// Home: not the EKF origin (--home from it); the agent must not place by it.
+function homePosition() {
+  const h = new common.HomePosition();
+  h.latitude = latE7(opts.origin[0] + opts.home[0]);
+  h.longitude = lonE7(opts.origin[1] + opts.home[1]);
+  h.altitude = ORIGIN_ALT_MM;
+  h.x = opts.home[0]; h.y = opts.home[1]; h.z = 0;
+  h.q = [1, 0, 0, 0];
+  h.approachX = 0; h.approachY = 0; h.approachZ = 0;
+  h.timeUsec = 0n;
+  send(h);
+}
+
+function globalPosition(t) {
+  const g = new common.GlobalPositionInt();
+  g.timeBootMs = timeBootMs(t);
+  g.lat = latE7(opts.origin[0] + state.x);
+  g.lon = lonE7(opts.origin[1] + state.y);
+  g.alt = Math.round(ORIGIN_ALT_MM - state.z * 1000);
+  g.relativeAlt = Math.round(-state.z * 1000);
+  g.vx = Math.round(state.vx * 100); g.vy = Math.round(state.vy * 100);
+  g.vz = Math.round(state.vz * 100);
+  g.hdg = 65535;
+  send(g);
+}
+
 function localPosition(t) {
   const p = new common.LocalPositionNed();
-  p.timeBootMs = Math.round(t * 1000) >>> 0;
+  p.timeBootMs = timeBootMs(t);
   p.x = state.x; p.y = state.y; p.z = state.z;
   p.vx = state.vx; p.vy = state.vy; p.vz = state.vz;
   send(p);
@@ -431,8 +488,8 @@ function adsbVehicle(aircraft, elapsed) {
   const n = aircraft.n + vn * elapsed, e = aircraft.e + ve * elapsed;
   const m = new common.AdsbVehicle();
   m.ICAOAddress = icao;  // sic: node-mavlink's name for ICAO_address
-  m.lat = Math.round((AIRSPACE_LAT + n / 1000 * LAT_DEG_PER_KM) * 1e7);
-  m.lon = Math.round((AIRSPACE_LON + e / 1000 * LON_DEG_PER_KM) * 1e7);
+  m.lat = latE7(n);
+  m.lon = lonE7(e);
   m.altitudeType = 1;  // ADSB_ALTITUDE_TYPE_GEOMETRIC
   m.altitude = Math.round(altM * 1000);
   const headingDeg = (Math.atan2(ve, vn) * 180 / Math.PI + 360) % 360;
@@ -452,10 +509,17 @@ function adsbVehicle(aircraft, elapsed) {
 function onCommand(c, from) {
   const reply = (result) => ack(c.command, result, from);
   if (c.command === MAV_CMD_REQUEST_MESSAGE && c._param1 === 49) {
+    ++state.originRequests;
     reply(ACCEPTED);
     origin();
-  } else if (c.command === MAV_CMD_SET_MESSAGE_INTERVAL && c._param1 === 32) {
-    state.positionRateHz = c._param2 > 0 ? 1e6 / c._param2 : 0;
+  } else if (c.command === MAV_CMD_REQUEST_MESSAGE && c._param1 === 242) {
+    ++state.homeRequests;
+    reply(ACCEPTED);
+    homePosition();
+  } else if (c.command === MAV_CMD_SET_MESSAGE_INTERVAL && (c._param1 === 32 || c._param1 === 33)) {
+    const hz = c._param2 > 0 ? 1e6 / c._param2 : 0;
+    if (c._param1 === 32) state.positionRateHz = hz;
+    else state.globalRateHz = hz;
     reply(ACCEPTED);
   } else if (c.command === MAV_CMD_DO_SET_MODE) {
     ++state.modeRequests;
@@ -657,13 +721,18 @@ setInterval(() => {
 }, 5);
 
 setInterval(heartbeat, 1000);
-let lastPosition = 0;
-setInterval(() => {
-  const t = now();
-  if (state.positionRateHz <= 0 || t - lastPosition < 1 / state.positionRateHz - 0.002) return;
-  lastPosition = t;
-  localPosition(t);
-}, 5);
+// A stream at the rate SET_MESSAGE_INTERVAL asked for (rateHz(); none at 0).
+function stream(rateHz, sendAt) {
+  let lastSent = 0;
+  setInterval(() => {
+    const t = now(), hz = rateHz();
+    if (hz <= 0 || t - lastSent < 1 / hz - 0.002) return;
+    lastSent = t;
+    sendAt(t);
+  }, 5);
+}
+stream(() => state.positionRateHz, localPosition);
+stream(() => state.globalRateHz, globalPosition);
 if (opts.adsb.length > 0) {
   setInterval(() => {
     const elapsed = now() - started;
@@ -693,6 +762,10 @@ process.on('SIGUSR2', () => {
     vx: state.vx,
     vy: state.vy,
     connections: state.connections,
+    position_rate_hz: state.positionRateHz,
+    global_rate_hz: state.globalRateHz,
+    origin_requests: state.originRequests,
+    home_requests: state.homeRequests,
   }) + '\n');
 });
 

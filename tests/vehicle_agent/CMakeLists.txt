@@ -1,4 +1,5 @@
 wellclear_add_test(agent_test SOURCES backend_test.cpp agent_config_test.cpp autopilot_session_test.cpp
+  mavlink_backend_test.cpp
   LIBRARIES wellclear_agent_app LABELS unit)
 target_compile_definitions(agent_test PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "wellclear/core/vertical.hpp"
+
 namespace wellclear::agent {
 namespace {
 
@@ -154,6 +156,8 @@ TEST(AgentConfig, MavlinkDefaultsAreTheIssues) {
   EXPECT_FALSE(m.resume);
   EXPECT_FALSE(m.adsb_from_autopilot);
   EXPECT_DOUBLE_EQ(m.autopilot.origin.latitude_deg, 48.0);
+  EXPECT_FALSE(m.autopilot.geoid_undulation_m);  // unset: 0, warned at start
+  EXPECT_DOUBLE_EQ(m.qnh_hpa, 1013.25);
   EXPECT_EQ(m.vehicle_id, "uav1");
   // A SIMULATED agent has none.
   EXPECT_FALSE(ParseAgentConfig(kGood, "a.textproto", {}).value().mavlink);
@@ -175,6 +179,21 @@ TEST(AgentConfig, MavlinkErrorsNameTheField) {
               HasSubstr("mavlink.setpoint_rate_hz: setpoint_rate_hz = 1"));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "mavlink { arm: true }\n"),
               HasSubstr("mavlink: only with backend: MAVLINK"));
+  EXPECT_THAT(ErrorOf(base + origin + "mavlink { geoid_undulation_m: 470 }\n"),
+              HasSubstr("mavlink.geoid_undulation_m: geoid_undulation_m = 470: must be within"));
+  EXPECT_THAT(ErrorOf(base + origin + "mavlink { qnh_hpa: 29.92 }\n"),
+              HasSubstr("mavlink.qnh_hpa: qnh_hpa = 29.92"));
+}
+
+TEST(AgentConfig, MavlinkAltitudeDatumsAreRead) {
+  const Result<AgentOptions> r = ParseAgentConfig(
+      std::string(kGood) +
+          "backend: MAVLINK\norigin { latitude_deg: 48 longitude_deg: 11 height_m: 500 }\n"
+          "mavlink { geoid_undulation_m: 47.2 qnh_hpa: 1020 }\n",
+      "a.textproto", {});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r.value().mavlink->autopilot.geoid_undulation_m, 47.2);
+  EXPECT_DOUBLE_EQ(r.value().mavlink->qnh_hpa, 1020.0);
 }
 
 TEST(AgentConfig, ScenarioGivesTheVehicleOfItsIdAndTheCommandLineStillWins) {
@@ -205,6 +224,56 @@ TEST(AgentConfig, ScenarioGivesTheVehicleOfItsIdAndTheCommandLineStillWins) {
               HasSubstr("no vehicle 'uav9' (vehicles: uav1, uav2, uav3, uav4, uav5, uav6)"));
   o.scenario = "/nonexistent.textproto";
   EXPECT_THAT(ErrorOf(kGood, o), HasSubstr("--scenario: "));
+}
+
+// Issue 22: the layer the vehicle holds and its half heights h_s, h_a.
+// Absent half heights are unbounded (every altitude: the paper's plane).
+TEST(AgentConfig, AltitudeAndHalfHeightsAreReadAndDefaultToThePlane) {
+  const Result<AgentOptions> plane = ParseAgentConfig(kGood, "a.textproto", {});
+  ASSERT_TRUE(plane.ok()) << plane.error().message;
+  EXPECT_DOUBLE_EQ(plane.value().settings.altitude_m, 0.0);
+  EXPECT_EQ(plane.value().settings.safety_half_height_m, kUnboundedHeight);
+  EXPECT_EQ(plane.value().settings.avoidance_half_height_m, kUnboundedHeight);
+  const Result<AgentOptions> layered = ParseAgentConfig(
+      std::string(kGood) +
+          "altitude_m: 30\nsafety_half_height_m: 10\navoidance_half_height_m: 20\n",
+      "a.textproto", {});
+  ASSERT_TRUE(layered.ok()) << layered.error().message;
+  EXPECT_DOUBLE_EQ(layered.value().settings.altitude_m, 30.0);
+  EXPECT_DOUBLE_EQ(layered.value().settings.safety_half_height_m, 10.0);
+  EXPECT_DOUBLE_EQ(layered.value().settings.avoidance_half_height_m, 20.0);
+  // h_a = h_s is allowed (no vertical margin), and so is a bounded h_s with
+  // an unbounded h_a (the law takes every altitude, conflicts count inside h_s).
+  EXPECT_TRUE(ParseAgentConfig(
+                  std::string(kGood) + "safety_half_height_m: 10\navoidance_half_height_m: 10\n",
+                  "a.textproto", {})
+                  .ok());
+  const Result<AgentOptions> safety_only =
+      ParseAgentConfig(std::string(kGood) + "safety_half_height_m: 10\n", "a.textproto", {});
+  ASSERT_TRUE(safety_only.ok()) << safety_only.error().message;
+  EXPECT_EQ(safety_only.value().settings.avoidance_half_height_m, kUnboundedHeight);
+}
+
+TEST(AgentConfig, AvoidanceHalfHeightBelowTheSafetyOneIsAnErrorWithLineAndField) {
+  // h_a < h_s: line 9 holds avoidance_half_height_m.
+  EXPECT_THAT(
+      ErrorOf(std::string(kGood) + "safety_half_height_m: 10\navoidance_half_height_m: 5\n"),
+      HasSubstr("a.textproto:9: avoidance_half_height_m: avoidance_half_height_m = 5: must be ≥ "
+                "safety_half_height_m"));
+  // A bounded h_a with h_s unset: h_s is unbounded, so h_a < h_s.
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "avoidance_half_height_m: 20\n"),
+              HasSubstr("a.textproto:8: avoidance_half_height_m: avoidance_half_height_m = 20: "
+                        "must be ≥ safety_half_height_m (h_a ≥ h_s; an unset h_s is unbounded)"));
+}
+
+TEST(AgentConfig, HalfHeightsMustBePositiveAndTheAltitudeFinite) {
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "safety_half_height_m: 0\n"),
+              HasSubstr("a.textproto:8: safety_half_height_m: safety_half_height_m = 0"));
+  EXPECT_THAT(
+      ErrorOf(std::string(kGood) + "safety_half_height_m: 10\navoidance_half_height_m: -20\n"),
+      HasSubstr("a.textproto:9: avoidance_half_height_m: avoidance_half_height_m = -20"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "altitude_m: inf\n"),
+              HasSubstr("a.textproto:8: altitude_m: altitude_m = inf"));
 }
 
 }  // namespace

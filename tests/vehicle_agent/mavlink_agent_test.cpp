@@ -102,6 +102,17 @@ std::string ReadFile(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// The last line of the fake's --heartbeat-log: when its last HEARTBEAT was
+// sent, wall-clock ns; 0 before the first.
+StampNs LastHeartbeatNs(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last.empty() ? 0 : static_cast<StampNs>(std::stod(last) * 1e6);
+}
+
 // A UDP port free a moment ago (the agent listens there; the fake sends to it).
 std::uint16_t FreeUdpPort() {
   Result<net::UdpSocket> s = net::UdpSocket::Listen("127.0.0.1", 0);
@@ -137,6 +148,7 @@ std::unique_ptr<Subprocess> StartAgent(const TempDir& dir, const std::string& co
 // agent assuming `gain_l`; the fake logs its velocity loop to `log_path`.
 struct Encounter {
   std::unique_ptr<Subprocess> fake, agent, traffic, tracker;
+  std::string heartbeat_log;    // the fake's --heartbeat-log
   double min_true_m = 1e9;      // truth of the obstacle against the vehicle
   double min_filtered_m = 1e9;  // what the agent published: ξ with its l against the track
   int compared = 0;
@@ -163,11 +175,13 @@ struct Encounter {
 void FlyConverging(const TempDir& dir, Observer& bus, double gain_l, const std::string& log_path,
                    Encounter& e) {
   const std::uint16_t port = FreeUdpPort();
+  e.heartbeat_log = log_path + ".heartbeats";
   // uav1 starts at (-30, 0): 1030 m west and 1000 m south of the fake's EKF
   // origin. PX4 configured to stay in OFFBOARD through an outage of up to
   // 30 s (COM_OF_LOSS_T).
-  e.fake = StartFake({std::to_string(port), "--start", "-1000,-1030", "--delay-ms", "80", "--omega",
-                      "4", "--offboard-loss", "30", "--log", log_path});
+  e.fake =
+      StartFake({std::to_string(port), "--start", "-1000,-1030", "--delay-ms", "80", "--omega", "4",
+                 "--offboard-loss", "30", "--log", log_path, "--heartbeat-log", e.heartbeat_log});
   std::string config =
       AgentConfigText(ConvergingAgent(), "require_surveillance: true\nbackend: MAVLINK\n") +
       kOrigin + "mavlink { udp_listen { port: " + std::to_string(port) + " } altitude_m: 20 }\n";
@@ -260,16 +274,23 @@ TEST(MavlinkAgent, Px4FliesTheConvergingEncounterFitsGainLThenLinkLostPilotAndRe
   EXPECT_GE(e.min_true_m, 5.0 - 1.0);
   EXPECT_GT(e.min_filtered_m, 0.0);
 
-  // The link cut: the autopilot stopped. LINK_LOST within the timeout
-  // (1 s after its last HEARTBEAT, which came up to 1 s before the stop) and
-  // one control period.
+  // The link cut: the autopilot stopped just after a HEARTBEAT went out.
+  // LINK_LOST published by the first control step after that HEARTBEAT and
+  // the 1 s timeout: never before it, and within a control period (50 ms)
+  // and the processes' scheduling after it.
+  const StampNs previous = LastHeartbeatNs(e.heartbeat_log);
+  ASSERT_TRUE(PollUntil(
+      3s, [&] { return LastHeartbeatNs(e.heartbeat_log) > previous; }, 2ms));
   e.fake->Signal(SIGSTOP);
-  const StampNs cut = WallClockNowNs();
+  const StampNs last_heartbeat = LastHeartbeatNs(e.heartbeat_log);
   ASSERT_TRUE(bus.RunUntil(5s, [&] { return bus.InMode("uav1", VehicleMode::kLinkLost); }))
       << e.AllLogs();
-  const double lost_after_s = NsToSeconds(*bus.FirstIn("uav1", VehicleMode::kLinkLost, cut) - cut);
-  std::cout << "LINK_LOST published " << lost_after_s << " s after the autopilot stopped\n";
-  EXPECT_LE(lost_after_s, 1.0 + 0.05 + 0.5);  // timeout, a control period, scheduling
+  const double lost_after_s =
+      NsToSeconds(*bus.FirstIn("uav1", VehicleMode::kLinkLost, last_heartbeat) - last_heartbeat);
+  std::cout << "LINK_LOST published " << lost_after_s
+            << " s after the autopilot's last HEARTBEAT\n";
+  EXPECT_GE(lost_after_s, 1.0 - 0.01);         // not before the timeout
+  EXPECT_LE(lost_after_s, 1.0 + 0.05 + 0.25);  // timeout, a control period, scheduling
   // Back, still in OFFBOARD: commanded again.
   e.fake->Signal(SIGCONT);
   ASSERT_TRUE(bus.RunUntil(5s, [&] { return bus.InMode("uav1", VehicleMode::kArrived); }))
@@ -313,7 +334,17 @@ TEST(MavlinkAgent, Px4FliesTheConvergingEncounterFitsGainLThenLinkLostPilotAndRe
             << " us, p99 " << Counter(status, "mavlink.setpoint_interval_p99_us") << " us over "
             << Counter(status, "mavlink.setpoints_sent") << " setpoints\n";
   EXPECT_EQ(Counter(status, "mavlink.bad_crc"), 0);
+  EXPECT_EQ(Counter(status, "mavlink.unknown_id"), 0);
+  EXPECT_EQ(Counter(status, "mavlink.signed_skipped"), 0);
+  EXPECT_EQ(Counter(status, "mavlink.incompatible"), 0);
+  EXPECT_EQ(Counter(status, "mavlink.truncated"), 0);
   EXPECT_GE(Counter(status, "mavlink.link_losses"), 1);
+  // Placed through the EKF origin, HOME_POSITION 500 m from it said, and
+  // GLOBAL_POSITION_INT agreeing with the placement.
+  EXPECT_EQ(Counter(status, "mavlink.home_from_ekf_origin_m"), 500);
+  EXPECT_GE(Counter(status, "mavlink.placement_difference_cm"), 0);
+  EXPECT_LT(Counter(status, "mavlink.placement_difference_cm"), 100);
+  EXPECT_TRUE(e.agent->WaitForStderr("HOME_POSITION is 500 m from the EKF origin", 1s));
 
   e.Stop();
   EXPECT_TRUE(e.agent->WaitForStderr("interval p50", 1s)) << Logs(*e.agent);
@@ -378,7 +409,9 @@ TEST(MavlinkAgent, ArduPilotOverTcpArmsTakesOffResumesAfterACutAndForwardsAdsb) 
   EXPECT_EQ(p.sensor_id, "uav1/adsb");
   EXPECT_EQ(p.external_id, "4CA2D6");
   EXPECT_TRUE(p.has_altitude);
-  EXPECT_NEAR(p.altitude_m, 120.0 - 453.0, 1.0);  // mm above MSL, taken as height
+  // ADSB_ALTITUDE_TYPE_GEOMETRIC: the GNSS height, above the ellipsoid.
+  EXPECT_NEAR(p.altitude_m, 120.0 - 453.0, 1.0);
+  EXPECT_EQ(p.category, ObjectCategory::kMannedAircraft);  // ADSB_EMITTER_TYPE_LIGHT
   EXPECT_NEAR(p.position.y(), 200.0, 5.0);
   EXPECT_LT(p.position.x(), 0.0);  // west of the origin, moving east
   const auto track = std::find_if(bus.tracks.rbegin(), bus.tracks.rend(),

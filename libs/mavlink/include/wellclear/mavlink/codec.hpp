@@ -171,6 +171,19 @@ struct ParserStats {
   std::uint64_t incompatible = 0;  ///< v2 frames with an incompat flag other than signing
   std::uint64_t truncated = 0;     ///< streams that ended inside a frame (Finish)
   std::uint64_t bytes_discarded = 0;  ///< bytes skipped looking for a frame start
+
+  /// Adds another parser's counts (a link that had several streams).
+  ParserStats& operator+=(const ParserStats& other) {
+    messages += other.messages;
+    mavlink1 += other.mavlink1;
+    bad_crc += other.bad_crc;
+    unknown_id += other.unknown_id;
+    signed_skipped += other.signed_skipped;
+    incompatible += other.incompatible;
+    truncated += other.truncated;
+    bytes_discarded += other.bytes_discarded;
+    return *this;
+  }
 };
 
 /// A stream parser: feed it byte chunks of any size and take the messages
