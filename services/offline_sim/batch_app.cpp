@@ -51,6 +51,7 @@ nlohmann::ordered_json LawJson(const sim::LawFigures& f) {
   return {{"loss_of_separation", RateJson(f.loss_of_separation)},
           {"collision", RateJson(f.collision)},
           {"arrival", RateJson(f.arrival)},
+          {"timely_arrival", RateJson(f.timely_arrival)},
           {"path_lengthening",
            {{"samples", m.samples},
             {"mean", m.mean},
@@ -84,9 +85,32 @@ sim::BatchSettings BatchSettingsFor(const BatchOptions& options) {
   s.threads = options.threads > 0
                   ? options.threads
                   : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  s.encounter.perception.latency_s = options.latency_ms / 1000.0;
-  s.encounter.perception.noise_sigma_m = options.noise_m;
-  s.encounter.perception.compensate_latency = options.compensate_latency;
+  s.kind = options.kind == "overtaking" ? sim::EncounterKind::kOvertaking
+                                        : sim::EncounterKind::kCrossing;
+  s.laws.clear();
+  for (const sim::LawKind law : sim::kLawKinds) {
+    if (std::find(options.laws.begin(), options.laws.end(), sim::LawName(law)) !=
+        options.laws.end()) {
+      s.laws.push_back(law);
+    }
+  }
+  sim::Perception& p = s.encounter.perception;
+  p.latency_s = options.latency_ms / 1000.0;
+  p.noise_sigma_m = options.noise_m;
+  p.compensate_latency = options.compensate_latency;
+  p.tracked = options.sensor == "tracked";
+  p.radar.period_s = options.radar_period_ms / 1000.0;
+  p.radar.sigma_m = options.radar_sigma_m;
+  p.radar.detection_probability = options.radar_pd;
+  p.radar.latency_s = options.radar_latency_ms / 1000.0;
+  sim::Extensions& x = s.encounter.extensions;
+  x.uncertainty_kappa = options.kappa;
+  x.latency_margin_s = options.latency_margin_ms / 1000.0;
+  x.closing_speed_tau_s = options.closing_tau_s;
+  x.look_ahead_s = options.look_ahead_s;
+  x.vo_filter_horizon_s = options.vo_filter_s;
+  x.vo_filter_speed_ratio = options.vo_filter_speed_ratio;
+  x.overtaking_gain = options.overtaking_gain;
   return s;
 }
 
@@ -96,32 +120,50 @@ nlohmann::ordered_json BatchJson(const sim::BatchSettings& settings,
   nlohmann::ordered_json j;
   j["encounters"] = settings.encounters;
   j["seed"] = settings.seed;
+  j["kind"] = settings.kind == sim::EncounterKind::kOvertaking ? "overtaking" : "crossing";
+  j["sensor"] = e.perception.tracked ? "tracked" : "raw";
   j["latency_ms"] = e.perception.latency_s * 1000.0;
   j["noise_m"] = e.perception.noise_sigma_m;
   j["latency_compensation"] = e.perception.compensate_latency;
+  if (e.perception.tracked) {
+    const sim::TrackedSensorSettings& r = e.perception.radar;
+    j["radar"] = {{"period_ms", r.period_s * 1000.0},
+                  {"sigma_m", r.sigma_m},
+                  {"detection_probability", r.detection_probability},
+                  {"latency_ms", r.latency_s * 1000.0}};
+  }
+  const sim::Extensions& x = e.extensions;
+  j["extensions"] = {{"uncertainty_kappa", x.uncertainty_kappa},
+                     {"latency_margin_ms", x.latency_margin_s * 1000.0},
+                     {"closing_speed_tau_s", x.closing_speed_tau_s},
+                     {"look_ahead_s", x.look_ahead_s},
+                     {"vo_filter_horizon_s", x.vo_filter_horizon_s},
+                     {"vo_filter_speed_ratio", x.vo_filter_speed_ratio},
+                     {"overtaking_gain", x.overtaking_gain}};
   j["control_period_s"] = e.control_period_s;
   j["threads"] = settings.threads;
   j["wall_time_s"] = wall_time_s;
   j["groups"] = nlohmann::ordered_json::array();
   for (const sim::GroupFigures& g : groups) {
-    j["groups"].push_back({{"group", g.group},
-                           {"encounters", g.encounters},
-                           {"paper", LawJson(g.paper)},
-                           {"traditional", LawJson(g.traditional)}});
+    nlohmann::ordered_json group{{"group", g.group}, {"encounters", g.encounters}};
+    for (const auto& [law, figures] : g.laws)
+      group[std::string(sim::LawName(law))] = LawJson(figures);
+    j["groups"].push_back(std::move(group));
   }
   return j;
 }
 
 std::string BatchTable(std::span<const sim::GroupFigures> groups) {
   std::string table =
-      "| encounters | law | loss of separation | collision | arrival | path lengthening |\n"
-      "| --- | --- | --- | --- | --- | --- |\n";
+      "| encounters | law | loss of separation | collision | arrival | arrival ≤ 2 T | path "
+      "lengthening |\n"
+      "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const sim::GroupFigures& g : groups) {
-    for (const auto& [name, f] : {std::pair<const char*, const sim::LawFigures&>{"paper", g.paper},
-                                  {"traditional", g.traditional}}) {
-      table += "| " + g.group + " (" + std::to_string(g.encounters) + ") | " + name + " | " +
-               RateCell(f.loss_of_separation) + " | " + RateCell(f.collision) + " | " +
-               RateCell(f.arrival) + " | " + MeanCell(f.path_lengthening) + " |\n";
+    for (const auto& [law, f] : g.laws) {
+      table += "| " + g.group + " (" + std::to_string(g.encounters) + ") | " +
+               std::string(sim::LawName(law)) + " | " + RateCell(f.loss_of_separation) + " | " +
+               RateCell(f.collision) + " | " + RateCell(f.arrival) + " | " +
+               RateCell(f.timely_arrival) + " | " + MeanCell(f.path_lengthening) + " |\n";
     }
   }
   return table;
@@ -140,13 +182,28 @@ int BatchCommand(const BatchOptions& options, std::ostream& out, std::ostream& l
       });
   const double wall_s = SecondsSince(started);
   if (settings.encounters > 0) log << "\n";
-  const std::vector<sim::GroupFigures> groups = sim::Summarise(results);
+  const std::vector<sim::GroupFigures> groups = sim::Summarise(results, settings.laws);
 
   const sim::Perception& p = settings.encounter.perception;
-  out << "wellclear-sim batch: " << settings.encounters << " encounters, seed " << settings.seed
-      << ", latency " << FormatNumber(p.latency_s * 1000.0) << " ms (compensation "
-      << (p.compensate_latency ? "on" : "off") << "), noise " << FormatNumber(p.noise_sigma_m)
-      << " m, " << settings.threads << " threads, " << FormatNumber(wall_s) << " s\n"
+  out << "wellclear-sim batch: " << settings.encounters << " " << options.kind
+      << " encounters, seed " << settings.seed;
+  if (p.tracked) {
+    out << ", tracked radar every " << FormatNumber(p.radar.period_s * 1000.0) << " ms (sigma "
+        << FormatNumber(p.radar.sigma_m) << " m, Pd " << FormatNumber(p.radar.detection_probability)
+        << ", latency " << FormatNumber(p.radar.latency_s * 1000.0) << " ms)";
+  } else {
+    out << ", latency " << FormatNumber(p.latency_s * 1000.0) << " ms (compensation "
+        << (p.compensate_latency ? "on" : "off") << "), noise " << FormatNumber(p.noise_sigma_m)
+        << " m";
+  }
+  const sim::Extensions& x = settings.encounter.extensions;
+  out << ", " << settings.threads << " threads, " << FormatNumber(wall_s) << " s\n"
+      << "extended: kappa " << FormatNumber(x.uncertainty_kappa) << ", latency margin "
+      << FormatNumber(x.latency_margin_s * 1000.0) << " ms, closing tau "
+      << FormatNumber(x.closing_speed_tau_s) << " s, look-ahead " << FormatNumber(x.look_ahead_s)
+      << " s, VO filter " << FormatNumber(x.vo_filter_horizon_s) << " s (obstacles from "
+      << FormatNumber(x.vo_filter_speed_ratio) << " v_m), overtaking gain "
+      << FormatNumber(x.overtaking_gain) << "\n"
       << BatchTable(groups);
   if (options.json_path) {
     std::ofstream file(*options.json_path, std::ios::trunc);

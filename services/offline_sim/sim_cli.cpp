@@ -28,7 +28,9 @@ void DefineRun(CLI::App& app, RunOptions& options) {
 
 CLI::App* DefineBatch(CLI::App& app, BatchOptions& options) {
   CLI::App* batch = app.add_subcommand(
-      "batch", "Monte Carlo: N random encounters, the paper's law against the traditional barrier");
+      "batch",
+      "Monte Carlo: N random encounters, the paper's law against its extensions, the traditional "
+      "barrier and a velocity obstacle");
   batch->add_option("--encounters", options.encounters, "number of encounters N")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{10'000'000}))
       ->capture_default_str();
@@ -43,6 +45,63 @@ CLI::App* DefineBatch(CLI::App& app, BatchOptions& options) {
       ->add_option("--noise-m", options.noise_m,
                    "sigma of the Gaussian noise on seen obstacle positions, each step (m)")
       ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch->add_option("--kind", options.kind, "encounters: crossing (1-4 obstacles) or overtaking")
+      ->check(CLI::IsMember({"crossing", "overtaking"}))
+      ->capture_default_str();
+  batch->add_option("--laws", options.laws, "laws to fly: paper, extended, traditional, vo")
+      ->check(CLI::IsMember({"paper", "extended", "traditional", "vo"}))
+      ->delimiter(',')
+      ->capture_default_str();
+  batch
+      ->add_option("--sensor", options.sensor,
+                   "raw: truth + latency + noise each step; tracked: the tracker on radar plots")
+      ->check(CLI::IsMember({"raw", "tracked"}))
+      ->capture_default_str();
+  batch->add_option("--radar-period-ms", options.radar_period_ms, "tracked: radar scan period")
+      ->check(CLI::Range(1.0, 10'000.0))
+      ->capture_default_str();
+  batch->add_option("--radar-sigma-m", options.radar_sigma_m, "tracked: plot sigma per axis (m)")
+      ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch->add_option("--radar-pd", options.radar_pd, "tracked: detection probability per scan")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  batch->add_option("--radar-latency-ms", options.radar_latency_ms, "tracked: scan to delivery")
+      ->check(CLI::Range(0.0, 10'000.0))
+      ->capture_default_str();
+  batch->add_option("--kappa", options.kappa, "extended: r_k += kappa sigma of the position")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  batch
+      ->add_option("--latency-margin-ms", options.latency_margin_ms,
+                   "extended: r_k += |v_k| x this (an uncompensated latency's worst case)")
+      ->check(CLI::Range(0.0, 10'000.0))
+      ->capture_default_str();
+  batch
+      ->add_option("--closing-tau-s", options.closing_tau_s,
+                   "extended: the avoidance area grows by tau x closing speed")
+      ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch
+      ->add_option("--look-ahead-s", options.look_ahead_s,
+                   "extended: repel from each obstacle's predicted closest approach within this")
+      ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch
+      ->add_option("--vo-filter-s", options.vo_filter_s,
+                   "extended: keep the command out of the obstacles' VOs over this horizon")
+      ->check(CLI::Range(0.0, 1'000.0))
+      ->capture_default_str();
+  batch
+      ->add_option("--vo-filter-speed-ratio", options.vo_filter_speed_ratio,
+                   "extended: the VO filter takes obstacles from this x v_m (0: all)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  batch
+      ->add_option("--overtaking-gain", options.overtaking_gain,
+                   "extended: tangential term round a slower obstacle ahead, x v_m")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   batch->add_option("--threads", options.threads, "worker threads, 0 = every core")
       ->check(CLI::Range(0, 1024))

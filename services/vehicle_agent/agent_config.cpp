@@ -14,6 +14,7 @@
 #include "wellclear/core/checks.hpp"
 #include "wellclear/core/format.hpp"
 #include "wellclear/core/vertical.hpp"
+#include "wellclear/geo/altitude.hpp"
 #include "wellclear/net/serial.hpp"
 
 namespace wellclear::agent {
@@ -68,6 +69,7 @@ void ReadAgentFields(const config::AgentConfig& proto, const AgentOverrides& ove
   if (proto.has_arrival_tolerance_m()) s.arrival_tolerance_m = proto.arrival_tolerance_m();
   if (proto.has_track_staleness_s()) s.staleness_timeout_s = proto.track_staleness_s();
   if (proto.has_uncertainty_kappa()) s.uncertainty_kappa = proto.uncertainty_kappa();
+  if (proto.has_latency_margin_s()) s.latency_margin_s = proto.latency_margin_s();
   if (proto.has_combine_parallel_obstacles())
     s.combine_parallel_obstacles = proto.combine_parallel_obstacles();
   if (proto.has_combine_velocity_tolerance_mps()) {
@@ -176,6 +178,18 @@ void ReadMavlink(const config::AgentConfig& proto, AgentOptions& out, config::Fi
   m.resume = p.resume();
   m.adsb_from_autopilot = p.adsb_from_autopilot();
   if (p.has_adsb_position_sigma_m()) m.adsb_position_sigma_m = p.adsb_position_sigma_m();
+  if (p.has_geoid_undulation_m()) {
+    a.geoid_undulation_m = p.geoid_undulation_m();
+    if (!(std::abs(p.geoid_undulation_m()) <= geo::kMaxGeoidUndulationM)) {
+      issues.Add({{"mavlink"}, {"geoid_undulation_m"}},
+                 "geoid_undulation_m = " + FormatNumber(p.geoid_undulation_m()) +
+                     ": must be within +-" + FormatNumber(geo::kMaxGeoidUndulationM) + " m");
+    }
+  }
+  if (p.has_qnh_hpa()) m.qnh_hpa = p.qnh_hpa();
+  issues.Add(CheckRange("qnh_hpa", m.qnh_hpa, geo::kMinQnhHpa, geo::kMaxQnhHpa,
+                        "must be within 850 to 1100 hPa"),
+             {{"mavlink"}, {"qnh_hpa"}});
   // Setpoints faster than 2 Hz: PX4 leaves OFFBOARD below that.
   issues.Add(CheckRange("setpoint_rate_hz", a.setpoint_rate_hz, 2.0, 1000.0, "must be 2 to 1000"),
              {{"mavlink"}, {"setpoint_rate_hz"}});
@@ -250,6 +264,7 @@ void CheckAgentOptions(const AgentOptions& out, config::FileIssues& issues,
   for (const auto& [field, value] : positive)
     issues.Add(CheckPositive(field, value, "missing or not > 0"));
   issues.Add(CheckNonNegative("uncertainty_kappa", s.uncertainty_kappa));
+  issues.Add(CheckNonNegative("latency_margin_s", s.latency_margin_s));
   issues.Add(CheckNonNegative("min_step_interval_s", out.min_step_interval_s));
   issues.Add(CheckNonNegative("track_wake_look_ahead_s", s.track_wake_look_ahead_s));
   issues.Add(CheckFinite("altitude_m", s.altitude_m));

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -113,6 +114,16 @@ class AgentLoop {
     status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result_.mode)));
     status.SetCounter("obstacles_active", result_.active_obstacles);
     status.SetCounter("waypoint_index", result_.waypoint_index);
+    // The safety extensions in use (docs/safety.md), in thousandths: counters are integers.
+    const avoidance::LawParams& law = settings_.law;
+    status.SetCounter("extensions.closing_speed_tau_ms",
+                      std::llround(1000.0 * law.closing_speed_tau_s));
+    status.SetCounter("extensions.overtaking_gain_milli",
+                      std::llround(1000.0 * law.overtaking_gain));
+    status.SetCounter("extensions.uncertainty_kappa_milli",
+                      std::llround(1000.0 * settings_.uncertainty_kappa));
+    status.SetCounter("extensions.latency_margin_ms",
+                      std::llround(1000.0 * settings_.latency_margin_s));
     backend_->FillStatus(status);
   }
 

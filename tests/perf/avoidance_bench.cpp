@@ -59,8 +59,14 @@ void Run(benchmark::State& state, double spread_m, CommandFunction command) {
   state.counters["active"] = out.active_count;
 }
 
-void BM_CommandSparse(benchmark::State& state) { Run(state, 1000.0, ComputeCommand); }
-void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0, ComputeCommand); }
+// The paper's law (no Motion: every extension off).
+void PaperCommand(const Vec2& xi, const Vec2& waypoint, std::span<const FilteredObstacle> obstacles,
+                  const VehicleParams& vehicle, const LawParams& law, CommandResult& out) {
+  ComputeCommand(xi, waypoint, obstacles, vehicle, law, out);
+}
+
+void BM_CommandSparse(benchmark::State& state) { Run(state, 1000.0, PaperCommand); }
+void BM_CommandAllActive(benchmark::State& state) { Run(state, 15.0, PaperCommand); }
 void BM_ReferenceSparse(benchmark::State& state) {
   Run(state, 1000.0, reference::ComputeCommandOutOfLine);
 }
@@ -71,7 +77,7 @@ void BM_ReferenceAllActive(benchmark::State& state) {
 // The cost of a command that is not per obstacle: the attraction's and the
 // command's saturations (a square root and a division each) and the checks,
 // with no obstacle at all.
-void BM_CommandFixedCost(benchmark::State& state) { Run(state, 0.0, ComputeCommand); }
+void BM_CommandFixedCost(benchmark::State& state) { Run(state, 0.0, PaperCommand); }
 BENCHMARK(BM_CommandFixedCost)->Arg(0);
 
 BENCHMARK(BM_CommandSparse)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);

@@ -35,8 +35,12 @@ nlohmann::json ReadJson(const fs::path& path) {
 TEST(SimBatchCli, HelpListsTheOptions) {
   const Completed c = Batch({"--help"});
   EXPECT_EQ(c.exit_code, 0) << c.err;
-  for (const char* option : {"--encounters", "--seed", "--latency-ms", "--latency-compensation",
-                             "--noise-m", "--threads", "--json"}) {
+  for (const char* option :
+       {"--encounters", "--seed", "--latency-ms", "--latency-compensation", "--noise-m",
+        "--threads", "--json", "--kind", "--laws", "--sensor", "--radar-period-ms",
+        "--radar-sigma-m", "--radar-pd", "--radar-latency-ms", "--kappa", "--latency-margin-ms",
+        "--closing-tau-s", "--look-ahead-s", "--vo-filter-s", "--vo-filter-speed-ratio",
+        "--overtaking-gain"}) {
     EXPECT_THAT(c.out, HasSubstr(option));
   }
 }
@@ -48,6 +52,12 @@ TEST(SimBatchCli, BadArgumentsExitTwoAndSayWhy) {
                                              {"--noise-m", "-1"},
                                              {"--latency-ms", "-5"},
                                              {"--threads", "-1"},
+                                             {"--kind", "sideways"},
+                                             {"--laws", "paper,fastest"},
+                                             {"--sensor", "lidar"},
+                                             {"--radar-pd", "1.5"},
+                                             {"--overtaking-gain", "2"},
+                                             {"--kappa", "-1"},
                                              {"--speed", "3"}}) {
     const Completed c = Batch(args);
     EXPECT_EQ(c.exit_code, 2) << args[0] << " " << args[1] << ": " << c.err;
@@ -69,10 +79,12 @@ TEST(SimBatchCli, PrintsTheTableWritesJsonAndDoesNotDependOnThreads) {
   const Completed b = Batch(one);
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
-  EXPECT_THAT(a.out, HasSubstr("12 encounters, seed 3, latency 50 ms (compensation off), noise "
-                               "0.5 m, 2 threads"));
+  EXPECT_THAT(a.out, HasSubstr("12 crossing encounters, seed 3, latency 50 ms (compensation "
+                               "off), noise 0.5 m, 2 threads"));
   EXPECT_THAT(a.out, HasSubstr("| all (12) | paper |"));
   EXPECT_THAT(a.out, HasSubstr("| all (12) | traditional |"));
+  EXPECT_THAT(a.out, HasSubstr("| all (12) | extended |"));
+  EXPECT_THAT(a.out, HasSubstr("| all (12) | vo |"));
   EXPECT_THAT(a.err, HasSubstr("100.0%  12/12"));  // the progress bar's last state
 
   nlohmann::json ja = ReadJson(dir / "two.json");
@@ -83,7 +95,20 @@ TEST(SimBatchCli, PrintsTheTableWritesJsonAndDoesNotDependOnThreads) {
   EXPECT_EQ(ja["groups"][0]["group"], "all");
   EXPECT_EQ(ja["groups"][0]["paper"]["arrival"]["trials"], 12);
   EXPECT_EQ(ja["groups"], jb["groups"]);  // every figure, bit for bit
+  EXPECT_EQ(ja["extensions"]["vo_filter_horizon_s"], 10.0);
+  EXPECT_TRUE(ja["groups"][0].contains("vo"));
   fs::remove_all(dir);
+}
+
+TEST(SimBatchCli, OvertakingOnATrackedPictureWithTwoLaws) {
+  const Completed c = Batch({"--encounters", "3", "--kind", "overtaking", "--sensor", "tracked",
+                             "--radar-pd", "0.9", "--laws", "paper,extended"});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_THAT(c.out, HasSubstr("3 overtaking encounters, seed 1, tracked radar every 100 ms "
+                               "(sigma 2 m, Pd 0.9, latency 100 ms)"));
+  EXPECT_THAT(c.out, HasSubstr("| all (3) | extended |"));
+  EXPECT_THAT(c.out, testing::Not(HasSubstr("| traditional |")));
+  EXPECT_THAT(c.out, testing::Not(HasSubstr("v_o < v_m")));
 }
 
 }  // namespace

@@ -145,9 +145,9 @@ TEST(RunBatch, GivesTheSameResultsOnOneAndOnThreeThreadsAndIntervalsHoldTheirEst
   for (std::size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].index, i);
     EXPECT_EQ(three[i].index, i);
-    for (auto law : {&EncounterResult::paper, &EncounterResult::traditional}) {
-      const EncounterOutcome& a = one[i].*law;
-      const EncounterOutcome& b = three[i].*law;
+    for (const LawKind law : kLawKinds) {
+      const EncounterOutcome& a = one[i].of(law);
+      const EncounterOutcome& b = three[i].of(law);
       EXPECT_EQ(a.min_filtered_clearance_m, b.min_filtered_clearance_m) << "encounter " << i;
       EXPECT_EQ(a.min_true_clearance_m, b.min_true_clearance_m);
       EXPECT_EQ(a.path_length_m, b.path_length_m);
@@ -156,16 +156,20 @@ TEST(RunBatch, GivesTheSameResultsOnOneAndOnThreeThreadsAndIntervalsHoldTheirEst
     }
   }
 
-  const std::vector<GroupFigures> groups = Summarise(one);
+  const std::vector<GroupFigures> groups = Summarise(one, settings.laws);
   ASSERT_EQ(groups.size(), 4U);
   EXPECT_EQ(groups[0].encounters, 10U);
   EXPECT_EQ(groups[1].encounters + groups[2].encounters, 10U);
   EXPECT_LE(groups[3].encounters, groups[1].encounters);
   for (const GroupFigures& g : groups) {
-    for (const LawFigures* f : {&g.paper, &g.traditional}) {
+    ASSERT_EQ(g.laws.size(), kLawKinds.size());
+    for (const auto& [law, figures] : g.laws) {
+      const LawFigures* f = &figures;
       ExpectInside(f->loss_of_separation);
       ExpectInside(f->collision);
       ExpectInside(f->arrival);
+      ExpectInside(f->timely_arrival);
+      EXPECT_LE(f->timely_arrival.events, f->arrival.events);
       if (f->path_lengthening.samples > 1) {
         EXPECT_LE(f->path_lengthening.low, f->path_lengthening.mean);
         EXPECT_GE(f->path_lengthening.high, f->path_lengthening.mean);

@@ -13,6 +13,8 @@ avoidance::LawParams MergeLaw(std::initializer_list<const LawParams*> layers) {
     set(layer->has_epsilon(), layer->epsilon(), out.epsilon);
     set(layer->has_epsilon_s(), layer->epsilon_s(), out.epsilon_s);
     set(layer->has_gamma(), layer->gamma(), out.gamma);
+    set(layer->has_closing_speed_tau_s(), layer->closing_speed_tau_s(), out.closing_speed_tau_s);
+    set(layer->has_overtaking_gain(), layer->overtaking_gain(), out.overtaking_gain);
   }
   return out;
 }

@@ -72,6 +72,7 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
   options.combine_velocity_tolerance_mps = settings_.combine_velocity_tolerance_mps;
   options.combine_with_grid = settings_.combine_with_grid;
   options.uncertainty_kappa = settings_.uncertainty_kappa;
+  options.latency_margin_s = settings_.latency_margin_s;
   options.radius_growth_mps = failsafe ? settings_.failsafe_radius_growth_mps : 0.0;
   world_.Begin(now_ns, options);
   obstacle_ids_.clear();

@@ -121,7 +121,13 @@ const StepResult& Guidance::Step(const World& world, const VehicleInput& in) {
   }
   const std::span<const avoidance::FilteredObstacle> law_obstacles(law_obstacles_.data(),
                                                                    law_count_);
-  avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_);
+  if (in.law.extended()) {
+    const avoidance::Motion motion{in.own.velocity,
+                                   std::span<const Vec2>(law_velocities_.data(), law_count_)};
+    avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_, &motion);
+  } else {
+    avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_);
+  }
   out.command = command_.command;
   out.law = &command_;
   out.law_obstacles = law_obstacles;
@@ -146,27 +152,42 @@ void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, cons
   const std::size_t most = set.obstacles.size() + vehicles.size();
   if (law_obstacles_.size() < most) law_obstacles_.resize(most);
   avoidance::FilteredObstacle* out = law_obstacles_.data();
+  // The extensions' velocities: v_k beside each law obstacle.
+  const bool motion = in.law.extended();
+  if (motion && law_velocities_.size() < most) law_velocities_.resize(most);
+  Vec2* velocity = law_velocities_.data();
   std::size_t n = 0;
   const VerticalExtent& band = in.band;
   const bool filter = !set.combined && band.bounded();
+  // A grown area (closing_speed_tau_s) and the look-ahead reach τ (‖v‖ +
+  // ‖v_k‖) further.
+  const double tau =
+      std::max({in.law.closing_speed_tau_s, in.law.look_ahead_s, in.law.vo_filter_horizon_s});
+  const double own_speed = in.own.velocity.norm();
+  const double obstacle_growth = tau > 0.0 ? tau * (own_speed + set.max_speed_mps) : 0.0;
   ForEachInOrder(world, set.grid, set.obstacles.size(), xi,
-                 r_a + set.max_radius_m + set.max_speed_mps / l, candidates_, [&](std::size_t k) {
+                 r_a + set.max_radius_m + set.max_speed_mps / l + obstacle_growth, candidates_,
+                 [&](std::size_t k) {
                    if (filter && !VerticallyOverlap(band, set.vertical[k])) return;
                    const Obstacle& o = set.obstacles[k];
+                   if (motion) velocity[n] = o.velocity;
                    out[n++] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
                  });
   if (world.options().vehicles_are_obstacles) {
     const int self = in.self_index;
-    ForEachInOrder(world, world.vehicle_grid(), vehicles.size(), xi,
-                   r_a + world.max_vehicle_radius_m(), candidates_, [&](std::size_t j) {
-                     if (static_cast<int>(j) == self) return;
-                     const Vehicle& v = vehicles[j];
-                     if (!VerticallyOverlap(band, v.vertical)) return;
-                     out[n++] = {v.gain_l > 0.0
-                                     ? v.filtered_position
+    const double vehicle_growth =
+        tau > 0.0 ? tau * (own_speed + world.max_vehicle_speed_mps()) : 0.0;
+    ForEachInOrder(
+        world, world.vehicle_grid(), vehicles.size(), xi,
+        r_a + world.max_vehicle_radius_m() + vehicle_growth, candidates_, [&](std::size_t j) {
+          if (static_cast<int>(j) == self) return;
+          const Vehicle& v = vehicles[j];
+          if (!VerticallyOverlap(band, v.vertical)) return;
+          if (motion) velocity[n] = v.velocity;
+          out[n++] = {v.gain_l > 0.0 ? v.filtered_position
                                      : avoidance::FilteredPosition(v.position, v.velocity, l),
-                                 v.radius_m};
-                   });
+                      v.radius_m};
+        });
   }
   law_count_ = n;
 }

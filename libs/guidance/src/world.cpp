@@ -24,6 +24,7 @@ void World::Begin(StampNs now_ns, const WorldOptions& options) {
   any_bounded_obstacle_ = false;
   combined_used_ = 0;
   max_vehicle_radius_m_ = 0.0;
+  max_vehicle_speed_mps_ = 0.0;
 }
 
 void World::Finish(const Readers& readers) {

@@ -1,32 +1,35 @@
 #include "wellclear/sim/batch.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace wellclear::sim {
 namespace {
 
 template <typename InGroup>
-LawFigures Figures(std::span<const EncounterResult> results, const InGroup& in_group,
-                   EncounterOutcome EncounterResult::*law) {
-  std::uint64_t trials = 0, separation = 0, collision = 0, arrival = 0;
+LawFigures Figures(std::span<const EncounterResult> results, const InGroup& in_group, LawKind law) {
+  std::uint64_t trials = 0, separation = 0, collision = 0, arrival = 0, timely = 0;
   std::vector<double> lengthening;
   for (const EncounterResult& r : results) {
     if (!in_group(r)) continue;
-    const EncounterOutcome& o = r.*law;
+    const EncounterOutcome& o = r.of(law);
     ++trials;
     separation += o.loss_of_separation ? 1 : 0;
     collision += o.collision ? 1 : 0;
     if (o.arrived) {
       ++arrival;
+      timely += o.arrival_time_s <= 2.0 * o.straight_time_s ? 1 : 0;
       lengthening.push_back(o.path_length_m / o.straight_distance_m - 1.0);
     }
   }
   return {WilsonInterval(separation, trials), WilsonInterval(collision, trials),
-          WilsonInterval(arrival, trials), MeanInterval(lengthening)};
+          WilsonInterval(arrival, trials), WilsonInterval(timely, trials),
+          MeanInterval(lengthening)};
 }
 
 }  // namespace
@@ -44,13 +47,15 @@ std::vector<EncounterResult> RunBatch(const BatchSettings& settings,
   auto work = [&] {
     for (std::uint64_t i = next++; i < settings.encounters && !failed; i = next++) {
       try {
-        const Encounter e = GenerateEncounter(settings.seed, i);
+        const Encounter e = Generate(settings.kind, settings.seed, i);
         EncounterResult& r = results[i];
         r.index = i;
+        r.kind = e.kind;
         r.obstacles_faster = e.obstacles_faster;
         r.obstacle_count = static_cast<int>(e.obstacles.size());
-        r.paper = RunEncounter(e, LawKind::kPaper, settings.encounter);
-        r.traditional = RunEncounter(e, LawKind::kTraditional, settings.encounter);
+        for (const LawKind law : settings.laws) {
+          r.outcomes[static_cast<std::size_t>(law)] = RunEncounter(e, law, settings.encounter);
+        }
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!error) error = std::current_exception();
@@ -70,17 +75,29 @@ std::vector<EncounterResult> RunBatch(const BatchSettings& settings,
   return results;
 }
 
-std::vector<GroupFigures> Summarise(std::span<const EncounterResult> results) {
+const LawFigures& GroupFigures::of(LawKind law) const {
+  for (const auto& [kind, figures] : laws) {
+    if (kind == law) return figures;
+  }
+  throw std::invalid_argument("GroupFigures: law " + std::string(LawName(law)) + " not flown");
+}
+
+std::vector<GroupFigures> Summarise(std::span<const EncounterResult> results,
+                                    std::span<const LawKind> laws) {
   std::vector<GroupFigures> out;
   auto group = [&](const char* name, const auto& in_group) {
     GroupFigures g;
     g.group = name;
-    g.paper = Figures(results, in_group, &EncounterResult::paper);
-    g.traditional = Figures(results, in_group, &EncounterResult::traditional);
-    g.encounters = g.paper.arrival.trials;
+    for (const LawKind law : laws) g.laws.emplace_back(law, Figures(results, in_group, law));
+    g.encounters = 0;
+    for (const EncounterResult& r : results) g.encounters += in_group(r) ? 1 : 0;
     out.push_back(std::move(g));
   };
   group("all", [](const EncounterResult&) { return true; });
+  const bool crossing = std::any_of(results.begin(), results.end(), [](const EncounterResult& r) {
+    return r.kind == EncounterKind::kCrossing;
+  });
+  if (!crossing) return out;
   group("v_o < v_m", [](const EncounterResult& r) { return !r.obstacles_faster; });
   group("v_o >= v_m", [](const EncounterResult& r) { return r.obstacles_faster; });
   group("v_o < v_m, 1 obstacle",

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "wellclear/avoidance/combine.hpp"
 #include "wellclear/core/checks.hpp"
 #include "wellclear/core/field_path.hpp"
 #include "wellclear/core/vec2.hpp"
@@ -22,6 +23,53 @@ struct LawParams {
   double epsilon = 1e-4;    ///< ε > 0 of eq. 17; small, so the safety area repels hard
   double epsilon_s = 0.01;  ///< ε_s of the smooth saturation (eq. 14)
   double gamma = 1.2;       ///< γ > 1: the barrier starts at γ r_s + r_k
+
+  // Beyond the paper (docs/safety.md). Each is 0 = off; with both off the
+  // command is the paper's, bit for bit.
+  /// τ_c ≥ 0, s: fast intruders. The avoidance area of an obstacle closing
+  /// at speed c = −d(‖ξ − ξ_k‖)/dt > 0 grows to r_a + τ_c c, so the vehicle
+  /// turns τ_c seconds of closure earlier (DO-365's τmod: a distance
+  /// threshold plus a time to closest approach). Needs the velocities.
+  double closing_speed_tau_s = 0.0;
+  /// τ_p ≥ 0, s: look-ahead. Each approaching obstacle also repels from where
+  /// it will be relative to the vehicle at their closest approach within
+  /// τ_p (both at constant velocity): the law's a(d*) (ξ − ξ_k)* at the
+  /// predicted miss vector (ξ − ξ_k)* = (ξ − ξ_k) + w t*, w = v − v_k,
+  /// t* = min(−(ξ − ξ_k)·w/‖w‖², τ_p), weighted by 1 − t*/τ_p. It pushes
+  /// across the relative motion, out of the obstacle's way, before the
+  /// obstacle is near (the predicted-conflict resolution of TCAS and
+  /// DAIDALUS, on the paper's barrier). Needs the velocities.
+  double look_ahead_s = 0.0;
+  /// τ_f ≥ 0, s: the velocity-obstacle filter. When an obstacle (of those
+  /// at least vo_filter_speed_ratio × v_m fast) would come within r_s + r_k
+  /// of the vehicle within τ_f if the vehicle flew the law's command (both
+  /// at constant velocity, on actual positions p = ξ − v/l, p_k = ξ_k −
+  /// v_k/l), the command is replaced by the velocity closest to it that
+  /// does not (velocity_obstacle.hpp ClosestVelocityOutside): the law's
+  /// command is kept whenever it is safe over τ_f, as a control-barrier
+  /// safety filter keeps a nominal command (Ames et al., "Control Barrier
+  /// Functions: Theory and Applications", ECC 2019), with the truncated
+  /// velocity obstacle of Fiorini and Shiller (1998) as the safe set. It
+  /// turns the vehicle out of a fast intruder's way before the geometry is
+  /// lost (the paper's law is reactive: Remark 6), and out of the gaps that
+  /// close between several obstacles. Needs the velocities.
+  double vo_filter_horizon_s = 0.0;
+  /// ≥ 0: the filter takes the obstacles with ‖v_k‖ ≥ this × v_m (0: every
+  /// obstacle; 1: those the paper's guarantee does not cover, Remark 6).
+  double vo_filter_speed_ratio = 0.0;
+  /// β ∈ [0, 1]: overtaking. For the nearest slower obstacle ahead on the way
+  /// to the waypoint, a tangential component of at most β v_m, perpendicular
+  /// to ξ − ξ_k, that takes the vehicle round it on the side it is already
+  /// on, on its right when it is straight behind (14 CFR 91.113(f): an
+  /// overtaking aircraft alters course to the right); zero inside the
+  /// safety area and when nothing is ahead. Needs the velocities.
+  double overtaking_gain = 0.0;
+
+  /// Whether an extension is on (then ComputeCommand needs a Motion).
+  [[nodiscard]] bool extended() const {
+    return closing_speed_tau_s > 0.0 || look_ahead_s > 0.0 || vo_filter_horizon_s > 0.0 ||
+           overtaking_gain > 0.0;
+  }
 };
 
 /// What the law needs to know about the vehicle it commands.
@@ -43,8 +91,8 @@ struct Validation {
   [[nodiscard]] bool ok() const { return errors.empty(); }
 };
 
-/// Whether `name` is a LawParams field (k1, k2, epsilon, epsilon_s, gamma)
-/// rather than a VehicleParams one.
+/// Whether `name` is a LawParams field (k1, k2, epsilon, epsilon_s, gamma,
+/// closing_speed_tau_s, overtaking_gain) rather than a VehicleParams one.
 bool IsLawParameter(std::string_view name);
 
 /// Where a Validate() issue lives under `owner` (the message holding both the
@@ -53,7 +101,7 @@ bool IsLawParameter(std::string_view name);
 FieldPath IssueFieldPath(const Validation::Issue& issue, FieldPath owner);
 
 /// Checks 1 < γ, γ r_s < r_a, ε > 0, 0 < ε_s ≤ tan67.5°/(tan67.5° sin45° − 1),
-/// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0, every value finite (the checks of
+/// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0, τ_c ≥ 0, 0 ≤ β ≤ 1, every value finite (the checks of
 /// wellclear/core/checks.hpp); and warns when
 /// k2/(ε R²) < 10 v_m with R = γ r_s + r_k for the largest expected obstacle
 /// radius r_k (then the push inside the safety area may not dominate v_m).
@@ -101,14 +149,30 @@ struct ObstacleTerm {
   double distance_m = 0.0;   ///< d = ‖ξ − ξ_k‖
   double clearance_m = 0.0;  ///< d − r_k: the paper keeps it above r_s
   double gain = 0.0;         ///< a_k (eq. 21); 0 when inactive
-  bool active = false;       ///< inside the avoidance area: d < r_a + r_k
+  bool active = false;       ///< inside the avoidance area: d < r_a + r_k + growth
+  double growth_m = 0.0;     ///< τ_c × closing speed (0 unless closing_speed_tau_s)
+};
+
+/// What the extensions need beyond positions: ξ's velocity (the vehicle's
+/// v, which ξ' = v_c follows) and each obstacle's v_k, in the obstacles' order.
+struct Motion {
+  Vec2 own_velocity = Vec2::Zero();
+  std::span<const Vec2> obstacle_velocities;
 };
 
 /// The command and what a user wants to see of how it was formed.
 struct CommandResult {
-  Vec2 command = Vec2::Zero();      ///< v_c, ‖v_c‖ ≤ v_m (eq. 20)
-  Vec2 attraction = Vec2::Zero();   ///< sat(k1 (ξ − p_wp), v_m): the waypoint term
-  Vec2 repulsion = Vec2::Zero();    ///< Σ a_k (ξ − ξ_k) over active obstacles
+  Vec2 command = Vec2::Zero();     ///< v_c, ‖v_c‖ ≤ v_m (eq. 20)
+  Vec2 attraction = Vec2::Zero();  ///< sat(k1 (ξ − p_wp), v_m): the waypoint term
+  Vec2 repulsion = Vec2::Zero();   ///< Σ a_k (ξ − ξ_k) over active obstacles
+  Vec2 tangential = Vec2::Zero();  ///< the overtaking term (0 unless overtaking_gain)
+  Vec2 look_ahead = Vec2::Zero();  ///< the predicted repulsions (0 unless look_ahead_s)
+  /// What the velocity-obstacle filter changed: v_c − the law's command (0
+  /// unless vo_filter_horizon_s and an obstacle's VO held the command).
+  Vec2 vo_filter = Vec2::Zero();
+  /// Scratch of the filter: its obstacles on actual positions.
+  std::vector<MovingObstacle> filter_obstacles;
+  int overtaking_index = -1;        ///< the obstacle it goes round, −1 if none
   std::vector<ObstacleTerm> terms;  ///< one per obstacle, in input order
   int active_count = 0;             ///< obstacles inside the avoidance area
   int nearest_index = -1;           ///< obstacle with the smallest clearance, −1 if none
@@ -116,16 +180,26 @@ struct CommandResult {
 };
 
 /// The velocity command of paper eq. (20) summed over obstacles (§IV-E):
-/// v_c = −sat( sat(k1 (ξ − p_wp), v_m) − Σ_k a_k (ξ − ξ_k), v_m ).
+/// v_c = −sat( sat(k1 (ξ − p_wp), v_m) − Σ_k a_k (ξ − ξ_k) − T, v_m ),
+/// T = 0 unless overtaking_gain (law.hpp LawParams, docs/safety.md), each
+/// a_k with its area grown by closing_speed_tau_s.
 /// `out` is reused across calls so a control loop does not allocate.
-/// Preconditions (throw std::invalid_argument): Validate(law, vehicle).ok().
+/// Preconditions (throw std::invalid_argument): Validate(law, vehicle).ok();
+/// when law.extended(), a `motion` with one velocity per obstacle.
 void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
                     std::span<const FilteredObstacle> obstacles, const VehicleParams& vehicle,
-                    const LawParams& law, CommandResult& out);
+                    const LawParams& law, CommandResult& out, const Motion* motion = nullptr);
 
 /// Convenience form of ComputeCommand that returns a fresh result.
 CommandResult ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
                              std::span<const FilteredObstacle> obstacles,
-                             const VehicleParams& vehicle, const LawParams& law);
+                             const VehicleParams& vehicle, const LawParams& law,
+                             const Motion* motion = nullptr);
+
+/// The overtaking term's weight on d = ‖ξ − ξ_k‖: 0 inside the safety area
+/// (d ≤ r_s + r_k), rising smoothly to 1 at R = γ r_s + r_k, 1 beyond
+/// (1 − σ(d, r_s + r_k, R)).
+double OvertakingWeight(double distance_m, double safety_radius_m, double obstacle_radius_m,
+                        const LawParams& law);
 
 }  // namespace wellclear::avoidance

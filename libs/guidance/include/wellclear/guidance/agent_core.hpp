@@ -34,6 +34,8 @@ struct AgentSettings {
   double staleness_timeout_s = 1.0;
   /// r_k is inflated by κ·sqrt(λmax(P_pos)) (DESIGN.md §4); 0 = off.
   double uncertainty_kappa = 0.0;
+  /// r_k is inflated by ‖v_k‖ × this: a latency's worst case (docs/safety.md); 0 = off.
+  double latency_margin_s = 0.0;
   bool combine_parallel_obstacles = true;
   double combine_velocity_tolerance_mps = avoidance::kDefaultCombineVelocityToleranceMps;
   /// Benchmarks only: false groups by trying every pair of tracks (the same

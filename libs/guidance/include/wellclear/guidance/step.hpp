@@ -103,6 +103,7 @@ class Guidance {
   // The law's obstacles: written in place (a step writes at most every
   // obstacle and vehicle of its World), law_count_ of them in use.
   std::vector<avoidance::FilteredObstacle> law_obstacles_;
+  std::vector<Vec2> law_velocities_;  ///< their v_k, filled when the law's extensions need them
   std::size_t law_count_ = 0;
   std::vector<std::uint32_t> candidates_;
 };

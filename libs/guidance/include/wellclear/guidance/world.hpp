@@ -64,6 +64,9 @@ struct WorldOptions {
   bool combine_with_grid = true;
   /// Uncertainty margin (DESIGN.md §4): r_k grows by κ · sqrt(λmax(P_pos)); 0 = off.
   double uncertainty_kappa = 0.0;
+  /// Latency margin (docs/safety.md): r_k grows by ‖v_k‖ × this, how far
+  /// the obstacle moves in the worst case of a latency not compensated; 0 = off.
+  double latency_margin_s = 0.0;
   /// FAILSAFE: r_k grows by this much per second of the obstacle's age
   /// (how far it may have strayed from its propagation); 0 = off.
   double radius_growth_mps = 0.0;
@@ -166,6 +169,8 @@ class World {
   /// can see (r_a + r_s,j) within the 3 × 3 around it (index only).
   [[nodiscard]] const PointGrid& vehicle_grid() const { return vehicle_grid_; }
   [[nodiscard]] double max_vehicle_radius_m() const { return max_vehicle_radius_m_; }
+  /// max ‖v_j‖ over the vehicles (what a grown avoidance area can reach).
+  [[nodiscard]] double max_vehicle_speed_mps() const { return max_vehicle_speed_mps_; }
 
  private:
   void Index(ObstacleSet& set, const Readers& readers);
@@ -188,6 +193,7 @@ class World {
   std::vector<Vehicle> vehicles_;
   PointGrid vehicle_grid_;
   double max_vehicle_radius_m_ = 0.0;
+  double max_vehicle_speed_mps_ = 0.0;
   bool any_bounded_obstacle_ = false;
   std::vector<Vec2> points_;       // scratch for the grids
   std::vector<Obstacle> in_band_;  // scratch: a band's obstacles, for combining
@@ -206,6 +212,9 @@ inline std::size_t World::AddObstacle(const KnownObstacle& o) {
   if (options_.uncertainty_kappa > 0.0) {
     out.radius_m +=
         options_.uncertainty_kappa * std::sqrt(LargestEigenvalue(o.position_covariance));
+  }
+  if (options_.latency_margin_s > 0.0) {
+    out.radius_m += options_.latency_margin_s * o.velocity.norm();
   }
   if (options_.radius_growth_mps > 0.0) out.radius_m += options_.radius_growth_mps * age_s;
   plain_.obstacles.push_back(out);
@@ -233,6 +242,7 @@ inline std::size_t World::AddVehicle(const KnownVehicle& v) {
     out.filtered_position = avoidance::FilteredPosition(out.position, out.velocity, v.gain_l);
   }
   max_vehicle_radius_m_ = std::max(max_vehicle_radius_m_, out.radius_m);
+  max_vehicle_speed_mps_ = std::max(max_vehicle_speed_mps_, out.velocity.norm());
   vehicles_.push_back(out);
   return vehicles_.size() - 1;
 }

@@ -2,25 +2,39 @@
 
 // Random uncorrelated encounters for the Monte Carlo safety assessment
 // (wellclear-sim batch): one vehicle flying to one waypoint, one to four
-// obstacles at constant velocity, and a runner that flies an encounter with
-// the paper's law (eq. 20, libs/avoidance law.hpp) or the traditional barrier
-// (traditional.hpp) on what a delayed, noisy sensor shows of the obstacles.
+// obstacles at constant velocity (crossing encounters) or one slower
+// obstacle ahead on the route (overtaking encounters), and a runner that
+// flies an encounter with the paper's law (eq. 20, libs/avoidance law.hpp),
+// the paper's law with the extensions of docs/safety.md, the traditional
+// barrier (traditional.hpp) or a velocity obstacle (velocity_obstacle.hpp),
+// on what a delayed, noisy sensor or the project's tracker on radar plots
+// shows of the obstacles.
 
+#include <array>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "wellclear/avoidance/combine.hpp"
 #include "wellclear/avoidance/law.hpp"
 #include "wellclear/avoidance/vehicle_model.hpp"
+#include "wellclear/avoidance/velocity_obstacle.hpp"
 #include "wellclear/core/vec2.hpp"
+#include "wellclear/sim/tracked_sensor.hpp"
 
 namespace wellclear::sim {
 
 /// One encounter: the vehicle starts at the origin at cruise speed v_m
 /// towards its waypoint on the +x axis; obstacles move at constant velocity
 /// from their t = 0 state.
+enum class EncounterKind {
+  kCrossing,    ///< GenerateEncounter: 1–4 obstacles crossing the route
+  kOvertaking,  ///< GenerateOvertaking: one slower obstacle ahead on the route
+};
+
 struct Encounter {
   std::uint64_t index = 0;
+  EncounterKind kind = EncounterKind::kCrossing;
   avoidance::Kinematics start;  ///< p(0) = 0, v(0) = (v_m, 0)
   Vec2 waypoint = Vec2::Zero();
   avoidance::VehicleParams vehicle;
@@ -47,8 +61,28 @@ struct Encounter {
 ///   ‖ξ(0) − ξ_k(0)‖ > r_a + r_k + 5 (Assumption 2 with a margin).
 Encounter GenerateEncounter(std::uint64_t seed, std::uint64_t index);
 
+/// The overtaking encounter `index` of a batch seeded `seed`: the vehicle as
+/// in GenerateEncounter (same draws), one obstacle ahead on the route,
+/// moving the same way at v_m × [0.3, 0.7] on a heading within ±20° of the
+/// vehicle's, its centre 2–6 r_a ahead (plus r_k) and within ±r_a/4 of the
+/// route, r_k in [1, 20] m; redrawn until it starts more than 5 m outside
+/// the avoidance area. Time limit 2 T + 20 s.
+Encounter GenerateOvertaking(std::uint64_t seed, std::uint64_t index);
+
+/// The encounter of `kind`.
+Encounter Generate(EncounterKind kind, std::uint64_t seed, std::uint64_t index);
+
 /// Which command the vehicle flies.
-enum class LawKind { kPaper, kTraditional };
+enum class LawKind {
+  kPaper,             ///< eq. (20) as the agents fly it (combined obstacles)
+  kExtended,          ///< the paper's law with EncounterSettings::extensions
+  kTraditional,       ///< traditional.hpp
+  kVelocityObstacle,  ///< velocity_obstacle.hpp
+};
+inline constexpr std::array<LawKind, 4> kLawKinds{
+    LawKind::kPaper, LawKind::kExtended, LawKind::kTraditional, LawKind::kVelocityObstacle};
+/// "paper", "extended", "traditional", "vo".
+std::string_view LawName(LawKind law);
 
 /// What the vehicle's sensor shows: each control step, obstacle k at
 /// p_k(t − L) + w, w ~ N(0, σ² I) drawn afresh, with its true velocity v_k;
@@ -59,11 +93,33 @@ struct Perception {
   double latency_s = 0.0;      ///< L ≥ 0
   double noise_sigma_m = 0.0;  ///< σ ≥ 0, per coordinate
   bool compensate_latency = false;
+  /// Instead of the above: the project's tracker on radar plots
+  /// (tracked_sensor.hpp), its tracks propagated to the control instant by
+  /// their stamps as the agents do.
+  bool tracked = false;
+  TrackedSensorSettings radar;
+};
+
+/// The extended law's settings beyond the gains (docs/safety.md): each
+/// 0 = off. The paper's law ignores them.
+struct Extensions {
+  /// r_k += κ sqrt(λmax(P_pos)): the track's covariance, or σ² I for the
+  /// raw sensor.
+  double uncertainty_kappa = 0.0;
+  /// r_k += ‖v_k‖ × this: the worst case of a latency not compensated.
+  double latency_margin_s = 0.0;
+  double closing_speed_tau_s = 0.0;    ///< LawParams::closing_speed_tau_s
+  double look_ahead_s = 0.0;           ///< LawParams::look_ahead_s
+  double vo_filter_horizon_s = 0.0;    ///< LawParams::vo_filter_horizon_s
+  double vo_filter_speed_ratio = 0.0;  ///< LawParams::vo_filter_speed_ratio
+  double overtaking_gain = 0.0;        ///< LawParams::overtaking_gain
 };
 
 struct EncounterSettings {
   Perception perception;
-  avoidance::LawParams law;        ///< both laws' gains; DESIGN.md §4 defaults
+  avoidance::LawParams law;  ///< every law's gains; DESIGN.md §4 defaults
+  Extensions extensions;     ///< the extended law's
+  avoidance::VelocityObstacleParams velocity_obstacle;
   double control_period_s = 0.01;  ///< the command is held over each period (exact discretisation)
   double arrival_tolerance_m = 1.0;        ///< arrived when ‖p − p_wp‖ ≤ this
   bool combine_parallel_obstacles = true;  ///< the paper's law only, as the agents run it
@@ -81,7 +137,8 @@ struct EncounterOutcome {
   double arrival_time_s = 0.0;  ///< when it first did (0 if not arrived)
   double path_length_m = 0.0;   ///< flown up to arrival (to the end if not arrived)
   double straight_distance_m = 0.0;  ///< ‖p_wp − p(0)‖ − tolerance: the shortest path to arrival
-  double simulated_s = 0.0;          ///< the run stops early once nothing can change any more
+  double straight_time_s = 0.0;  ///< straight_distance_m / v_m: the shortest time
+  double simulated_s = 0.0;      ///< the run stops early once nothing can change any more
 };
 
 /// Flies `encounter` with `law`. The run ends at the time limit, or earlier
