@@ -53,6 +53,12 @@ double FeedPlacement::FromEllipsoidalHeight(double height_m) const {
   return height_m - frame.origin().height_m;
 }
 
+std::optional<double> FeedPlacement::FromMslHeight(double msl_height_m) const {
+  if (!(msl_height_m >= geo::kMinPressureAltitudeM && msl_height_m <= geo::kMaxPressureAltitudeM))
+    return std::nullopt;
+  return geo::EllipsoidalHeight(msl_height_m, geoid_undulation_m) - frame.origin().height_m;
+}
+
 std::optional<PlacedAltitude> FeedPlacement::Altitude(const feeds::AircraftReport& r) const {
   if (!r.altitude_ft) return std::nullopt;
   const double feet = *r.altitude_ft;
@@ -285,8 +291,18 @@ std::optional<tracking::SystemTrack> AsterixToPlot::System(const feeds::AsterixS
   t.sensor_id = sensor->name;
   t.stamp_ns = RecordStamp(r.time_of_track_s, r.received_ns);
   const double origin_height = at_.frame.origin().height_m;
-  if (r.flight_level)
-    t.altitude_m = at_.FromPressureAltitude(geo::FeetToMetres(*r.flight_level * 100.0));
+  if (const std::optional<feeds::AsterixTrackAltitude> alt = feeds::AsterixSystemTrackAltitude(r)) {
+    const double m = geo::FeetToMetres(alt->altitude_ft);
+    if (alt->source == AltitudeSource::kGeometric) {
+      t.altitude_m = at_.FromEllipsoidalHeight(m);
+    } else if (alt->qnh_corrected) {  // I062/135 with QNH: already above mean sea level
+      t.altitude_m = at_.FromMslHeight(m);
+    } else {
+      t.altitude_m = at_.FromPressureAltitude(m);
+    }
+    if (t.altitude_m) t.altitude_source = alt->source;
+  }
+  t.category = feeds::AsterixSystemTrackCategory(r);
   const double height = origin_height + t.altitude_m.value_or(0.0);
   if (r.latitude_deg && r.longitude_deg) {
     t.position = at_.frame.ToLocal({*r.latitude_deg, *r.longitude_deg, height}).horizontal();

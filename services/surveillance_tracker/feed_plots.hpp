@@ -54,6 +54,10 @@ struct FeedPlacement {
   [[nodiscard]] std::optional<double> FromPressureAltitude(double pressure_altitude_m) const;
   /// A geometric height above the WGS-84 ellipsoid, m: − the origin's height.
   [[nodiscard]] double FromEllipsoidalHeight(double height_m) const;
+  /// A height above mean sea level (a QNH-corrected barometric altitude), m:
+  /// + N above the ellipsoid, − the origin's height. Empty outside the range
+  /// FromPressureAltitude takes (kMinPressureAltitudeM..kMaxPressureAltitudeM).
+  [[nodiscard]] std::optional<double> FromMslHeight(double msl_height_m) const;
   /// An aircraft report's altitude: geometric when the report says so, or
   /// barometric + the aircraft's GNSS − baro difference when it reports one,
   /// else barometric.
@@ -128,6 +132,10 @@ class AsterixToPlot {
   /// (I062/105), else the Cartesian one (I062/100) from the source's `site`
   /// taken as the system's reference point; σ from I062/500 (APC, else APW;
   /// ATV), else the source's or the feeds' σ; keyed SAC-SIC-track number;
+  /// the altitude of feeds::AsterixSystemTrackAltitude above the origin with
+  /// its datum (I062/130 geometric: FromEllipsoidalHeight; I062/136, and
+  /// I062/135 without QNH: FromPressureAltitude; I062/135 with QNH:
+  /// FromMslHeight), the category of feeds::AsterixSystemTrackCategory;
   /// `dropped` set instead when it cannot be placed.
   [[nodiscard]] std::optional<tracking::SystemTrack> System(const feeds::AsterixSystemTrack& record,
                                                             std::string& dropped) const;

@@ -3,6 +3,7 @@
 // traffic's emitters read back through the library decoders into them.
 #include <cmath>
 #include <gtest/gtest.h>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "wellclear/feeds/asterix.hpp"
 #include "wellclear/feeds/asterix_encode.hpp"
 #include "wellclear/feeds/remote_id.hpp"
+#include "wellclear/geo/altitude.hpp"
 #include "wellclear/geo/local_frame.hpp"
 #include "wellclear/geo/radar_polar.hpp"
 #include "wellclear/geo/units.hpp"
@@ -310,6 +312,123 @@ TEST(AsterixToPlot, ASystemTrackIsPlacedWithItsAccuracyAndItsEnd) {
   auto last = convert.System(r, dropped);
   ASSERT_TRUE(last);
   EXPECT_TRUE(last->ended);
+}
+
+// CAT062 altitude and category through the encoder, the decoder and
+// AsterixToPlot (feeds::AsterixSystemTrackAltitude/Category): I062/136
+// alone is a pressure altitude through QNH and N; I062/130 with MRH and a
+// GNSS SRC is geometric even with I062/136 beside it; I062/135 with its QNH
+// bit is above mean sea level already; I062/130 of a default height is no
+// altitude; EMC 13 (B6, UAV) is a UAS even with an aircraft address.
+TEST(AsterixToPlot, ASystemTracksAltitudeKeepsItsDatumAndEmcGivesTheCategory) {
+  surveillance::FeedOptions f = Feeds();
+  f.qnh_hpa = 1033.25;  // ~166 m above the standard atmosphere's reading
+  f.geoid_undulation_m = 47.0;
+  const surveillance::AsterixToPlot convert(f.asterix[0], f);
+  const geo::Geodetic at = geo::LocalFrame(kOrigin).ToGeodetic({-1500.0, 2500.0, 300.0});
+  const double ellipsoidal_m = kOrigin.height_m + 300.0;
+  const double msl_m = ellipsoidal_m - 47.0;
+  feeds::AsterixSystemTrack base;
+  base.sac = 7;
+  base.sic = 1;
+  base.time_of_track_s = 43200.5;
+  base.latitude_deg = at.latitude_deg;
+  base.longitude_deg = at.longitude_deg;
+  base.vx_mps = 10.0;
+  base.vy_mps = 0.0;
+  std::vector<feeds::AsterixSystemTrack> records;
+  feeds::AsterixSystemTrack pressure = base;  // 1: I062/136 only
+  pressure.track_number = 1;
+  pressure.flight_level = msl_m / geo::kMetresPerFoot / 100.0;
+  records.push_back(pressure);
+  feeds::AsterixSystemTrack geometric = base;  // 2: MRH, I062/130 SRC 1 GNSS, and I062/136
+  geometric.track_number = 2;
+  geometric.geometric_altitude_ft = ellipsoidal_m / geo::kMetresPerFoot;
+  geometric.flight_level = 100.0;
+  feeds::AsterixTrackStatus gnss;
+  gnss.geometric_height_reliable = true;
+  gnss.altitude_source = 1;
+  geometric.status = gnss;
+  records.push_back(geometric);
+  feeds::AsterixSystemTrack qnh = base;  // 3: I062/135 with QNH
+  qnh.track_number = 3;
+  qnh.barometric_altitude_fl = msl_m / geo::kMetresPerFoot / 100.0;
+  qnh.barometric_altitude_qnh = true;
+  records.push_back(qnh);
+  feeds::AsterixSystemTrack guessed = base;  // 4: I062/130 of a default height only
+  guessed.track_number = 4;
+  guessed.geometric_altitude_ft = ellipsoidal_m / geo::kMetresPerFoot;
+  feeds::AsterixTrackStatus default_height;
+  default_height.geometric_height_reliable = true;
+  default_height.altitude_source = 6;
+  guessed.status = default_height;
+  records.push_back(guessed);
+  feeds::AsterixSystemTrack uas = base;  // 5: EMC 13 and an address
+  uas.track_number = 5;
+  uas.address = 0x3C6DD4;
+  uas.emitter_category = 13;
+  records.push_back(uas);
+  feeds::AsterixSystemTrack manned = base;  // 6: an address, no EMC
+  manned.track_number = 6;
+  manned.address = 0x4CA2D6;
+  records.push_back(manned);
+
+  auto block = feeds::EncodeAsterixBlock(std::span<const feeds::AsterixSystemTrack>(records));
+  ASSERT_TRUE(block.ok()) << block.error().message;
+  std::vector<tracking::SystemTrack> out;
+  feeds::AsterixHandlers handlers;
+  handlers.system_track = [&](const feeds::AsterixSystemTrack& t) {
+    std::string dropped;
+    auto converted = convert.System(t, dropped);
+    ASSERT_TRUE(converted) << dropped;
+    out.push_back(*converted);
+  };
+  handlers.reject = [](const feeds::AsterixError& e, std::int64_t) { ADD_FAILURE() << e.message; };
+  feeds::AsterixDecoder decoder(handlers);
+  decoder.Feed(block.value(), kNoon + kNsPerSecond);
+  ASSERT_EQ(out.size(), records.size());
+
+  // 1: the pressure altitude msl_m read through QNH 1033.25 hPa, + N − h₀;
+  // 1/4 FL = 7.6 m.
+  ASSERT_TRUE(out[0].altitude_m);
+  EXPECT_EQ(out[0].altitude_source, AltitudeSource::kPressure);
+  const double through_qnh =
+      geo::EllipsoidalHeight(geo::QnhAltitude(msl_m, 1033.25), 47.0) - kOrigin.height_m;
+  EXPECT_NEAR(*out[0].altitude_m, through_qnh, 4.0);
+  EXPECT_GT(*out[0].altitude_m, 300.0 + 100.0) << "QNH applied to a pressure altitude";
+  EXPECT_EQ(out[0].category, ObjectCategory::kUnknown) << "no EMC, no address";
+  // 2: geometric, 6.25 ft = 1.9 m; FL 100 (3 km) not taken.
+  ASSERT_TRUE(out[1].altitude_m);
+  EXPECT_EQ(out[1].altitude_source, AltitudeSource::kGeometric);
+  EXPECT_NEAR(*out[1].altitude_m, 300.0, 1.0);
+  // 3: above mean sea level already: + N − h₀, no QNH again.
+  ASSERT_TRUE(out[2].altitude_m);
+  EXPECT_EQ(out[2].altitude_source, AltitudeSource::kPressure);
+  EXPECT_NEAR(*out[2].altitude_m, 300.0, 4.0);
+  // 4: a default height is no measurement: unknown.
+  EXPECT_FALSE(out[3].altitude_m);
+  EXPECT_EQ(out[3].altitude_source, AltitudeSource::kUnknown);
+  // 5, 6: EMC over the address; an address alone is a transponder.
+  EXPECT_EQ(out[4].category, ObjectCategory::kUas);
+  EXPECT_EQ(out[4].external_id, "3C6DD4");
+  EXPECT_EQ(out[5].category, ObjectCategory::kMannedAircraft);
+
+  // Into the fusion and out as a published track of its own: datum and
+  // category kept.
+  tracking::SystemTrackFusion fusion;
+  for (const tracking::SystemTrack& t : out) fusion.Update(t);
+  const std::vector<tracking::Track> published = fusion.Fuse({}, kNoon + kNsPerSecond);
+  ASSERT_EQ(published.size(), out.size());
+  for (const tracking::Track& t : published) {
+    if (t.track_id == "S7-1-2") {
+      EXPECT_EQ(t.altitude_source, AltitudeSource::kGeometric);
+      ASSERT_TRUE(t.altitude_m);
+      EXPECT_NEAR(*t.altitude_m, 300.0, 1.0);
+    }
+    if (t.track_id == "S7-1-5") {
+      EXPECT_EQ(t.category, ObjectCategory::kUas);
+    }
+  }
 }
 
 TEST(RemoteIdEmitter, ADronesPackIsATrackablePlotWithItsOperator) {

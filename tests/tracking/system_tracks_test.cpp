@@ -140,5 +140,60 @@ TEST(SystemTrackFusion, SilentTracksAgeOutAndOldOrBrokenUpdatesAreRefused) {
   EXPECT_EQ(fusion.size(), 0U);
 }
 
+// The system track's altitude with its datum and its category: carried by a
+// track published on its own; taken by ours when it has none (an unknown
+// category, no altitude), never over what ours has.
+TEST(SystemTrackFusion, AltitudeSourceAndCategorySurviveAloneAndFused) {
+  SystemTrackFusion fusion;
+  SystemTrack geometric = Theirs("0-9-5", Vec2(500.0, 0.0));
+  geometric.altitude_m = 120.0;
+  geometric.altitude_source = AltitudeSource::kGeometric;
+  geometric.category = ObjectCategory::kUas;
+  fusion.Update(geometric);
+  std::vector<Track> out = fusion.Fuse({}, kT0);
+  ASSERT_EQ(out.size(), 1U);
+  EXPECT_EQ(out[0].source, TrackSource::kSystem);
+  ASSERT_TRUE(out[0].altitude_m);
+  EXPECT_DOUBLE_EQ(*out[0].altitude_m, 120.0);
+  EXPECT_EQ(out[0].altitude_source, AltitudeSource::kGeometric);
+  EXPECT_EQ(out[0].category, ObjectCategory::kUas);
+
+  // Fused into a track of ours without altitude or category: it takes both.
+  SystemTrackFusion fused;
+  SystemTrack pressure = Theirs("0-9-6", Vec2(2.0, 0.0), "3C6DD4");
+  pressure.altitude_m = 300.0;
+  pressure.altitude_source = AltitudeSource::kPressure;
+  pressure.category = ObjectCategory::kMannedAircraft;
+  fused.Update(pressure);
+  out = fused.Fuse(std::vector<Track>{Ours("T1", Vec2(0.0, 0.0), "3C6DD4")}, kT0);
+  ASSERT_EQ(out.size(), 1U);
+  EXPECT_EQ(out[0].source, TrackSource::kFused);
+  ASSERT_TRUE(out[0].altitude_m);
+  EXPECT_DOUBLE_EQ(*out[0].altitude_m, 300.0);
+  EXPECT_EQ(out[0].altitude_source, AltitudeSource::kPressure);
+  EXPECT_EQ(out[0].category, ObjectCategory::kMannedAircraft);
+
+  // Ours already has both: they stay ours.
+  Track known = Ours("T1", Vec2(0.0, 0.0), "3C6DD4");
+  known.altitude_m = 110.0;
+  known.altitude_source = AltitudeSource::kGeometric;
+  known.category = ObjectCategory::kRotorcraft;
+  out = fused.Fuse(std::vector<Track>{known}, kT0);
+  ASSERT_EQ(out.size(), 1U);
+  EXPECT_DOUBLE_EQ(*out[0].altitude_m, 110.0);
+  EXPECT_EQ(out[0].altitude_source, AltitudeSource::kGeometric);
+  EXPECT_EQ(out[0].category, ObjectCategory::kRotorcraft);
+
+  // A system track without altitude leaves ours without one, of unknown datum.
+  SystemTrackFusion none;
+  SystemTrack no_altitude = Theirs("0-9-7", Vec2(1.0, 0.0), "3C6DD4");
+  none.Update(no_altitude);
+  out = none.Fuse(std::vector<Track>{Ours("T1", Vec2(0.0, 0.0), "3C6DD4")}, kT0);
+  ASSERT_EQ(out.size(), 1U);
+  EXPECT_FALSE(out[0].altitude_m);
+  EXPECT_EQ(out[0].altitude_source, AltitudeSource::kUnknown);
+  EXPECT_EQ(out[0].category, ObjectCategory::kUnknown);
+}
+
 }  // namespace
 }  // namespace wellclear::tracking

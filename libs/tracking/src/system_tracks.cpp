@@ -135,7 +135,11 @@ std::vector<Track> SystemTrackFusion::Fuse(std::span<const Track> ours, StampNs 
       t.source = TrackSource::kFused;
       if (t.external_id.empty()) t.external_id = system.external_id;
       if (t.callsign.empty()) t.callsign = system.callsign;
-      if (!t.altitude_m) t.altitude_m = system.altitude_m;
+      if (!t.altitude_m && system.altitude_m) {
+        t.altitude_m = system.altitude_m;
+        t.altitude_source = system.altitude_source;
+      }
+      if (t.category == ObjectCategory::kUnknown) t.category = system.category;
       ++(by_identity ? counters_.fused_by_identity : counters_.fused_by_gate);
       continue;
     }
@@ -151,6 +155,8 @@ std::vector<Track> SystemTrackFusion::Fuse(std::span<const Track> ours, StampNs 
     t.state_covariance = s.P;
     t.radius_m = config_.radius_m;
     t.altitude_m = system.altitude_m;
+    if (system.altitude_m) t.altitude_source = system.altitude_source;
+    t.category = system.category;
     t.status = TrackStatus::kConfirmed;
     t.quality = 1.0;
     t.source_stamp_ns = system.stamp_ns;

@@ -20,8 +20,9 @@
 // x = P (ω P₁⁻¹ x₁ + (1 − ω) P₂⁻¹ x₂), ω ∈ [0, 1] minimising trace P (on a
 // grid of 1/200; ½ when the estimates are equally good) — consistent
 // whatever the unknown correlation of the two estimates. Our track is published with the fused
-// state, source FUSED, and takes the system track's address and callsign when it has none. Pure: no
-// clock.
+// state, source FUSED, and takes the system track's address and callsign when it has none, its
+// altitude (with its datum) when it has none and its category when its own is unknown. A system
+// track published on its own carries its altitude, datum and category. Pure: no clock.
 
 #include <cstdint>
 #include <map>
@@ -50,7 +51,9 @@ struct SystemTrack {
   Mat2 velocity_covariance = Mat2::Identity();  ///< (m/s)²
   std::string external_id;                      ///< ICAO hex of its aircraft address; empty = none
   std::string callsign;
-  std::optional<double> altitude_m;
+  std::optional<double> altitude_m;  ///< m above the origin's height, in altitude_source's datum
+  AltitudeSource altitude_source = AltitudeSource::kUnknown;  ///< kUnknown without altitude_m
+  ObjectCategory category = ObjectCategory::kUnknown;         ///< what the source says it is
   bool ended = false;  ///< the source said this is the track's last message
 };
 
