@@ -432,8 +432,21 @@ SessionState MavlinkBackend::session_state() const {
   return session_.state();
 }
 
+std::string MavlinkBackend::NotPlacedReason() const {
+  std::lock_guard lock(mutex_);
+  if (session_.kinematics()) return {};
+  if (session_.state() == SessionState::kWaitingForHeartbeat)
+    return "no HEARTBEAT from the autopilot yet";
+  if (!session_.ekf_origin_offset())
+    return "no EKF origin (GPS_GLOBAL_ORIGIN) from the autopilot yet";
+  return "no LOCAL_POSITION_NED from the autopilot yet";
+}
+
 void MavlinkBackend::FillStatus(bus::StatusPublisher& status) const {
   std::lock_guard lock(mutex_);
+  // 0 until the autopilot's position is known in the airspace frame: no
+  // VehicleState is published before (the status detail says why).
+  status.SetCounter("mavlink.placed", session_.kinematics() ? 1 : 0);
   const auto us = [](double ms) { return static_cast<std::int64_t>(std::lround(ms * 1000.0)); };
   status.SetCounter("mavlink.setpoints_sent", static_cast<std::int64_t>(session_.setpoints_sent()));
   status.SetCounter("mavlink.setpoint_interval_p50_us", us(intervals_.QuantileMs(0.5)));

@@ -113,6 +113,11 @@ class MavlinkBackend final : public VehicleBackend {
 
   /// The session's state now (tests, logs).
   [[nodiscard]] SessionState session_state() const;
+  /// Why Read() has no position yet — "no HEARTBEAT from the autopilot yet",
+  /// "no EKF origin (GPS_GLOBAL_ORIGIN) from the autopilot yet", "no
+  /// LOCAL_POSITION_NED from the autopilot yet" — or empty once it has one.
+  /// The status says the same with the counter mavlink.placed (0 or 1).
+  [[nodiscard]] std::string NotPlacedReason() const;
   /// "setpoints N, interval p50 X ms, p99 Y ms, max Z ms over K; jitter
   /// (|interval - 50 ms|) p50 A ms, p99 B ms" (logged at the end).
   [[nodiscard]] std::string IntervalSummary() const;

@@ -38,13 +38,17 @@ void LogEvents(spdlog::logger& log, const std::vector<guidance::AgentEvent>& eve
 // backend and publishes the state. The runtime owns the loop.
 class AgentLoop {
  public:
+  // `mavlink`: the same backend when it is an autopilot's (it says why the
+  // vehicle is not placed yet), else null.
   AgentLoop(const AgentOptions& options, std::unique_ptr<VehicleBackend> backend,
-            service::Runtime& runtime)
+            const MavlinkBackend* mavlink, service::Runtime& runtime)
       : settings_(options.settings),
         log_(runtime.log()),
         core_(options.settings),
         backend_(std::move(backend)),
-        state_schedule_(service::PeriodNs(options.state_rate_hz), MonotonicNowNs()) {
+        mavlink_(mavlink),
+        state_schedule_(service::PeriodNs(options.state_rate_hz), MonotonicNowNs()),
+        placed_(mavlink == nullptr) {  // the model starts where the config says
     core_.SetRoute(options.route);
     // Dispatch order: missions, tracker heartbeats, vehicles, then tracks.
     runtime.Subscribe<Mission>([this](const Mission& m) {
@@ -79,7 +83,17 @@ class AgentLoop {
   void Tick(const service::Cycle& cycle) {
     PublishPlots();
     const std::optional<avoidance::Kinematics> own = backend_->Read(cycle.now);
-    if (!own) return;  // an autopilot not placed yet: nothing true to publish
+    if (!own) {
+      NotPlaced();
+      return;
+    }
+    if (!placed_) {
+      placed_ = true;
+      if (mavlink_ != nullptr) {
+        log_.info("placed at ({:.1f}, {:.1f}) m: publishing the vehicle's state", own->position.x(),
+                  own->position.y());
+      }
+    }
     vehicles_in_.MoveTo(own->position);
     tracks_in_.MoveTo(own->position);
     if (const auto altitude = backend_->Altitude())
@@ -111,7 +125,12 @@ class AgentLoop {
   }
 
   void FillStatus(bus::StatusPublisher& status) const {
-    status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result_.mode)));
+    if (placed_) {
+      status.SetState(ServiceState::kRunning, std::string(VehicleModeName(result_.mode)));
+    } else {
+      // Up, but publishing no state: the operator sees the mode and why here.
+      status.SetState(ServiceState::kDegraded, NotPlacedDetail());
+    }
     status.SetCounter("obstacles_active", result_.active_obstacles);
     status.SetCounter("waypoint_index", result_.waypoint_index);
     // The safety extensions in use (docs/safety.md), in thousandths: counters are integers.
@@ -143,6 +162,33 @@ class AgentLoop {
     for (const Plot& p : backend_->TakePlots()) {
       if (auto w = plot_writer_->Write(p); !w) log_.warn("{}", w.error().message);
     }
+  }
+
+  // No position yet (an autopilot not heard, or its EKF origin or local
+  // position not come): no VehicleState, since any position would be made
+  // up. The mode (IDLE while connecting, LINK_LOST) and the reason go into
+  // the status, and into the log once each time they change.
+  void NotPlaced() {
+    result_.mode = backend_->Override().value_or(VehicleMode::kIdle);
+    result_.command = Vec2::Zero();
+    result_.events.clear();
+    not_placed_why_ =
+        mavlink_ != nullptr ? mavlink_->NotPlacedReason() : std::string("no position yet");
+    std::string line = NotPlacedDetail();
+    if (line == not_placed_logged_) return;
+    if (result_.mode == VehicleMode::kLinkLost) {
+      log_.warn("mode {}", line);
+    } else {
+      log_.info("mode {}", line);
+    }
+    not_placed_logged_ = std::move(line);
+    last_mode_ = result_.mode;
+    first_ = false;
+  }
+
+  [[nodiscard]] std::string NotPlacedDetail() const {
+    return fmt::format("{}, not placed: {}; no vehicle state published until it is",
+                       VehicleModeName(result_.mode), not_placed_why_);
   }
 
   void WriteState() {
@@ -177,6 +223,7 @@ class AgentLoop {
   spdlog::logger& log_;
   guidance::AgentCore core_;
   std::unique_ptr<VehicleBackend> backend_;
+  const MavlinkBackend* mavlink_;
   service::Schedule state_schedule_;
   // With sectors: the state into the cells around the vehicle, the others'
   // states and the tracks from the cells near it.
@@ -185,6 +232,9 @@ class AgentLoop {
   service::AirspaceSubscription tracks_in_;
   bus::Writer<Plot>* plot_writer_ = nullptr;
   bool have_state_ = false;
+  bool placed_;                                     // the backend gave a position once
+  std::string not_placed_why_ = "no position yet";  // until then, why not
+  std::string not_placed_logged_;                   // the last NotPlacedDetail logged
   guidance::TickResult result_;
   VehicleState state_;
   VehicleMode last_mode_ = VehicleMode::kIdle;
@@ -199,6 +249,7 @@ VehicleAgentApp::VehicleAgentApp(AgentOptions options, std::shared_ptr<spdlog::l
 int VehicleAgentApp::Run() {
   const guidance::AgentSettings& settings = options_.settings;
   std::unique_ptr<VehicleBackend> backend;
+  const MavlinkBackend* mavlink = nullptr;
   if (options_.mavlink) {
     Result<std::unique_ptr<MavlinkBackend>> started =
         MavlinkBackend::Start(*options_.mavlink, log_);
@@ -206,13 +257,14 @@ int VehicleAgentApp::Run() {
       log_->error("backend MAVLINK: {}", started.error().message);
       return 1;
     }
+    mavlink = started.value().get();
     backend = std::move(started).value();
   } else {
     backend = std::make_unique<SimulatedBackend>(options_.initial, settings.vehicle.gain_l,
                                                  WallClockNowNs());
   }
   service::Runtime runtime(options_.domain_id, settings.id, service_kind::kAgent, log_);
-  AgentLoop loop(options_, std::move(backend), runtime);
+  AgentLoop loop(options_, std::move(backend), mavlink, runtime);
   log_->info(
       "vehicle {}: backend {}, start {}, route of {} waypoint(s), control {} Hz, "
       "state {} Hz{}, v_m {} m/s, l {} 1/s, r_s {} m, r_a {} m{}",

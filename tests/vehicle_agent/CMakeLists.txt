@@ -27,7 +27,7 @@ set_tests_properties(autopilot_link_test PROPERTIES FIXTURES_REQUIRED mavlink_pe
 # autopilot (PX4 over UDP, ArduPilot over TCP), with wellclear-traffic and
 # wellclear-tracker over DDS.
 wellclear_add_process_test(mavlink_agent_test SOURCES mavlink_agent_test.cpp SOURCE_DIR
-  LIBRARIES wellclear::net nlohmann_json::nlohmann_json LABELS integration
+  LIBRARIES wellclear::net wellclear::mavlink nlohmann_json::nlohmann_json LABELS integration
   SERVICES wellclear-agent wellclear-traffic wellclear-tracker wellclear-sim DOMAIN 49 TIMEOUT 300
   DEFINITIONS WELLCLEAR_NODE_EXE="${NODE_EXE}"
     WELLCLEAR_FAKE_AUTOPILOT_JS="${PROJECT_SOURCE_DIR}/tests/mavlink/fake_autopilot.js"

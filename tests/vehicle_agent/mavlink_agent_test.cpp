@@ -11,7 +11,11 @@
 //      it, until a new Mission revision;
 //   2. ArduPilot over TCP: GUIDED, armed and taken off because the config
 //      says so; a muted link is LINK_LOST and, GUIDED kept, ACTIVE again;
-//      the autopilot's ADS-B receiver's traffic becomes an identified track.
+//      the autopilot's ADS-B receiver's traffic becomes an identified track;
+//   3. before the vehicle is placed (no autopilot, then one that never gives
+//      its EKF origin, then silent): no state at all — no made-up position —
+//      but the mode and why in the agent's status; placed once the fake
+//      autopilot answers.
 #include <unistd.h>
 
 #include <algorithm>
@@ -35,6 +39,7 @@
 #include "wellclear/bus/participant.hpp"
 #include "wellclear/bus/reader.hpp"
 #include "wellclear/bus/writer.hpp"
+#include "wellclear/mavlink/codec.hpp"
 #include "wellclear/net/udp.hpp"
 
 namespace wellclear::integration {
@@ -423,6 +428,95 @@ TEST(MavlinkAgent, ArduPilotOverTcpArmsTakesOffResumesAfterACutAndForwardsAdsb) 
   tracker.Signal(SIGTERM);
   EXPECT_EQ(agent->Wait(10s), 0) << Logs(*agent);
   EXPECT_EQ(tracker.Wait(10s), 0) << Logs(tracker);
+}
+
+// 3. Not placed yet: the agent has no position to publish, so it publishes no
+//    VehicleState (none at the configured `position` either), and says its
+//    mode and why in its ServiceStatus (DEGRADED, mavlink.placed 0) and once
+//    in its log. First nobody on the link; then an autopilot that sends
+//    HEARTBEAT but never answers for its EKF origin; then silence
+//    (LINK_LOST); then the fake autopilot on the same port: placed.
+TEST(MavlinkAgent, NotPlacedYetIsNoStateButTheModeAndWhyInTheStatus) {
+  TempDir dir;
+  Observer bus;
+  const std::uint16_t port = FreeUdpPort();
+  auto agent =
+      StartAgent(dir, AgentConfigText(ConvergingAgent(), "backend: MAVLINK\n") + kOrigin +
+                          "mavlink { udp_listen { port: " + std::to_string(port) + " } }\n");
+  const auto status_says = [&](const std::string& text) {
+    const auto it = bus.last_status.find("agent");
+    return it != bus.last_status.end() && it->second.detail.find(text) != std::string::npos;
+  };
+  const auto no_state = [&] { return bus.states.find("uav1") == bus.states.end(); };
+
+  // Nobody there.
+  ASSERT_TRUE(bus.RunUntil(15s, [&] {
+    return status_says("IDLE, not placed: no HEARTBEAT from the autopilot yet");
+  })) << Logs(*agent);
+  EXPECT_EQ(bus.last_status["agent"].state, ServiceState::kDegraded);
+  EXPECT_EQ(Counter(bus.last_status["agent"], "mavlink.placed"), 0);
+
+  // HEARTBEATs of a PX4 (in POSCTL) that never sends GPS_GLOBAL_ORIGIN.
+  Result<net::UdpSocket> autopilot = net::UdpSocket::Connect("127.0.0.1", port);
+  ASSERT_TRUE(autopilot.ok()) << autopilot.error().message;
+  std::uint8_t sequence = 0;
+  const auto heartbeat = [&] {
+    std::vector<std::uint8_t> frame;
+    mavlink::Encode({sequence++, 1, 1},
+                    mavlink::Heartbeat{mavlink::mav_type::kQuadrotor, mavlink::mav_autopilot::kPx4,
+                                       mavlink::mav_mode_flag::kCustomModeEnabled, 3u << 16,
+                                       mavlink::mav_state::kActive},
+                    frame);
+    ASSERT_TRUE(autopilot.value().Send(frame).ok());
+  };
+  std::int64_t next_heartbeat_ns = 0;
+  ASSERT_TRUE(bus.RunUntil(10s, [&] {
+    if (MonotonicNowNs() >= next_heartbeat_ns) {
+      heartbeat();
+      next_heartbeat_ns = MonotonicNowNs() + 200'000'000;
+    }
+    return status_says("IDLE, not placed: no EKF origin (GPS_GLOBAL_ORIGIN)") &&
+           Counter(bus.last_status, "agent", "mavlink.origin_requests") >= 2;
+  })) << Logs(*agent);
+  EXPECT_EQ(bus.last_status["agent"].state, ServiceState::kDegraded);
+  EXPECT_EQ(Counter(bus.last_status["agent"], "mavlink.placed"), 0);
+
+  // Silent: LINK_LOST, still not placed, still no state.
+  ASSERT_TRUE(bus.RunUntil(5s, [&] {
+    return status_says("LINK_LOST, not placed: no EKF origin (GPS_GLOBAL_ORIGIN)");
+  })) << Logs(*agent);
+  EXPECT_EQ(bus.last_status["agent"].state, ServiceState::kDegraded);
+  EXPECT_EQ(Counter(bus.last_status["agent"], "mavlink.placed"), 0);
+  bus.RunUntil(1500ms, [] { return false; });  // status and control steps go on
+  EXPECT_TRUE(no_state()) << "a state before the vehicle was placed";
+  // Said once in the log, not at every step.
+  const std::string lost_line =
+      "mode LINK_LOST, not placed: no EKF origin (GPS_GLOBAL_ORIGIN) from the autopilot yet; "
+      "no vehicle state published until it is";
+  const std::string log = agent->err();
+  const std::size_t first = log.find(lost_line);
+  ASSERT_NE(first, std::string::npos) << Logs(*agent);
+  EXPECT_EQ(log.find(lost_line, first + 1), std::string::npos) << Logs(*agent);
+
+  // The fake autopilot on that port answers for its EKF origin (1 km north
+  // and east of ours): placed where it is, published, RUNNING.
+  auto fake = StartFake({std::to_string(port), "--start", "-1000,-1030"});
+  ASSERT_TRUE(bus.RunUntil(20s, [&] { return !no_state(); })) << Logs(*agent) << Logs(*fake);
+  const VehicleState& placed = bus.states["uav1"].front();
+  EXPECT_NEAR(placed.position.x(), -30.0, 1.0);
+  EXPECT_NEAR(placed.position.y(), 0.0, 1.0);
+  EXPECT_NE(placed.mode, VehicleMode::kLinkLost);
+  ASSERT_TRUE(bus.RunUntil(5s, [&] {
+    return Counter(bus.last_status, "agent", "mavlink.placed") == 1 &&
+           bus.last_status["agent"].state == ServiceState::kRunning;
+  })) << Logs(*agent);
+  EXPECT_EQ(bus.last_status["agent"].detail.find("not placed"), std::string::npos);
+  EXPECT_TRUE(agent->WaitForStderr("placed at (", 1s)) << Logs(*agent);
+
+  agent->Signal(SIGTERM);
+  EXPECT_EQ(agent->Wait(10s), 0) << Logs(*agent);
+  fake->Signal(SIGTERM);
+  fake->Wait(5s);
 }
 
 TEST(MavlinkAgent, BadLinksAreOneClearMessage) {
