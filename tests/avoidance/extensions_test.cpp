@@ -11,6 +11,7 @@
 
 #include "wellclear/avoidance/functions.hpp"
 #include "wellclear/avoidance/law.hpp"
+#include "wellclear/avoidance/velocity_obstacle.hpp"
 
 namespace wellclear::avoidance {
 namespace {
@@ -238,6 +239,43 @@ TEST(Overtaking, ZeroWhenNothingIsAhead) {
   const CommandResult far = a.At(Vec2::Zero(), Vec2(0.0, d + 5.0), a.velocity);
   EXPECT_EQ(far.overtaking_index, -1);
   EXPECT_EQ(far.tangential.norm(), 0.0);
+}
+
+// The velocity-obstacle filter keeps the law's command when it is safe over
+// the horizon, and otherwise gives one that is (a head-on obstacle closing
+// faster than the vehicle could flee).
+TEST(VelocityObstacleFilter, KeepsASafeCommandAndReplacesAnUnsafeOne) {
+  LawParams law;
+  law.vo_filter_horizon_s = 10.0;
+  const VehicleParams vehicle = kVehicle;
+  const double l = vehicle.gain_l;
+  // Far to the side, moving away: the command is the paper's, bit for bit.
+  const Vec2 away_v(0.0, 3.0);
+  const FilteredObstacle aside{Vec2(0.0, 80.0) + away_v / l, 4.0};
+  const Motion calm{Vec2(6.0, 0.0), std::span(&away_v, 1)};
+  const CommandResult kept = ComputeCommand(Vec2(6.0 / l, 0.0), Vec2(300.0, 0.0),
+                                            std::span(&aside, 1), vehicle, law, &calm);
+  const LawParams paper;
+  const CommandResult p =
+      ComputeCommand(Vec2(6.0 / l, 0.0), Vec2(300.0, 0.0), std::span(&aside, 1), vehicle, paper);
+  EXPECT_TRUE(SameBits(kept.command, p.command));
+  EXPECT_EQ(kept.vo_filter.norm(), 0.0);
+  // Head on at 12 m/s, 150 m ahead, 1 m off the way: the paper's command
+  // (still outside the avoidance area: straight on) would collide in time.
+  const Vec2 v_k(-12.0, 0.0);
+  const Vec2 p_k(150.0, 1.0);
+  const FilteredObstacle coming{p_k + v_k / l, 4.0};
+  const Motion head_on{Vec2(6.0, 0.0), std::span(&v_k, 1)};
+  const Vec2 xi(6.0 / l, 0.0);
+  const CommandResult filtered =
+      ComputeCommand(xi, Vec2(300.0, 0.0), std::span(&coming, 1), vehicle, law, &head_on);
+  const CommandResult straight =
+      ComputeCommand(xi, Vec2(300.0, 0.0), std::span(&coming, 1), vehicle, paper);
+  const double combined = vehicle.safety_radius_m + 4.0;
+  EXPECT_LE(TimeToCollision(Vec2::Zero() - p_k, straight.command - v_k, combined), 10.0);
+  EXPECT_GT(TimeToCollision(Vec2::Zero() - p_k, filtered.command - v_k, combined), 10.0);
+  EXPECT_GT(filtered.vo_filter.norm(), 0.0);
+  EXPECT_LE(filtered.command.norm(), vehicle.max_speed_mps * (1.0 + 1e-12));
 }
 
 }  // namespace

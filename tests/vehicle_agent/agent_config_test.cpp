@@ -70,6 +70,35 @@ TEST(AgentConfig, BadOverridesAreClearErrors) {
 
 // Infinity is not a positive or non-negative value (issue 17: every check
 // of wellclear/core/checks.hpp rejects it); `> 0` alone used to accept it.
+// The safety extensions (docs/safety.md): from the law block and the top
+// level into the settings, each refused with its path when out of range.
+TEST(AgentConfig, SafetyExtensionsAreReadAndChecked) {
+  const Result<AgentOptions> r = ParseAgentConfig(
+      std::string(kGood) +
+          "law { vo_filter_horizon_s: 10 vo_filter_speed_ratio: 1 overtaking_gain: 0.5 "
+          "look_ahead_s: 3 closing_speed_tau_s: 2 }\nuncertainty_kappa: 2\nlatency_margin_s: 0.1\n",
+      "a.textproto", {});
+  ASSERT_TRUE(r) << r.error().message;
+  const guidance::AgentSettings& s = r.value().settings;
+  EXPECT_EQ(s.law.vo_filter_horizon_s, 10.0);
+  EXPECT_EQ(s.law.vo_filter_speed_ratio, 1.0);
+  EXPECT_EQ(s.law.overtaking_gain, 0.5);
+  EXPECT_EQ(s.law.look_ahead_s, 3.0);
+  EXPECT_EQ(s.law.closing_speed_tau_s, 2.0);
+  EXPECT_EQ(s.uncertainty_kappa, 2.0);
+  EXPECT_EQ(s.latency_margin_s, 0.1);
+  EXPECT_TRUE(s.law.extended());
+  const Result<AgentOptions> plain = ParseAgentConfig(kGood, "a.textproto", {});
+  ASSERT_TRUE(plain);
+  EXPECT_FALSE(plain.value().settings.law.extended());
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "law { overtaking_gain: 1.5 }\n"),
+              HasSubstr("law.overtaking_gain"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "law { vo_filter_horizon_s: -1 }\n"),
+              HasSubstr("law.vo_filter_horizon_s"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "latency_margin_s: -0.1\n"),
+              HasSubstr("latency_margin_s"));
+}
+
 TEST(AgentConfig, InfinityIsRejectedLikeAnyBadNumber) {
   std::string fast = kGood;
   fast.replace(fast.find("max_speed_mps: 6"), 16, "max_speed_mps: inf");
