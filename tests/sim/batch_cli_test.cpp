@@ -35,12 +35,27 @@ nlohmann::json ReadJson(const fs::path& path) {
 TEST(SimBatchCli, HelpListsTheOptions) {
   const Completed c = Batch({"--help"});
   EXPECT_EQ(c.exit_code, 0) << c.err;
-  for (const char* option :
-       {"--encounters", "--seed", "--latency-ms", "--latency-compensation", "--noise-m",
-        "--threads", "--json", "--kind", "--laws", "--sensor", "--radar-period-ms",
-        "--radar-sigma-m", "--radar-pd", "--radar-latency-ms", "--kappa", "--latency-margin-ms",
-        "--closing-tau-s", "--look-ahead-s", "--vo-filter-s", "--vo-filter-speed-ratio",
-        "--overtaking-gain"}) {
+  for (const char* option : {"--encounters",
+                             "--seed",
+                             "--latency-ms",
+                             "--latency-compensation",
+                             "--noise-m",
+                             "--threads",
+                             "--json",
+                             "--kind",
+                             "--laws",
+                             "--sensor",
+                             "--radar-period-ms",
+                             "--radar-sigma-m",
+                             "--radar-pd",
+                             "--radar-latency-ms",
+                             "--kappa",
+                             "--latency-margin-ms",
+                             "--closing-tau-s",
+                             "--look-ahead-s",
+                             "--vo-filter-s",
+                             "--vo-filter-speed-ratio",
+                             "--overtaking-gain"}) {
     EXPECT_THAT(c.out, HasSubstr(option));
   }
 }
