@@ -58,51 +58,31 @@ CLI::App* DefineBatch(CLI::App& app, BatchOptions& options) {
                    "raw: truth + latency + noise each step; tracked: the tracker on radar plots")
       ->check(CLI::IsMember({"raw", "tracked"}))
       ->capture_default_str();
-  batch->add_option("--radar-period-ms", options.radar_period_ms, "tracked: radar scan period")
-      ->check(CLI::Range(1.0, 10'000.0))
-      ->capture_default_str();
-  batch->add_option("--radar-sigma-m", options.radar_sigma_m, "tracked: plot sigma per axis (m)")
-      ->check(CLI::Range(0.0, 1'000.0))
-      ->capture_default_str();
-  batch->add_option("--radar-pd", options.radar_pd, "tracked: detection probability per scan")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  batch->add_option("--radar-latency-ms", options.radar_latency_ms, "tracked: scan to delivery")
-      ->check(CLI::Range(0.0, 10'000.0))
-      ->capture_default_str();
-  batch->add_option("--kappa", options.kappa, "extended: r_k += kappa sigma of the position")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
-  batch
-      ->add_option("--latency-margin-ms", options.latency_margin_ms,
-                   "extended: r_k += |v_k| x this (an uncompensated latency's worst case)")
-      ->check(CLI::Range(0.0, 10'000.0))
-      ->capture_default_str();
-  batch
-      ->add_option("--closing-tau-s", options.closing_tau_s,
-                   "extended: the avoidance area grows by tau x closing speed")
-      ->check(CLI::Range(0.0, 1'000.0))
-      ->capture_default_str();
-  batch
-      ->add_option("--look-ahead-s", options.look_ahead_s,
-                   "extended: repel from each obstacle's predicted closest approach within this")
-      ->check(CLI::Range(0.0, 1'000.0))
-      ->capture_default_str();
-  batch
-      ->add_option("--vo-filter-s", options.vo_filter_s,
-                   "extended: keep the command out of the obstacles' VOs over this horizon")
-      ->check(CLI::Range(0.0, 1'000.0))
-      ->capture_default_str();
-  batch
-      ->add_option("--vo-filter-speed-ratio", options.vo_filter_speed_ratio,
-                   "extended: the VO filter takes obstacles from this x v_m (0: all)")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
-  batch
-      ->add_option("--overtaking-gain", options.overtaking_gain,
-                   "extended: tangential term round a slower obstacle ahead, x v_m")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  // A floating-point option in [lo, hi], its default shown in --help.
+  const auto ranged = [batch](const char* name, double& value, const char* help, double lo,
+                              double hi) {
+    batch->add_option(name, value, help)->check(CLI::Range(lo, hi))->capture_default_str();
+  };
+  ranged("--radar-period-ms", options.radar_period_ms, "tracked: radar scan period", 1.0, 10'000.0);
+  ranged("--radar-sigma-m", options.radar_sigma_m, "tracked: plot sigma per axis (m)", 0.0,
+         1'000.0);
+  ranged("--radar-pd", options.radar_pd, "tracked: detection probability per scan", 0.0, 1.0);
+  ranged("--radar-latency-ms", options.radar_latency_ms, "tracked: scan to delivery", 0.0,
+         10'000.0);
+  ranged("--kappa", options.kappa, "extended: r_k += kappa sigma of the position", 0.0, 100.0);
+  ranged("--latency-margin-ms", options.latency_margin_ms,
+         "extended: r_k += |v_k| x this (an uncompensated latency's worst case)", 0.0, 10'000.0);
+  ranged("--closing-tau-s", options.closing_tau_s,
+         "extended: the avoidance area grows by tau x closing speed", 0.0, 1'000.0);
+  ranged("--look-ahead-s", options.look_ahead_s,
+         "extended: repel from each obstacle's predicted closest approach within this", 0.0,
+         1'000.0);
+  ranged("--vo-filter-s", options.vo_filter_s,
+         "extended: keep the command out of the obstacles' VOs over this horizon", 0.0, 1'000.0);
+  ranged("--vo-filter-speed-ratio", options.vo_filter_speed_ratio,
+         "extended: the VO filter takes obstacles from this x v_m (0: all)", 0.0, 100.0);
+  ranged("--overtaking-gain", options.overtaking_gain,
+         "extended: tangential term round a slower obstacle ahead, x v_m", 0.0, 1.0);
   batch->add_option("--threads", options.threads, "worker threads, 0 = every core")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

@@ -239,6 +239,27 @@ TEST(AsterixEmitter, AdsbReportsAreIdentifiedPlotsWithTheirNacpSigma) {
 // A CAT062 system track through the encoder, the decoder and AsterixToPlot:
 // the WGS-84 position in the local frame, σ from I062/500, the key, the
 // identity, the end of the track; the Cartesian position from the site.
+// A block's CAT062 records decoded and converted at noon + 1 s; a rejected
+// record or one the converter drops is a test failure.
+std::vector<tracking::SystemTrack> SystemTracks(const surveillance::AsterixToPlot& convert,
+                                                std::span<const std::uint8_t> block) {
+  std::vector<tracking::SystemTrack> out;
+  feeds::AsterixHandlers handlers;
+  handlers.system_track = [&](const feeds::AsterixSystemTrack& t) {
+    std::string dropped;
+    auto converted = convert.System(t, dropped);
+    if (!converted) {
+      ADD_FAILURE() << dropped;
+      return;
+    }
+    out.push_back(*converted);
+  };
+  handlers.reject = [](const feeds::AsterixError& e, std::int64_t) { ADD_FAILURE() << e.message; };
+  feeds::AsterixDecoder decoder(handlers);
+  decoder.Feed(block, kNoon + kNsPerSecond);
+  return out;
+}
+
 TEST(AsterixToPlot, ASystemTrackIsPlacedWithItsAccuracyAndItsEnd) {
   surveillance::FeedOptions f = Feeds();
   f.velocity_sigma_mps = 2.0;
@@ -266,17 +287,7 @@ TEST(AsterixToPlot, ASystemTrackIsPlacedWithItsAccuracyAndItsEnd) {
   const feeds::AsterixSystemTrack tracks[] = {r};
   auto block = feeds::EncodeAsterixBlock(tracks);
   ASSERT_TRUE(block.ok()) << block.error().message;
-  std::vector<tracking::SystemTrack> out;
-  feeds::AsterixHandlers handlers;
-  handlers.system_track = [&](const feeds::AsterixSystemTrack& t) {
-    std::string dropped;
-    auto converted = convert.System(t, dropped);
-    ASSERT_TRUE(converted) << dropped;
-    out.push_back(*converted);
-  };
-  handlers.reject = [](const feeds::AsterixError& e, std::int64_t) { ADD_FAILURE() << e.message; };
-  feeds::AsterixDecoder decoder(handlers);
-  decoder.Feed(block.value(), kNoon + kNsPerSecond);
+  const std::vector<tracking::SystemTrack> out = SystemTracks(convert, block.value());
   ASSERT_EQ(out.size(), 1U);
   const tracking::SystemTrack& t = out[0];
   EXPECT_EQ(t.key, "7-1-4711");
@@ -375,17 +386,7 @@ TEST(AsterixToPlot, ASystemTracksAltitudeKeepsItsDatumAndEmcGivesTheCategory) {
 
   auto block = feeds::EncodeAsterixBlock(std::span<const feeds::AsterixSystemTrack>(records));
   ASSERT_TRUE(block.ok()) << block.error().message;
-  std::vector<tracking::SystemTrack> out;
-  feeds::AsterixHandlers handlers;
-  handlers.system_track = [&](const feeds::AsterixSystemTrack& t) {
-    std::string dropped;
-    auto converted = convert.System(t, dropped);
-    ASSERT_TRUE(converted) << dropped;
-    out.push_back(*converted);
-  };
-  handlers.reject = [](const feeds::AsterixError& e, std::int64_t) { ADD_FAILURE() << e.message; };
-  feeds::AsterixDecoder decoder(handlers);
-  decoder.Feed(block.value(), kNoon + kNsPerSecond);
+  const std::vector<tracking::SystemTrack> out = SystemTracks(convert, block.value());
   ASSERT_EQ(out.size(), records.size());
 
   // 1: the pressure altitude msl_m read through QNH 1033.25 hPa, + N − h₀;

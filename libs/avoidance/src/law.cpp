@@ -193,6 +193,37 @@ double OvertakingWeight(double distance_m, double safety_radius_m, double obstac
 
 namespace {
 
+// The look-ahead repulsions (LawParams::look_ahead_s): for each approaching
+// obstacle, the law's a(d*) (ξ − ξ_k)* at the predicted miss vector
+// (ξ − ξ_k)* = (ξ − ξ_k) + w t*, w = v − v_k, t* = min(time of closest
+// approach, τ_p), weighted by 1 − t*/τ_p; obstacles whose miss is outside
+// the avoidance area add nothing.
+Vec2 LookAhead(const Vec2& xi, std::span<const FilteredObstacle> obstacles, const Motion& motion,
+               const VehicleParams& vehicle, const LawParams& law) {
+  const double horizon = law.look_ahead_s;
+  const double r_a = vehicle.avoidance_radius_m;
+  const FusedGain gain_of(vehicle, law);
+  double look_x = 0.0, look_y = 0.0;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const FilteredObstacle& obstacle = obstacles[k];
+    const Vec2 w = motion.own_velocity - motion.obstacle_velocities[k];
+    const double ww = w.squaredNorm();
+    const double rx = xi.x() - obstacle.filtered_position.x();
+    const double ry = xi.y() - obstacle.filtered_position.y();
+    const double rw = rx * w.x() + ry * w.y();
+    if (!(ww > 0.0) || rw >= 0.0) continue;  // not approaching
+    const double t = std::min(-rw / ww, horizon);
+    const double mx = rx + w.x() * t, my = ry + w.y() * t;  // the predicted miss vector
+    const double miss = std::sqrt(mx * mx + my * my);
+    if (miss >= r_a + obstacle.radius_m) continue;
+    const double weight = 1.0 - t / horizon;
+    const double gain = weight * gain_of(miss, obstacle.radius_m, 0.0);
+    look_x += gain * mx;
+    look_y += gain * my;
+  }
+  return {look_x, look_y};
+}
+
 // The overtaking term T (LawParams::overtaking_gain): the nearest active
 // obstacle that is ahead (its ξ_k on the waypoint's side of ξ), slower than
 // v_m and not coming back along the way (v_k · u ≥ 0, u towards the
@@ -242,10 +273,6 @@ void Overtake(const Vec2& xi, const Vec2& waypoint, std::span<const FilteredObst
   out.tangential = law.overtaking_gain * v_m * w * turn;
 }
 
-}  // namespace
-
-namespace {
-
 // The velocity-obstacle filter (LawParams::vo_filter_horizon_s): its
 // obstacles on actual positions, and the command moved out of their
 // truncated VOs if it is in one.
@@ -286,7 +313,7 @@ void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
   const bool extended = law.extended();
   if (extended && (motion == nullptr || motion->obstacle_velocities.size() != obstacles.size())) {
     throw std::invalid_argument(
-        "ComputeCommand: closing_speed_tau_s and overtaking_gain need one velocity per obstacle");
+        "ComputeCommand: the law's extensions need one velocity per obstacle");
   }
   const double v_m = vehicle.max_speed_mps;
   out.attraction = Sat(law.k1 * (filtered_position - waypoint), v_m);
@@ -335,32 +362,11 @@ void ComputeCommand(const Vec2& filtered_position, const Vec2& waypoint,
       repulsion_y += term.gain * (py - obstacle.filtered_position.y());
     }
   }
-  out.look_ahead = Vec2::Zero();
-  if (law.look_ahead_s > 0.0) {
-    const double horizon = law.look_ahead_s;
-    const FusedGain gain_of(vehicle, law);
-    double look_x = 0.0, look_y = 0.0;
-    for (std::size_t k = 0; k < obstacles.size(); ++k) {
-      const FilteredObstacle& obstacle = obstacles[k];
-      const Vec2 w = motion->own_velocity - motion->obstacle_velocities[k];
-      const double ww = w.squaredNorm();
-      const double rx = px - obstacle.filtered_position.x();
-      const double ry = py - obstacle.filtered_position.y();
-      const double rw = rx * w.x() + ry * w.y();
-      if (!(ww > 0.0) || rw >= 0.0) continue;  // not approaching
-      const double t = std::min(-rw / ww, horizon);
-      const double mx = rx + w.x() * t, my = ry + w.y() * t;  // the predicted miss vector
-      const double miss = std::sqrt(mx * mx + my * my);
-      if (miss >= r_a + obstacle.radius_m) continue;
-      const double weight = 1.0 - t / horizon;
-      const double gain = weight * gain_of(miss, obstacle.radius_m, 0.0);
-      look_x += gain * mx;
-      look_y += gain * my;
-    }
-    out.look_ahead = Vec2(look_x, look_y);
-    repulsion_x += look_x;
-    repulsion_y += look_y;
-  }
+  out.look_ahead = law.look_ahead_s > 0.0
+                       ? LookAhead(filtered_position, obstacles, *motion, vehicle, law)
+                       : Vec2::Zero();
+  repulsion_x += out.look_ahead.x();
+  repulsion_y += out.look_ahead.y();
   out.active_count = active_count;
   out.nearest_clearance_m = nearest;
   out.nearest_index = nearest_index;

@@ -121,13 +121,13 @@ const StepResult& Guidance::Step(const World& world, const VehicleInput& in) {
   }
   const std::span<const avoidance::FilteredObstacle> law_obstacles(law_obstacles_.data(),
                                                                    law_count_);
-  if (in.law.extended()) {
-    const avoidance::Motion motion{in.own.velocity,
-                                   std::span<const Vec2>(law_velocities_.data(), law_count_)};
-    avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_, &motion);
-  } else {
-    avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_);
-  }
+  // The extensions take the velocities FillLawObstacles put beside the obstacles.
+  const bool extended = in.law.extended();
+  const avoidance::Motion motion{
+      in.own.velocity, extended ? std::span<const Vec2>(law_velocities_.data(), law_count_)
+                                : std::span<const Vec2>()};
+  avoidance::ComputeCommand(xi, out.target, law_obstacles, in.vehicle, in.law, command_,
+                            extended ? &motion : nullptr);
   out.command = command_.command;
   out.law = &command_;
   out.law_obstacles = law_obstacles;
@@ -159,8 +159,8 @@ void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, cons
   std::size_t n = 0;
   const VerticalExtent& band = in.band;
   const bool filter = !set.combined && band.bounded();
-  // A grown area (closing_speed_tau_s) and the look-ahead reach τ (‖v‖ +
-  // ‖v_k‖) further.
+  // The extensions look τ ahead (the grown area, the look-ahead, the VO
+  // filter's horizon): an obstacle τ (‖v‖ + ‖v_k‖) further can matter.
   const double tau =
       std::max({in.law.closing_speed_tau_s, in.law.look_ahead_s, in.law.vo_filter_horizon_s});
   const double own_speed = in.own.velocity.norm();

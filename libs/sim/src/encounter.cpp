@@ -255,8 +255,8 @@ EncounterOutcome RunEncounter(const Encounter& e, LawKind law, const EncounterSe
     } else {
       now_seen.clear();
       for (const guidance::KnownObstacle& o : seen) {
-        const double age_s = o.stamp_ns < now_ns ? NsToSeconds(now_ns - o.stamp_ns) : 0.0;
-        now_seen.push_back({age_s > 0.0 ? Vec2(o.position + o.velocity * age_s) : o.position,
+        now_seen.push_back({guidance::PropagatedPosition(o.position, o.velocity,
+                                                         guidance::AgeSeconds(o.stamp_ns, now_ns)),
                             o.velocity, o.radius_m});
       }
       if (law == LawKind::kTraditional) {

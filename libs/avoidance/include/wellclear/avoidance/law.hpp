@@ -91,8 +91,8 @@ struct Validation {
   [[nodiscard]] bool ok() const { return errors.empty(); }
 };
 
-/// Whether `name` is a LawParams field (k1, k2, epsilon, epsilon_s, gamma,
-/// closing_speed_tau_s, overtaking_gain) rather than a VehicleParams one.
+/// Whether `name` is a LawParams field (k1, k2, epsilon, epsilon_s, gamma and
+/// the extensions' fields) rather than a VehicleParams one.
 bool IsLawParameter(std::string_view name);
 
 /// Where a Validate() issue lives under `owner` (the message holding both the
@@ -101,10 +101,10 @@ bool IsLawParameter(std::string_view name);
 FieldPath IssueFieldPath(const Validation::Issue& issue, FieldPath owner);
 
 /// Checks 1 < γ, γ r_s < r_a, ε > 0, 0 < ε_s ≤ tan67.5°/(tan67.5° sin45° − 1),
-/// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0, τ_c ≥ 0, 0 ≤ β ≤ 1, every value finite (the checks of
-/// wellclear/core/checks.hpp); and warns when
-/// k2/(ε R²) < 10 v_m with R = γ r_s + r_k for the largest expected obstacle
-/// radius r_k (then the push inside the safety area may not dominate v_m).
+/// v_m > 0, l > 0, k1 > 0, k2 > 0, r_s > 0, τ_c, τ_p, τ_f and the filter's speed ratio ≥ 0, 0 ≤ β ≤
+/// 1, every value finite (the checks of wellclear/core/checks.hpp); and warns when k2/(ε R²) < 10
+/// v_m with R = γ r_s + r_k for the largest expected obstacle radius r_k (then the push inside the
+/// safety area may not dominate v_m).
 Validation Validate(const LawParams& law, const VehicleParams& vehicle,
                     double largest_obstacle_radius_m = 0.0);
 

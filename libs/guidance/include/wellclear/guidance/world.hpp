@@ -202,13 +202,21 @@ class World {
 /// λmax of a symmetric 2×2 covariance (its largest variance), ≥ 0.
 double LargestEigenvalue(const Mat2& covariance);
 
+/// Seconds from a measurement's stamp to `now_ns` (0 for one from now or later).
+inline double AgeSeconds(StampNs stamp_ns, StampNs now_ns) {
+  return stamp_ns >= now_ns ? 0.0 : NsToSeconds(now_ns - stamp_ns);
+}
+
+/// Latency compensation (DESIGN.md §4): where something measured at
+/// `position` moving at `velocity` is `age_s` later.
+inline Vec2 PropagatedPosition(const Vec2& position, const Vec2& velocity, double age_s) {
+  return age_s > 0.0 ? Vec2(position + velocity * age_s) : position;
+}
+
 // Inline: the simulator adds every vehicle and obstacle at every step.
 inline std::size_t World::AddObstacle(const KnownObstacle& o) {
-  // Latency compensation (DESIGN.md §4): from the measurement instant to now.
-  const double age_s =
-      o.stamp_ns == now_ns_ ? 0.0 : std::max(0.0, NsToSeconds(now_ns_ - o.stamp_ns));
-  Obstacle out{age_s > 0.0 ? Vec2(o.position + o.velocity * age_s) : o.position, o.velocity,
-               o.radius_m};
+  const double age_s = AgeSeconds(o.stamp_ns, now_ns_);
+  Obstacle out{PropagatedPosition(o.position, o.velocity, age_s), o.velocity, o.radius_m};
   if (options_.uncertainty_kappa > 0.0) {
     out.radius_m +=
         options_.uncertainty_kappa * std::sqrt(LargestEigenvalue(o.position_covariance));
@@ -228,10 +236,9 @@ inline std::size_t World::AddObstacle(const KnownObstacle& o) {
 }
 
 inline std::size_t World::AddVehicle(const KnownVehicle& v) {
-  const double age_s =
-      v.stamp_ns == now_ns_ ? 0.0 : std::max(0.0, NsToSeconds(now_ns_ - v.stamp_ns));
+  const double age_s = AgeSeconds(v.stamp_ns, now_ns_);
   Vehicle out;
-  out.position = age_s > 0.0 ? Vec2(v.position + v.velocity * age_s) : v.position;
+  out.position = PropagatedPosition(v.position, v.velocity, age_s);
   out.velocity = v.velocity;
   out.gain_l = v.gain_l;
   out.radius_m = v.safety_radius_m;
