@@ -80,9 +80,7 @@ void AutopilotSession::OnMessage(const mavlink::Received& received, StampNs now_
           // Read, never used to place: home can lie far from the EKF origin.
           ++home_positions_;
           home_current_ = true;
-          home_offset_ =
-              frame_.ToLocal({m.latitude * 1e-7, m.longitude * 1e-7, options_.origin.height_m})
-                  .horizontal();
+          home_offset_ = Place(m.latitude, m.longitude);
         } else if constexpr (std::is_same_v<M, mavlink::LocalPositionNed>) {
           OnLocalPosition(m, now_ns);
         } else if constexpr (std::is_same_v<M, mavlink::GlobalPositionInt>) {
@@ -100,11 +98,15 @@ double AutopilotSession::HeightAboveOrigin(std::int32_t msl_mm) const {
          options_.origin.height_m;
 }
 
+Vec2 AutopilotSession::Place(std::int32_t latitude_e7, std::int32_t longitude_e7) const {
+  return frame_.ToLocal({latitude_e7 * 1e-7, longitude_e7 * 1e-7, options_.origin.height_m})
+      .horizontal();
+}
+
 void AutopilotSession::OnOrigin(const mavlink::GpsGlobalOrigin& m) {
   // The EKF origin, not HOME_POSITION (which can differ): LOCAL_POSITION_NED
   // is relative to it.
-  ekf_offset_ = frame_.ToLocal({m.latitude * 1e-7, m.longitude * 1e-7, options_.origin.height_m})
-                    .horizontal();
+  ekf_offset_ = Place(m.latitude, m.longitude);
   // Its altitude (mm above MSL) as a height above the airspace origin's
   // (above the ellipsoid): h = H + N.
   ekf_height_m_ = HeightAboveOrigin(m.altitude);
@@ -129,8 +131,7 @@ void AutopilotSession::OnGlobalPosition(const mavlink::GlobalPositionInt& m, Sta
   const double dt_s =
       (static_cast<double>(m.time_boot_ms) - static_cast<double>(local_time_boot_ms_)) * 1e-3;
   if (std::abs(dt_s) > kPlacementCheckWindowS) return;
-  const Vec2 global =
-      frame_.ToLocal({m.lat * 1e-7, m.lon * 1e-7, options_.origin.height_m}).horizontal();
+  const Vec2 global = Place(m.lat, m.lon);
   const Vec2 local = kinematics_->position + kinematics_->velocity * dt_s;
   placement_difference_m_ = (global - local).norm();
   // The EKF origin may have moved (PX4 and ArduPilot can reset it): asked

@@ -188,6 +188,8 @@ class AutopilotSession {
   void RequestOrigin(StampNs now_ns);  // GPS_GLOBAL_ORIGIN (and HOME_POSITION), until they come
   // MSL altitude (mm) of the autopilot's to m above the airspace origin's height.
   [[nodiscard]] double HeightAboveOrigin(std::int32_t msl_mm) const;
+  // A MAVLink latitude and longitude (degE7) in the airspace frame, east/north.
+  [[nodiscard]] Vec2 Place(std::int32_t latitude_e7, std::int32_t longitude_e7) const;
   void RequestMode(StampNs now_ns);
   void SendCommand(std::uint16_t command, float p1 = 0, float p2 = 0, float p3 = 0, float p7 = 0);
   [[nodiscard]] bool Due(StampNs last_ns, double period_s, StampNs now_ns) const;
