@@ -25,6 +25,9 @@ find_package(CycloneDDS 0.10 REQUIRED)
 # cpp-httplib ships a pkg-config file only (Debian libcpp-httplib-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# The monitor's alert history (SQLite) and the recordings' compressed chunks (zstd).
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_subdirectory(idl/proto)
 add_subdirectory(libs)

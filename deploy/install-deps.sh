@@ -15,6 +15,7 @@ build_packages=(
   cyclonedds-dev cyclonedds-tools libspdlog-dev
   libgeographiclib-dev
   libcpp-httplib-dev libssl-dev
+  libsqlite3-dev libzstd-dev
 )
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev

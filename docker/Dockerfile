@@ -32,7 +32,7 @@ FROM debian:bookworm-slim
 RUN apt-get update -q \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
       libddsc0debian libprotobuf32 libspdlog1.10 libgeographiclib23 \
-      libcpp-httplib0.11 libssl3 \
+      libcpp-httplib0.11 libssl3 libsqlite3-0 libzstd1 \
  && rm -rf /var/lib/apt/lists/*
 RUN useradd --system --uid 10001 --user-group --create-home --home-dir /var/lib/wellclear \
       --shell /usr/sbin/nologin wellclear \
