@@ -339,7 +339,7 @@ int ConflictMonitorApp::Run() {
   DashboardState dashboard(options_.event_history);
   MonitorLoop loop(options_, runtime, dashboard);
   web::HttpServer http(log_);
-  ServeDashboard(http, dashboard, options_.stream_rate_hz);
+  ServeDashboard(http, dashboard, options_);
   const Result<int> port = http.Bind(options_.http_host, static_cast<int>(options_.http_port));
   if (!port) {
     log_->error("{}", port.error().message);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "web_assets.hpp"
 
@@ -24,8 +25,26 @@ Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& 
   return since;
 }
 
-void ServeDashboard(web::HttpServer& server, DashboardState& state, double stream_rate_hz) {
+std::string DashboardConfigJson(const MonitorOptions& options) {
+  nlohmann::ordered_json j;
+  const DashboardOptions& d = options.dashboard;
+  if (d.origin) {
+    j["origin"] = {{"latitude_deg", d.origin->latitude_deg},
+                   {"longitude_deg", d.origin->longitude_deg},
+                   {"height_m", d.origin->height_m}};
+  } else {
+    j["origin"] = nullptr;
+  }
+  j["tiles_url"] = d.tiles_url;
+  j["history"] = !options.history.path.empty();
+  j["token_required"] = !options.http_token.empty();
+  return j.dump();
+}
+
+void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options) {
+  const double stream_rate_hz = options.stream_rate_hz;
   server.ServeAssets(WebAssets());
+  server.ServeJson("/api/config", [config = DashboardConfigJson(options)] { return config; });
   server.ServeJson("/api/snapshot", [&state] { return state.Snapshot(); });
   server.ServeJsonQuery(
       "/api/alerts",

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dashboard_state.hpp"
+#include "monitor_config.hpp"
 
 #include "wellclear/core/result.hpp"
 #include "wellclear/web/http_server.hpp"
@@ -19,8 +20,14 @@ namespace wellclear::conflict_monitor {
 /// is an Error whose message names it.
 Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& params);
 
+/// GET /api/config: what the page needs of the configuration —
+/// {"origin": {"latitude_deg", "longitude_deg", "height_m"} or null,
+///  "tiles_url": "" or the template, "history": whether there is one,
+///  "token_required": whether /api/history needs a bearer token}.
+std::string DashboardConfigJson(const MonitorOptions& options);
+
 /// Registers the dashboard's routes; `state` must outlive `server`;
-/// `stream_rate_hz` paces /api/stream.
-void ServeDashboard(web::HttpServer& server, DashboardState& state, double stream_rate_hz);
+/// options.stream_rate_hz paces /api/stream.
+void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options);
 
 }  // namespace wellclear::conflict_monitor

@@ -1,7 +1,12 @@
 #include "monitor_config.hpp"
 
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <utility>
 
+#include "wellclear/config/origin.hpp"
 #include "wellclear/config/sectors.hpp"
 #include "wellclear/config/text_proto.hpp"
 #include "wellclear/core/checks.hpp"
@@ -10,6 +15,19 @@
 namespace wellclear::conflict_monitor {
 
 namespace {
+
+// The token in `path`: its first line, trimmed; an empty one is an error.
+Result<std::string> ReadToken(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{"cannot read " + path + ": " + std::strerror(errno)};
+  std::string token;
+  std::getline(in, token);
+  const auto space = [](unsigned char c) { return std::isspace(c) != 0; };
+  while (!token.empty() && space(static_cast<unsigned char>(token.back()))) token.pop_back();
+  while (!token.empty() && space(static_cast<unsigned char>(token.front()))) token.erase(0, 1);
+  if (token.empty()) return Error{path + ": the first line (the token) is empty"};
+  return token;
+}
 
 static_assert(config::MonitorConfigFile::DO365B == static_cast<int>(WellClearProfile::kDo365b) &&
               config::MonitorConfigFile::ASTM_F3442 ==
@@ -34,6 +52,36 @@ Result<MonitorOptions> ReadMonitorConfig(const config::MonitorConfigFile& proto,
   if (proto.has_http()) {
     if (proto.http().has_host()) out.http_host = proto.http().host();
     if (proto.http().has_port()) out.http_port = proto.http().port();
+    if (proto.http().has_token_file()) {
+      Result<std::string> token = ReadToken(proto.http().token_file());
+      if (token) {
+        out.http_token = std::move(token).value();
+      } else {
+        issues.Add({{"http"}, {"token_file"}}, "http.token_file: " + token.error().message);
+      }
+    }
+  }
+  if (proto.has_history()) {
+    const config::MonitorHistoryConfig& h = proto.history();
+    if (h.has_path()) out.history.path = h.path();
+    if (h.has_retention_s()) out.history.retention_s = h.retention_s();
+    if (h.has_max_events()) out.history.max_events = h.max_events();
+    issues.Add(CheckPositive("history.retention_s", out.history.retention_s),
+               {{"history"}, {"retention_s"}});
+    if (out.history.max_events == 0)
+      issues.Add({{"history"}, {"max_events"}}, "history.max_events: must be ≥ 1");
+  }
+  if (proto.has_dashboard()) {
+    const config::MonitorDashboardConfig& d = proto.dashboard();
+    if (d.has_origin()) {
+      out.dashboard.origin = config::ToGeodetic(d.origin());
+      issues.AddUnder({{"dashboard"}, {"origin"}}, config::CheckOrigin(d.origin()));
+    }
+    if (d.has_tiles_url()) out.dashboard.tiles_url = d.tiles_url();
+    if (!out.dashboard.tiles_url.empty() && !d.has_origin()) {
+      issues.Add({{"dashboard"}, {"tiles_url"}},
+                 "dashboard.tiles_url: needs dashboard.origin (where the tiles go)");
+    }
   }
   if (proto.has_stream_rate_hz()) out.stream_rate_hz = proto.stream_rate_hz();
   if (proto.has_recent_encounters()) out.recent_encounters = proto.recent_encounters();

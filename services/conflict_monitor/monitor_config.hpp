@@ -9,9 +9,23 @@
 
 #include "wellclear/core/result.hpp"
 #include "wellclear/core/sectors.hpp"
+#include "wellclear/geo/local_frame.hpp"
 #include "wellclear/monitor/monitor.hpp"
 
 namespace wellclear::conflict_monitor {
+
+/// The alert history's database (alert_history.hpp).
+struct HistoryOptions {
+  std::string path = "wellclear-alerts.sqlite";  ///< "" = no history
+  double retention_s = 30.0 * 86400.0;
+  std::uint64_t max_events = 10'000'000;
+};
+
+/// What the dashboard's map shows beside the traffic.
+struct DashboardOptions {
+  std::optional<geo::Geodetic> origin;
+  std::string tiles_url;  ///< "" = no tiles
+};
 
 struct MonitorOptions {
   std::string service_id = "monitor";
@@ -19,6 +33,11 @@ struct MonitorOptions {
   monitor::MonitorConfig monitor;
   std::string http_host = "127.0.0.1";
   std::uint32_t http_port = 8080;  ///< 0 = any free port
+  /// The bearer token /api/history and acknowledgements need ("" = none),
+  /// read from http.token_file at load.
+  std::string http_token;
+  HistoryOptions history;
+  DashboardOptions dashboard;
   double stream_rate_hz = 5.0;
   std::uint32_t recent_encounters = 50;
   std::uint32_t event_history = 10000;
