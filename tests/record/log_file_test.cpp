@@ -1,17 +1,24 @@
-// The recording file format: written then read, cut short at every byte of
-// its last entry, and files that are not recordings.
+// The recording file format: version 2 (compressed chunks) written then
+// read, cut at every byte of its last chunk, damaged, sought; version 1
+// (written here byte by byte, as the old recorder wrote it) still read; and
+// files that are not recordings.
 #include "wellclear/record/log_file.hpp"
 
+#include <google/protobuf/util/delimited_message_util.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iterator>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "sample_messages.hpp"
+
+#include "wellclear/record/convert.hpp"
 
 namespace wellclear::record {
 namespace {
@@ -19,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class LogFileTest : public ::testing::Test {
- protected:
+ public:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            ("wellclear_record_test_" + std::to_string(::getpid()) + "_" +
@@ -38,18 +45,59 @@ class LogFileTest : public ::testing::Test {
     return header;
   }
 
-  /// Writes the sample entries; returns the file's size before the last one.
-  std::uint64_t WriteSampleFile(const std::string& path) {
+  /// Writes `entries` as version 2, flushing (closing a chunk) after the
+  /// entries whose index is in `flush_after`; returns the file's size
+  /// before the last chunk.
+  static std::uint64_t WriteFile(const std::string& path, const std::vector<RecordedEntry>& entries,
+                                 const std::set<std::size_t>& flush_after) {
     Result<LogWriter> writer = LogWriter::Create(path, Header());
     EXPECT_TRUE(writer.ok()) << writer.error().message;
-    const std::vector<RecordedEntry> entries = testing::SampleEntries();
+    if (!writer.ok()) return 0;
     std::uint64_t before_last = 0;
-    for (const RecordedEntry& e : entries) {
-      before_last = writer.value().bytes_written();
-      EXPECT_TRUE(writer.value().Append(e).ok());
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      EXPECT_TRUE(writer.value().Append(entries[i]).ok());
+      if (flush_after.count(i) != 0) {
+        EXPECT_TRUE(writer.value().Flush().ok());
+        if (i + 1 < entries.size()) before_last = writer.value().bytes_written();
+      }
     }
     EXPECT_TRUE(writer.value().Flush().ok());
     return before_last;
+  }
+  /// The sample entries in three chunks: 0-2, 3-4, 5-6.
+  static std::uint64_t WriteSampleFile(const std::string& path) {
+    return WriteFile(path, testing::SampleEntries(), {2, 4});
+  }
+
+  /// A version-1 file as the old LogWriter wrote it: prefix with byte 1,
+  /// then the header and the entries, each delimited. Returns the offset of
+  /// the last entry.
+  static std::uint64_t WriteV1File(const std::string& path,
+                                   const std::vector<RecordedEntry>& entries) {
+    std::ostringstream out;
+    out << kMagic << '\x01';
+    RecordingHeader header = Header();
+    header.format_version = 1;
+    google::protobuf::util::SerializeDelimitedToOstream(ToProto(header), &out);
+    std::uint64_t last = 0;
+    for (const RecordedEntry& e : entries) {
+      last = out.str().size();
+      google::protobuf::util::SerializeDelimitedToOstream(ToProto(e), &out);
+    }
+    WriteBytes(path, out.str());
+    return last;
+  }
+
+  /// `count` copies of the sample entries' cycle, entry i at t0 + i * step.
+  static std::vector<RecordedEntry> ManyEntries(std::size_t count, StampNs step_ns) {
+    const std::vector<RecordedEntry> samples = testing::SampleEntries();
+    std::vector<RecordedEntry> entries;
+    for (std::size_t i = 0; i < count; ++i) {
+      RecordedEntry e = samples[i % samples.size()];
+      e.receive_time_ns = samples[0].receive_time_ns + static_cast<StampNs>(i) * step_ns;
+      entries.push_back(std::move(e));
+    }
+    return entries;
   }
 
   static std::string Bytes(const std::string& path) {
@@ -65,21 +113,28 @@ class LogFileTest : public ::testing::Test {
     std::vector<RecordedEntry> entries;
     bool truncated = false;
     std::string summary;
+    std::vector<ChunkInfo> chunks;
   };
+  static std::vector<RecordedEntry> Rest(LogReader& reader) {
+    std::vector<RecordedEntry> entries;
+    for (;;) {
+      Result<std::optional<RecordedEntry>> next = reader.Next();
+      EXPECT_TRUE(next.ok()) << next.error().message;
+      if (!next.ok() || !next.value()) break;
+      entries.push_back(std::move(*next.value()));
+    }
+    return entries;
+  }
   static ReadBack ReadAll(const std::string& path) {
     Result<LogReader> reader = LogReader::Open(path);
     EXPECT_TRUE(reader.ok()) << reader.error().message;
     ReadBack back;
     if (!reader.ok()) return back;
     back.header = reader.value().header();
-    for (;;) {
-      Result<std::optional<RecordedEntry>> next = reader.value().Next();
-      EXPECT_TRUE(next.ok()) << next.error().message;
-      if (!next.ok() || !next.value()) break;
-      back.entries.push_back(std::move(*next.value()));
-    }
+    back.entries = Rest(reader.value());
     back.truncated = reader.value().truncated();
     back.summary = reader.value().Summary();
+    back.chunks = reader.value().chunks();
     return back;
   }
 
@@ -92,7 +147,7 @@ class LogFileTest : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(LogFileTest, WrittenFileReadsBackTheSameHeaderAndEntries) {
+TEST_F(LogFileTest, WrittenFileReadsBackTheSameHeaderEntriesAndChunks) {
   const std::string path = Path("run.wclog");
   WriteSampleFile(path);
   const ReadBack back = ReadAll(path);
@@ -102,6 +157,24 @@ TEST_F(LogFileTest, WrittenFileReadsBackTheSameHeaderAndEntries) {
   EXPECT_EQ(back.entries, testing::SampleEntries());
   EXPECT_FALSE(back.truncated);
   EXPECT_EQ(back.summary, "7 entries");
+  const StampNs t0 = testing::SampleEntries()[0].receive_time_ns;
+  ASSERT_EQ(back.chunks.size(), 3U);
+  const std::uint64_t firsts[] = {0, 3, 5};
+  const std::uint32_t counts[] = {3, 2, 2};
+  std::uint64_t offset = back.chunks[0].offset;
+  for (std::size_t i = 0; i < 3; ++i) {
+    SCOPED_TRACE("chunk " + std::to_string(i));
+    const ChunkInfo& c = back.chunks[i];
+    EXPECT_EQ(c.first_entry, firsts[i]);
+    EXPECT_EQ(c.entries, counts[i]);
+    EXPECT_EQ(c.min_stamp_ns, t0 + static_cast<StampNs>(firsts[i]));
+    EXPECT_EQ(c.max_stamp_ns, t0 + static_cast<StampNs>(firsts[i] + counts[i] - 1));
+    EXPECT_EQ(c.offset, offset);
+    EXPECT_GT(c.compressed_bytes, 0U);
+    EXPECT_GT(c.uncompressed_bytes, 0U);
+    offset += kChunkHeaderBytes + c.compressed_bytes;
+  }
+  EXPECT_EQ(offset, fs::file_size(path));
 }
 
 TEST_F(LogFileTest, FileStartsWithTheMagicAndVersionByte) {
@@ -110,7 +183,8 @@ TEST_F(LogFileTest, FileStartsWithTheMagicAndVersionByte) {
   const std::string bytes = Bytes(path);
   ASSERT_GT(bytes.size(), kMagic.size() + 1);
   EXPECT_EQ(bytes.substr(0, kMagic.size()), kMagic);
-  EXPECT_EQ(static_cast<std::uint8_t>(bytes[kMagic.size()]), kFormatVersion);
+  EXPECT_EQ(static_cast<std::uint8_t>(bytes[kMagic.size()]), 2);
+  EXPECT_EQ(kFormatVersion, 2);
 }
 
 TEST_F(LogFileTest, HeaderOnlyFileHasNoEntries) {
@@ -118,27 +192,88 @@ TEST_F(LogFileTest, HeaderOnlyFileHasNoEntries) {
   ASSERT_TRUE(LogWriter::Create(path, Header()).ok());
   const ReadBack back = ReadAll(path);
   EXPECT_TRUE(back.entries.empty());
+  EXPECT_TRUE(back.chunks.empty());
   EXPECT_FALSE(back.truncated);
   EXPECT_EQ(back.summary, "0 entries");
 }
 
-TEST_F(LogFileTest, CutAtEveryByteOfTheLastEntryReadsUpToThePreviousOne) {
-  const std::string full_path = Path("full.wclog");
-  const std::uint64_t last_start = WriteSampleFile(full_path);
-  const std::string full = Bytes(full_path);
+TEST_F(LogFileTest, RepeatedEntriesCompressAndAChunkClosesAtItsSizeBound) {
+  const std::string path = Path("big.wclog");
+  Result<LogWriter> writer = LogWriter::Create(path, Header());
+  ASSERT_TRUE(writer.ok()) << writer.error().message;
+  const std::vector<RecordedEntry> entries = ManyEntries(30'000, 1'000'000);
+  for (const RecordedEntry& e : entries) ASSERT_TRUE(writer.value().Append(e).ok());
+  // Without a flush, the chunks that reached the bound are in the file.
+  const std::uint64_t closed = writer.value().chunks_written();
+  EXPECT_GE(closed, 2U);
+  ASSERT_TRUE(writer.value().Flush().ok());
+  EXPECT_EQ(writer.value().chunks_written(), closed + 1);
+  const ReadBack back = ReadAll(path);
+  EXPECT_EQ(back.entries, entries);
+  ASSERT_EQ(back.chunks.size(), closed + 1);
+  std::uint64_t raw = 0;
+  for (std::size_t i = 0; i < back.chunks.size(); ++i) {
+    raw += back.chunks[i].uncompressed_bytes;
+    if (i + 1 < back.chunks.size()) {
+      EXPECT_GE(back.chunks[i].uncompressed_bytes, kChunkTargetBytes);
+      EXPECT_LT(back.chunks[i].uncompressed_bytes, kChunkTargetBytes + 4096);
+    }
+  }
+  EXPECT_EQ(raw, writer.value().uncompressed_bytes());
+  // Seven messages repeated: zstd finds them.
+  EXPECT_LT(fs::file_size(path) * 20, raw);
+}
+
+TEST_F(LogFileTest, VersionOneFileStillReads) {
+  const std::string path = Path("old.wclog");
+  WriteV1File(path, testing::SampleEntries());
+  Result<LogReader> reader = LogReader::Open(path);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  EXPECT_EQ(reader.value().format_version(), 1U);
+  EXPECT_TRUE(reader.value().chunks().empty());
+  const ReadBack back = ReadAll(path);
+  RecordingHeader expected = Header();
+  expected.format_version = 1;
+  EXPECT_EQ(back.header, expected);
+  EXPECT_EQ(back.entries, testing::SampleEntries());
+  EXPECT_FALSE(back.truncated);
+  EXPECT_EQ(back.summary, "7 entries");
+}
+
+/// Cuts the file at every byte from `last_start` (where its last entry or
+/// chunk begins) to its end: each cut reads the first `whole` sample
+/// entries, in `chunks` chunks, and is truncated unless cut at `last_start`.
+void ExpectEveryCutReadsTheWholePart(const std::string& full_path, const std::string& path,
+                                     std::uint64_t last_start, std::size_t whole,
+                                     std::size_t chunks) {
+  const std::string full = LogFileTest::Bytes(full_path);
   std::vector<RecordedEntry> expected = testing::SampleEntries();
-  expected.pop_back();
-  ASSERT_LT(last_start, full.size());
+  expected.resize(whole);
+  ASSERT_GT(last_start, 0U);
+  ASSERT_LT(last_start + 1, full.size());
+  const std::string n = std::to_string(whole) + " entries";
   for (std::uint64_t cut = last_start; cut < full.size(); ++cut) {
     SCOPED_TRACE("cut at byte " + std::to_string(cut) + " of " + std::to_string(full.size()));
-    const std::string path = Path("cut.wclog");
-    WriteBytes(path, full.substr(0, cut));
-    const ReadBack back = ReadAll(path);
+    LogFileTest::WriteBytes(path, full.substr(0, cut));
+    const LogFileTest::ReadBack back = LogFileTest::ReadAll(path);
     EXPECT_EQ(back.entries, expected);
-    // Cut exactly between two entries, the file is simply shorter.
+    EXPECT_EQ(back.chunks.size(), chunks);
+    // Cut exactly at the boundary, the file is simply shorter.
     EXPECT_EQ(back.truncated, cut != last_start);
-    EXPECT_EQ(back.summary, cut == last_start ? "6 entries" : "truncated after 6 entries");
+    EXPECT_EQ(back.summary, cut == last_start ? n : "truncated after " + n);
   }
+}
+
+TEST_F(LogFileTest, VersionOneCutAtEveryByteOfTheLastEntryReadsUpToThePreviousOne) {
+  const std::string full_path = Path("full.wclog");
+  const std::uint64_t last_start = WriteV1File(full_path, testing::SampleEntries());
+  ExpectEveryCutReadsTheWholePart(full_path, Path("cut.wclog"), last_start, 6, 0);
+}
+
+TEST_F(LogFileTest, CutAtEveryByteOfTheLastChunkReadsTheChunksBeforeIt) {
+  const std::string full_path = Path("full.wclog");
+  const std::uint64_t last_start = WriteSampleFile(full_path);  // chunks 0-2, 3-4, 5-6
+  ExpectEveryCutReadsTheWholePart(full_path, Path("cut.wclog"), last_start, 5, 2);
 }
 
 TEST_F(LogFileTest, CutInsideThePrefixOrHeaderIsAnError) {
@@ -173,9 +308,13 @@ TEST_F(LogFileTest, OtherFormatVersionIsAClearError) {
   const std::string path = Path("run.wclog");
   WriteSampleFile(path);
   std::string bytes = Bytes(path);
-  bytes[kMagic.size()] = 2;
-  WriteBytes(path, bytes);
-  EXPECT_EQ(OpenError(path), path + ": recording format version 2, this build reads version 1");
+  for (const char version : {'\x00', '\x03'}) {
+    bytes[kMagic.size()] = version;
+    WriteBytes(path, bytes);
+    EXPECT_EQ(OpenError(path), path + ": recording format version " +
+                                   std::to_string(static_cast<int>(version)) +
+                                   ", this build reads versions 1 to 2");
+  }
 }
 
 TEST_F(LogFileTest, MissingFileIsAnErrorNamingIt) {
@@ -183,9 +322,49 @@ TEST_F(LogFileTest, MissingFileIsAnErrorNamingIt) {
   EXPECT_EQ(OpenError(path), path + ": cannot open: No such file or directory");
 }
 
-TEST_F(LogFileTest, DamagedEntryIsAnErrorNamingItsIndexAndOffset) {
+TEST_F(LogFileTest, DamagedChunkPayloadIsAnErrorNamingTheFileChunkAndOffset) {
   const std::string path = Path("run.wclog");
-  const std::uint64_t last_start = WriteSampleFile(path);
+  WriteSampleFile(path);
+  const ReadBack good = ReadAll(path);
+  ASSERT_EQ(good.chunks.size(), 3U);
+  const ChunkInfo middle = good.chunks[1];
+  const std::string full = Bytes(path);
+  // Every byte of the middle chunk's payload, flipped in turn.
+  for (std::uint32_t i = 0; i < middle.compressed_bytes; ++i) {
+    SCOPED_TRACE("payload byte " + std::to_string(i));
+    std::string bytes = full;
+    bytes[middle.offset + kChunkHeaderBytes + i] ^= 0x5A;
+    WriteBytes(path, bytes);
+    Result<LogReader> reader = LogReader::Open(path);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    for (int e = 0; e < 3; ++e) ASSERT_TRUE(reader.value().Next().ok());
+    const Result<std::optional<RecordedEntry>> bad = reader.value().Next();
+    ASSERT_FALSE(bad.ok());
+    const std::string where = path + ": chunk 1 at byte " + std::to_string(middle.offset) + ": ";
+    EXPECT_EQ(bad.error().message.substr(0, where.size()), where) << bad.error().message;
+    EXPECT_NE(bad.error().message.find("(damaged file)"), std::string::npos) << bad.error().message;
+  }
+}
+
+TEST_F(LogFileTest, DamagedChunkHeaderIsAnErrorNamingTheFileChunkAndOffset) {
+  const std::string path = Path("run.wclog");
+  WriteSampleFile(path);
+  const ReadBack good = ReadAll(path);
+  ASSERT_EQ(good.chunks.size(), 3U);
+  const std::string full = Bytes(path);
+  for (std::size_t i = 0; i < kChunkHeaderBytes; ++i) {
+    SCOPED_TRACE("header byte " + std::to_string(i));
+    std::string bytes = full;
+    bytes[good.chunks[1].offset + i] ^= 0x01;
+    WriteBytes(path, bytes);
+    EXPECT_EQ(OpenError(path), path + ": chunk 1 at byte " + std::to_string(good.chunks[1].offset) +
+                                   ": bad chunk header (damaged file)");
+  }
+}
+
+TEST_F(LogFileTest, VersionOneDamagedEntryIsAnErrorNamingItsIndexAndOffset) {
+  const std::string path = Path("run.wclog");
+  const std::uint64_t last_start = WriteV1File(path, testing::SampleEntries());
   std::string bytes = Bytes(path);
   // Keep the last entry's length prefix; make its first byte an invalid tag
   // (field number 0).
@@ -202,9 +381,9 @@ TEST_F(LogFileTest, DamagedEntryIsAnErrorNamingItsIndexAndOffset) {
                                      ": does not parse (damaged file)");
 }
 
-TEST_F(LogFileTest, AbsurdLengthIsAnError) {
+TEST_F(LogFileTest, VersionOneAbsurdLengthIsAnError) {
   const std::string path = Path("run.wclog");
-  ASSERT_TRUE(LogWriter::Create(path, Header()).ok());
+  WriteV1File(path, {});
   std::string bytes = Bytes(path);
   bytes += std::string("\xff\xff\xff\xff\x0f", 5);  // 2^32 - 1
   WriteBytes(path, bytes);
@@ -214,6 +393,93 @@ TEST_F(LogFileTest, AbsurdLengthIsAnError) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("length 4294967295 is beyond the limit"), std::string::npos)
       << bad.error().message;
+}
+
+// Seek on both versions: 100 entries 10 ms apart, version 2 in chunks of 10.
+class SeekTest : public LogFileTest, public ::testing::WithParamInterface<int> {
+ protected:
+  void SetUp() override {
+    LogFileTest::SetUp();
+    entries_ = ManyEntries(100, 10'000'000);
+    path_ = Path("seek.wclog");
+    if (GetParam() == 1) {
+      WriteV1File(path_, entries_);
+    } else {
+      std::set<std::size_t> flushes;
+      for (std::size_t i = 9; i < entries_.size(); i += 10) flushes.insert(i);
+      WriteFile(path_, entries_, flushes);
+    }
+    Result<LogReader> opened = LogReader::Open(path_);
+    ASSERT_TRUE(opened.ok()) << opened.error().message;
+    reader_.emplace(std::move(opened).value());
+    ASSERT_EQ(reader_->format_version(), static_cast<std::uint32_t>(GetParam()));
+    ASSERT_EQ(reader_->chunks().size(), GetParam() == 1 ? 0U : 10U);
+  }
+  /// What Next() gives after Seek(stamp_ns).
+  std::vector<RecordedEntry> SeekAndRead(StampNs stamp_ns) {
+    const Result<void> sought = reader_->Seek(stamp_ns);
+    EXPECT_TRUE(sought.ok()) << sought.error().message;
+    return Rest(*reader_);
+  }
+  [[nodiscard]] std::vector<RecordedEntry> From(std::size_t i) const {
+    return {entries_.begin() + static_cast<std::ptrdiff_t>(i), entries_.end()};
+  }
+  [[nodiscard]] StampNs Stamp(std::size_t i) const { return entries_[i].receive_time_ns; }
+
+  std::vector<RecordedEntry> entries_;
+  std::string path_;
+  std::optional<LogReader> reader_;
+};
+
+TEST_P(SeekTest, BeforeTheFirstEntryGivesEverything) {
+  EXPECT_EQ(SeekAndRead(Stamp(0) - 1'000'000'000), entries_);
+  EXPECT_EQ(SeekAndRead(Stamp(0)), entries_);
+}
+
+TEST_P(SeekTest, InTheMiddleGivesTheFirstEntryAtOrAfterTheStamp) {
+  EXPECT_EQ(SeekAndRead(Stamp(55)), From(55));  // inside chunk 5
+  EXPECT_EQ(SeekAndRead(Stamp(55) - 1), From(55));
+  EXPECT_EQ(SeekAndRead(Stamp(54) + 1), From(55));
+  EXPECT_EQ(SeekAndRead(Stamp(60)), From(60));  // first entry of chunk 6
+  EXPECT_EQ(SeekAndRead(Stamp(59) + 1), From(60));
+  EXPECT_EQ(SeekAndRead(Stamp(99)), From(99));
+}
+
+TEST_P(SeekTest, AfterTheLastEntryGivesNothing) {
+  EXPECT_TRUE(SeekAndRead(Stamp(99) + 1).empty());
+  // And back again.
+  EXPECT_EQ(SeekAndRead(Stamp(20)), From(20));
+}
+
+TEST_P(SeekTest, SeekAfterReadingPartOfTheFileGoesBackOrForward) {
+  for (int i = 0; i < 42; ++i) ASSERT_TRUE(reader_->Next().ok());
+  EXPECT_EQ(SeekAndRead(Stamp(7)), From(7));
+  EXPECT_EQ(SeekAndRead(Stamp(93)), From(93));
+}
+
+INSTANTIATE_TEST_SUITE_P(FormatVersions, SeekTest, ::testing::Values(1, 2),
+                         [](const auto& p) { return "V" + std::to_string(p.param); });
+
+TEST_F(LogFileTest, SeekFindsTheFirstEntryInFileOrderWhenStampsGoBack) {
+  // A wall clock stepped back: chunk 1's stamps are all below chunk 0's last.
+  std::vector<RecordedEntry> entries = ManyEntries(6, 10);
+  const StampNs stamps[] = {100, 200, 300, 150, 160, 400};
+  for (std::size_t i = 0; i < entries.size(); ++i) entries[i].receive_time_ns = stamps[i];
+  const std::string path = Path("back.wclog");
+  WriteFile(path, entries, {2, 4});
+  Result<LogReader> reader = LogReader::Open(path);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  ASSERT_EQ(reader.value().chunks().size(), 3U);
+  EXPECT_EQ(reader.value().chunks()[0].max_stamp_ns, 300);
+  EXPECT_EQ(reader.value().chunks()[1].min_stamp_ns, 150);
+  ASSERT_TRUE(reader.value().Seek(155).ok());
+  const std::vector<RecordedEntry> rest = Rest(reader.value());
+  ASSERT_EQ(rest.size(), 5U);
+  EXPECT_EQ(rest[0].receive_time_ns, 200);
+  ASSERT_TRUE(reader.value().Seek(350).ok());
+  const std::vector<RecordedEntry> last = Rest(reader.value());
+  ASSERT_EQ(last.size(), 1U);
+  EXPECT_EQ(last[0].receive_time_ns, 400);
 }
 
 }  // namespace
