@@ -12,7 +12,7 @@
 #   deploy/demo.sh --headless           no browser hints
 #   deploy/demo.sh --http-port P        dashboard port (default 8080)
 #   deploy/demo.sh --domain D           DDS domain (default 0)
-#   deploy/demo.sh --run-dir DIR        logs and recording here (default runs/demo-<time>)
+#   deploy/demo.sh --run-dir DIR        logs, recording and alert history here (default runs/demo-<time>)
 #   deploy/demo.sh --secure             DDS Security: each process with its identity from
 #                                       $WELLCLEAR_PKI_DIR (default deploy/security/pki, made if missing)
 #   deploy/demo.sh --feeds asterix      surveillance as ASTERIX (radar CAT048/CAT034, ADS-B
@@ -174,7 +174,7 @@ start traffic "$bin/wellclear-traffic" --config "$traffic_config" \
   --scenario "$scenario" "${common[@]}"
 start tracker "$bin/wellclear-tracker" --config "$tracker_config" "${common[@]}"
 start monitor "$bin/wellclear-monitor" --config "$monitor_config" \
-  --http-port "$http_port" "${common[@]}"
+  --http-port "$http_port" --history "$run_dir/alerts.sqlite" "${common[@]}"
 start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${record_flags[@]}" "${common[@]}"
 # Every ConflictAlert sample on the bus, for the verdict and for the record.
 start conflicts "$bin/wellclear-topic" "${common[@]}" echo conflict

@@ -8,6 +8,7 @@
 #include <optional>
 #include <utility>
 
+#include "alert_history.hpp"
 #include "dashboard_server.hpp"
 #include "dashboard_state.hpp"
 #include "metrics.hpp"
@@ -17,6 +18,7 @@
 #include "wellclear/monitor/monitor.hpp"
 #include "wellclear/monitor/shard.hpp"
 #include "wellclear/service/runtime.hpp"
+#include "wellclear/service/service_main.hpp"
 #include "wellclear/web/http_server.hpp"
 
 namespace wellclear::conflict_monitor {
@@ -59,8 +61,6 @@ struct PeerEntry {
   std::int64_t heard_mono_ns = 0;
 };
 
-using PairKey = std::pair<std::string, std::string>;
-
 PairKey KeyOf(const ConflictAlert& a) { return {a.first_id, a.second_id}; }
 
 std::optional<monitor::MonitorShard> ShardOf(const MonitorOptions& o) {
@@ -82,11 +82,13 @@ bus::QosProfile AirspaceQos(const MonitorOptions& o,
 // dashboard out. The runtime owns the loop.
 class MonitorLoop {
  public:
-  MonitorLoop(const MonitorOptions& options, service::Runtime& runtime, DashboardState& dashboard)
+  MonitorLoop(const MonitorOptions& options, service::Runtime& runtime, DashboardState& dashboard,
+              AlertHistory* history)
       : options_(options),
         runtime_(runtime),
         log_(runtime.log()),
         dashboard_(dashboard),
+        history_(history),
         monitor_(options.monitor),
         shard_(ShardOf(options)),
         vehicles_(runtime.Subscribe<VehicleState>(
@@ -124,6 +126,10 @@ class MonitorLoop {
     }
     DisposeEnded();
     RefreshActive();
+    std::map<PairKey, monitor::Encounter> active;
+    for (const monitor::Encounter& e : monitor_.ActiveEncounters()) active[KeyOf(e.alert)] = e;
+    dashboard_.SetActive(std::move(active));
+    acks_ = dashboard_.Acknowledgements();
     std::string snapshot = SnapshotJson(Inputs(report)).dump();
     UpdateMetrics(report);
     metrics_.cycle_seconds.Observe(NsToSeconds(MonotonicNowNs() - started_));
@@ -148,6 +154,15 @@ class MonitorLoop {
       status.SetCounter("alerts_taken_over", taken_over_);
       status.SetCounter("alerts_handed_over", handed_over_);
     }
+    if (history_ != nullptr) {
+      const HistoryHealth h = history_->health();
+      status.SetCounter("history.written", static_cast<std::int64_t>(h.written));
+      status.SetCounter("history.pending", static_cast<std::int64_t>(h.pending));
+      status.SetCounter("history.dropped", static_cast<std::int64_t>(h.dropped));
+      status.SetCounter("history.deleted", static_cast<std::int64_t>(h.deleted));
+      // Alerts go on; only the history is missing.
+      if (!h.ok) status.SetState(ServiceState::kDegraded, h.error);
+    }
   }
 
   // Ends every active alert with CLEAR and disposes it and the pending ones.
@@ -157,8 +172,10 @@ class MonitorLoop {
     for (monitor::Encounter e : active) {
       e.alert.level = AlertLevel::kClear;
       e.alert.stamp_ns = WallClockNowNs();
+      e.end_ns = e.alert.stamp_ns;
       WriteAlert(e.alert);
       DisposeAlert(e.alert);
+      if (history_ != nullptr) history_->Append(ToHistoryEvent({monitor::AlertEventKind::kEnd, e}));
     }
     for (const auto& [key, pending] : ended_) DisposeAlert(pending.first);
     if (http_ != nullptr) http_->Stop();
@@ -187,6 +204,7 @@ class MonitorLoop {
     const PairKey key = KeyOf(e.alert);
     LogEvent(log_, event);
     WriteAlert(e.alert);
+    if (history_ != nullptr) history_->Append(ToHistoryEvent(event));
     const auto level = static_cast<std::size_t>(e.alert.level);
     unsigned& seen = levels_seen_[key];
     if ((seen & (1U << level)) == 0 && e.alert.level != AlertLevel::kClear) {
@@ -269,6 +287,7 @@ class MonitorLoop {
     in.recent = &recent_list_;
     in.min_distance_m = report.min_distance_m;
     in.min_clearance_m = report.min_clearance_m;
+    in.acks = &acks_;
     const std::int64_t peer_timeout_ns = SecondsToNs(options_.peer_timeout_s);
     metrics_.peers_alive = 0;
     for (auto& [id, p] : peers_) {
@@ -297,6 +316,8 @@ class MonitorLoop {
   const service::Runtime& runtime_;
   spdlog::logger& log_;
   DashboardState& dashboard_;
+  AlertHistory* history_;  // null: none
+  std::map<PairKey, Acknowledgement> acks_;
   monitor::Monitor monitor_;
   std::optional<monitor::MonitorShard> shard_;  // set for a shard (--sectors)
   std::int64_t taken_over_ = 0;
@@ -330,6 +351,20 @@ class MonitorLoop {
 
 }  // namespace
 
+void MonitorFlags::Add(CLI::App& app) {
+  app.add_option("--http-port", http_port,
+                 "dashboard TCP port, 0 = any free one (overrides the file)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--history", history, "alert history database, \"\" = none (overrides the file)");
+  service::AddShardFlag(app, shard, "publishes the pairs whose first member is in the block");
+}
+
+void MonitorFlags::Apply(MonitorOptions& o) const {
+  o.http_port = http_port.value_or(o.http_port);
+  o.history.path = history.value_or(o.history.path);
+  if (shard) o.shard = shard;
+}
+
 ConflictMonitorApp::ConflictMonitorApp(MonitorOptions options,
                                        std::shared_ptr<spdlog::logger> logger)
     : options_(std::move(options)), log_(std::move(logger)) {}
@@ -337,9 +372,12 @@ ConflictMonitorApp::ConflictMonitorApp(MonitorOptions options,
 int ConflictMonitorApp::Run() {
   service::Runtime runtime(options_.domain_id, options_.service_id, service_kind::kMonitor, log_);
   DashboardState dashboard(options_.event_history);
-  MonitorLoop loop(options_, runtime, dashboard);
+  std::optional<AlertHistory> history;
+  if (!options_.history.path.empty()) history.emplace(options_.history, log_);
+  AlertHistory* history_or_null = history ? &*history : nullptr;
+  MonitorLoop loop(options_, runtime, dashboard, history_or_null);
   web::HttpServer http(log_);
-  ServeDashboard(http, dashboard, options_);
+  ServeDashboard(http, dashboard, options_, history_or_null);
   const Result<int> port = http.Bind(options_.http_host, static_cast<int>(options_.http_port));
   if (!port) {
     log_->error("{}", port.error().message);

@@ -10,10 +10,26 @@
 #include <spdlog/logger.h>
 
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "monitor_config.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace wellclear::conflict_monitor {
+
+/// wellclear-monitor's own flags, each overriding the file.
+struct MonitorFlags {
+  std::optional<unsigned> http_port;
+  std::optional<std::string> history;
+  std::optional<SectorBlock> shard;
+
+  void Add(CLI::App& app);
+  void Apply(MonitorOptions& options) const;
+};
 
 class ConflictMonitorApp {
  public:

@@ -1,10 +1,12 @@
 #include "dashboard_server.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "snapshot.hpp"
 #include "web_assets.hpp"
 
 namespace wellclear::conflict_monitor {
@@ -41,9 +43,83 @@ std::string DashboardConfigJson(const MonitorOptions& options) {
   return j.dump();
 }
 
-void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options) {
+Result<AckRequest> ParseAckQuery(const web::QueryParams& params) {
+  AckRequest a;
+  for (const auto& [name, value] : params) {
+    std::string* field = name == "first"    ? &a.first
+                         : name == "second" ? &a.second
+                         : name == "by"     ? &a.by
+                                            : nullptr;
+    if (field == nullptr) {
+      return Error{"unknown parameter '" + name + "' (allowed: first, second, by)"};
+    }
+    if (!field->empty()) return Error{name + ": given more than once"};
+    if (value.empty()) return Error{name + ": empty"};
+    *field = value;
+  }
+  for (const auto& [name, value] :
+       {std::pair{"first", &a.first}, {"second", &a.second}, {"by", &a.by}}) {
+    if (value->empty()) return Error{std::string(name) + ": missing"};
+  }
+  const bool printable = std::all_of(a.by.begin(), a.by.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+  });
+  if (a.by.size() > 64 || !printable) {
+    return Error{"by: expected 1 to 64 printable characters"};
+  }
+  return a;
+}
+
+namespace {
+
+// The history routes (the monitor keeps one).
+void ServeHistory(web::HttpServer& server, DashboardState& state, AlertHistory& history) {
+  auto query = [&history, &state](const web::QueryParams& params,
+                                  bool csv) -> Result<web::Document> {
+    const Result<HistoryQuery> q = ParseHistoryQuery(params);
+    if (!q) return q.error();
+    const Result<std::vector<HistoryEvent>> rows = history.Query(q.value());
+    if (!rows) return web::Document{web::ErrorJson(rows.error().message), "application/json", 503};
+    if (!csv) return web::Document{HistoryJson(rows.value(), q.value())};
+    std::vector<HistoryEvent> kept = rows.value();
+    if (kept.size() > q.value().limit) kept.resize(q.value().limit);
+    return web::Document{HistoryCsv(kept), "text/csv; charset=utf-8"};
+  };
+  auto bad = [&state] { state.CountBadRequest(); };
+  server.ServeQuery(
+      "/api/history", false, [query](const web::QueryParams& p) { return query(p, false); }, bad,
+      web::Access::kToken);
+  server.ServeQuery(
+      "/api/history.csv", false, [query](const web::QueryParams& p) { return query(p, true); }, bad,
+      web::Access::kToken);
+}
+
+}  // namespace
+
+void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options,
+                    AlertHistory* history) {
   const double stream_rate_hz = options.stream_rate_hz;
+  server.RequireToken(options.http_token);
   server.ServeAssets(WebAssets());
+  if (history != nullptr) ServeHistory(server, state, *history);
+  server.ServeQuery(
+      "/api/ack", true,
+      [&state, history](const web::QueryParams& params) -> Result<web::Document> {
+        const Result<AckRequest> a = ParseAckQuery(params);
+        if (!a) return a.error();
+        const Result<HistoryEvent> e =
+            state.Acknowledge(a.value().first, a.value().second, a.value().by, WallClockNowNs());
+        if (!e) return web::Document{web::ErrorJson(e.error().message), "application/json", 404};
+        if (history != nullptr) history->Append(e.value());
+        nlohmann::ordered_json j;
+        j["acknowledged"] = {{"first_id", e.value().first_id},
+                             {"second_id", e.value().second_id},
+                             {"by", e.value().acknowledged_by},
+                             {"stamp_ns", e.value().stamp_ns},
+                             {"level", LevelName(e.value().level)}};
+        return web::Document{j.dump()};
+      },
+      [&state] { state.CountBadRequest(); }, web::Access::kToken);
   server.ServeJson("/api/config", [config = DashboardConfigJson(options)] { return config; });
   server.ServeJson("/api/snapshot", [&state] { return state.Snapshot(); });
   server.ServeJsonQuery(

@@ -1,12 +1,14 @@
 #pragma once
 
 // The monitor's routes on a web::HttpServer: the embedded dashboard,
-// /api/snapshot, /api/stream (Server-Sent Events), /api/alerts, /metrics;
-// documents come from a DashboardState.
+// /api/config, /api/snapshot, /api/stream (Server-Sent Events), /api/alerts,
+// /api/history (+ .csv), POST /api/ack, /metrics; documents come from a
+// DashboardState and the AlertHistory.
 
 #include <map>
 #include <string>
 
+#include "alert_history.hpp"
 #include "dashboard_state.hpp"
 #include "monitor_config.hpp"
 
@@ -26,8 +28,19 @@ Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& 
 ///  "token_required": whether /api/history needs a bearer token}.
 std::string DashboardConfigJson(const MonitorOptions& options);
 
-/// Registers the dashboard's routes; `state` must outlive `server`;
-/// options.stream_rate_hz paces /api/stream.
-void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options);
+/// An acknowledgement's parameters: first, second (the pair, either
+/// order), by (who: 1 to 64 printable characters), all required.
+struct AckRequest {
+  std::string first;
+  std::string second;
+  std::string by;
+};
+Result<AckRequest> ParseAckQuery(const web::QueryParams& params);
+
+/// Registers the dashboard's routes; `state` and `history` (null: the
+/// monitor keeps none) must outlive `server`; options.stream_rate_hz paces
+/// /api/stream, options.http_token guards /api/history and /api/ack.
+void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options,
+                    AlertHistory* history);
 
 }  // namespace wellclear::conflict_monitor

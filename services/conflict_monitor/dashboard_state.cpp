@@ -17,6 +17,37 @@ void DashboardState::Publish(StampNs stamp_ns, std::string snapshot_json,
   metrics_ = metrics;
 }
 
+void DashboardState::SetActive(std::map<PairKey, monitor::Encounter> active) {
+  const std::lock_guard lock(mutex_);
+  active_ = std::move(active);
+  std::erase_if(acks_, [&](const auto& entry) {
+    const auto it = active_.find(entry.first);
+    return it == active_.end() || it->second.begin_ns != entry.second.begin_ns;
+  });
+}
+
+Result<HistoryEvent> DashboardState::Acknowledge(const std::string& first,
+                                                 const std::string& second, const std::string& by,
+                                                 StampNs now) {
+  const PairKey key = first < second ? PairKey{first, second} : PairKey{second, first};
+  const std::lock_guard lock(mutex_);
+  const auto it = active_.find(key);
+  if (it == active_.end()) {
+    return Error{"no active alert between '" + key.first + "' and '" + key.second + "'"};
+  }
+  acks_[key] = {by, now, it->second.begin_ns};
+  HistoryEvent e = ToHistoryEvent({monitor::AlertEventKind::kUpdate, it->second});
+  e.event = "ACK";
+  e.stamp_ns = now;
+  e.acknowledged_by = by;
+  return e;
+}
+
+std::map<PairKey, Acknowledgement> DashboardState::Acknowledgements() const {
+  const std::lock_guard lock(mutex_);
+  return acks_;
+}
+
 std::string DashboardState::Snapshot() const {
   const std::lock_guard lock(mutex_);
   return snapshot_;

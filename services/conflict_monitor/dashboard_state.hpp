@@ -2,19 +2,24 @@
 
 // What the HTTP threads serve, shared with the service loop: the snapshot
 // (built once per cycle and kept as its JSON text), the bounded history of
-// lifecycle events, and the metrics. Every access takes one mutex; the
+// lifecycle events, the metrics, the active alerts and their
+// acknowledgements. Every access takes one mutex; the
 // loop publishes, request handlers copy out.
 
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "alert_history.hpp"
 #include "metrics.hpp"
 
+#include "wellclear/core/result.hpp"
 #include "wellclear/core/time.hpp"
+#include "wellclear/monitor/monitor.hpp"
 
 namespace wellclear::conflict_monitor {
 
@@ -23,6 +28,16 @@ struct StoredEvent {
   StampNs stamp_ns = 0;
   std::string json;
 };
+
+/// An operator's acknowledgement of an active alert.
+struct Acknowledgement {
+  std::string by;
+  StampNs stamp_ns = 0;
+  StampNs begin_ns = 0;  ///< of the encounter acknowledged (a new one is not)
+};
+
+/// A pair of ids, first < second.
+using PairKey = std::pair<std::string, std::string>;
 
 class DashboardState {
  public:
@@ -33,6 +48,17 @@ class DashboardState {
   /// cycle (oldest first) and the metrics.
   void Publish(StampNs stamp_ns, std::string snapshot_json, std::vector<StoredEvent> events,
                const MonitorMetrics& metrics);
+  /// The encounters active after this cycle; acknowledgements of any other
+  /// (ended, or a new encounter of the pair) are forgotten.
+  void SetActive(std::map<PairKey, monitor::Encounter> active);
+
+  /// Acknowledges the active alert of `first`/`second` (either order) by
+  /// `by` at `now`: its history row (event ACK), or an Error when the pair
+  /// has no active alert.
+  Result<HistoryEvent> Acknowledge(const std::string& first, const std::string& second,
+                                   const std::string& by, StampNs now);
+  /// The acknowledgements of active alerts.
+  [[nodiscard]] std::map<PairKey, Acknowledgement> Acknowledgements() const;
 
   /// The latest snapshot ("{}" before the first cycle).
   [[nodiscard]] std::string Snapshot() const;
@@ -48,6 +74,8 @@ class DashboardState {
   StampNs stamp_ns_ = 0;
   std::string snapshot_ = "{}";
   std::deque<StoredEvent> events_;
+  std::map<PairKey, monitor::Encounter> active_;
+  std::map<PairKey, Acknowledgement> acks_;
   MonitorMetrics metrics_;
   std::uint64_t bad_requests_ = 0;
 };

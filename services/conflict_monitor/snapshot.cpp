@@ -60,7 +60,17 @@ Json SnapshotJson(const SnapshotInputs& in) {
   for (const auto& [id, t] : m.truths()) truth.push_back(bus::ToJson(t));
   j["truth"] = std::move(truth);
   Json alerts = Json::array();
-  for (const monitor::Encounter& e : m.ActiveEncounters()) alerts.push_back(EncounterJson(e));
+  for (const monitor::Encounter& e : m.ActiveEncounters()) {
+    Json a = EncounterJson(e);
+    if (in.acks != nullptr) {
+      const auto ack = in.acks->find({e.alert.first_id, e.alert.second_id});
+      if (ack != in.acks->end()) {
+        a["acknowledged_by"] = ack->second.by;
+        a["acknowledged_ns"] = ack->second.stamp_ns;
+      }
+    }
+    alerts.push_back(std::move(a));
+  }
   j["alerts"] = std::move(alerts);
   Json recent = Json::array();
   for (const monitor::Encounter& e : *in.recent) recent.push_back(EncounterJson(e));

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "dashboard_state.hpp"
+
 #include "wellclear/core/messages.hpp"
 #include "wellclear/monitor/monitor.hpp"
 
@@ -32,6 +34,8 @@ struct SnapshotInputs {
   std::optional<double> min_distance_m;                      ///< this cycle
   std::optional<double> min_clearance_m;
   std::vector<Peer> peers;
+  /// Operators' acknowledgements of active alerts, by pair.
+  const std::map<std::pair<std::string, std::string>, Acknowledgement>* acks = nullptr;
 };
 
 /// A level's IDL name ("CONFLICT").

@@ -190,6 +190,7 @@ bool Monitor::Advance(const PairKey& key, PairState& state, const PairAssessment
     e.alert.second_id = key.second;
     e.begin_ns = now;
     e.min_distance_m = a.distance_m;
+    e.min_distance_ns = now;
   }
   e.alert.level = next;
   e.alert.distance_m = a.distance_m;
@@ -202,7 +203,10 @@ bool Monitor::Advance(const PairKey& key, PairState& state, const PairAssessment
   e.alert.stamp_ns = now;
   if (next != before) e.alert.since_ns = now;
   e.worst_level = std::max(e.worst_level, next);
-  e.min_distance_m = std::min(e.min_distance_m, a.distance_m);
+  if (a.distance_m < e.min_distance_m) {
+    e.min_distance_m = a.distance_m;
+    e.min_distance_ns = now;
+  }
   state.level = next;
 
   if (next == before) return true;

@@ -19,6 +19,19 @@ void SendError(httplib::Response& res, int status, const std::string& message) {
   res.set_content(ErrorJson(message), kJson);
 }
 
+// Whether the request carries "Authorization: Bearer <token>" (compared in
+// time independent of where the first difference is).
+bool HasToken(const httplib::Request& req, const std::string& token) {
+  const std::string header = req.get_header_value("Authorization");
+  const std::string expected = "Bearer " + token;
+  if (header.size() != expected.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    diff |= static_cast<unsigned char>(header[i] ^ expected[i]);
+  }
+  return diff == 0;
+}
+
 }  // namespace
 
 std::string ErrorJson(const std::string& message) {
@@ -66,18 +79,44 @@ void HttpServer::ServeJson(const std::string& path, std::function<std::string()>
 
 void HttpServer::ServeJsonQuery(const std::string& path,
                                 std::function<Result<std::string>(const QueryParams&)> make,
-                                std::function<void()> on_bad_request) {
-  server_->Get(path, [make = std::move(make), bad = std::move(on_bad_request)](
-                         const httplib::Request& req, httplib::Response& res) {
-    const Result<std::string> document = make(req.params);
+                                std::function<void()> on_bad_request, Access access) {
+  ServeQuery(
+      path, false,
+      [make = std::move(make)](const QueryParams& params) -> Result<Document> {
+        Result<std::string> json = make(params);
+        if (!json) return json.error();
+        return Document{std::move(json).value()};
+      },
+      std::move(on_bad_request), access);
+}
+
+void HttpServer::RequireToken(std::string token) { token_ = std::move(token); }
+
+void HttpServer::ServeQuery(const std::string& path, bool post,
+                            std::function<Result<Document>(const QueryParams&)> make,
+                            std::function<void()> on_bad_request, Access access) {
+  auto handler = [this, access, make = std::move(make), bad = std::move(on_bad_request)](
+                     const httplib::Request& req, httplib::Response& res) {
+    if (access == Access::kToken && !token_.empty() && !HasToken(req, token_)) {
+      res.set_header("WWW-Authenticate", "Bearer");
+      SendError(res, 401, "this resource needs the header \"Authorization: Bearer <token>\"");
+      return;
+    }
+    const Result<Document> document = make(req.params);
     if (!document) {
       if (bad) bad();
       SendError(res, 400, document.error().message);
       return;
     }
+    res.status = document.value().status;
     res.set_header("Cache-Control", "no-store");
-    res.set_content(document.value(), kJson);
-  });
+    res.set_content(document.value().body, document.value().content_type);
+  };
+  if (post) {
+    server_->Post(path, std::move(handler));
+  } else {
+    server_->Get(path, std::move(handler));
+  }
 }
 
 void HttpServer::ServeText(const std::string& path, std::string content_type,

@@ -1,8 +1,11 @@
 // wellclear dashboard: live snapshots of wellclear-monitor (/api/stream,
 // Server-Sent Events; /api/snapshot polled once a second when EventSource
-// fails) drawn as a map in local metres, an alert table, the vehicle and
-// service lists and a chart of the minimum clearance. Plain JS, no
-// dependencies, relative URLs only, so it works offline from the binary.
+// fails) drawn as a map in local metres (labels placed clear of each other
+// and crowded tracks clustered by maplayout.js; optional tiles), an alert
+// table, the vehicle and service lists, a chart of the minimum clearance and
+// a details panel of the object clicked. Plain JS, no dependencies, relative
+// URLs only (tiles only from a configured template), so it works offline
+// from the binary.
 'use strict';
 
 const LEVELS = ['CLEAR', 'ADVISORY', 'WARNING', 'CONFLICT', 'COLLISION'];
@@ -154,9 +157,13 @@ function onSnapshot(snapshot) {
   state.lastEventMs = performance.now();
   recordSeparation(snapshot);
   updateConnection();
+  const t0 = performance.now();
   renderPanels(snapshot);
-  map.redraw();
+  renderDetails(snapshot);
+  attention.update(snapshot);
+  map.drawNow();
   chart.draw();
+  recordRender(performance.now() - t0);
 }
 
 function updateConnection() {
@@ -460,7 +467,59 @@ const band = (() => {
   };
 })();
 
+// ---------------------------------------------------------------- geodesy
+
+// The airspace's local frame is a tangent plane at the geodetic origin, x
+// east and y north in metres (libs/geo, GeographicLib's LocalCartesian in
+// the tracker). The page converts with a flat earth around the origin
+// instead — the WGS-84 radii of curvature at the origin's latitude —, which
+// is within a metre of the tangent plane inside a few kilometres: enough for
+// a cursor readout and for placing tiles.
+const WGS84_A = 6378137;
+const WGS84_E2 = 6.69437999014e-3;
+
+function geoFrame(origin) {
+  if (!origin || !isNumber(origin.latitude_deg) || !isNumber(origin.longitude_deg)) return null;
+  const deg = Math.PI / 180;
+  const phi = origin.latitude_deg * deg;
+  const w = Math.sqrt(1 - WGS84_E2 * Math.sin(phi) ** 2);
+  const meridian = WGS84_A * (1 - WGS84_E2) / (w * w * w);  // m per radian of latitude
+  const parallel = WGS84_A / w * Math.cos(phi);              // m per radian of longitude
+  return {
+    toGeo: (x, y) => [origin.latitude_deg + y / meridian / deg,
+                      origin.longitude_deg + x / parallel / deg],
+    toLocal: (lat, lon) => [(lon - origin.longitude_deg) * deg * parallel,
+                            (lat - origin.latitude_deg) * deg * meridian],
+    latitude: origin.latitude_deg,
+  };
+}
+
+// Web Mercator (slippy map) tile coordinates of a latitude/longitude at zoom z.
+function tileOf(lat, lon, z) {
+  const n = 2 ** z;
+  const phi = lat * Math.PI / 180;
+  return [(lon + 180) / 360 * n, (1 - Math.log(Math.tan(phi) + 1 / Math.cos(phi)) / Math.PI) / 2 * n];
+}
+
+function tileCorner(tx, ty, z) {
+  const n = 2 ** z;
+  return [Math.atan(Math.sinh(Math.PI * (1 - 2 * ty / n))) * 180 / Math.PI, tx / n * 360 - 180];
+}
+
+function latLonText(lat, lon) {
+  return Math.abs(lat).toFixed(6) + '° ' + (lat < 0 ? 'S' : 'N') + ', ' +
+    Math.abs(lon).toFixed(6) + '° ' + (lon < 0 ? 'W' : 'E');
+}
+
 // ---------------------------------------------------------------- map
+
+// Below this scale (px per metre: 10 m a pixel) only the labels of objects
+// in an active alert are drawn.
+const LABEL_MIN_SCALE = 0.1;
+// Tiles: at most this many drawn, kept in memory, and how opaque.
+const TILE_MAX_VISIBLE = 80;
+const TILE_CACHE = 400;
+const TILE_ALPHA = 0.55;
 
 const map = (() => {
   const canvas = $('map');
@@ -469,6 +528,13 @@ const map = (() => {
   let autoFit = true;
   let size = { w: 1, h: 1 };
   let drawPending = false;
+  let placed = [];      // the label boxes of the last render, for wellclearLabels()
+  let hits = [];        // {kind, id, x, y, r, members?} of the last render, for clicks
+  let queue = [];       // the labels asked for during a render
+  let frame = null;     // geoFrame of /api/config's origin
+  let tilesUrl = '';
+  const tiles = new Map();  // url -> {img, ok}
+  const widths = new Map(); // font + text -> px
 
   const toScreen = (x, y) => [size.w / 2 + (x - view.x) * view.scale,
                               size.h / 2 - (y - view.y) * view.scale];
@@ -492,8 +558,7 @@ const map = (() => {
     return b;
   }
 
-  function fit() {
-    const b = state.snapshot ? bounds(state.snapshot) : { x0: Infinity };
+  function frameBox(b) {
     size = { w: canvas.clientWidth || 1, h: canvas.clientHeight || 1 };
     if (!isFinite(b.x0)) { view.x = 0; view.y = 0; view.scale = Math.min(size.w, size.h) / 200; return; }
     const wm = Math.max(b.x1 - b.x0, 20);
@@ -504,6 +569,8 @@ const map = (() => {
     view.scale = Math.min((size.w - 60) / wm, (size.h - 170) / hm);
     view.y -= 20 / view.scale;
   }
+
+  function fit() { frameBox(state.snapshot ? bounds(state.snapshot) : { x0: Infinity }); }
 
   function requestDraw() {
     if (drawPending) return;
@@ -523,6 +590,10 @@ const map = (() => {
     ctx.beginPath();
     ctx.arc(x, y, Math.max(r, 0.5), 0, 2 * Math.PI);
   }
+
+  // Whether a point (with a margin) is on the canvas: what is not is not drawn.
+  const onCanvas = (sx, sy, margin) => sx > -margin && sy > -margin &&
+    sx < size.w + margin && sy < size.h + margin;
 
   function drawGrid(ctx) {
     const step = niceStep(90 / view.scale);
@@ -550,6 +621,45 @@ const map = (() => {
     ctx.fillText('x east, y north (m)', size.w - 20, size.h - 56);
   }
 
+  // The slippy-map tiles under the traffic, at the zoom whose pixels are
+  // nearest the view's; only with a tile template and an origin.
+  function drawTiles(ctx) {
+    if (!tilesUrl || !frame) return;
+    const circumference = 2 * Math.PI * WGS84_A * Math.cos(frame.latitude * Math.PI / 180);
+    let z = Math.round(Math.log2(circumference * view.scale / 256));
+    z = Math.min(Math.max(z, 0), 19);
+    const corners = [[0, 0], [size.w, 0], [0, size.h], [size.w, size.h]].map(([sx, sy]) => {
+      const [lat, lon] = frame.toGeo(...toWorld(sx, sy));
+      return tileOf(Math.max(Math.min(lat, 85), -85), lon, z);
+    });
+    const n = 2 ** z;
+    const tx0 = Math.max(0, Math.floor(Math.min(...corners.map((c) => c[0]))));
+    const tx1 = Math.min(n - 1, Math.floor(Math.max(...corners.map((c) => c[0]))));
+    const ty0 = Math.max(0, Math.floor(Math.min(...corners.map((c) => c[1]))));
+    const ty1 = Math.min(n - 1, Math.floor(Math.max(...corners.map((c) => c[1]))));
+    if ((tx1 - tx0 + 1) * (ty1 - ty0 + 1) > TILE_MAX_VISIBLE) return;
+    ctx.globalAlpha = TILE_ALPHA;
+    for (let tx = tx0; tx <= tx1; ++tx) {
+      for (let ty = ty0; ty <= ty1; ++ty) {
+        const url = tilesUrl.replace('{z}', z).replace('{x}', tx).replace('{y}', ty);
+        let tile = tiles.get(url);
+        if (!tile) {
+          if (tiles.size >= TILE_CACHE) tiles.delete(tiles.keys().next().value);
+          const img = new Image();
+          tile = { img, ok: false };
+          img.onload = () => { tile.ok = true; requestDraw(); };
+          img.src = url;
+          tiles.set(url, tile);
+        }
+        if (!tile.ok) continue;
+        const [x0, y0] = toScreen(...frame.toLocal(...tileCorner(tx, ty, z)));
+        const [x1, y1] = toScreen(...frame.toLocal(...tileCorner(tx + 1, ty + 1, z)));
+        ctx.drawImage(tile.img, x0, y0, x1 - x0, y1 - y0);
+      }
+    }
+    ctx.globalAlpha = 1;
+  }
+
   function drawScaleBar(ctx) {
     const metresLong = niceStepBelow(150 / view.scale);
     const px = metresLong * view.scale;
@@ -565,6 +675,72 @@ const map = (() => {
     ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
     ctx.fillText(stepLabel(metresLong, metresLong) + ' m', x + px / 2, y - 4);
   }
+
+  // ------------------------------------------------------------ labels
+
+  const FONT_FIRST = '600 12px system-ui, sans-serif';
+  const FONT_OTHER = '11px system-ui, sans-serif';
+  const LINE_PX = 14;
+
+  function textWidth(ctx, font, text) {
+    const key = font + '\n' + text;
+    let w = widths.get(key);
+    if (w === undefined) {
+      if (widths.size > 20000) widths.clear();
+      ctx.font = font;
+      w = ctx.measureText(text).width;
+      widths.set(key, w);
+    }
+    return w;
+  }
+
+  // Asks for a label of `lines` at the screen point (sx, sy), `gap` px from
+  // it; placed and drawn after every symbol. rank: lower first.
+  function queueLabel(ctx, { id, kind, lines, colourOf, alpha, sx, sy, gap, forced, rank }) {
+    let w = 0;
+    lines.forEach((text, i) => { w = Math.max(w, textWidth(ctx, i ? FONT_OTHER : FONT_FIRST, text)); });
+    queue.push({
+      id, kind, lines, colourOf, alpha, x: sx, y: sy, gap, forced: !!forced, rank,
+      w: Math.ceil(w) + 4, h: LINE_PX * lines.length + 2, rings: forced ? 6 : kind === 'vehicle' ? 3 : 2,
+    });
+  }
+
+  function drawLabels(ctx, fixed, markers) {
+    const show = view.scale >= LABEL_MIN_SCALE;
+    const items = queue.filter((it) => it.forced || show)
+      .sort((a, b) => (b.forced - a.forced) || (a.rank - b.rank));
+    placed = mapLayout.placeLabels(items, { width: size.w, height: size.h, fixed, markers });
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'top';
+    ctx.lineWidth = 3;
+    for (const p of placed) {
+      const it = p.item;
+      ctx.globalAlpha = it.alpha;
+      if (p.leader) {
+        // Placed away from its object: a thin line from the box to it.
+        const cx = Math.min(Math.max(it.x, p.x), p.x + p.w);
+        const cy = Math.min(Math.max(it.y, p.y), p.y + p.h);
+        ctx.strokeStyle = INK.muted; ctx.lineWidth = 1;
+        ctx.beginPath(); ctx.moveTo(it.x, it.y); ctx.lineTo(cx, cy); ctx.stroke();
+        ctx.lineWidth = 3;
+      }
+      it.lines.forEach((text, i) => {
+        ctx.font = i ? FONT_OTHER : FONT_FIRST;
+        ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+        ctx.strokeText(text, p.x + 2, p.y + 1 + LINE_PX * i);
+        ctx.fillStyle = it.colourOf(i);
+        ctx.fillText(text, p.x + 2, p.y + 1 + LINE_PX * i);
+      });
+    }
+    ctx.globalAlpha = 1;
+    // Every box on the canvas: the objects' labels, the alert labels and the cluster counts.
+    placed = placed.map((p) => ({ id: p.id, kind: p.item.kind, x: p.x, y: p.y, w: p.w, h: p.h,
+                                  forced: p.item.forced }))
+      .concat(fixed.map((b) => ({ id: b.id, kind: b.kind, x: b.x, y: b.y, w: b.w, h: b.h,
+                                  forced: false })));
+  }
+
+  // ------------------------------------------------------------ objects
 
   function drawRoutes(ctx, snapshot) {
     const next = new Map((snapshot.vehicles || []).map((v) => [v.vehicle_id, v]));
@@ -597,10 +773,9 @@ const map = (() => {
         ctx.fill(); ctx.stroke();
         if (isNext) {
           ctx.beginPath(); ctx.arc(sx, sy, 10, 0, 2 * Math.PI); ctx.stroke();
-          ctx.font = '11px system-ui, sans-serif';
-          ctx.fillStyle = INK.route;
-          ctx.textAlign = 'left'; ctx.textBaseline = 'middle';
-          ctx.fillText(m.vehicle_id + ' wp ' + i, sx + 13, sy);
+          queueLabel(ctx, { id: m.vehicle_id + ' wp ' + i, kind: 'waypoint',
+                            lines: [m.vehicle_id + ' wp ' + i], colourOf: () => INK.route,
+                            alpha: fade, sx, sy, gap: 12, rank: 4 });
         }
       });
       ctx.globalAlpha = 1;
@@ -622,29 +797,55 @@ const map = (() => {
     ctx.globalAlpha = 1;
   }
 
-  function label(ctx, lines, sx, sy, colourOf) {
-    ctx.textAlign = 'left';
-    ctx.textBaseline = 'top';
-    lines.forEach((text, i) => {
-      ctx.font = i === 0 ? '600 12px system-ui, sans-serif' : '11px system-ui, sans-serif';
-      ctx.lineWidth = 3;
-      ctx.strokeStyle = 'rgba(255,255,255,0.9)';
-      ctx.strokeText(text, sx, sy + 14 * i);
-      ctx.fillStyle = colourOf(i);
-      ctx.fillText(text, sx, sy + 14 * i);
-    });
+  // Tracks packed too close to read (none of them in an alert) become one
+  // circle with their count; returns the count boxes, which labels avoid.
+  function drawClusters(ctx, tracks, worst, skip) {
+    const loose = [];
+    const circles = [];
+    for (const t of tracks) {
+      if (worst.has(t.track_id)) continue;
+      const [sx, sy] = toScreen(t.position.x, t.position.y);
+      loose.push(t);
+      circles.push({ x: sx, y: sy, r: Math.max(t.radius_m * view.scale, 5) });
+    }
+    const boxes = [];
+    ctx.font = '700 12px system-ui, sans-serif';
+    ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
+    for (const c of mapLayout.clusterCircles(circles)) {
+      const ids = c.members.map((i) => loose[i].track_id);
+      for (const id of ids) skip.add(id);
+      if (!onCanvas(c.x, c.y, c.r)) continue;
+      ctx.strokeStyle = INK.track; ctx.fillStyle = INK.track; ctx.lineWidth = 2;
+      ctx.globalAlpha = 0.14;
+      circle(ctx, c.x, c.y, c.r); ctx.fill();
+      ctx.globalAlpha = 1;
+      ctx.stroke();
+      const text = '×' + ids.length;
+      const w = textWidth(ctx, '700 12px system-ui, sans-serif', text) + 10;
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(c.x - w / 2, c.y - 9, w, 18);
+      ctx.strokeRect(c.x - w / 2, c.y - 9, w, 18);
+      ctx.fillStyle = INK.track;
+      ctx.fillText(text, c.x, c.y + 0.5);
+      boxes.push({ id: 'cluster:' + ids[0], kind: 'cluster', x: c.x - w / 2, y: c.y - 9, w, h: 18 });
+      hits.push({ kind: 'cluster', id: ids[0], x: c.x, y: c.y, r: Math.max(c.r, 12), members: ids });
+    }
+    return boxes;
   }
 
-  function drawTracks(ctx, snapshot, worst) {
+  function drawTracks(ctx, snapshot, worst, skip, markers) {
     for (const t of snapshot.tracks || []) {
+      if (skip.has(t.track_id)) continue;
       const [sx, sy] = toScreen(t.position.x, t.position.y);
+      const r = t.radius_m * view.scale;
+      if (!onCanvas(sx, sy, r + 150)) continue;
       const level = worst.get(t.track_id) || 'CLEAR';
       const alpha = (t.status === 'COASTING' ? 0.5 : 1) * band.alpha(trackAltitude(t));
       ctx.strokeStyle = INK.track;
       ctx.fillStyle = INK.track;
       ctx.globalAlpha = alpha;
       ctx.lineWidth = 1.5;
-      circle(ctx, sx, sy, t.radius_m * view.scale);
+      circle(ctx, sx, sy, r);
       ctx.globalAlpha *= 0.08; ctx.fill(); ctx.globalAlpha = alpha;
       if (level !== 'CLEAR') { ctx.strokeStyle = LEVEL_COLOUR[level]; ctx.lineWidth = 2.5; }
       ctx.stroke();
@@ -655,6 +856,9 @@ const map = (() => {
       ctx.beginPath();
       ctx.moveTo(sx, sy - 5); ctx.lineTo(sx + 5, sy); ctx.lineTo(sx, sy + 5); ctx.lineTo(sx - 5, sy);
       ctx.closePath(); ctx.fill();
+      if (t.track_id === selected.id) { ctx.lineWidth = 2; circle(ctx, sx, sy, 9); ctx.stroke(); }
+      markers.push({ x: sx - 6, y: sy - 6, w: 12, h: 12 });
+      hits.push({ kind: 'track', id: t.track_id, x: sx, y: sy, r: Math.max(r, 8) });
       if (t.operator_known) {
         // A Remote ID drone's operator: a square, a dashed line to the drone.
         const [ox, oy] = toScreen(t.operator_position.x, t.operator_position.y);
@@ -662,23 +866,25 @@ const map = (() => {
         ctx.beginPath(); ctx.moveTo(ox, oy); ctx.lineTo(sx, sy); ctx.stroke();
         ctx.setLineDash([]);
         ctx.fillRect(ox - 4, oy - 4, 8, 8);
-        label(ctx, ['operator of ' + (t.external_id || t.track_id)], ox + 7, oy + 4,
-              () => INK.muted);
+        queueLabel(ctx, { id: 'operator:' + t.track_id, kind: 'operator',
+                          lines: ['operator of ' + (t.external_id || t.track_id)],
+                          colourOf: () => INK.muted, alpha, sx: ox, sy: oy, gap: 7, rank: 3 });
       }
       const name = t.callsign ? t.callsign + ' (' + t.track_id + ')' : t.track_id;
-      const r = t.radius_m * view.scale;
       const tag = CATEGORY_TAG[t.category];
       const lines = [name, (tag ? tag + ' · ' : '') + t.source +
                            (t.status === 'CONFIRMED' ? '' : ' · ' + t.status)];
       const altitude = trackAltitudeLine(t);
       if (altitude !== null) lines.push(altitude);
-      label(ctx, lines,
-            sx + Math.max(8, r * 0.72), sy + Math.max(6, r * 0.72), (i) => (i ? INK.muted : INK.track));
+      queueLabel(ctx, { id: t.track_id, kind: 'track', lines, alpha, sx, sy,
+                        colourOf: (i) => (i ? INK.muted : INK.track),
+                        gap: Math.min(Math.max(8, r * 0.72), 40), forced: level !== 'CLEAR',
+                        rank: 2 - levelRank(level) });
       ctx.globalAlpha = 1;
     }
   }
 
-  function drawVehicles(ctx, snapshot, worst) {
+  function drawVehicles(ctx, snapshot, worst, markers) {
     for (const v of snapshot.vehicles || []) {
       const [sx, sy] = toScreen(v.position.x, v.position.y);
       const level = worst.get(v.vehicle_id) || 'CLEAR';
@@ -717,14 +923,22 @@ const map = (() => {
         ctx.beginPath(); ctx.moveTo(sx, sy);
         ctx.lineTo(sx + v.velocity.x * view.scale, sy - v.velocity.y * view.scale); ctx.stroke();
       }
+      if (v.vehicle_id === selected.id) {
+        ctx.strokeStyle = INK.vehicle; ctx.lineWidth = 2; circle(ctx, sx, sy, 14); ctx.stroke();
+      }
+      markers.push({ x: sx - 9, y: sy - 9, w: 18, h: 18 });
+      hits.push({ kind: 'vehicle', id: v.vehicle_id, x: sx, y: sy, r: 12 });
       const r = v.safety_radius_m * view.scale;
       const lines = [v.vehicle_id, v.mode + ' · ' + speed.toFixed(1) + ' m/s'];
       const altitude = vehicleAltitudeLine(v);
       if (altitude !== null) lines.push(altitude);
-      label(ctx, lines,
-            sx + Math.max(10, r * 0.72), sy + Math.max(8, r * 0.72),
-            (i) => (i === 0 ? INK.vehicle
-              : i === 1 && v.mode === 'AVOIDING' ? LEVEL_COLOUR.ADVISORY : INK.muted));
+      queueLabel(ctx, {
+        id: v.vehicle_id, kind: 'vehicle', lines, alpha, sx, sy,
+        gap: Math.min(Math.max(10, r * 0.72), 40), forced: level !== 'CLEAR',
+        rank: 1 - levelRank(level),
+        colourOf: (i) => (i === 0 ? INK.vehicle
+          : i === 1 && v.mode === 'AVOIDING' ? LEVEL_COLOUR.ADVISORY : INK.muted),
+      });
       ctx.globalAlpha = 1;
     }
   }
@@ -748,28 +962,31 @@ const map = (() => {
       ctx.lineCap = 'butt';
       // In a crowded sky only the conflicts and collisions are labelled.
       if (alerts.length <= 3 || levelRank(a.level) >= levelRank('CONFLICT')) {
-        labels.push({ level: a.level, text: a.level + ' ' + metres(a.distance_m),
-                      x: (x0 + x1) / 2, y: (y0 + y1) / 2 });
+        labels.push({ id: a.first_id + '|' + a.second_id, level: a.level,
+                      text: a.level + ' ' + metres(a.distance_m), x: (x0 + x1) / 2, y: (y0 + y1) / 2 });
       }
     }
     return labels;
   }
 
-  // The most severe first; a label that would cover one already drawn is left out.
+  // The most severe first; a label that would cover one already drawn is
+  // left out. Returns the boxes drawn.
   function drawAlertLabels(ctx, labels) {
     ctx.font = '700 11px system-ui, sans-serif';
     ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
     const drawn = [];
     for (const l of labels.slice().sort((a, b) => levelRank(b.level) - levelRank(a.level))) {
       const w = ctx.measureText(l.text).width + 8;
-      const box = { x0: l.x - w / 2, x1: l.x + w / 2, y0: l.y - 8, y1: l.y + 8 };
-      if (drawn.some((d) => d.x0 < box.x1 && box.x0 < d.x1 && d.y0 < box.y1 && box.y0 < d.y1)) continue;
+      const box = { id: 'alert:' + l.id, kind: 'alert', x: l.x - w / 2, y: l.y - 8, w, h: 16 };
+      if (drawn.some((d) => d.x < box.x + box.w && box.x < d.x + d.w && d.y < box.y + box.h &&
+                            box.y < d.y + d.h)) continue;
       drawn.push(box);
       ctx.fillStyle = LEVEL_COLOUR[l.level];
-      ctx.fillRect(l.x - w / 2, l.y - 8, w, 16);
+      ctx.fillRect(box.x, box.y, w, 16);
       ctx.fillStyle = l.level === 'WARNING' ? INK.text : '#fff';
       ctx.fillText(l.text, l.x, l.y);
     }
+    return drawn;
   }
 
   function draw() {
@@ -778,17 +995,25 @@ const map = (() => {
     const ctx = fitted.ctx;
     if (autoFit) fit();
     ctx.clearRect(0, 0, size.w, size.h);
+    drawTiles(ctx);
     drawGrid(ctx);
     const snapshot = state.snapshot;
+    queue = [];
+    hits = [];
     if (snapshot) {
       const worst = worstLevels(snapshot);
+      const markers = [];
       drawRoutes(ctx, snapshot);
       drawTruth(ctx, snapshot);
-      drawTracks(ctx, snapshot, worst);
+      const skip = new Set();
+      const clusterBoxes = drawClusters(ctx, snapshot.tracks || [], worst, skip);
+      drawTracks(ctx, snapshot, worst, skip, markers);
       const labels = drawAlertLines(ctx, snapshot);
-      drawVehicles(ctx, snapshot, worst);
-      drawAlertLabels(ctx, labels);
+      drawVehicles(ctx, snapshot, worst, markers);
+      const alertBoxes = drawAlertLabels(ctx, labels);
+      drawLabels(ctx, alertBoxes.concat(clusterBoxes), markers);
     } else {
+      placed = [];
       ctx.fillStyle = INK.muted;
       ctx.font = '14px system-ui, sans-serif';
       ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
@@ -797,28 +1022,65 @@ const map = (() => {
     drawScaleBar(ctx);
   }
 
-  // Pan by dragging, zoom with the wheel around the cursor.
+  // ------------------------------------------------------------ the mouse
+
+  function showCursor(sx, sy) {
+    const [wx, wy] = toWorld(sx, sy);
+    let text = 'x ' + wx.toFixed(1) + ' m, y ' + wy.toFixed(1) + ' m';
+    if (frame) text += ' · ' + latLonText(...frame.toGeo(wx, wy));
+    $('cursor').textContent = text;
+  }
+
+  // The object under a click: a vehicle before a track before a cluster, the nearest.
+  function hitAt(sx, sy) {
+    const order = { vehicle: 0, track: 1, cluster: 2 };
+    let best = null;
+    for (const h of hits) {
+      const d = Math.hypot(h.x - sx, h.y - sy);
+      if (d > h.r) continue;
+      if (!best || order[h.kind] < order[best.h.kind] ||
+          (order[h.kind] === order[best.h.kind] && d < best.d)) best = { h, d };
+    }
+    return best && best.h;
+  }
+
+  // Pan by dragging, zoom with the wheel around the cursor, a click selects,
+  // a double click fits all again.
   let drag = null;
   canvas.addEventListener('pointerdown', (e) => {
-    drag = { x: e.clientX, y: e.clientY };
-    canvas.setPointerCapture(e.pointerId);
+    drag = { x: e.clientX, y: e.clientY, moved: 0 };
+    try { canvas.setPointerCapture(e.pointerId); } catch (err) { /* a synthetic pointer */ }
     canvas.classList.add('dragging');
   });
   canvas.addEventListener('pointermove', (e) => {
     const rect = canvas.getBoundingClientRect();
-    const [wx, wy] = toWorld(e.clientX - rect.left, e.clientY - rect.top);
-    $('cursor').textContent = 'x ' + wx.toFixed(1) + ' m, y ' + wy.toFixed(1) + ' m';
+    showCursor(e.clientX - rect.left, e.clientY - rect.top);
     if (!drag) return;
+    drag.moved += Math.abs(e.clientX - drag.x) + Math.abs(e.clientY - drag.y);
+    if (drag.moved < 3) return;
     autoFit = false;
     view.x -= (e.clientX - drag.x) / view.scale;
     view.y += (e.clientY - drag.y) / view.scale;
-    drag = { x: e.clientX, y: e.clientY };
+    drag.x = e.clientX;
+    drag.y = e.clientY;
     requestDraw();
   });
-  const endDrag = () => { drag = null; canvas.classList.remove('dragging'); };
-  canvas.addEventListener('pointerup', endDrag);
-  canvas.addEventListener('pointercancel', endDrag);
+  canvas.addEventListener('pointerup', (e) => {
+    const click = drag && drag.moved < 3;
+    drag = null;
+    canvas.classList.remove('dragging');
+    if (!click) return;
+    const rect = canvas.getBoundingClientRect();
+    const h = hitAt(e.clientX - rect.left, e.clientY - rect.top);
+    if (h && h.kind === 'cluster') {
+      zoomTo(h.members);
+    } else {
+      select(h ? { kind: h.kind, id: h.id } : { kind: null, id: null });
+    }
+  });
+  canvas.addEventListener('pointercancel', () => { drag = null; canvas.classList.remove('dragging'); });
   canvas.addEventListener('pointerleave', () => { $('cursor').textContent = ''; });
+  canvas.addEventListener('dblclick', () => { autoFit = true; requestDraw(); });
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
     autoFit = false;
@@ -831,12 +1093,23 @@ const map = (() => {
     // Keep the point under the cursor where it was.
     view.x = wx - (sx - size.w / 2) / view.scale;
     view.y = wy + (sy - size.h / 2) / view.scale;
+    showCursor(sx, sy);
     requestDraw();
   }, { passive: false });
   $('fit-all').addEventListener('click', () => { autoFit = true; requestDraw(); });
 
+  // Frames the tracks of a cluster (which then falls apart).
+  function zoomTo(ids) {
+    const want = new Set(ids);
+    const b = bounds({ tracks: (state.snapshot.tracks || []).filter((t) => want.has(t.track_id)) });
+    autoFit = false;
+    frameBox(b);
+    requestDraw();
+  }
+
   return {
     redraw: requestDraw,
+    drawNow() { drawPending = false; draw(); },
     centreOn(id) {
       const p = state.snapshot && positionsById(state.snapshot).get(id);
       if (!p) return;
@@ -845,8 +1118,200 @@ const map = (() => {
       view.y = p.y;
       requestDraw();
     },
+    configure(config) {
+      frame = geoFrame(config && config.origin);
+      tilesUrl = frame && config && typeof config.tiles_url === 'string' ? config.tiles_url : '';
+      requestDraw();
+    },
+    labels: () => placed.map((p) => ({ ...p })),
+    view: () => ({ ...view, auto_fit: autoFit, width: size.w, height: size.h }),
+    toScreen: (x, y) => toScreen(x, y),
   };
 })();
+
+// ---------------------------------------------------------------- details (provenance)
+
+// The object clicked on the map: its fields as the snapshot has them.
+const selected = { kind: null, id: null };
+
+function select(which) {
+  selected.kind = which.kind;
+  selected.id = which.id;
+  renderDetails(state.snapshot);
+  map.redraw();
+}
+
+// Seconds from an object's stamp to the evaluation's, e.g. "0.3 s ago".
+function ageText(nowNs, stampNs) {
+  if (!isNumber(nowNs) || !isNumber(stampNs) || stampNs <= 0) return '—';
+  return duration(Math.max(0, (nowNs - stampNs) / 1e9)) + ' ago';
+}
+
+function detailRows(rows) {
+  return rows.filter(([, value]) => value !== null && value !== undefined && value !== '')
+    .map(([key, value, title]) => '<tr data-field="' + escapeHtml(key) + '"' +
+      (title ? ' title="' + escapeHtml(title) + '"' : '') + '><th>' + escapeHtml(key) +
+      '</th><td>' + escapeHtml(value) + '</td></tr>').join('');
+}
+
+const vec = (p) => (p && isNumber(p.x) && isNumber(p.y) ? p.x.toFixed(1) + ', ' + p.y.toFixed(1) : '—');
+const speedOf = (v) => (v && isNumber(v.x) && isNumber(v.y) ? Math.hypot(v.x, v.y).toFixed(1) + ' m/s' : '—');
+
+function alertsOf(snapshot, id) {
+  return (snapshot.alerts || []).filter((a) => a.first_id === id || a.second_id === id)
+    .map((a) => (a.first_id === id ? a.second_id : a.first_id) + ' ' + a.level).join(', ');
+}
+
+function trackRows(t, now, snapshot) {
+  const altitude = trackAltitude(t);
+  return [
+    ['source', t.source, 'which sensors contributed'],
+    ['external id', t.external_id, 'the identity the feed reported (ICAO address, Remote ID serial…)'],
+    ['callsign', t.callsign],
+    ['category', t.category],
+    ['status', t.status],
+    ['quality', isNumber(t.quality) ? Math.round(100 * t.quality) + ' %' : '—', "the tracker's confidence"],
+    ['age', ageText(now, t.stamp_ns), 'from the estimate (stamp_ns) to the evaluation'],
+    ['last plot', t.source_stamp_ns > 0 ? ageText(now, t.source_stamp_ns) : 'none',
+     'from the newest plot that updated the track (source_stamp_ns) to the evaluation'],
+    ['position', vec(t.position) + ' m'],
+    ['speed', speedOf(t.velocity)],
+    ['radius', metres(t.radius_m)],
+    ['altitude', altitude === null ? 'unknown' : metres(altitude) +
+      (isNumber(t.vertical_speed_mps) ? ', ' + t.vertical_speed_mps.toFixed(1) + ' m/s up' : '')],
+    ['altitude source', t.has_altitude ? t.altitude_source : ''],
+    ['operator', t.operator_known ? vec(t.operator_position) + ' m' : ''],
+    ['alerts', alertsOf(snapshot, t.track_id)],
+  ];
+}
+
+function vehicleRows(v, now, snapshot) {
+  return [
+    ['source', 'vehicle state (wellclear/vehicle_state)', 'reported by the vehicle itself'],
+    ['mode', v.mode],
+    ['state', v.alive === false ? 'lost: no state within its deadline' : 'alive'],
+    ['age', ageText(now, v.stamp_ns), 'from the state (stamp_ns) to the evaluation'],
+    ['newest track used', v.source_stamp_ns > 0 ? ageText(now, v.source_stamp_ns) : 'none',
+     'the newest plot behind the tracks its last command used (source_stamp_ns)'],
+    ['position', vec(v.position) + ' m'],
+    ['speed', speedOf(v.velocity) + (isNumber(v.max_speed_mps) ? ' (max ' + v.max_speed_mps.toFixed(1) + ')' : '')],
+    ['altitude', vehicleAltitude(v) === null ? '' : metres(v.altitude_m)],
+    ['r_s, r_a', metres(v.safety_radius_m) + ', ' + metres(v.avoidance_radius_m)],
+    ['nearest', v.nearest_obstacle_id ? v.nearest_obstacle_id + ', clear ' + metres(v.nearest_clearance_m) : 'nothing near'],
+    ['true clearance', isNumber(v.true_clearance_m) ? metres(v.true_clearance_m) : ''],
+    ['alerts', alertsOf(snapshot, v.vehicle_id)],
+  ];
+}
+
+function renderDetails(snapshot) {
+  const panel = $('details');
+  if (!selected.id || !snapshot) { panel.hidden = true; return; }
+  const now = snapshot.stamp_ns;
+  const object = selected.kind === 'vehicle'
+    ? (snapshot.vehicles || []).find((v) => v.vehicle_id === selected.id)
+    : (snapshot.tracks || []).find((t) => t.track_id === selected.id);
+  panel.hidden = false;
+  panel.dataset.kind = selected.kind;
+  panel.dataset.id = selected.id;
+  $('details-title').textContent = (selected.kind === 'vehicle' ? 'vehicle ' : 'track ') + selected.id;
+  $('details-body').innerHTML = object
+    ? detailRows(selected.kind === 'vehicle' ? vehicleRows(object, now, snapshot)
+      : trackRows(object, now, snapshot))
+    : '<tr><td class="gone">no longer in the snapshot</td></tr>';
+}
+
+$('details-close').addEventListener('click', () => select({ kind: null, id: null }));
+
+// ---------------------------------------------------------------- attention
+
+// The tab's title counts the active alerts; a beep (WebAudio) when a pair
+// reaches CONFLICT or worse, off until switched on (browsers start audio only
+// after a gesture: the switch is one).
+const attention = (() => {
+  const baseTitle = document.title;
+  const button = $('sound-toggle');
+  let on = false;
+  let audio = null;
+  let beeps = 0;
+  let severe = new Set();  // the pairs at CONFLICT or worse in the last snapshot
+
+  function beep() {
+    beeps += 1;
+    if (!audio) return;
+    const t = audio.currentTime;
+    for (const [start, hz] of [[0, 880], [0.18, 660]]) {
+      const osc = audio.createOscillator();
+      const gain = audio.createGain();
+      osc.frequency.value = hz;
+      gain.gain.setValueAtTime(0.0001, t + start);
+      gain.gain.exponentialRampToValueAtTime(0.25, t + start + 0.02);
+      gain.gain.exponentialRampToValueAtTime(0.0001, t + start + 0.15);
+      osc.connect(gain).connect(audio.destination);
+      osc.start(t + start);
+      osc.stop(t + start + 0.16);
+    }
+  }
+
+  function show() {
+    button.setAttribute('aria-pressed', String(on));
+    button.textContent = on ? '🔔 sound on' : '🔕 sound off';
+    button.title = on ? 'a beep when an alert reaches CONFLICT; click to mute'
+      : 'muted; click for a beep when an alert reaches CONFLICT';
+  }
+
+  button.addEventListener('click', () => {
+    on = !on;
+    if (on && !audio) {
+      const Context = window.AudioContext || window.webkitAudioContext;
+      try { audio = Context ? new Context() : null; } catch (e) { audio = null; }
+    }
+    if (audio && audio.state === 'suspended') audio.resume();
+    show();
+  });
+  show();
+
+  return {
+    update(snapshot) {
+      const alerts = snapshot.alerts || [];
+      document.title = (alerts.length ? '(' + alerts.length + ') ' : '') + baseTitle;
+      const now = new Set(alerts.filter((a) => levelRank(a.level) >= levelRank('CONFLICT'))
+        .map((a) => a.first_id + '|' + a.second_id));
+      const reached = [...now].some((pair) => !severe.has(pair));
+      severe = now;
+      if (reached && on) beep();
+    },
+    stats: () => ({ sound: on, beeps }),
+  };
+})();
+
+// ---------------------------------------------------------------- render time
+
+// performance.now() around each update's rendering (panels, map, chart),
+// the last RENDER_SAMPLES; window.wellclearRenderStats() for the benchmark.
+const RENDER_SAMPLES = 200;
+const renderTimes = [];
+
+function recordRender(ms) {
+  renderTimes.push(ms);
+  if (renderTimes.length > RENDER_SAMPLES) renderTimes.shift();
+}
+
+window.wellclearRenderStats = () => {
+  const sorted = renderTimes.slice().sort((a, b) => a - b);
+  const at = (q) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] : null);
+  return {
+    count: sorted.length,
+    last_ms: renderTimes.length ? renderTimes[renderTimes.length - 1] : null,
+    median_ms: at(0.5),
+    p95_ms: at(0.95),
+    max_ms: sorted.length ? sorted[sorted.length - 1] : null,
+    tracks: state.snapshot ? (state.snapshot.tracks || []).length : 0,
+  };
+};
+window.wellclearLabels = () => map.labels();
+window.wellclearView = () => map.view();
+window.wellclearToScreen = (x, y) => map.toScreen(x, y);
+window.wellclearAttention = () => attention.stats();
 
 // ---------------------------------------------------------------- separation chart
 
@@ -961,4 +1426,10 @@ window.addEventListener('resize', () => { map.redraw(); chart.draw(); });
 setInterval(updateConnection, 250);
 map.redraw();
 chart.draw();
+// The origin and the tile layer; without them (an older monitor, or none
+// configured) the map stays in local metres and fetches nothing.
+fetch('api/config', { cache: 'no-store' })
+  .then((r) => (r.ok ? r.json() : null))
+  .then((config) => { if (config) map.configure(config); })
+  .catch(() => { /* no config: local metres only */ });
 connect();

@@ -69,6 +69,7 @@ struct Encounter {
   StampNs begin_ns = 0;
   AlertLevel worst_level = AlertLevel::kClear;
   double min_distance_m = 0.0;  ///< smallest true distance so far
+  StampNs min_distance_ns = 0;  ///< when it was measured
   StampNs end_ns = 0;           ///< 0 while active
 };
 

@@ -39,6 +39,17 @@ using QueryParams = std::multimap<std::string, std::string>;
 /// {"error": message}, the body of every 4xx answer.
 std::string ErrorJson(const std::string& message);
 
+/// Who may call a route: anyone, or a client with the server's bearer
+/// token (RequireToken) when one is set.
+enum class Access { kOpen, kToken };
+
+/// A query route's answer: its body and content type, or an Error (400).
+struct Document {
+  std::string body;
+  std::string content_type = "application/json";
+  int status = 200;
+};
+
 class HttpServer {
  public:
   explicit HttpServer(std::shared_ptr<spdlog::logger> log);
@@ -55,7 +66,15 @@ class HttpServer {
   /// error's message (and `on_bad_request` called).
   void ServeJsonQuery(const std::string& path,
                       std::function<Result<std::string>(const QueryParams&)> make,
-                      std::function<void()> on_bad_request);
+                      std::function<void()> on_bad_request, Access access = Access::kOpen);
+  /// GET (or POST, `post`) `path?...`: the document for the query, or 400
+  /// with the error's message (and `on_bad_request` called).
+  void ServeQuery(const std::string& path, bool post,
+                  std::function<Result<Document>(const QueryParams&)> make,
+                  std::function<void()> on_bad_request, Access access);
+  /// Routes registered with Access::kToken answer 401 unless the request
+  /// has "Authorization: Bearer <token>". An empty token: no check.
+  void RequireToken(std::string token);
   /// GET `path`: the text `make` returns, as `content_type`.
   void ServeText(const std::string& path, std::string content_type,
                  std::function<std::string()> make);
@@ -77,6 +96,7 @@ class HttpServer {
   bool SleepUntil(std::chrono::steady_clock::time_point deadline);
 
   std::unique_ptr<httplib::Server> server_;
+  std::string token_;
   std::thread thread_;
   std::shared_ptr<spdlog::logger> log_;
   std::mutex mutex_;
