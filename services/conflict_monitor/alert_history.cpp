@@ -309,7 +309,7 @@ bool AlertHistory::WaitCommitted(std::chrono::milliseconds timeout) {
 HistoryHealth AlertHistory::health() const {
   const std::lock_guard lock(mutex_);
   HistoryHealth h = health_;
-  h.pending = queue_.size();
+  h.pending = queue_.size() + in_flight_;
   return h;
 }
 
@@ -383,6 +383,7 @@ void AlertHistory::WriterLoop() {
       stopping = stopping_;
       batch.assign(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
       queue_.clear();
+      in_flight_ = batch.size();
     }
     for (const HistoryEvent& e : batch) newest_ns = std::max(newest_ns, e.stamp_ns);
     const bool retention = Clock::now() >= next_retention;
@@ -397,6 +398,7 @@ void AlertHistory::WriterLoop() {
       health_.error.clear();
       health_.written += batch.size();
       committed_count_ += batch.size();
+      in_flight_ = 0;
       next_commit = Clock::now() + kCommitInterval;
     } else {
       // Keep the events (oldest first, bounded) and try again later; a
@@ -408,6 +410,7 @@ void AlertHistory::WriterLoop() {
                     r.error().message, batch.size() + queue_.size(), kRetryInterval.count());
       }
       failing = true;
+      in_flight_ = 0;
       health_.ok = false;
       health_.error = r.error().message;
       for (auto it = batch.rbegin(); it != batch.rend(); ++it) queue_.push_front(std::move(*it));

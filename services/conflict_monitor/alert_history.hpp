@@ -131,6 +131,7 @@ class AlertHistory {
   std::condition_variable wake_;
   std::condition_variable committed_;
   std::deque<HistoryEvent> queue_;
+  std::size_t in_flight_ = 0;  ///< taken from the queue by the writer, not yet committed
   std::uint64_t appended_ = 0;
   std::uint64_t committed_count_ = 0;  ///< appended events committed or dropped
   bool stopping_ = false;

@@ -2,9 +2,11 @@ wellclear_add_test(monitor_test SOURCES geometry_test.cpp pairs_test.cpp well_cl
   vertical_test.cpp shard_test.cpp
   LIBRARIES wellclear::monitor LABELS unit)
 
-# The service's pieces without DDS: config file, query parsing, metrics text, snapshot.
-wellclear_add_test(monitor_service_test SOURCES service_test.cpp
+# The service's pieces without DDS: config file, query parsing, metrics text,
+# snapshot, the alert history's database.
+wellclear_add_test(monitor_service_test SOURCES service_test.cpp history_test.cpp
   LIBRARIES wellclear_monitor_app LABELS unit)
+target_include_directories(monitor_service_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(monitor_service_test PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Real processes on the loopback configuration (issue 8): the encounter with
