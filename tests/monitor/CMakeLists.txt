@@ -11,8 +11,9 @@ target_compile_definitions(monitor_service_test PRIVATE WELLCLEAR_SOURCE_DIR="${
 
 # Real processes on the loopback configuration (issue 8): the encounter with
 # and without avoidance, /metrics; the HTTP API, late start, errors; the
-# vertical axis with ADS-B aircraft above and at the layer (ASTM F3442).
-foreach(it encounter:50:180 http:51:120 vertical:63:180)
+# vertical axis with ADS-B aircraft above and at the layer (ASTM F3442); the
+# alert history (SIGKILL, token, acknowledgement, a damaged database).
+foreach(it encounter:50:180 http:51:120 vertical:63:180 history:71:120)
   string(REPLACE ":" ";" parts ${it})
   list(GET parts 0 name)
   list(GET parts 1 domain)
@@ -23,3 +24,4 @@ foreach(it encounter:50:180 http:51:120 vertical:63:180)
     SERVICES wellclear-monitor wellclear-agent wellclear-traffic wellclear-tracker wellclear-topic
     DOMAIN ${domain} TIMEOUT ${timeout})
 endforeach()
+target_link_libraries(monitor_history_integration_test PRIVATE PkgConfig::SQLITE3)
