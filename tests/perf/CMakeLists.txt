@@ -38,3 +38,7 @@ target_link_libraries(feeds_bench PRIVATE wellclear::feeds benchmark::benchmark)
 # with and without sectors (issue 23; BENCHMARKS.md).
 add_executable(sector_model sector_model.cpp)
 target_link_libraries(sector_model PRIVATE wellclear::core CLI11::CLI11)
+
+# The monitor's alert history: a one-hour window of 1,000,000 events (issue 25).
+add_executable(history_bench history_bench.cpp)
+target_link_libraries(history_bench PRIVATE wellclear_monitor_app benchmark::benchmark)

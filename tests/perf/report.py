@@ -203,6 +203,11 @@ def main():
            "monitor cycle, 20,000 objects on layers, 200 manned aircraft by DO-365B, vs the plane",
            "ms", 30.0, True, "Grid/20000$|LayersDo365b")
 
+    hist, _ = load(a.work, "history_bench")
+    versus(hist, "history_bench", "BM_HistoryHourWindow", "BM_HistoryHourWindowNoIndex",
+           "alert history, 1,000,000 events: a one-hour window, limit 1,000, as JSON, vs no index",
+           "ms", 50.0, True, "HourWindow", key="real_time")
+
     trk, _ = load(a.work, "tracking_bench")
     for n, side, target in ((100, 6000, None), (1000, 19000, 1e5), (1000, 1900, None)):
         name = f"BM_TrackerUpdate/{n}/{side}"
