@@ -31,6 +31,16 @@ void DefineRecordCommandLine(CLI::App& app, RecordOptions& options, std::string&
   app.add_flag("--sectors", options.every_sector,
                "also read every airspace sector's partition (services configured with sectors { } "
                "write tracks and vehicle states there); a replay publishes them without sectors");
+  app.add_option("--flush-interval", options.flush_interval_s,
+                 "seconds between flushes: each closes a compressed chunk, and a killed recorder "
+                 "loses at most this much; shorter chunks compress less")
+      ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
+  app.add_option("--compression-level", options.compression_level,
+                 "zstd compression level of the recording's chunks: higher is smaller and "
+                 "takes more CPU (docs/record-replay.md)")
+      ->check(CLI::Range(record::kMinCompressionLevel, record::kMaxCompressionLevel))
+      ->capture_default_str();
   auto origin = std::make_shared<std::vector<double>>();
   app.add_option("--origin", *origin,
                  "geodetic origin of the local frame LAT,LON[,HEIGHT] (degrees, metres above the "
@@ -54,6 +64,10 @@ void DefineReplayCommandLine(CLI::App& app, ReplayCommandLine& line) {
   ReplayOptions& options = line.options;
   app.add_option("file", options.file, "recording file")->required()->check(CLI::ExistingFile);
   AddTopicsOption(app, options.topics, "topics to replay");
+  auto* info = app.add_flag("--info", line.info,
+                            "print what the file holds (format version, header, entries per "
+                            "topic, time span, chunks, compressed and uncompressed bytes, "
+                            "truncated or not) and exit; no DDS");
   auto* print = app.add_flag(
       "--print", line.print,
       "print each entry as {\"topic\", \"receive_time_ns\", \"sample\"} JSON (the sample "
@@ -90,6 +104,8 @@ void DefineReplayCommandLine(CLI::App& app, ReplayCommandLine& line) {
       ->capture_default_str();
   print->excludes(rate)->excludes(loop)->excludes(restamp)->excludes(wait)->excludes(domain);
   print->excludes(sectors);
+  info->excludes(print)->excludes(rate)->excludes(loop)->excludes(restamp)->excludes(wait);
+  info->excludes(domain)->excludes(sectors)->excludes("--topics");
   service::AddLogLevelFlag(app, line.log_level);
 }
 

@@ -18,10 +18,12 @@ void AddTopicsOption(CLI::App& app, std::vector<std::string>& topics, const std:
 /// checked (and stored) when the command line is parsed.
 void DefineRecordCommandLine(CLI::App& app, RecordOptions& options, std::string& log_level);
 
-/// --print: wellclear-replay prints JSON lines instead of publishing.
+/// --print: wellclear-replay prints JSON lines instead of publishing;
+/// --info: what the file holds.
 struct ReplayCommandLine {
   ReplayOptions options;
   bool print = false;
+  bool info = false;
   std::string log_level = "info";
   double sector_reach_m = SectorSettings{}.reach_m;  ///< --sector-reach, into options.sectors
 };

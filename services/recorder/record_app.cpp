@@ -208,7 +208,7 @@ Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
   header.origin = o.origin;
   header.description = o.description;
   header.start_time_ns = WallClockNowNs();
-  Result<record::LogWriter> created = record::LogWriter::Create(o.out, header);
+  Result<record::LogWriter> created = record::LogWriter::Create(o.out, header, o.compression_level);
   if (!created) return created.error();
   record::LogWriter& file = created.value();
 
@@ -221,9 +221,9 @@ Result<void> RunRecord(const RecordOptions& o, spdlog::logger& log) {
   if (const Result<void> r = file.Flush(); !r) return r.error();
   session.status.SetState(ServiceState::kStopping);
   (void)session.status.Publish();
-  log.info("recorded {} entries ({}) in {:.1f} s, {} bytes, to {}", file.entries_written(),
-           Counts(session.topics), NsToSeconds(MonotonicNowNs() - start_ns), file.bytes_written(),
-           o.out);
+  log.info("recorded {} entries ({}) in {:.1f} s, {} bytes ({} before compression), to {}",
+           file.entries_written(), Counts(session.topics), NsToSeconds(MonotonicNowNs() - start_ns),
+           file.bytes_written(), file.uncompressed_bytes(), o.out);
   return {};
 }
 

@@ -2,9 +2,9 @@
 
 // wellclear-record: subscribes to the chosen wellclear topics and appends
 // every valid sample, with its receive time, to a recording
-// (libs/record/include/wellclear/record/log_file.hpp), flushed every
-// flush_interval so that a killed recorder leaves a file readable up to its
-// last whole entry.
+// (libs/record/include/wellclear/record/log_file.hpp), flushed (a chunk
+// closed) every flush_interval so that a killed recorder leaves a file
+// readable up to its last whole chunk.
 
 #include <spdlog/logger.h>
 
@@ -15,6 +15,7 @@
 
 #include "wellclear/core/result.hpp"
 #include "wellclear/record/entry.hpp"
+#include "wellclear/record/log_file.hpp"
 
 namespace wellclear::recorder {
 
@@ -25,9 +26,12 @@ struct RecordOptions {
   std::int64_t domain = -1;                      ///< DDS domain id; -1 = Cyclone's default
   std::optional<record::GeodeticOrigin> origin;  ///< written into the header
   std::string description;                       ///< header free text (host, command line)
-  double flush_interval_s = 0.1;                 ///< buffered entries reach the file this often
-  double progress_interval_s = 5.0;              ///< a progress line this often
-  bool every_sector = false;  ///< also the airspace sectors' partitions (docs/sectors.md)
+  /// Buffered entries reach the file (as a chunk) this often: what a kill
+  /// loses at most. Shorter chunks compress less (docs/record-replay.md).
+  double flush_interval_s = 0.2;
+  double progress_interval_s = 5.0;  ///< a progress line this often
+  bool every_sector = false;         ///< also the airspace sectors' partitions (docs/sectors.md)
+  int compression_level = record::kDefaultCompressionLevel;  ///< zstd's, 1..19
 };
 
 /// Records until the duration is over or SIGINT/SIGTERM; then flushes,

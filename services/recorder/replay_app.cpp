@@ -3,8 +3,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstddef>
+#include <ctime>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -119,6 +122,86 @@ Result<void> PrintRecording(const ReplayOptions& o, std::ostream& out, spdlog::l
   out.flush();
   if (!reader) return reader.error();
   ReportEnd(o.file, reader.value(), log);
+  return {};
+}
+
+namespace {
+
+/// "2026-12-24T22:40:00.123Z".
+std::string UtcTime(StampNs ns) {
+  const std::time_t seconds = static_cast<std::time_t>(ns / kNsPerSecond);
+  std::tm tm{};
+  if (::gmtime_r(&seconds, &tm) == nullptr) return std::to_string(ns) + " ns";
+  std::array<char, 32> text{};
+  const std::size_t n = std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%S", &tm);
+  return fmt::format("{}.{:03d}Z", std::string_view(text.data(), n),
+                     (ns % kNsPerSecond) / 1'000'000);
+}
+
+}  // namespace
+
+Result<void> PrintInfo(const ReplayOptions& o, std::ostream& out) {
+  std::map<std::string_view, std::uint64_t> per_topic;
+  std::uint64_t total = 0;
+  StampNs min_ns = 0;
+  StampNs max_ns = 0;
+  const Result<record::LogReader> read =
+      ForEachEntry(o.file, TopicSelection({}), [&](record::RecordedEntry&& entry) {
+        const StampNs t = entry.receive_time_ns;
+        min_ns = total == 0 ? t : std::min(min_ns, t);
+        max_ns = total == 0 ? t : std::max(max_ns, t);
+        ++total;
+        ++per_topic[ShortName(entry.sample)];
+        return true;
+      });
+  if (!read) return read.error();
+  const record::LogReader& reader = read.value();
+  const record::RecordingHeader& h = reader.header();
+  std::error_code no_size;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(o.file, no_size);
+  const bool chunked = reader.format_version() >= 2;
+
+  out << "file: " << o.file << '\n';
+  out << "format version: " << reader.format_version() << '\n';
+  out << "started: " << UtcTime(h.start_time_ns) << '\n';
+  out << "origin: "
+      << (h.origin ? fmt::format("{}, {}, {} m", h.origin->latitude_deg, h.origin->longitude_deg,
+                                 h.origin->height_m)
+                   : std::string("unset"))
+      << '\n';
+  out << "description: " << h.description << '\n';
+  out << "entries: " << total << '\n';
+  for (const std::string& name : AllTopicShortNames()) {
+    const auto count = per_topic.find(name);
+    out << fmt::format("  {:<14} {}\n", name, count == per_topic.end() ? 0 : count->second);
+  }
+  if (total > 0) {
+    out << fmt::format("time span: {} to {}, {:.3f} s\n", UtcTime(min_ns), UtcTime(max_ns),
+                       NsToSeconds(max_ns - min_ns));
+  } else {
+    out << "time span: none\n";
+  }
+  std::uint64_t raw = 0;
+  std::uint64_t packed = 0;
+  for (const record::ChunkInfo& c : reader.chunks()) {
+    raw += c.uncompressed_bytes;
+    packed += c.compressed_bytes;
+  }
+  if (chunked) {
+    out << "chunks: " << reader.chunks().size() << '\n';
+    out << fmt::format("entry bytes: {} uncompressed, {} compressed ({:.1f}x)\n", raw, packed,
+                       packed > 0 ? static_cast<double>(raw) / static_cast<double>(packed) : 0.0);
+  } else {
+    out << "chunks: none (format 1 is neither chunked nor compressed)\n";
+  }
+  out << "file bytes: " << file_bytes << '\n';
+  out << "truncated: "
+      << (reader.truncated() ? std::string("yes, the bytes after the last whole ") +
+                                   (chunked ? "chunk" : "entry") + " are ignored"
+                             : std::string("no"))
+      << '\n';
+  out.flush();
+  if (!out) return Error{"cannot write the information on " + o.file};
   return {};
 }
 

@@ -38,6 +38,13 @@ struct ReplayOptions {
 /// a recording, or is damaged, is an Error.
 Result<void> PrintRecording(const ReplayOptions& options, std::ostream& out, spdlog::logger& log);
 
+/// Prints what the recording `options.file` holds, without DDS: its format
+/// version and header, the entries per topic (all seven, 0 for a topic it
+/// does not hold), the time span of their receive times, its chunks and
+/// bytes (compressed and not), and whether it was cut short. Reads every
+/// entry, so a damaged file is an Error, as for a replay.
+Result<void> PrintInfo(const ReplayOptions& options, std::ostream& out);
+
 /// Publishes the entries of the selected topics on their topics (writers
 /// with each topic's QoS), entry i at (receive_time_i − receive_time_0) / rate
 /// after the start, stamps as recorded unless `restamp`: then each sample's

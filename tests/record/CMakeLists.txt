@@ -1,6 +1,10 @@
 wellclear_add_test(record_test SOURCES convert_test.cpp log_file_test.cpp sample_messages.cpp
   LIBRARIES wellclear::record LABELS unit)
 
+# wellclear-replay --info on files the test writes (no DDS).
+wellclear_add_test(replay_info_test SOURCES replay_info_test.cpp sample_messages.cpp
+  LIBRARIES wellclear_recorder_app wellclear::record LABELS unit)
+
 # Real wellclear-record / wellclear-replay processes on the loopback
 # configuration, fed by wellclear-agent and wellclear-topic; the replay of a
 # forced conflict into wellclear-monitor.

@@ -4,21 +4,15 @@
 // files that are not recordings.
 #include "wellclear/record/log_file.hpp"
 
-#include <google/protobuf/util/delimited_message_util.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iterator>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "sample_messages.hpp"
-
-#include "wellclear/record/convert.hpp"
 
 namespace wellclear::record {
 namespace {
@@ -27,15 +21,7 @@ namespace fs = std::filesystem;
 
 class LogFileTest : public ::testing::Test {
  public:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("wellclear_record_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  [[nodiscard]] std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  [[nodiscard]] std::string Path(const std::string& name) const { return dir_.Path(name); }
 
   static RecordingHeader Header() {
     RecordingHeader header;
@@ -69,23 +55,11 @@ class LogFileTest : public ::testing::Test {
     return WriteFile(path, testing::SampleEntries(), {2, 4});
   }
 
-  /// A version-1 file as the old LogWriter wrote it: prefix with byte 1,
-  /// then the header and the entries, each delimited. Returns the offset of
+  /// A version-1 file as the old LogWriter wrote it; returns the offset of
   /// the last entry.
   static std::uint64_t WriteV1File(const std::string& path,
                                    const std::vector<RecordedEntry>& entries) {
-    std::ostringstream out;
-    out << kMagic << '\x01';
-    RecordingHeader header = Header();
-    header.format_version = 1;
-    google::protobuf::util::SerializeDelimitedToOstream(ToProto(header), &out);
-    std::uint64_t last = 0;
-    for (const RecordedEntry& e : entries) {
-      last = out.str().size();
-      google::protobuf::util::SerializeDelimitedToOstream(ToProto(e), &out);
-    }
-    WriteBytes(path, out.str());
-    return last;
+    return testing::WriteVersion1File(path, Header(), entries);
   }
 
   /// `count` copies of the sample entries' cycle, entry i at t0 + i * step.
@@ -144,7 +118,7 @@ class LogFileTest : public ::testing::Test {
   }
 
  private:
-  fs::path dir_;
+  testing::TestDirectory dir_;
 };
 
 TEST_F(LogFileTest, WrittenFileReadsBackTheSameHeaderEntriesAndChunks) {
@@ -340,9 +314,8 @@ TEST_F(LogFileTest, DamagedChunkPayloadIsAnErrorNamingTheFileChunkAndOffset) {
     for (int e = 0; e < 3; ++e) ASSERT_TRUE(reader.value().Next().ok());
     const Result<std::optional<RecordedEntry>> bad = reader.value().Next();
     ASSERT_FALSE(bad.ok());
-    const std::string where = path + ": chunk 1 at byte " + std::to_string(middle.offset) + ": ";
-    EXPECT_EQ(bad.error().message.substr(0, where.size()), where) << bad.error().message;
-    EXPECT_NE(bad.error().message.find("(damaged file)"), std::string::npos) << bad.error().message;
+    EXPECT_EQ(bad.error().message, path + ": chunk 1 at byte " + std::to_string(middle.offset) +
+                                       ": its payload does not match its CRC-32 (damaged file)");
   }
 }
 
@@ -399,7 +372,6 @@ TEST_F(LogFileTest, VersionOneAbsurdLengthIsAnError) {
 class SeekTest : public LogFileTest, public ::testing::WithParamInterface<int> {
  protected:
   void SetUp() override {
-    LogFileTest::SetUp();
     entries_ = ManyEntries(100, 10'000'000);
     path_ = Path("seek.wclog");
     if (GetParam() == 1) {
@@ -459,6 +431,40 @@ TEST_P(SeekTest, SeekAfterReadingPartOfTheFileGoesBackOrForward) {
 
 INSTANTIATE_TEST_SUITE_P(FormatVersions, SeekTest, ::testing::Values(1, 2),
                          [](const auto& p) { return "V" + std::to_string(p.param); });
+
+TEST_F(LogFileTest, ChunksOfOneFrameContinueItsStreamAndSeekAcrossFramesMatchesAFullRead) {
+  // 30,000 entries flushed every 100: 300 chunks in several frames.
+  const std::vector<RecordedEntry> entries = ManyEntries(30'000, 1'000'000);
+  std::set<std::size_t> flushes;
+  for (std::size_t i = 99; i < entries.size(); i += 100) flushes.insert(i);
+  const std::string path = Path("frames.wclog");
+  WriteFile(path, entries, flushes);
+  const ReadBack back = ReadAll(path);
+  EXPECT_EQ(back.entries, entries);
+  ASSERT_EQ(back.chunks.size(), 300U);
+  std::size_t frames = 0;
+  for (std::size_t i = 0; i < back.chunks.size(); ++i) {
+    const bool starts = (back.chunks[i].flags & kChunkStartsFrame) != 0U;
+    const bool after_end = i == 0 || (back.chunks[i - 1].flags & kChunkEndsFrame) != 0U;
+    EXPECT_EQ(starts, after_end) << "chunk " << i;
+    frames += starts ? 1 : 0;
+  }
+  EXPECT_GE(frames, 3U);
+  EXPECT_LT(frames, 100U);  // not a frame per chunk
+  Result<LogReader> reader = LogReader::Open(path);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  // Forward, backward, into the first, a middle and the last chunk of frames.
+  for (const std::size_t i : {29'999UL, 15'050UL, 0UL, 100UL, 7'777UL, 7'778UL, 22'200UL, 150UL}) {
+    SCOPED_TRACE("entry " + std::to_string(i));
+    ASSERT_TRUE(reader.value().Seek(entries[i].receive_time_ns).ok());
+    for (std::size_t k = i; k < std::min(i + 150, entries.size()); ++k) {
+      Result<std::optional<RecordedEntry>> next = reader.value().Next();
+      ASSERT_TRUE(next.ok()) << next.error().message;
+      ASSERT_TRUE(next.value().has_value());
+      EXPECT_EQ(*next.value(), entries[k]);
+    }
+  }
+}
 
 TEST_F(LogFileTest, SeekFindsTheFirstEntryInFileOrderWhenStampsGoBack) {
   // A wall clock stepped back: chunk 1's stamps are all below chunk 0's last.

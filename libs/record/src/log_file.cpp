@@ -15,9 +15,6 @@
 namespace wellclear::record {
 namespace {
 
-/// zstd's level: 3 is its default, fast enough for the recorder (docs/record-replay.md).
-constexpr int kCompressionLevel = 3;
-
 std::string SystemError(const std::string& path, const char* what) {
   return path + ": " + what + ": " + std::strerror(errno);
 }
@@ -95,9 +92,9 @@ T Get(const ChunkHeaderBytes& b, std::size_t at) {
 }
 // Field offsets of the chunk header (log_file.hpp).
 constexpr std::size_t kAtMagic = 0, kAtEntries = 4, kAtMin = 8, kAtMax = 16, kAtRaw = 24,
-                      kAtPacked = 28, kAtCrc = 36;
+                      kAtPacked = 28, kAtFlags = 32, kAtPayloadCrc = 36, kAtCrc = 40;
 
-ChunkHeaderBytes EncodeChunkHeader(const ChunkInfo& c) {
+ChunkHeaderBytes EncodeChunkHeader(const ChunkInfo& c, std::uint32_t payload_crc) {
   ChunkHeaderBytes b{};
   Put(b, kAtMagic, kChunkMagic);
   Put(b, kAtEntries, c.entries);
@@ -105,12 +102,15 @@ ChunkHeaderBytes EncodeChunkHeader(const ChunkInfo& c) {
   Put(b, kAtMax, c.max_stamp_ns);
   Put(b, kAtRaw, c.uncompressed_bytes);
   Put(b, kAtPacked, c.compressed_bytes);
+  Put(b, kAtFlags, c.flags);
+  Put(b, kAtPayloadCrc, payload_crc);
   Put(b, kAtCrc, Crc32(b.data(), kAtCrc));
   return b;
 }
 
-/// The chunk header's fields, or nothing when its magic, CRC or sizes are wrong.
-std::optional<ChunkInfo> DecodeChunkHeader(const ChunkHeaderBytes& b) {
+/// The chunk header's fields and its payload's CRC, or nothing when its
+/// magic, CRC or sizes are wrong.
+std::optional<std::pair<ChunkInfo, std::uint32_t>> DecodeChunkHeader(const ChunkHeaderBytes& b) {
   if (Get<std::uint32_t>(b, kAtMagic) != kChunkMagic ||
       Get<std::uint32_t>(b, kAtCrc) != Crc32(b.data(), kAtCrc)) {
     return std::nullopt;
@@ -121,10 +121,11 @@ std::optional<ChunkInfo> DecodeChunkHeader(const ChunkHeaderBytes& b) {
   c.max_stamp_ns = Get<StampNs>(b, kAtMax);
   c.uncompressed_bytes = Get<std::uint32_t>(b, kAtRaw);
   c.compressed_bytes = Get<std::uint32_t>(b, kAtPacked);
+  c.flags = Get<std::uint32_t>(b, kAtFlags);
   if (c.uncompressed_bytes > kMaxChunkBytes || c.compressed_bytes > kMaxChunkBytes) {
     return std::nullopt;
   }
-  return c;
+  return std::pair(c, Get<std::uint32_t>(b, kAtPayloadCrc));
 }
 
 }  // namespace
@@ -137,7 +138,8 @@ struct LogWriter::Impl {
   std::unique_ptr<ZSTD_CCtx, FreeCCtx> cctx{ZSTD_createCCtx()};
   std::string open;  ///< the open chunk's delimited entries
   ChunkInfo open_chunk;
-  std::string packed;  ///< scratch: the compressed payload
+  std::string packed;           ///< scratch: the compressed payload
+  std::size_t frame_bytes = 0;  ///< uncompressed bytes of the open frame's closed chunks
   std::uint64_t entries = 0;
   std::uint64_t bytes = 0;
   std::uint64_t uncompressed = 0;
@@ -151,20 +153,34 @@ struct LogWriter::Impl {
     return {};
   }
 
+  /// Compresses the open chunk as the next piece of the zstd stream (the
+  /// frame's last when it reaches kFrameTargetBytes) and writes it.
   Result<void> CloseChunk() {
     if (open_chunk.entries == 0) return {};
-    packed.resize(ZSTD_compressBound(open.size()));
-    const std::size_t n =
-        ZSTD_compress2(cctx.get(), packed.data(), packed.size(), open.data(), open.size());
-    if (ZSTD_isError(n) != 0U) {
-      return Error{path + ": zstd compression failed: " + ZSTD_getErrorName(n)};
+    const bool ends = frame_bytes + open.size() >= kFrameTargetBytes;
+    open_chunk.flags = (frame_bytes == 0 ? kChunkStartsFrame : 0U) | (ends ? kChunkEndsFrame : 0U);
+    packed.resize(ZSTD_compressBound(open.size()) + 1024);
+    ZSTD_inBuffer in{open.data(), open.size(), 0};
+    ZSTD_outBuffer out{packed.data(), packed.size(), 0};
+    for (;;) {
+      const std::size_t left =
+          ZSTD_compressStream2(cctx.get(), &out, &in, ends ? ZSTD_e_end : ZSTD_e_flush);
+      if (ZSTD_isError(left) != 0U) {
+        return Error{path + ": zstd compression failed: " + ZSTD_getErrorName(left)};
+      }
+      if (left == 0) break;
+      packed.resize(packed.size() * 2);
+      out.dst = packed.data();
+      out.size = packed.size();
     }
     open_chunk.uncompressed_bytes = static_cast<std::uint32_t>(open.size());
-    open_chunk.compressed_bytes = static_cast<std::uint32_t>(n);
-    const ChunkHeaderBytes header = EncodeChunkHeader(open_chunk);
+    open_chunk.compressed_bytes = static_cast<std::uint32_t>(out.pos);
+    const ChunkHeaderBytes header = EncodeChunkHeader(
+        open_chunk, Crc32(reinterpret_cast<const unsigned char*>(packed.data()), out.pos));
     if (Result<void> r = Write(header.data(), header.size()); !r) return r;
-    if (Result<void> r = Write(packed.data(), n); !r) return r;
+    if (Result<void> r = Write(packed.data(), out.pos); !r) return r;
     ++chunks;
+    frame_bytes = ends ? 0 : frame_bytes + open.size();
     open.clear();
     open_chunk = ChunkInfo{};
     return {};
@@ -184,7 +200,13 @@ LogWriter::~LogWriter() {
   if (impl_) (void)Flush();
 }
 
-Result<LogWriter> LogWriter::Create(const std::string& path, RecordingHeader header) {
+Result<LogWriter> LogWriter::Create(const std::string& path, RecordingHeader header,
+                                    int compression_level) {
+  if (compression_level < kMinCompressionLevel || compression_level > kMaxCompressionLevel) {
+    return Error{path + ": compression level " + std::to_string(compression_level) + " is not in " +
+                 std::to_string(kMinCompressionLevel) + ".." +
+                 std::to_string(kMaxCompressionLevel)};
+  }
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) return Error{SystemError(path, "cannot create")};
   auto impl = std::make_unique<Impl>();
@@ -192,7 +214,7 @@ Result<LogWriter> LogWriter::Create(const std::string& path, RecordingHeader hea
   impl->file.reset(file);
   if (impl->cctx == nullptr ||
       ZSTD_isError(ZSTD_CCtx_setParameter(impl->cctx.get(), ZSTD_c_compressionLevel,
-                                          kCompressionLevel)) != 0U ||
+                                          compression_level)) != 0U ||
       ZSTD_isError(ZSTD_CCtx_setParameter(impl->cctx.get(), ZSTD_c_checksumFlag, 1)) != 0U) {
     return Error{path + ": cannot set up zstd compression"};
   }
@@ -251,9 +273,12 @@ struct LogReader::Impl {
   std::uint64_t offset = 0;      ///< bytes consumed so far
   std::uint64_t next_entry = 0;  ///< index in the file of the next entry
   // Version 2.
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::vector<ChunkInfo> chunks;
-  std::size_t next_chunk = 0;  ///< the chunk to load when `payload` is used up
-  std::size_t chunk = 0;       ///< the chunk `payload` holds (when loaded)
+  std::vector<std::uint32_t> payload_crcs;  ///< one per chunk
+  std::size_t decoded = kNone;              ///< the last chunk the zstd stream decoded
+  std::size_t next_chunk = 0;               ///< the chunk to load when `payload` is used up
+  std::size_t chunk = 0;                    ///< the chunk `payload` holds (when loaded)
   bool loaded = false;
   std::string payload;  ///< the loaded chunk's entries, decompressed
   std::string packed;   ///< scratch: its compressed bytes
@@ -309,26 +334,62 @@ struct LogReader::Impl {
     return std::optional<RecordedEntry>(std::move(entry).value());
   }
 
-  /// Version 2: decompresses chunk `i` into `payload`.
-  Result<void> Load(std::size_t i) {
+  /// Version 2: decompresses chunk `i` into `out`, continuing the zstd
+  /// stream of chunk i − 1 unless chunk i starts a frame.
+  Result<void> Decode(std::size_t i, std::string& out) {
     const ChunkInfo& c = chunks[i];
-    loaded = false;
+    decoded = kNone;
     packed.resize(c.compressed_bytes);
     if (fseeko(file.get(), static_cast<off_t>(c.offset + kChunkHeaderBytes), SEEK_SET) != 0 ||
         std::fread(packed.data(), 1, packed.size(), file.get()) != packed.size()) {
       return Error{SystemError(ChunkWhere(i), "read failed")};
     }
-    payload.resize(c.uncompressed_bytes);
-    const std::size_t n = ZSTD_decompressDCtx(dctx.get(), payload.data(), payload.size(),
-                                              packed.data(), packed.size());
-    if (ZSTD_isError(n) != 0U) {
-      return Error{ChunkWhere(i) + ": does not decompress: " + ZSTD_getErrorName(n) +
-                   " (damaged file)"};
+    const auto damaged = [&](const std::string& what) {
+      return Error{ChunkWhere(i) + ": " + what + " (damaged file)"};
+    };
+    if (Crc32(reinterpret_cast<const unsigned char*>(packed.data()), packed.size()) !=
+        payload_crcs[i]) {
+      return damaged("its payload does not match its CRC-32");
     }
-    if (n != payload.size()) {
-      return Error{ChunkWhere(i) + ": holds " + std::to_string(n) + " bytes, its header says " +
-                   std::to_string(payload.size()) + " (damaged file)"};
+    if ((c.flags & kChunkStartsFrame) != 0U) {
+      (void)ZSTD_DCtx_reset(dctx.get(), ZSTD_reset_session_only);
     }
+    out.resize(std::size_t{c.uncompressed_bytes} + 1);  // room for one byte too many
+    ZSTD_inBuffer in{packed.data(), packed.size(), 0};
+    ZSTD_outBuffer to{out.data(), out.size(), 0};
+    std::size_t left = 0;
+    do {
+      const std::size_t before = in.pos + to.pos;
+      left = ZSTD_decompressStream(dctx.get(), &to, &in);
+      if (ZSTD_isError(left) != 0U) {
+        return damaged(std::string("does not decompress: ") + ZSTD_getErrorName(left));
+      }
+      if (in.pos + to.pos == before) break;
+    } while (in.pos < in.size || (to.pos < to.size && left != 0));
+    if (to.pos != c.uncompressed_bytes || in.pos != in.size) {
+      return damaged("decompresses to " + std::to_string(to.pos) + " bytes, its header says " +
+                     std::to_string(c.uncompressed_bytes));
+    }
+    if ((c.flags & kChunkEndsFrame) != 0U && left != 0) {
+      return damaged("does not end its zstd frame");
+    }
+    out.resize(to.pos);
+    decoded = i;
+    return {};
+  }
+
+  /// Version 2: chunk `i` into `payload`, after the chunks of its frame
+  /// before it if the stream is not at i − 1.
+  Result<void> Load(std::size_t i) {
+    loaded = false;
+    if ((chunks[i].flags & kChunkStartsFrame) == 0U && (decoded == kNone || decoded + 1 != i)) {
+      std::size_t start = i;
+      while (start > 0 && (chunks[start].flags & kChunkStartsFrame) == 0U) --start;
+      for (std::size_t k = start; k < i; ++k) {
+        if (Result<void> r = Decode(k, payload); !r) return r;
+      }
+    }
+    if (Result<void> r = Decode(i, payload); !r) return r;
     chunk = i;
     next_chunk = i + 1;
     cursor = 0;
@@ -383,17 +444,19 @@ struct LogReader::Impl {
           std::fread(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
         return Error{SystemError(path, "read failed")};
       }
-      std::optional<ChunkInfo> c = DecodeChunkHeader(bytes);
-      if (!c) {
+      std::optional<std::pair<ChunkInfo, std::uint32_t>> decoded_header = DecodeChunkHeader(bytes);
+      if (!decoded_header) {
         return Error{path + ": chunk " + std::to_string(chunks.size()) + " at byte " +
                      std::to_string(at) + ": bad chunk header (damaged file)"};
       }
-      if (size - at - kChunkHeaderBytes < c->compressed_bytes) break;  // cut inside the payload
-      c->offset = at;
-      c->first_entry = first_entry;
-      first_entry += c->entries;
-      at += kChunkHeaderBytes + c->compressed_bytes;
-      chunks.push_back(*c);
+      auto& [c, payload_crc] = *decoded_header;
+      if (size - at - kChunkHeaderBytes < c.compressed_bytes) break;  // cut inside the payload
+      c.offset = at;
+      c.first_entry = first_entry;
+      first_entry += c.entries;
+      at += kChunkHeaderBytes + c.compressed_bytes;
+      chunks.push_back(c);
+      payload_crcs.push_back(payload_crc);
     }
     truncated = at < size;
     return {};

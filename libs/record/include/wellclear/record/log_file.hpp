@@ -10,17 +10,22 @@
 /// Version 1 (read only): then Entries, each length-delimited.
 ///
 /// Version 2 (written): then chunks. A chunk is a fixed kChunkHeaderBytes
-/// header (all little-endian: u32 kChunkMagic, u32 entry count, i64 smallest
-/// and i64 largest receive_time_ns of its entries, u32 uncompressed and u32
-/// compressed payload size, u32 reserved 0, u32 CRC-32 of the 36 bytes
-/// before it), then the payload: one zstd frame (with zstd's content
-/// checksum) holding the chunk's entries, each length-delimited as in
-/// version 1. The writer closes a chunk at every Flush() and when it holds
-/// kChunkTargetBytes; nothing is ever rewritten in place, so a writer killed
-/// at any moment leaves a file that reads up to its last whole chunk. There
-/// is no trailer: the reader builds the index (ChunkInfo per chunk) at Open
-/// by walking the chunk headers and skipping the payloads, which is what
-/// Seek() uses.
+/// header (all little-endian: u32 kChunkMagic, u32 entry count, i64
+/// smallest and i64 largest receive_time_ns of its entries, u32
+/// uncompressed and u32 compressed payload size, u32 flags (kChunkStartsFrame,
+/// kChunkEndsFrame), u32 CRC-32 of the payload, u32 CRC-32 of the 40 bytes
+/// before it), then the payload: the chunk's entries, each length-delimited
+/// as in version 1, compressed as a piece of one zstd stream. The writer
+/// closes a chunk at every Flush() (zstd's ZSTD_e_flush: what was written
+/// decodes without what follows) and when it holds kChunkTargetBytes; a
+/// zstd frame (the unit of compression history, with zstd's checksum at its
+/// end) spans the chunks of up to kFrameTargetBytes, so chunks of 100 ms
+/// compress as well as a megabyte would. Decoding a chunk needs the chunks
+/// of its frame before it. Nothing is ever rewritten in place, so a writer
+/// killed at any moment leaves a file that reads up to its last whole
+/// chunk. There is no trailer: the reader builds the index (ChunkInfo per
+/// chunk) at Open by walking the chunk headers and skipping the payloads,
+/// which is what Seek() uses.
 
 #include <cstdint>
 #include <memory>
@@ -45,9 +50,19 @@ inline constexpr std::uint32_t kMaxMessageBytes = 64U << 20U;
 /// "WCCK" read as a little-endian u32: the first 4 bytes of every chunk.
 inline constexpr std::uint32_t kChunkMagic = 0x4B434357;
 /// Size of a chunk's fixed header.
-inline constexpr std::size_t kChunkHeaderBytes = 40;
-/// The writer closes a chunk once its entries reach this many bytes.
+inline constexpr std::size_t kChunkHeaderBytes = 44;
+/// Chunk header flags: the chunk begins a zstd frame / ends it.
+inline constexpr std::uint32_t kChunkStartsFrame = 1U;
+inline constexpr std::uint32_t kChunkEndsFrame = 2U;
+/// The writer closes a chunk once its entries reach this many bytes...
 inline constexpr std::size_t kChunkTargetBytes = 1U << 20U;
+/// ...and ends the zstd frame with the chunk that brings it to this many.
+inline constexpr std::size_t kFrameTargetBytes = 1U << 20U;
+/// zstd's compression level the writer uses unless told otherwise, and the
+/// range it takes (docs/record-replay.md has the sizes and CPU of each).
+inline constexpr int kDefaultCompressionLevel = 9;
+inline constexpr int kMinCompressionLevel = 1;
+inline constexpr int kMaxCompressionLevel = 19;
 /// Largest chunk (uncompressed or compressed) accepted: a bigger size is damage.
 inline constexpr std::uint32_t kMaxChunkBytes = 256U << 20U;
 
@@ -60,6 +75,7 @@ struct ChunkInfo {
   StampNs max_stamp_ns = 0;  ///< largest receive_time_ns of its entries
   std::uint32_t uncompressed_bytes = 0;
   std::uint32_t compressed_bytes = 0;  ///< payload only, without the header
+  std::uint32_t flags = 0;             ///< kChunkStartsFrame, kChunkEndsFrame
 };
 
 /// Appends entries to a new version-2 recording (move-only). The destructor
@@ -68,8 +84,10 @@ class LogWriter {
  public:
   /// Creates or truncates `path`, writes the prefix and `header` (with
   /// format_version set to kFormatVersion) and flushes them. An Error names
-  /// the file and the system's reason.
-  static Result<LogWriter> Create(const std::string& path, RecordingHeader header);
+  /// the file and the system's reason. `compression_level`: zstd's, from
+  /// kMinCompressionLevel to kMaxCompressionLevel.
+  static Result<LogWriter> Create(const std::string& path, RecordingHeader header,
+                                  int compression_level = kDefaultCompressionLevel);
   LogWriter(LogWriter&&) noexcept;
   LogWriter& operator=(LogWriter&&) noexcept;
   ~LogWriter();
@@ -120,7 +138,8 @@ class LogReader {
 
   /// Positions the reader so that Next() returns the first entry (in file
   /// order) whose receive_time_ns is ≥ `stamp_ns`, or nothing when there is
-  /// none. Version 2: an index lookup and the decompression of one chunk;
+  /// none. Version 2: an index lookup and the decompression of one chunk
+  /// (and of the chunks of its frame before it, at most kFrameTargetBytes);
   /// version 1: a scan from the first entry. Errors as Next().
   Result<void> Seek(StampNs stamp_ns);
 
