@@ -42,3 +42,7 @@ target_link_libraries(sector_model PRIVATE wellclear::core CLI11::CLI11)
 # The monitor's alert history: a one-hour window of 1,000,000 events (issue 25).
 add_executable(history_bench history_bench.cpp)
 target_link_libraries(history_bench PRIVATE wellclear_monitor_app benchmark::benchmark)
+
+# Recordings (issue 25): open, seek and a full scan of a synthetic one-hour file.
+add_executable(record_bench record_bench.cpp)
+target_link_libraries(record_bench PRIVATE wellclear::record benchmark::benchmark)

@@ -2,11 +2,12 @@
 // configuration, with real publishers (wellclear-agent, wellclear-topic pub,
 // this process) and wellclear-topic echo as the replay's reader:
 //   1. a recorder killed with SIGKILL leaves a file that reads up to its last
-//      whole entry, holding what the agent and the publishers sent;
+//      whole chunk, holding what the agent and the publishers sent;
 //   2. a replay at --rate 2 delivers the same samples (stamps as recorded)
 //      in half the recorded time;
-//   3. the command line: --print dumps JSON lines, bad files and bad flags
-//      are clear errors;
+//   3. the command line: --print dumps JSON lines, --info tells what the
+//      killed recorder's file holds, bad files and bad flags are clear
+//      errors;
 //   4. a 20 s run with a forced conflict (two agents with avoidance off on
 //      crossing routes, and wellclear-monitor), replayed into a fresh
 //      monitor, gives the same alert sequence (pairs, levels, order).
@@ -180,6 +181,32 @@ TEST(RecordReplayIntegration, KilledRecorderLeavesAReadableFileOfWhatWasPublishe
               std::visit([](const auto& m) { return bus::ToJson(m).dump(); }, e.sample));
   }
   EXPECT_EQ(i, r.entries.size());
+
+  // And through --info: the killed recorder's file in format 2, its entries
+  // per topic as read above, whole chunks only.
+  const Completed info = RunToCompletion({WELLCLEAR_REPLAY_EXE, "--info", file}, 20s);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto line_of = [&](const std::string& key) {
+    const std::size_t at = info.out.find("\n" + key);
+    return at == std::string::npos ? std::string("(no " + key + ")")
+                                   : info.out.substr(at + 1, info.out.find('\n', at + 1) - at - 1);
+  };
+  EXPECT_EQ(line_of("format version:"), "format version: 2") << info.out;
+  EXPECT_EQ(line_of("entries:"), "entries: " + std::to_string(r.entries.size())) << info.out;
+  EXPECT_EQ(line_of("  vehicle_state"), "  vehicle_state  " + std::to_string(states.size()));
+  EXPECT_EQ(line_of("  mission"), "  mission        1");
+  EXPECT_EQ(line_of("  track"), "  track          20");
+  EXPECT_EQ(line_of("  plot"), "  plot           0");
+  const Result<record::LogReader> reader = record::LogReader::Open(file);
+  ASSERT_TRUE(reader.ok()) << reader.error().message;
+  EXPECT_GE(reader.value().chunks().size(), 10U);  // a chunk per flush, 200 ms
+  EXPECT_EQ(line_of("chunks:"), "chunks: " + std::to_string(reader.value().chunks().size()));
+  EXPECT_EQ(line_of("truncated:"), reader.value().truncated()
+                                       ? "truncated: yes, the bytes after the last whole chunk "
+                                         "are ignored"
+                                       : "truncated: no");
+  EXPECT_EQ(line_of("file bytes:"),
+            "file bytes: " + std::to_string(std::filesystem::file_size(file)));
 }
 
 // 2.
@@ -312,6 +339,14 @@ TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {
       RunToCompletion({WELLCLEAR_REPLAY_EXE, "--print", "--rate", "2", notes}, 10s);
   EXPECT_EQ(excluded.exit_code, 2);
   EXPECT_NE(excluded.err.find("wellclear-replay: "), std::string::npos) << excluded.err;
+
+  const Completed info_excluded =
+      RunToCompletion({WELLCLEAR_REPLAY_EXE, "--info", "--topics", "track", notes}, 10s);
+  EXPECT_EQ(info_excluded.exit_code, 2);
+  const Completed info_bad_file = RunToCompletion({WELLCLEAR_REPLAY_EXE, "--info", notes}, 10s);
+  EXPECT_EQ(info_bad_file.exit_code, 1);
+  EXPECT_NE(info_bad_file.err.find(notes + ": not a wellclear recording"), std::string::npos)
+      << info_bad_file.err;
 
   const Completed bad_topic = RunToCompletion(
       {WELLCLEAR_RECORD_EXE, "--out", dir.Path("x.wclog"), "--topics", "track,planes"}, 10s);
