@@ -1,8 +1,10 @@
 #include "conflict_monitor_app.hpp"
 
+#include <pthread.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <csignal>
 #include <deque>
 #include <map>
 #include <optional>
@@ -12,6 +14,7 @@
 #include "dashboard_server.hpp"
 #include "dashboard_state.hpp"
 #include "metrics.hpp"
+#include "replay_session.hpp"
 #include "snapshot.hpp"
 
 #include "wellclear/core/format.hpp"
@@ -357,19 +360,71 @@ void MonitorFlags::Add(CLI::App& app) {
       ->check(CLI::Range(0, 65535));
   app.add_option("--history", history, "alert history database, \"\" = none (overrides the file)");
   service::AddShardFlag(app, shard, "publishes the pairs whose first member is in the block");
+  app.add_option("--replay", replay,
+                 "serve this recording (.wcr) through the dashboard with a timeline, no DDS")
+      ->check(CLI::ExistingFile);
 }
 
 void MonitorFlags::Apply(MonitorOptions& o) const {
   o.http_port = http_port.value_or(o.http_port);
   o.history.path = history.value_or(o.history.path);
   if (shard) o.shard = shard;
+  o.replay_path = replay;
 }
 
 ConflictMonitorApp::ConflictMonitorApp(MonitorOptions options,
                                        std::shared_ptr<spdlog::logger> logger)
     : options_(std::move(options)), log_(std::move(logger)) {}
 
+int ConflictMonitorApp::RunReplay() {
+  // SIGINT/SIGTERM are taken by the loop below (sigtimedwait), in no other
+  // thread: blocked before the HTTP server starts its threads.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  Result<std::unique_ptr<ReplaySession>> opened =
+      ReplaySession::Open(options_, options_.replay_path, *log_);
+  if (!opened) {
+    log_->error("{}", opened.error().message);
+    return 1;
+  }
+  ReplaySession& replay = *opened.value();
+  DashboardState dashboard(options_.event_history);
+  web::HttpServer http(log_);
+  ServeDashboard(http, dashboard, options_, nullptr, &replay);
+  const Result<int> port = http.Bind(options_.http_host, static_cast<int>(options_.http_port));
+  if (!port) {
+    log_->error("{}", port.error().message);
+    return 1;
+  }
+  http.Start();
+  log_->info("replay: {} at {} Hz of recording time", options_.replay_path, options_.cycle_rate_hz);
+  log_->info("dashboard: http://{}:{}/", options_.http_host, port.value());
+
+  const std::int64_t period_ns = service::PeriodNs(options_.cycle_rate_hz);
+  std::int64_t last = MonotonicNowNs();
+  for (;;) {
+    const timespec wait{0, static_cast<long>(std::min<std::int64_t>(period_ns, 999'999'999))};
+    const int signal = sigtimedwait(&stop_signals, nullptr, &wait);
+    if (signal == SIGINT || signal == SIGTERM) break;
+    const std::int64_t now = MonotonicNowNs();
+    if (Result<void> r = replay.Tick(now - last, dashboard); !r) {
+      log_->error("replay: {} (paused)", r.error().message);
+    }
+    last = now;
+  }
+  log_->info("replay: stopped at {:.1f} s of {:.1f} s",
+             NsToSeconds(replay.state().position_ns - replay.state().start_ns),
+             NsToSeconds(replay.state().end_ns - replay.state().start_ns));
+  http.Stop();
+  return 0;
+}
+
 int ConflictMonitorApp::Run() {
+  if (!options_.replay_path.empty()) return RunReplay();
   service::Runtime runtime(options_.domain_id, options_.service_id, service_kind::kMonitor, log_);
   DashboardState dashboard(options_.event_history);
   std::optional<AlertHistory> history;
@@ -377,7 +432,7 @@ int ConflictMonitorApp::Run() {
   AlertHistory* history_or_null = history ? &*history : nullptr;
   MonitorLoop loop(options_, runtime, dashboard, history_or_null);
   web::HttpServer http(log_);
-  ServeDashboard(http, dashboard, options_, history_or_null);
+  ServeDashboard(http, dashboard, options_, history_or_null, nullptr);
   const Result<int> port = http.Bind(options_.http_host, static_cast<int>(options_.http_port));
   if (!port) {
     log_->error("{}", port.error().message);

@@ -26,6 +26,7 @@ struct MonitorFlags {
   std::optional<unsigned> http_port;
   std::optional<std::string> history;
   std::optional<SectorBlock> shard;
+  std::string replay;
 
   void Add(CLI::App& app);
   void Apply(MonitorOptions& options) const;
@@ -41,6 +42,9 @@ class ConflictMonitorApp {
   int Run();
 
  private:
+  /// --replay: the recording through the dashboard, no DDS.
+  int RunReplay();
+
   MonitorOptions options_;
   std::shared_ptr<spdlog::logger> log_;
 };

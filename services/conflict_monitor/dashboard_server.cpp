@@ -27,7 +27,7 @@ Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& 
   return since;
 }
 
-std::string DashboardConfigJson(const MonitorOptions& options) {
+std::string DashboardConfigJson(const MonitorOptions& options, const ReplaySession* replay) {
   nlohmann::ordered_json j;
   const DashboardOptions& d = options.dashboard;
   if (d.origin) {
@@ -40,6 +40,7 @@ std::string DashboardConfigJson(const MonitorOptions& options) {
   j["tiles_url"] = d.tiles_url;
   j["history"] = !options.history.path.empty();
   j["token_required"] = !options.http_token.empty();
+  j["replay"] = replay != nullptr ? ReplayStateJson(replay->state()) : nlohmann::ordered_json();
   return j.dump();
 }
 
@@ -97,7 +98,7 @@ void ServeHistory(web::HttpServer& server, DashboardState& state, AlertHistory& 
 }  // namespace
 
 void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options,
-                    AlertHistory* history) {
+                    AlertHistory* history, ReplaySession* replay) {
   const double stream_rate_hz = options.stream_rate_hz;
   server.RequireToken(options.http_token);
   server.ServeAssets(WebAssets());
@@ -120,7 +121,21 @@ void ServeDashboard(web::HttpServer& server, DashboardState& state, const Monito
         return web::Document{j.dump()};
       },
       [&state] { state.CountBadRequest(); }, web::Access::kToken);
-  server.ServeJson("/api/config", [config = DashboardConfigJson(options)] { return config; });
+  server.ServeJson("/api/config",
+                   [&options, replay] { return DashboardConfigJson(options, replay); });
+  if (replay != nullptr) {
+    server.ServeJson("/api/replay", [replay] { return ReplayStateJson(replay->state()).dump(); });
+    server.ServeQuery(
+        "/api/replay", true,
+        [replay](const web::QueryParams& params) -> Result<web::Document> {
+          const Result<ReplayControl> c = ParseReplayControl(params);
+          if (!c) return c.error();
+          const Result<ReplayState> s = replay->Apply(c.value());
+          if (!s) return web::Document{web::ErrorJson(s.error().message), "application/json", 500};
+          return web::Document{ReplayStateJson(s.value()).dump()};
+        },
+        [&state] { state.CountBadRequest(); }, web::Access::kToken);
+  }
   server.ServeJson("/api/snapshot", [&state] { return state.Snapshot(); });
   server.ServeJsonQuery(
       "/api/alerts",

@@ -11,6 +11,7 @@
 #include "alert_history.hpp"
 #include "dashboard_state.hpp"
 #include "monitor_config.hpp"
+#include "replay_session.hpp"
 
 #include "wellclear/core/result.hpp"
 #include "wellclear/web/http_server.hpp"
@@ -26,7 +27,8 @@ Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& 
 /// {"origin": {"latitude_deg", "longitude_deg", "height_m"} or null,
 ///  "tiles_url": "" or the template, "history": whether there is one,
 ///  "token_required": whether /api/history needs a bearer token}.
-std::string DashboardConfigJson(const MonitorOptions& options);
+/// With a replay, also "replay": its state (replay_session.hpp).
+std::string DashboardConfigJson(const MonitorOptions& options, const ReplaySession* replay);
 
 /// An acknowledgement's parameters: first, second (the pair, either
 /// order), by (who: 1 to 64 printable characters), all required.
@@ -37,10 +39,11 @@ struct AckRequest {
 };
 Result<AckRequest> ParseAckQuery(const web::QueryParams& params);
 
-/// Registers the dashboard's routes; `state` and `history` (null: the
-/// monitor keeps none) must outlive `server`; options.stream_rate_hz paces
-/// /api/stream, options.http_token guards /api/history and /api/ack.
+/// Registers the dashboard's routes; `state`, `history` (null: the monitor
+/// keeps none) and `replay` (null: live; else GET and POST /api/replay)
+/// must outlive `server`; options.stream_rate_hz paces /api/stream,
+/// options.http_token guards /api/history, /api/ack and POST /api/replay.
 void ServeDashboard(web::HttpServer& server, DashboardState& state, const MonitorOptions& options,
-                    AlertHistory* history);
+                    AlertHistory* history, ReplaySession* replay);
 
 }  // namespace wellclear::conflict_monitor

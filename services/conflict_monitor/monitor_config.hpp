@@ -38,6 +38,9 @@ struct MonitorOptions {
   std::string http_token;
   HistoryOptions history;
   DashboardOptions dashboard;
+  /// A recording to serve with a timeline instead of the live bus
+  /// (--replay; replay_session.hpp); "" = live.
+  std::string replay_path;
   double stream_rate_hz = 5.0;
   std::uint32_t recent_encounters = 50;
   std::uint32_t event_history = 10000;
