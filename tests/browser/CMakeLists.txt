@@ -5,3 +5,11 @@ wellclear_add_process_test(dashboard_browser_test SOURCES dashboard_test.cpp
   SERVICES wellclear-monitor wellclear-agent wellclear-topic
   DEFINITIONS WELLCLEAR_BROWSER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DOMAIN 52 TIMEOUT 240)
+
+# The map (issue 25): label placement, clusters, pan/zoom and the cursor's
+# latitude/longitude, the details panel, the title, tiles from a local server.
+wellclear_add_process_test(dashboard_map_browser_test SOURCES map_test.cpp
+  LIBRARIES PkgConfig::HTTPLIB nlohmann_json::nlohmann_json wellclear::geo LABELS browser
+  SERVICES wellclear-monitor wellclear-topic
+  DEFINITIONS WELLCLEAR_BROWSER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  DOMAIN 56 TIMEOUT 240)

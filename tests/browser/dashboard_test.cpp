@@ -22,9 +22,6 @@
 // for ever — so the page is opened with ?transport=poll, the fallback it
 // uses when EventSource fails. Every process runs on this binary's own
 // domain (WELLCLEAR_TEST_DOMAIN).
-#include <httplib.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -40,29 +37,21 @@
 #include <thread>
 #include <vector>
 
-#include "../bus/loopback_env.hpp"
-#include "../integration/subprocess.hpp"
-#include "../integration/temp_dir.hpp"
+#include "browser_support.hpp"
 
 namespace wellclear::integration {
 namespace {
 
+using browser::DashboardPort;
+using browser::FindChromium;
+using browser::Publish;
+using browser::RunChromium;
+using browser::Snapshot;
 using bus::testing::Domain;
 
 using namespace std::chrono_literals;
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-/// The chromium executable on PATH, or nothing.
-std::optional<fs::path> FindChromium() {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path candidate = fs::path(dir) / "chromium";
-    if (!dir.empty() && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return std::nullopt;
-}
 
 /// An agent that waits (IDLE) for its mission, avoidance switched off.
 std::unique_ptr<Subprocess> StartAgent(const TempDir& dir, const std::string& id, double x,
@@ -77,25 +66,6 @@ std::unique_ptr<Subprocess> StartAgent(const TempDir& dir, const std::string& id
       WELLCLEAR_AGENT_EXE, "--config", file.string(), "--domain", Domain()});
 }
 
-/// `wellclear-topic pub` of one sample, kept until SIGTERM.
-std::unique_ptr<Subprocess> Publish(const std::string& topic, const std::string& sample,
-                                    const std::string& rate_hz, const std::string& count) {
-  return std::make_unique<Subprocess>(
-      std::vector<std::string>{WELLCLEAR_TOPIC_EXE, "--domain", Domain(), "pub", topic, "--json",
-                               sample, "--rate", rate_hz, "--count", count, "--linger", "-1"});
-}
-
-/// The port of "dashboard: http://127.0.0.1:PORT/" in the monitor's log.
-std::optional<int> DashboardPort(Subprocess& monitor) {
-  if (!monitor.WaitForStderr("dashboard: http://127.0.0.1:", 20s)) return std::nullopt;
-  std::smatch m;
-  const std::string& err = monitor.err();
-  if (!std::regex_search(err, m, std::regex(R"(dashboard: http://127\.0\.0\.1:(\d+)/)"))) {
-    return std::nullopt;
-  }
-  return std::stoi(m[1].str());
-}
-
 /// Whether the active alerts of `snapshot` hold the pair uav1–uav2 at `level`.
 bool HasPairAt(const json& snapshot, const std::string& level) {
   if (!snapshot.is_object() || !snapshot.contains("alerts")) return false;
@@ -107,41 +77,6 @@ bool HasPairAt(const json& snapshot, const std::string& level) {
     if (pair && a.value("level", "") == level) return true;
   }
   return false;
-}
-
-/// GET /api/snapshot; a null json when it failed.
-json Snapshot(httplib::Client& http) {
-  const httplib::Result r = http.Get("/api/snapshot");
-  if (!r || r->status != 200) return nullptr;
-  return json::parse(r->body, nullptr, /*allow_exceptions=*/false);
-}
-
-/// Chromium, headless, on a fresh profile and HOME, for 3 s of virtual time,
-/// killed after 60 s by coreutils timeout — which signals its whole process
-/// group, so no renderer or zygote outlives it.
-Completed RunChromium(const fs::path& chromium, const TempDir& dir, const std::string& profile,
-                      std::vector<std::string> action, const std::string& url) {
-  const fs::path user_data = dir.path() / profile;
-  fs::create_directories(user_data);
-  std::vector<std::string> argv = {"/usr/bin/env",
-                                   "HOME=" + dir.path().string(),
-                                   "/usr/bin/timeout",
-                                   "--kill-after=5",
-                                   "60",
-                                   chromium.string(),
-                                   "--headless",
-                                   "--no-sandbox",
-                                   "--disable-gpu",
-                                   "--no-first-run",
-                                   "--disable-background-networking",
-                                   "--disable-component-update",
-                                   "--disable-sync",
-                                   "--user-data-dir=" + user_data.string(),
-                                   "--window-size=1400,900",
-                                   "--virtual-time-budget=3000"};
-  argv.insert(argv.end(), action.begin(), action.end());
-  argv.push_back(url);
-  return RunToCompletion(argv, 75s);
 }
 
 // Put in front of the dashboard's scripts by the proxy below: the band
@@ -167,51 +102,6 @@ localStorage.setItem('wellclear.dashboard.altitude-band', JSON.stringify({min: '
   }, 200);
 })();
 </script>)";
-
-/// A same-origin proxy of the monitor's dashboard on 127.0.0.1: every GET
-/// passed on as it is, the page itself with kCanvasRecorder first in <head>.
-class RecordingProxy {
- public:
-  explicit RecordingProxy(int monitor_port) : monitor_port_(monitor_port) {
-    server_.Get(".*", [this](const httplib::Request& req, httplib::Response& res) {
-      std::string target = req.path;
-      std::string separator = "?";
-      for (const auto& [key, value] : req.params) {
-        target += separator + key + "=" + value;
-        separator = "&";
-      }
-      httplib::Client upstream("127.0.0.1", monitor_port_);
-      upstream.set_read_timeout(5s);
-      const httplib::Result r = upstream.Get(target);
-      if (!r) {
-        res.status = 502;
-        return;
-      }
-      std::string body = r->body;
-      if (req.path == "/" || req.path == "/index.html") {
-        const std::size_t head = body.find("<head>");
-        if (head != std::string::npos) body.insert(head + 6, kCanvasRecorder);
-      }
-      res.status = r->status;
-      res.set_content(body, r->get_header_value("Content-Type").c_str());
-    });
-    port_ = server_.bind_to_any_port("127.0.0.1");
-    thread_ = std::thread([this] { server_.listen_after_bind(); });
-  }
-  ~RecordingProxy() {
-    server_.stop();
-    if (thread_.joinable()) thread_.join();
-  }
-  RecordingProxy(const RecordingProxy&) = delete;
-  RecordingProxy& operator=(const RecordingProxy&) = delete;
-  [[nodiscard]] int port() const { return port_; }
-
- private:
-  int monitor_port_;
-  httplib::Server server_;
-  std::thread thread_;
-  int port_ = -1;
-};
 
 /// The start tag of every element with attribute `name`, e.g. data-vehicle-id.
 std::vector<std::string> TagsWith(const std::string& dom, const std::string& name) {
@@ -330,37 +220,26 @@ TEST(DashboardBrowser, ShowsEveryVehicleAndTheConflictRowDuringAForcedConflict) 
       << "the connection indicator is not live; DOM:\n"
       << dom.out;
 
-  // The canvas, through the recording proxy: the track labels' altitude
+  // The canvas, through the proxy with the recorder: the track labels' altitude
   // and category, and what the band 32–100 m fades.
   {
-    RecordingProxy proxy(*port);
+    browser::InjectingProxy proxy(*port, kCanvasRecorder);
     ASSERT_GT(proxy.port(), 0) << "the recording proxy could not bind 127.0.0.1";
     const std::string recorded_url =
         "http://127.0.0.1:" + std::to_string(proxy.port()) + "/?transport=poll";
     const Completed canvas =
         RunChromium(*chromium, dir, "profile-canvas", {"--dump-dom"}, recorded_url);
     ASSERT_EQ(canvas.exit_code, 0) << "chromium --dump-dom failed; stderr:\n" << canvas.err;
-    std::smatch m;
-    ASSERT_TRUE(
-        std::regex_search(canvas.out, m, std::regex(R"(<pre id="canvas-texts">([^<]*)</pre>)")))
-        << "no canvas record; DOM:\n"
-        << canvas.out;
-    // The record is JSON in a <pre>: the DOM escapes &, < and > only.
-    std::string text = m[1].str();
-    for (const auto& [from, to] :
-         {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}}) {
-      for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
-        text.replace(at, from.size(), to);
-    }
-    const json drawn = json::parse(text, nullptr, /*allow_exceptions=*/false);
-    ASSERT_TRUE(drawn.is_object()) << "canvas record: " << text;
+    const json drawn = browser::PreJson(canvas.out, "canvas-texts");
+    ASSERT_TRUE(drawn.is_object()) << "no canvas record; DOM:\n" << canvas.out;
     const auto alpha_of = [&](const std::string& label) -> std::optional<double> {
       if (!drawn.contains(label) || !drawn.at(label).is_number()) return std::nullopt;
       return drawn.at(label).get<double>();
     };
     const auto expect_alpha = [&](const std::string& label, double want) {
       const std::optional<double> got = alpha_of(label);
-      ASSERT_TRUE(got.has_value()) << "\"" << label << "\" not drawn on the map; drawn: " << text;
+      ASSERT_TRUE(got.has_value())
+          << "\"" << label << "\" not drawn on the map; drawn: " << drawn.dump();
       EXPECT_NEAR(*got, want, 1e-6) << "\"" << label << "\"";
     };
     // Track labels: name, category tag and source, altitude ("alt ?" unknown).

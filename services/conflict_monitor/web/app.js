@@ -534,6 +534,7 @@ const map = (() => {
   let frame = null;     // geoFrame of /api/config's origin
   let tilesUrl = '';
   const tiles = new Map();  // url -> {img, ok}
+  const tileStats = { requested: 0, loaded: 0, failed: 0, drawn: 0, z: null };
   const widths = new Map(); // font + text -> px
 
   const toScreen = (x, y) => [size.w / 2 + (x - view.x) * view.scale,
@@ -568,6 +569,21 @@ const map = (() => {
     // Room for the labels and the button at the top, the legend at the bottom.
     view.scale = Math.min((size.w - 60) / wm, (size.h - 170) / hm);
     view.y -= 20 / view.scale;
+  }
+
+  // The boxes of what covers the canvas (legend, tools, details), which
+  // labels keep clear of when they can.
+  function overlays() {
+    const origin = canvas.getBoundingClientRect();
+    const boxes = [];
+    for (const el of [$('legend'), document.querySelector('.map-tools'), $('details')]) {
+      if (!el || el.hidden) continue;
+      const r = el.getBoundingClientRect();
+      if (r.width && r.height) {
+        boxes.push({ x: r.left - origin.left, y: r.top - origin.top, w: r.width, h: r.height });
+      }
+    }
+    return boxes;
   }
 
   function fit() { frameBox(state.snapshot ? bounds(state.snapshot) : { x0: Infinity }); }
@@ -638,6 +654,7 @@ const map = (() => {
     const ty0 = Math.max(0, Math.floor(Math.min(...corners.map((c) => c[1]))));
     const ty1 = Math.min(n - 1, Math.floor(Math.max(...corners.map((c) => c[1]))));
     if ((tx1 - tx0 + 1) * (ty1 - ty0 + 1) > TILE_MAX_VISIBLE) return;
+    tileStats.z = z;
     ctx.globalAlpha = TILE_ALPHA;
     for (let tx = tx0; tx <= tx1; ++tx) {
       for (let ty = ty0; ty <= ty1; ++ty) {
@@ -647,7 +664,9 @@ const map = (() => {
           if (tiles.size >= TILE_CACHE) tiles.delete(tiles.keys().next().value);
           const img = new Image();
           tile = { img, ok: false };
-          img.onload = () => { tile.ok = true; requestDraw(); };
+          img.onload = () => { tile.ok = true; tileStats.loaded += 1; requestDraw(); };
+          img.onerror = () => { tileStats.failed += 1; };
+          tileStats.requested += 1;
           img.src = url;
           tiles.set(url, tile);
         }
@@ -655,6 +674,7 @@ const map = (() => {
         const [x0, y0] = toScreen(...frame.toLocal(...tileCorner(tx, ty, z)));
         const [x1, y1] = toScreen(...frame.toLocal(...tileCorner(tx + 1, ty + 1, z)));
         ctx.drawImage(tile.img, x0, y0, x1 - x0, y1 - y0);
+        tileStats.drawn += 1;
       }
     }
     ctx.globalAlpha = 1;
@@ -978,6 +998,7 @@ const map = (() => {
     for (const l of labels.slice().sort((a, b) => levelRank(b.level) - levelRank(a.level))) {
       const w = ctx.measureText(l.text).width + 8;
       const box = { id: 'alert:' + l.id, kind: 'alert', x: l.x - w / 2, y: l.y - 8, w, h: 16 };
+      if (!onCanvas(l.x, l.y, w)) continue;
       if (drawn.some((d) => d.x < box.x + box.w && box.x < d.x + d.w && d.y < box.y + box.h &&
                             box.y < d.y + d.h)) continue;
       drawn.push(box);
@@ -1011,7 +1032,7 @@ const map = (() => {
       const labels = drawAlertLines(ctx, snapshot);
       drawVehicles(ctx, snapshot, worst, markers);
       const alertBoxes = drawAlertLabels(ctx, labels);
-      drawLabels(ctx, alertBoxes.concat(clusterBoxes), markers);
+      drawLabels(ctx, alertBoxes.concat(clusterBoxes), markers.concat(overlays()));
     } else {
       placed = [];
       ctx.fillStyle = INK.muted;
@@ -1124,6 +1145,7 @@ const map = (() => {
       requestDraw();
     },
     labels: () => placed.map((p) => ({ ...p })),
+    tiles: () => ({ ...tileStats }),
     view: () => ({ ...view, auto_fit: autoFit, width: size.w, height: size.h }),
     toScreen: (x, y) => toScreen(x, y),
   };
@@ -1254,7 +1276,7 @@ const attention = (() => {
 
   function show() {
     button.setAttribute('aria-pressed', String(on));
-    button.textContent = on ? '🔔 sound on' : '🔕 sound off';
+    button.textContent = on ? '♪ sound on' : '♪ sound off';
     button.title = on ? 'a beep when an alert reaches CONFLICT; click to mute'
       : 'muted; click for a beep when an alert reaches CONFLICT';
   }
@@ -1309,6 +1331,7 @@ window.wellclearRenderStats = () => {
   };
 };
 window.wellclearLabels = () => map.labels();
+window.wellclearTiles = () => map.tiles();
 window.wellclearView = () => map.view();
 window.wellclearToScreen = (x, y) => map.toScreen(x, y);
 window.wellclearAttention = () => attention.stats();
