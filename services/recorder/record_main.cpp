@@ -10,8 +10,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "wellclear-record: every valid sample of the chosen wellclear topics, with its receive "
       "time, into a recording file (read it back with wellclear-replay; Cyclone DDS reads its "
-      "configuration from CYCLONEDDS_URI). Stops at --duration or SIGINT/SIGTERM; the file is "
-      "flushed every 100 ms, so even a killed recorder leaves it readable."};
+      "configuration from CYCLONEDDS_URI). Stops at --duration or SIGINT/SIGTERM. The file is "
+      "written in zstd-compressed chunks, one every --flush-interval, so even a killed recorder "
+      "leaves it readable up to its last chunk."};
   rec::RecordOptions options;
   std::string log_level = "info";
   rec::DefineRecordCommandLine(app, options, log_level);

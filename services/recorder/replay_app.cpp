@@ -66,8 +66,8 @@ Result<record::LogReader> ForEachEntry(const std::string& file, const TopicSelec
 
 void ReportEnd(const std::string& file, const record::LogReader& reader, spdlog::logger& log) {
   if (reader.truncated()) {
-    log.warn("{}: {} (the recorder stopped in the middle of an entry; the rest is ignored)", file,
-             reader.Summary());
+    log.warn("{}: {} (the recorder stopped in the middle of {}; the rest is ignored)", file,
+             reader.Summary(), reader.format_version() >= 2 ? "a chunk" : "an entry");
   } else {
     log.debug("{}: {}", file, reader.Summary());
   }
