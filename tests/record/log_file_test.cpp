@@ -198,6 +198,27 @@ TEST_F(LogFileTest, RepeatedEntriesCompressAndAChunkClosesAtItsSizeBound) {
   EXPECT_LT(fs::file_size(path) * 20, raw);
 }
 
+TEST_F(LogFileTest, EveryCompressionLevelReadsBackAndOthersAreRefused) {
+  const std::vector<RecordedEntry> entries = ManyEntries(700, 1'000'000);
+  for (const int level : {kMinCompressionLevel, kDefaultCompressionLevel, kMaxCompressionLevel}) {
+    SCOPED_TRACE("level " + std::to_string(level));
+    const std::string path = Path("level.wclog");
+    {
+      Result<LogWriter> writer = LogWriter::Create(path, Header(), level);
+      ASSERT_TRUE(writer.ok()) << writer.error().message;
+      for (const RecordedEntry& e : entries) ASSERT_TRUE(writer.value().Append(e).ok());
+    }  // the destructor flushes
+    EXPECT_EQ(ReadAll(path).entries, entries);
+  }
+  for (const int level : {kMinCompressionLevel - 1, kMaxCompressionLevel + 1}) {
+    const std::string path = Path("bad.wclog");
+    const Result<LogWriter> writer = LogWriter::Create(path, Header(), level);
+    ASSERT_FALSE(writer.ok());
+    EXPECT_EQ(writer.error().message,
+              path + ": compression level " + std::to_string(level) + " is not in 1..19");
+  }
+}
+
 TEST_F(LogFileTest, VersionOneFileStillReads) {
   const std::string path = Path("old.wclog");
   WriteV1File(path, testing::SampleEntries());

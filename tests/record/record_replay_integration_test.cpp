@@ -353,6 +353,11 @@ TEST(RecordReplayIntegration, CommandLineErrorsAreClear) {
   EXPECT_EQ(bad_topic.exit_code, 2);
   EXPECT_NE(bad_topic.err.find("planes"), std::string::npos) << bad_topic.err;
 
+  const Completed bad_level = RunToCompletion(
+      {WELLCLEAR_RECORD_EXE, "--out", dir.Path("x.wclog"), "--compression-level", "25"}, 10s);
+  EXPECT_EQ(bad_level.exit_code, 2);
+  EXPECT_NE(bad_level.err.find("--compression-level"), std::string::npos) << bad_level.err;
+
   const Completed bad_origin = RunToCompletion(
       {WELLCLEAR_RECORD_EXE, "--out", dir.Path("x.wclog"), "--origin", "95,0"}, 10s);
   EXPECT_EQ(bad_origin.exit_code, 2);
