@@ -63,6 +63,16 @@ function escapeHtml(text) {
 
 function isNumber(x) { return typeof x === 'number' && Number.isFinite(x); }
 
+// Sets an element's HTML only when it changed: an unchanged list costs no
+// parse and no layout at each update.
+const lastHtml = new WeakMap();
+function setHtml(el, html) {
+  if (lastHtml.get(el) !== html) {
+    el.innerHTML = html;
+    lastHtml.set(el, html);
+  }
+}
+
 function metres(x, digits = 1) { return isNumber(x) ? x.toFixed(digits) + ' m' : '—'; }
 
 function duration(seconds) {
@@ -316,7 +326,7 @@ function renderAlerts(stampNs, alerts, recent) {
 function renderVehicles(vehicles, worst) {
   $('vehicle-count').textContent = vehicles.length ? '(' + vehicles.length + ')' : '';
   const sorted = vehicles.slice().sort((a, b) => (a.vehicle_id < b.vehicle_id ? -1 : 1));
-  $('vehicles').innerHTML = sorted.length ? sorted.map((v) => {
+  setHtml($('vehicles'), sorted.length ? sorted.map((v) => {
     const level = worst.get(v.vehicle_id) || 'CLEAR';
     const speed = Math.hypot(v.velocity.x, v.velocity.y);
     const altitude = vehicleAltitude(v);
@@ -338,7 +348,7 @@ function renderVehicles(vehicles, worst) {
       (altitude === null ? '' : altitudeText(altitude, v.vertical_speed_mps)) + '</span>' +
       '<span>' + speed.toFixed(1) + ' m/s</span>' +
       '<span class="clearance">' + clearance + '</span></li>';
-  }).join('') : '<li class="none">no vehicle yet</li>';
+  }).join('') : '<li class="none">no vehicle yet</li>');
 }
 
 // A half height of a vehicle's volumes; 0 = unbounded.
@@ -349,12 +359,12 @@ function halfHeight(h) {
 
 function renderPeers(peers) {
   const sorted = peers.slice().sort((a, b) => (a.service_id < b.service_id ? -1 : 1));
-  $('peers').innerHTML = sorted.length ? sorted.map((p) =>
+  setHtml($('peers'), sorted.length ? sorted.map((p) =>
     '<li class="' + (p.alive ? '' : 'dead') + '" data-service-id="' + escapeHtml(p.service_id) + '">' +
     '<span class="dot ' + (p.alive ? 'alive' : 'dead-dot') + '"></span>' +
     '<span>' + escapeHtml(p.service_id) + '</span><span class="kind">' + escapeHtml(p.kind) + '</span>' +
     '<span class="state">' + escapeHtml(p.state) + (p.alive ? '' : ' · lost') + '</span></li>').join('')
-    : '<li class="none">no service heard yet</li>';
+    : '<li class="none">no service heard yet</li>');
 }
 
 $('vehicles').addEventListener('click', (event) => {

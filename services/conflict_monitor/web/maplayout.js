@@ -7,40 +7,40 @@ const mapLayout = (() => {
   // A uniform grid of boxes {x, y, w, h}: what a new box would overlap.
   function boxGrid(cell) {
     const cells = new Map();
-    const keysOf = (b, visit) => {
-      const i0 = Math.floor(b.x / cell);
-      const i1 = Math.floor((b.x + b.w) / cell);
-      const j0 = Math.floor(b.y / cell);
-      const j1 = Math.floor((b.y + b.h) / cell);
-      for (let i = i0; i <= i1; ++i) {
-        for (let j = j0; j <= j1; ++j) if (visit(i * 100003 + j) === false) return false;
-      }
-      return true;
-    };
+    const key = (i, j) => i * 100003 + j;
     return {
       add(b) {
-        keysOf(b, (k) => {
-          const list = cells.get(k);
-          if (list) list.push(b); else cells.set(k, [b]);
-        });
+        const i1 = Math.floor((b.x + b.w) / cell);
+        const j1 = Math.floor((b.y + b.h) / cell);
+        for (let i = Math.floor(b.x / cell); i <= i1; ++i) {
+          for (let j = Math.floor(b.y / cell); j <= j1; ++j) {
+            const list = cells.get(key(i, j));
+            if (list) list.push(b); else cells.set(key(i, j), [b]);
+          }
+        }
       },
       // The overlap area of `b` with the boxes in the grid (0: none); stops
-      // at the first overlap when `any`.
+      // at the first overlap when `any`. (A box in two cells counts twice:
+      // a ranking, not a measure.)
       overlap(b, any) {
         let area = 0;
-        keysOf(b, (k) => {
-          const list = cells.get(k);
-          if (!list) return true;
-          for (const o of list) {
-            const w = Math.min(b.x + b.w, o.x + o.w) - Math.max(b.x, o.x);
-            const h = Math.min(b.y + b.h, o.y + o.h) - Math.max(b.y, o.y);
-            if (w > 0 && h > 0) {
+        const i1 = Math.floor((b.x + b.w) / cell);
+        const j1 = Math.floor((b.y + b.h) / cell);
+        for (let i = Math.floor(b.x / cell); i <= i1; ++i) {
+          for (let j = Math.floor(b.y / cell); j <= j1; ++j) {
+            const list = cells.get(key(i, j));
+            if (!list) continue;
+            for (let k = 0; k < list.length; ++k) {
+              const o = list[k];
+              const w = Math.min(b.x + b.w, o.x + o.w) - Math.max(b.x, o.x);
+              if (w <= 0) continue;
+              const h = Math.min(b.y + b.h, o.y + o.h) - Math.max(b.y, o.y);
+              if (h <= 0) continue;
+              if (any) return w * h;
               area += w * h;
-              if (any) return false;
             }
           }
-          return true;
-        });
+        }
         return area;
       },
     };
@@ -108,35 +108,58 @@ const mapLayout = (() => {
 
   // Clusters of circles {x, y, r} (screen px) packed too close to read:
   // two are linked when their centres are closer than `near` px, or when
-  // their circles overlap by half while both are small (< `small` px); a
+  // their circles overlap by half while both are small (< `small` px) —
+  // searched in the 3 × 3 cells of `near` px around each —, unless the
+  // link would make a group wider or taller than `span` px (so that a dense
+  // sky gives many readable clusters, not one circle over everything); a
   // connected group of at least `min` is a cluster. Returns
   // [{members: [indices], x, y, r}] with the circle enclosing every member's.
-  function clusterCircles(circles, { near = 18, small = 40, min = 3 } = {}) {
+  function clusterCircles(circles, { near = 18, small = 40, min = 3, span = 64 } = {}) {
     const n = circles.length;
     const parent = new Int32Array(n);
-    for (let i = 0; i < n; ++i) parent[i] = i;
+    const box = new Float64Array(4 * n);  // x0, y0, x1, y1 of each root's group
+    circles.forEach((c, i) => {
+      parent[i] = i;
+      box[4 * i] = c.x; box[4 * i + 1] = c.y; box[4 * i + 2] = c.x; box[4 * i + 3] = c.y;
+    });
     const find = (i) => {
       while (parent[i] !== i) { parent[i] = parent[parent[i]]; i = parent[i]; }
       return i;
     };
-    const cell = Math.max(near, small);
+    const link = (i, j) => {
+      const a = find(i);
+      const b = find(j);
+      if (a === b) return;
+      const x0 = Math.min(box[4 * a], box[4 * b]);
+      const y0 = Math.min(box[4 * a + 1], box[4 * b + 1]);
+      const x1 = Math.max(box[4 * a + 2], box[4 * b + 2]);
+      const y1 = Math.max(box[4 * a + 3], box[4 * b + 3]);
+      if (x1 - x0 > span || y1 - y0 > span) return;
+      parent[a] = b;
+      box[4 * b] = x0; box[4 * b + 1] = y0; box[4 * b + 2] = x1; box[4 * b + 3] = y1;
+    };
     const grid = new Map();
+    const key = (i, j) => i * 100003 + j;
     circles.forEach((c, i) => {
-      const k = Math.floor(c.x / cell) * 100003 + Math.floor(c.y / cell);
+      const k = key(Math.floor(c.x / near), Math.floor(c.y / near));
       const list = grid.get(k);
       if (list) list.push(i); else grid.set(k, [i]);
     });
     circles.forEach((c, i) => {
-      const ci = Math.floor(c.x / cell);
-      const cj = Math.floor(c.y / cell);
+      const ci = Math.floor(c.x / near);
+      const cj = Math.floor(c.y / near);
       for (let di = -1; di <= 1; ++di) {
         for (let dj = -1; dj <= 1; ++dj) {
-          for (const j of grid.get((ci + di) * 100003 + cj + dj) || []) {
+          const list = grid.get(key(ci + di, cj + dj));
+          if (!list) continue;
+          for (const j of list) {
             if (j <= i) continue;
             const o = circles[j];
-            const d = Math.hypot(c.x - o.x, c.y - o.y);
-            const linked = d < near || (c.r < small && o.r < small && d < 0.5 * (c.r + o.r));
-            if (linked) parent[find(i)] = find(j);
+            const dx = c.x - o.x;
+            const dy = c.y - o.y;
+            const d2 = dx * dx + dy * dy;  // (Math.hypot is slow)
+            const half = 0.5 * (c.r + o.r);
+            if (d2 < near * near || (c.r < small && o.r < small && d2 < half * half)) link(i, j);
           }
         }
       }
