@@ -69,7 +69,7 @@ inline nlohmann::json Snapshot(httplib::Client& http) {
 }
 
 /// Chromium, headless, on a fresh profile and HOME, for `budget_ms` of
-/// virtual time, killed after 60 s by coreutils timeout — which signals its
+/// virtual time (≤ 0: none, real time), killed after 60 s by coreutils timeout — which signals its
 /// whole process group, so no renderer or zygote outlives it.
 inline Completed RunChromium(const fs::path& chromium, const TempDir& dir,
                              const std::string& profile, std::vector<std::string> action,
@@ -90,8 +90,9 @@ inline Completed RunChromium(const fs::path& chromium, const TempDir& dir,
                                    "--disable-component-update",
                                    "--disable-sync",
                                    "--user-data-dir=" + user_data.string(),
-                                   "--window-size=1400,900",
-                                   "--virtual-time-budget=" + std::to_string(budget_ms)};
+                                   "--window-size=1400,900"};
+  // budget_ms ≤ 0: real time (an open event stream holds virtual time).
+  if (budget_ms > 0) argv.push_back("--virtual-time-budget=" + std::to_string(budget_ms));
   argv.insert(argv.end(), action.begin(), action.end());
   argv.push_back(url);
   return RunToCompletion(argv, 75s);
@@ -110,6 +111,9 @@ class LocalServer {
   LocalServer& operator=(const LocalServer&) = delete;
   httplib::Server& server() { return server_; }
   void Start() {
+    // One request a connection: Chromium's kept-alive connections would
+    // otherwise hold the server's threads while a later run waits.
+    server_.set_keep_alive_max_count(1);
     port_ = server_.bind_to_any_port("127.0.0.1");
     thread_ = std::thread([this] { server_.listen_after_bind(); });
   }
@@ -122,8 +126,8 @@ class LocalServer {
 };
 
 /// A same-origin proxy of the monitor's dashboard on 127.0.0.1: every GET
-/// passed on as it is, the page itself with `script` (a <script> element)
-/// first in <head>.
+/// and POST passed on as it is, the page itself with `script` (a <script>
+/// element) first in <head>.
 class InjectingProxy {
  public:
   InjectingProxy(int monitor_port, std::string script)
@@ -149,6 +153,28 @@ class InjectingProxy {
       }
       res.status = r->status;
       res.set_content(body, r->get_header_value("Content-Type").c_str());
+    });
+    // POSTs (acknowledgements, replay controls) with their query and headers.
+    http_.server().Post(".*", [this](const httplib::Request& req, httplib::Response& res) {
+      std::string target = req.path;
+      std::string separator = "?";
+      for (const auto& [key, value] : req.params) {
+        target += separator + key + "=" + httplib::detail::encode_query_param(value);
+        separator = "&";
+      }
+      httplib::Client upstream("127.0.0.1", monitor_port_);
+      upstream.set_read_timeout(5s);
+      httplib::Headers headers;
+      if (req.has_header("Authorization")) {
+        headers.emplace("Authorization", req.get_header_value("Authorization"));
+      }
+      const httplib::Result r = upstream.Post(target, headers, req.body, "text/plain");
+      if (!r) {
+        res.status = 502;
+        return;
+      }
+      res.status = r->status;
+      res.set_content(r->body, r->get_header_value("Content-Type").c_str());
     });
     http_.Start();
   }

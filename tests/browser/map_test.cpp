@@ -206,6 +206,7 @@ constexpr const char* kDriver = R"(<script>
       const tick = () => requestAnimationFrame(tick);
       tick();
     }
+    if (scenario !== 'check') cursor(out.view0.width / 2 + 40, out.view0.height / 2 + 60);
     if (scenario === 'labels') return;
     if (scenario === 'details') { await clickAircraft(); return; }
     if (scenario === 'cluster') { click(...clusterCentre()); return; }
