@@ -75,7 +75,7 @@ void Chunk(std::string& png, const std::string& type, const std::string& data) {
   PutU32(png, Crc32(body));
 }
 
-/// A 256 × 256 RGB PNG: a pale green tile with a darker border, in stored
+/// A 256 × 256 RGBA PNG: a pale green tile with a darker border, in stored
 /// (uncompressed) deflate blocks, so that the test needs no zlib.
 std::string TilePng() {
   constexpr int kSide = 256;
@@ -84,7 +84,7 @@ std::string TilePng() {
     raw.push_back('\0');  // filter: none
     for (int x = 0; x < kSide; ++x) {
       const bool border = x < 2 || y < 2 || x >= kSide - 2 || y >= kSide - 2;
-      raw += border ? std::string("\x8a\xa8\x8a", 3) : std::string("\xdf\xee\xd9", 3);
+      raw += border ? std::string("\x8a\xa8\x8a\xff", 4) : std::string("\xdf\xee\xd9\xff", 4);
     }
   }
   std::string z = "\x78\x01";
@@ -107,7 +107,7 @@ std::string TilePng() {
   std::string header;
   PutU32(header, kSide);
   PutU32(header, kSide);
-  header += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bit, RGB
+  header += std::string("\x08\x06\x00\x00\x00", 5);  // 8 bit, RGBA
   Chunk(png, "IHDR", header);
   Chunk(png, "IDAT", z);
   Chunk(png, "IEND", "");
@@ -206,10 +206,21 @@ constexpr const char* kDriver = R"(<script>
       const tick = () => requestAnimationFrame(tick);
       tick();
     }
-    if (scenario !== 'check') cursor(out.view0.width / 2 + 40, out.view0.height / 2 + 60);
-    if (scenario === 'labels') return;
-    if (scenario === 'details') { await clickAircraft(); return; }
-    if (scenario === 'cluster') { click(...clusterCentre()); return; }
+    if (scenario !== 'check') {
+      cursor(out.view0.width / 2 + 40, out.view0.height / 2 + 60);
+      if (scenario === 'details') await clickAircraft();
+      if (scenario === 'cluster') click(...clusterCentre());
+      // Virtual time waits for fetches, not for images: until every tile
+      // asked for has come, fetch (real round trips), then let the next
+      // snapshot draw them.
+      for (let tries = 0; tries < 50; ++tries) {
+        const t = window.wellclearTiles();
+        if (t.requested > 0 && t.loaded + t.failed >= t.requested) break;
+        await fetch('api/config', { cache: 'no-store' });
+      }
+      await wait(1200);
+      return;
+    }
     await wait(1200);
     out.tiles0 = window.wellclearTiles();
     // Provenance.
