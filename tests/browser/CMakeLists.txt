@@ -13,3 +13,12 @@ wellclear_add_process_test(dashboard_map_browser_test SOURCES map_test.cpp
   SERVICES wellclear-monitor wellclear-topic
   DEFINITIONS WELLCLEAR_BROWSER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   DOMAIN 56 TIMEOUT 240)
+
+# The operator's console (issue 25): the history panel and an acknowledgement
+# from the page, the page on its event stream, the replay seeked from the page
+# against wellclear-replay --print.
+wellclear_add_process_test(console_browser_test SOURCES console_test.cpp SOURCE_DIR
+  LIBRARIES PkgConfig::HTTPLIB nlohmann_json::nlohmann_json wellclear::bus LABELS browser
+  SERVICES wellclear-monitor wellclear-record wellclear-replay wellclear-topic
+  DEFINITIONS WELLCLEAR_BROWSER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  DOMAIN 72 TIMEOUT 240)

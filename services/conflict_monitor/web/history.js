@@ -29,7 +29,7 @@
 
   function utc(ns) {
     if (typeof ns !== 'number' || ns <= 0) return '—';
-    return new Date(ns / 1e6).toISOString().replace('T', ' ').replace('Z', '');
+    return new Date(ns / 1e6).toISOString().slice(5, 19).replace('T', ' ');
   }
 
   function escapeText(text) {
@@ -96,7 +96,7 @@
     el('history-rows').innerHTML = rows.map((r) => (
       '<tr data-id="' + r.id + '" class="level-row-' + escapeText(r.worst_level) +
       (r.id === hist.selected ? ' selected' : '') + '">' +
-      '<td>' + escapeText(utc(r.stamp_ns)) + '</td>' +
+      '<td title="' + escapeText(new Date(r.stamp_ns / 1e6).toISOString()) + '">' + escapeText(utc(r.stamp_ns)) + '</td>' +
       '<td>' + escapeText(r.event) + (r.acknowledged_by ? ' <span class="hint">by ' + escapeText(r.acknowledged_by) + '</span>' : '') + '</td>' +
       '<td>' + escapeText(r.first_id + ' / ' + r.second_id) + '</td>' +
       '<td><span class="level level-' + escapeText(r.level) + '">' + escapeText(r.level) + '</span></td>' +
