@@ -674,10 +674,12 @@ const map = (() => {
           if (tiles.size >= TILE_CACHE) tiles.delete(tiles.keys().next().value);
           const img = new Image();
           tile = { img, ok: false };
-          img.onload = () => { tile.ok = true; tileStats.loaded += 1; requestDraw(); };
-          img.onerror = () => { tileStats.failed += 1; };
           tileStats.requested += 1;
           img.src = url;
+          // Decoded before it is drawn, so that a frame never has a blank tile.
+          img.decode()
+            .then(() => { tile.ok = true; tileStats.loaded += 1; requestDraw(); })
+            .catch(() => { tileStats.failed += 1; });
           tiles.set(url, tile);
         }
         if (!tile.ok) continue;
