@@ -208,6 +208,11 @@ def main():
            "alert history, 1,000,000 events: a one-hour window, limit 1,000, as JSON, vs no index",
            "ms", 50.0, True, "HourWindow", key="real_time")
 
+    rec, _ = load(a.work, "record_bench")
+    versus(rec, "record_bench", "BM_OpenSeekAndNext", "BM_FullScan",
+           "recording of one hour (1.44 M entries): open, seek and read one entry, vs a full scan",
+           "ms", 1000.0, True, "OpenSeekAndNext|FullScan", key="real_time")
+
     trk, _ = load(a.work, "tracking_bench")
     for n, side, target in ((100, 6000, None), (1000, 19000, 1e5), (1000, 1900, None)):
         name = f"BM_TrackerUpdate/{n}/{side}"

@@ -52,7 +52,7 @@ started=$(date +%s)
 log() { echo "[perf $(date -u +%H:%M:%S)] $*" >&2; }
 
 benches=(avoidance_bench sim_bench monitor_bench tracking_bench agent_bench mavlink_bench
-         feeds_bench history_bench)
+         feeds_bench history_bench record_bench)
 if [[ $build -eq 1 ]]; then
   log "configuring $build_dir (preset release)"
   launcher=()
