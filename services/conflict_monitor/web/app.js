@@ -174,6 +174,8 @@ function onSnapshot(snapshot) {
   map.drawNow();
   chart.draw();
   recordRender(performance.now() - t0);
+  // For the other panels (history.js: the alerts to acknowledge).
+  window.dispatchEvent(new CustomEvent('wellclear-snapshot', { detail: snapshot }));
 }
 
 function updateConnection() {
@@ -1308,8 +1310,9 @@ const attention = (() => {
     update(snapshot) {
       const alerts = snapshot.alerts || [];
       document.title = (alerts.length ? '(' + alerts.length + ') ' : '') + baseTitle;
-      const now = new Set(alerts.filter((a) => levelRank(a.level) >= levelRank('CONFLICT'))
-        .map((a) => a.first_id + '|' + a.second_id));
+      // An alert an operator acknowledged is silent (docs/console.md).
+      const now = new Set(alerts.filter((a) => levelRank(a.level) >= levelRank('CONFLICT') &&
+        !a.acknowledged_by).map((a) => a.first_id + '|' + a.second_id));
       const reached = [...now].some((pair) => !severe.has(pair));
       severe = now;
       if (reached && on) beep();
