@@ -158,7 +158,9 @@ function closestApproach(alert) {
 function setConnection(status, detail) {
   const el = $('connection');
   el.dataset.state = status;
-  $('connection-label').textContent = status;
+  // A replay is live on its own clock (replay.js): say which.
+  const replaying = status === 'live' && state.snapshot && state.snapshot.replay;
+  $('connection-label').textContent = replaying ? 'replay' : status;
   el.title = detail || '';
 }
 
