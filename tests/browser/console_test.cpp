@@ -2,9 +2,9 @@
 // wellclear-monitor with its history, a real wellclear-record, and this
 // test's DDS writers: uav1 flies past track T1 (an alert that begins and
 // ends), uav2 hovers beside T2 (an alert that stays). Then headless Chromium:
-//   - the history panel lists the BEGIN and END the monitor wrote, and the
-//     operator acknowledges T2/uav2 from the page: the ACK is in the history
-//     and the snapshot;
+//   - the history panel lists the BEGIN and END the monitor wrote, the
+//     operator acknowledges T2/uav2 from the page (the ACK is in the history
+//     and the snapshot), and a click on an entry frames its pair on the map;
 //   - the page on its Server-Sent Event stream (not the polling fallback)
 //     is live, by the stream;
 //   - wellclear-monitor --replay on the recording, seeked from the page to
@@ -132,6 +132,7 @@ void ExpectPng(const fs::path& png) {
 // The history panel's rows and the acknowledgement of T2/uav2 by
 // "browser-op", from the page.
 constexpr const char* kHistoryScript = R"(<script>
+window.addEventListener('wellclear-snapshot', (e) => { window.lastSnapshot = e.detail; });
 window.addEventListener('load', () => {
   const out = { rows: [], clicked: false };
   const timer = setInterval(() => {
@@ -145,9 +146,24 @@ window.addEventListener('load', () => {
       out.clicked = true;
       out.rows = rows;
     }
-    if (out.clicked && document.getElementById('history-status').textContent.includes('acknowledged')) {
-      clearInterval(timer);
+    if (out.clicked && !out.focused &&
+        document.getElementById('history-status').textContent.includes('acknowledged')) {
       out.status = document.getElementById('history-status').textContent;
+      // An entry clicked: the map frames its pair.
+      out.before = window.wellclearView();
+      const row = Array.from(document.querySelectorAll('#history-rows tr'))
+        .find((tr) => tr.textContent.includes('BEGINT1 / uav1'));
+      row.click();
+      out.focused = true;
+      return;
+    }
+    if (out.focused) {
+      clearInterval(timer);
+      out.after = window.wellclearView();
+      const s = window.lastSnapshot;
+      out.uav1 = s.vehicles.find((v) => v.vehicle_id === 'uav1').position;
+      out.t1 = s.tracks.find((t) => t.track_id === 'T1').position;
+      out.selected = document.querySelectorAll('#history-rows tr.selected').length;
       const pre = document.createElement('pre');
       pre.id = 'console-result';
       pre.textContent = JSON.stringify(out);
@@ -218,6 +234,16 @@ TEST(Console, HistoryAcknowledgementStreamAndReplay) {
     EXPECT_NE(rows.find("ENDT1 / uav1"), std::string::npos) << rows;
     EXPECT_NE(result["status"].get<std::string>().find("acknowledged T2 / uav2 by browser-op"),
               std::string::npos)
+        << result.dump();
+    // The entry clicked: selected, and the map framed on T1 and uav1 (away
+    // from uav2 and T2 at 100 m, which the whole view held).
+    EXPECT_EQ(result["selected"], 1) << result.dump();
+    const double x = result["after"]["x"].get<double>();
+    const double t1 = result["t1"]["x"].get<double>();
+    const double uav1 = result["uav1"]["x"].get<double>();
+    EXPECT_GE(x, std::min(t1, uav1) - 1) << result.dump();
+    EXPECT_LE(x, std::max(t1, uav1) + 1) << result.dump();
+    EXPECT_GT(result["after"]["scale"].get<double>(), result["before"]["scale"].get<double>())
         << result.dump();
   }
   EXPECT_TRUE(PollUntil(5s, [&] { return HistoryKinds(http, "T2").count("ACK:browser-op") == 1; }));

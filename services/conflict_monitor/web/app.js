@@ -1144,6 +1144,29 @@ const map = (() => {
     requestDraw();
   }
 
+  // Frames the objects of `ids` (an alert history entry clicked) once they
+  // are in a snapshot: at once live, after the seek in a replay.
+  let pendingFocus = null;
+  function tryFocus() {
+    if (!pendingFocus || !state.snapshot) return;
+    const want = new Set(pendingFocus);
+    const s = state.snapshot;
+    const b = bounds({
+      vehicles: (s.vehicles || []).filter((v) => want.has(v.vehicle_id)),
+      tracks: (s.tracks || []).filter((t) => want.has(t.track_id)),
+    });
+    if (!isFinite(b.x0)) return;
+    pendingFocus = null;
+    autoFit = false;
+    frameBox(b);
+    requestDraw();
+  }
+  window.addEventListener('wellclear-focus', (e) => {
+    pendingFocus = (e.detail && e.detail.ids) || null;
+    tryFocus();
+  });
+  window.addEventListener('wellclear-snapshot', tryFocus);
+
   return {
     redraw: requestDraw,
     drawNow() { drawPending = false; draw(); },
