@@ -147,60 +147,43 @@ HistoryEvent ToHistoryEvent(const monitor::AlertEvent& event) {
   return h;
 }
 
-namespace {
-
-Result<StampNs> ParseNs(const std::string& name, const std::string& value) {
-  StampNs v = 0;
-  const char* end = value.data() + value.size();
-  const auto [ptr, ec] = std::from_chars(value.data(), end, v);
-  if (value.empty() || ec != std::errc() || ptr != end || v < 0) {
-    return Error{name + ": expected an integer number of nanoseconds, got \"" + value + "\""};
-  }
-  return v;
-}
-
-}  // namespace
-
 Result<HistoryQuery> ParseHistoryQuery(const web::QueryParams& params) {
   HistoryQuery q;
-  std::vector<std::string> seen;
-  for (const auto& [name, value] : params) {
-    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
-      return Error{name + ": given more than once"};
-    }
-    seen.push_back(name);
-    if (name == "from" || name == "to") {
-      const Result<StampNs> ns = ParseNs(name, value);
-      if (!ns) return ns.error();
-      (name == "from" ? q.from_ns : q.to_ns) = ns.value();
-    } else if (name == "id") {
-      if (value.empty()) return Error{"id: empty (leave it out for every pair)"};
-      q.id = value;
-    } else if (name == "level") {
-      const auto* it = std::find(kAlertLevelNames.begin(), kAlertLevelNames.end(), value);
-      if (it == kAlertLevelNames.end()) {
-        return Error{"level: \"" + value +
-                     "\" is not one of CLEAR, ADVISORY, WARNING, CONFLICT, COLLISION"};
-      }
-      q.level = static_cast<AlertLevel>(it - kAlertLevelNames.begin());
-    } else if (name == "limit") {
-      std::size_t limit = 0;
-      const char* end = value.data() + value.size();
-      const auto [ptr, ec] = std::from_chars(value.data(), end, limit);
-      if (value.empty() || ec != std::errc() || ptr != end || limit < 1 || limit > kMaxLimit) {
-        return Error{"limit: expected an integer from 1 to " + std::to_string(kMaxLimit) +
-                     ", got \"" + value + "\""};
-      }
-      q.limit = limit;
-    } else if (name == "order") {
-      if (value != "asc" && value != "desc") {
-        return Error{"order: expected asc or desc, got \"" + value + "\""};
-      }
-      q.newest_first = value == "desc";
-    } else {
-      return Error{"unknown parameter '" + name + "' (allowed: from, to, id, level, limit, order)"};
-    }
-  }
+  const Result<void> r = web::ForEachParam(
+      params, {"from", "to", "id", "level", "limit", "order"},
+      [&](const std::string& name, const std::string& value) -> Result<void> {
+        if (name == "from" || name == "to") {
+          const Result<StampNs> ns = web::ParseNanoseconds(name, value);
+          if (!ns) return ns.error();
+          (name == "from" ? q.from_ns : q.to_ns) = ns.value();
+        } else if (name == "id") {
+          if (value.empty()) return Error{"id: empty (leave it out for every pair)"};
+          q.id = value;
+        } else if (name == "level") {
+          const auto* it = std::find(kAlertLevelNames.begin(), kAlertLevelNames.end(), value);
+          if (it == kAlertLevelNames.end()) {
+            return Error{"level: \"" + value +
+                         "\" is not one of CLEAR, ADVISORY, WARNING, CONFLICT, COLLISION"};
+          }
+          q.level = static_cast<AlertLevel>(it - kAlertLevelNames.begin());
+        } else if (name == "limit") {
+          std::size_t limit = 0;
+          const char* end = value.data() + value.size();
+          const auto [ptr, ec] = std::from_chars(value.data(), end, limit);
+          if (value.empty() || ec != std::errc() || ptr != end || limit < 1 || limit > kMaxLimit) {
+            return Error{"limit: expected an integer from 1 to " + std::to_string(kMaxLimit) +
+                         ", got \"" + value + "\""};
+          }
+          q.limit = limit;
+        } else {  // order
+          if (value != "asc" && value != "desc") {
+            return Error{"order: expected asc or desc, got \"" + value + "\""};
+          }
+          q.newest_first = value == "desc";
+        }
+        return {};
+      });
+  if (!r) return r.error();
   if (q.from_ns > q.to_ns) return Error{"from: later than to"};
   return q;
 }

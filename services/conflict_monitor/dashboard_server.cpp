@@ -1,7 +1,6 @@
 #include "dashboard_server.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -13,17 +12,14 @@ namespace wellclear::conflict_monitor {
 
 Result<StampNs> ParseAlertsQuery(const std::multimap<std::string, std::string>& params) {
   StampNs since = 0;
-  bool seen = false;
-  for (const auto& [name, value] : params) {
-    if (name != "since") return Error{"unknown parameter '" + name + "' (allowed: since)"};
-    if (seen) return Error{"since: given more than once"};
-    seen = true;
-    const char* end = value.data() + value.size();
-    const auto [ptr, ec] = std::from_chars(value.data(), end, since);
-    if (value.empty() || ec != std::errc() || ptr != end || since < 0) {
-      return Error{"since: expected an integer number of nanoseconds, got \"" + value + "\""};
-    }
-  }
+  const Result<void> r = web::ForEachParam(
+      params, {"since"}, [&](const std::string& name, const std::string& value) -> Result<void> {
+        const Result<StampNs> v = web::ParseNanoseconds(name, value);
+        if (!v) return v.error();
+        since = v.value();
+        return {};
+      });
+  if (!r) return r.error();
   return since;
 }
 
@@ -46,18 +42,14 @@ std::string DashboardConfigJson(const MonitorOptions& options, const ReplaySessi
 
 Result<AckRequest> ParseAckQuery(const web::QueryParams& params) {
   AckRequest a;
-  for (const auto& [name, value] : params) {
-    std::string* field = name == "first"    ? &a.first
-                         : name == "second" ? &a.second
-                         : name == "by"     ? &a.by
-                                            : nullptr;
-    if (field == nullptr) {
-      return Error{"unknown parameter '" + name + "' (allowed: first, second, by)"};
-    }
-    if (!field->empty()) return Error{name + ": given more than once"};
-    if (value.empty()) return Error{name + ": empty"};
-    *field = value;
-  }
+  const Result<void> r =
+      web::ForEachParam(params, {"first", "second", "by"},
+                        [&](const std::string& name, const std::string& value) -> Result<void> {
+                          if (value.empty()) return Error{name + ": empty"};
+                          (name == "first" ? a.first : name == "second" ? a.second : a.by) = value;
+                          return {};
+                        });
+  if (!r) return r.error();
   for (const auto& [name, value] :
        {std::pair{"first", &a.first}, {"second", &a.second}, {"by", &a.by}}) {
     if (value->empty()) return Error{std::string(name) + ": missing"};

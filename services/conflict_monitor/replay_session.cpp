@@ -17,9 +17,8 @@ PairKey KeyOf(const ConflictAlert& a) {
                                   : PairKey{a.second_id, a.first_id};
 }
 
-template <typename T>
-Result<T> ParseNumber(const std::string& name, const std::string& value) {
-  T v{};
+Result<double> ParseDouble(const std::string& name, const std::string& value) {
+  double v = 0.0;
   const char* end = value.data() + value.size();
   const auto [ptr, ec] = std::from_chars(value.data(), end, v);
   if (value.empty() || ec != std::errc() || ptr != end) {
@@ -46,36 +45,34 @@ Json ReplayStateJson(const ReplayState& s) {
 
 Result<ReplayControl> ParseReplayControl(const web::QueryParams& params) {
   ReplayControl c;
-  std::vector<std::string> seen;
-  for (const auto& [name, value] : params) {
-    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
-      return Error{name + ": given more than once"};
-    }
-    seen.push_back(name);
-    if (name == "play") {
-      if (value != "0" && value != "1")
-        return Error{"play: expected 0 or 1, got \"" + value + "\""};
-      c.play = value == "1";
-    } else if (name == "speed") {
-      const Result<double> v = ParseNumber<double>(name, value);
-      if (!v) return v.error();
-      if (!(v.value() >= kReplayMinSpeed && v.value() <= kReplayMaxSpeed)) {
-        return Error{"speed: must be 0.25 to 20, got " + value};
-      }
-      c.speed = v.value();
-    } else if (name == "seek") {
-      const Result<StampNs> v = ParseNumber<StampNs>(name, value);
-      if (!v) return v.error();
-      c.seek_ns = v.value();
-    } else if (name == "alerts") {
-      if (value != "recorded" && value != "recomputed") {
-        return Error{"alerts: expected recorded or recomputed, got \"" + value + "\""};
-      }
-      c.recomputed = value == "recomputed";
-    } else {
-      return Error{"unknown parameter '" + name + "' (allowed: play, speed, seek, alerts)"};
-    }
-  }
+  const Result<void> r = web::ForEachParam(
+      params, {"play", "speed", "seek", "alerts"},
+      [&](const std::string& name, const std::string& value) -> Result<void> {
+        if (name == "play") {
+          if (value != "0" && value != "1") {
+            return Error{"play: expected 0 or 1, got \"" + value + "\""};
+          }
+          c.play = value == "1";
+        } else if (name == "speed") {
+          const Result<double> v = ParseDouble(name, value);
+          if (!v) return v.error();
+          if (!(v.value() >= kReplayMinSpeed && v.value() <= kReplayMaxSpeed)) {
+            return Error{"speed: must be 0.25 to 20, got " + value};
+          }
+          c.speed = v.value();
+        } else if (name == "seek") {
+          const Result<StampNs> v = web::ParseNanoseconds(name, value);
+          if (!v) return v.error();
+          c.seek_ns = v.value();
+        } else {  // alerts
+          if (value != "recorded" && value != "recomputed") {
+            return Error{"alerts: expected recorded or recomputed, got \"" + value + "\""};
+          }
+          c.recomputed = value == "recomputed";
+        }
+        return {};
+      });
+  if (!r) return r.error();
   return c;
 }
 

@@ -3,8 +3,8 @@ wellclear_add_test(monitor_test SOURCES geometry_test.cpp pairs_test.cpp well_cl
   LIBRARIES wellclear::monitor LABELS unit)
 
 # The service's pieces without DDS: config file, query parsing, metrics text,
-# snapshot, the alert history's database.
-wellclear_add_test(monitor_service_test SOURCES service_test.cpp history_test.cpp
+# snapshot, the alert history's database, the browser replay's session.
+wellclear_add_test(monitor_service_test SOURCES service_test.cpp history_test.cpp replay_session_test.cpp
   LIBRARIES wellclear_monitor_app LABELS unit)
 target_include_directories(monitor_service_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_compile_definitions(monitor_service_test PRIVATE WELLCLEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,10 @@
 #include "wellclear/web/http_server.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <nlohmann/json.hpp>
 #include <utility>
+#include <vector>
 
 // Last: httplib.h brings <resolv.h>, whose `_res` macro breaks Eigen's
 // headers when they come after it.
@@ -36,6 +39,35 @@ bool HasToken(const httplib::Request& req, const std::string& token) {
 
 std::string ErrorJson(const std::string& message) {
   return nlohmann::json{{"error", message}}.dump();
+}
+
+Result<void> ForEachParam(
+    const QueryParams& params, std::initializer_list<std::string_view> allowed,
+    const std::function<Result<void>(const std::string& name, const std::string& value)>& each) {
+  std::vector<std::string_view> seen;
+  for (const auto& [name, value] : params) {
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      std::string list;
+      for (const std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      return Error{"unknown parameter '" + name + "' (allowed: " + list + ")"};
+    }
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      return Error{name + ": given more than once"};
+    }
+    seen.emplace_back(name);
+    if (Result<void> r = each(name, value); !r) return r;
+  }
+  return {};
+}
+
+Result<std::int64_t> ParseNanoseconds(const std::string& name, const std::string& value) {
+  std::int64_t v = 0;
+  const char* end = value.data() + value.size();
+  const auto [ptr, ec] = std::from_chars(value.data(), end, v);
+  if (value.empty() || ec != std::errc() || ptr != end || v < 0) {
+    return Error{name + ": expected an integer number of nanoseconds, got \"" + value + "\""};
+  }
+  return v;
 }
 
 HttpServer::HttpServer(std::shared_ptr<spdlog::logger> log)

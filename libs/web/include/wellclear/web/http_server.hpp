@@ -9,7 +9,9 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -38,6 +40,19 @@ using QueryParams = std::multimap<std::string, std::string>;
 
 /// {"error": message}, the body of every 4xx answer.
 std::string ErrorJson(const std::string& message);
+
+/// Calls `each(name, value)` for every parameter of a query, in order. A
+/// name not in `allowed` is the Error "unknown parameter 'x' (allowed: a,
+/// b)", a repeated one "x: given more than once"; an Error of `each` is
+/// returned as it is.
+Result<void> ForEachParam(
+    const QueryParams& params, std::initializer_list<std::string_view> allowed,
+    const std::function<Result<void>(const std::string& name, const std::string& value)>& each);
+
+/// A parameter's value as a whole, non-negative number of nanoseconds;
+/// anything else is the Error "NAME: expected an integer number of
+/// nanoseconds, got \"VALUE\"".
+Result<std::int64_t> ParseNanoseconds(const std::string& name, const std::string& value);
 
 /// Who may call a route: anyone, or a client with the server's bearer
 /// token (RequireToken) when one is set.
