@@ -313,6 +313,10 @@ class MonitorLoop {
     metrics_.truth_objects = static_cast<std::int64_t>(monitor_.truths().size());
     metrics_.true_min_clearance_m = monitor_.truth_summary().min_clearance_m;
     metrics_.true_losses_of_separation = monitor_.truth_summary().losses_of_separation;
+    if (history_ != nullptr) {
+      const HistoryHealth h = history_->health();
+      metrics_.history = MonitorMetrics::History{h.ok, h.written, h.pending, h.dropped};
+    }
   }
 
   const MonitorOptions& options_;

@@ -130,6 +130,17 @@ std::string RenderMetrics(const MonitorMetrics& m) {
               m.true_losses_of_separation);
   page.Single("http_bad_requests_total", "counter", "HTTP requests answered with 400.",
               m.http_bad_requests);
+  if (m.history) {
+    page.Single("history_ok", "gauge", "1 while the alert history is writable, else 0.",
+                m.history->ok ? 1 : 0);
+    page.Single("history_events_written_total", "counter",
+                "Alert lifecycle events committed to the history.", m.history->written);
+    page.Single("history_events_pending", "gauge",
+                "Events waiting to be committed (a failing database holds them).",
+                m.history->pending);
+    page.Single("history_events_dropped_total", "counter",
+                "Events lost to a full queue while the database failed.", m.history->dropped);
+  }
   return page.str();
 }
 

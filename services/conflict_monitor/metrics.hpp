@@ -57,6 +57,14 @@ struct MonitorMetrics {
   std::int64_t true_losses_of_separation = 0;
   std::uint64_t alerts_published = 0;
   std::uint64_t http_bad_requests = 0;
+  /// The alert history (absent: the monitor keeps none).
+  struct History {
+    bool ok = true;
+    std::uint64_t written = 0;
+    std::uint64_t pending = 0;
+    std::uint64_t dropped = 0;
+  };
+  std::optional<History> history;
 };
 
 /// The exposition text.

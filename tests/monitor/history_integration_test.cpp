@@ -174,6 +174,10 @@ TEST(MonitorHistory, TheTokenGuardsHistoryAndAcknowledgementOnly) {
   EXPECT_EQ(csv->get_header_value("Content-Type"), "text/csv; charset=utf-8");
   EXPECT_NE(csv->body.find(",ACK,t-0,uav-1,"), std::string::npos) << csv->body;
   EXPECT_NE(csv->body.find(",ops 1\n"), std::string::npos) << csv->body;
+  const std::string metrics = Get(monitor->port, "/metrics").body;
+  EXPECT_NE(metrics.find("wellclear_monitor_history_ok 1\n"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("wellclear_monitor_history_events_written_total 0\n"), std::string::npos)
+      << metrics;
   const httplib::Result bad_query = client.Get("/api/history?limit=0", good);
   EXPECT_EQ(bad_query->status, 400);
   EXPECT_NE(bad_query->body.find("limit"), std::string::npos);
@@ -208,6 +212,10 @@ TEST(MonitorHistory, ADamagedDatabaseIsDegradedWithTheReasonAndAlertsGoOn) {
   EXPECT_NE(detail.find("not a database"), std::string::npos) << detail;
   EXPECT_NE(monitor->process->err().find("not a database"), std::string::npos);
   EXPECT_EQ(fs::file_size(damaged), 8192U);  // left as it was
+  const std::string metrics = Get(monitor->port, "/metrics").body;
+  EXPECT_NE(metrics.find("wellclear_monitor_history_ok 0\n"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("wellclear_monitor_history_events_written_total 0\n"), std::string::npos)
+      << metrics;
   monitor->process->Signal(SIGINT);
   EXPECT_EQ(monitor->process->Wait(10s), 0) << Logs(*monitor->process);
 }
