@@ -367,7 +367,7 @@ def main():
         "",
     ]
     system_rows = read("system.rows")
-    lines += ["## System, several processes over DDS (loopback)", ""]
+    lines += ["## System: several processes over DDS (loopback); the simulator against RVO2", ""]
     if system_rows:
         lines += [header, system_rows, ""]
         notes = read("system.notes")

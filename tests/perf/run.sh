@@ -2,8 +2,10 @@
 # Builds the release preset, runs every benchmark of tests/perf with
 # repetitions, and writes BENCHMARKS.md at the repository root: one table of
 # figure, value, baseline, ratio, target, met?, command (issue 11), then the
-# system figures of tests/perf/mavlink_setpoints.sh, e2e_latency.sh and
-# many_agents.sh and sector_scale.sh when they are there, and a callgrind summary (top functions)
+# system figures of tests/perf/mavlink_setpoints.sh, e2e_latency.sh,
+# many_agents.sh, sector_scale.sh and step_vs_rvo2.sh (the simulator against
+# RVO2 when ../shared/bench/rvo2 is there, and the step by part) when they are
+# there, and a callgrind summary (top functions)
 # for each figure that misses its target. The MAVLink codec's baseline is
 # npm's node-mavlink (tests/perf/mavlink_node_rate.js), installed into
 # DIR/mavlink-peer by tests/mavlink/peer/setup.sh when it is not there (its
@@ -116,7 +118,7 @@ fi
 # row when a script fails, so the rest of the table is kept. The setpoint
 # stream first, while the machine is quietest (before 44 processes).
 : > "$work/system.rows"
-for s in mavlink_setpoints e2e_latency many_agents sector_scale; do
+for s in mavlink_setpoints e2e_latency many_agents sector_scale step_vs_rvo2; do
   script=$root/tests/perf/$s.sh
   [[ -x $script ]] || { log "$s.sh not there: skipped"; continue; }
   log "running tests/perf/$s.sh --bin $bin"
