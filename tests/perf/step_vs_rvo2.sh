@@ -116,4 +116,13 @@ for label, c in zip(labels, costs):
     print(f"| step of 1,000 vehicles by part: {label} | {c / agent_steps:.0f} instructions per agent-step ({100 * c / total:.1f} %) | — | — | — | — | {command} |")
 print(f"| step of 1,000 vehicles, all parts | {total / agent_steps:.0f} instructions per agent-step | — | — | — | — | {command} |")
 PY
+cat > "$out.notes" <<NOTES
+The simulator against RVO2 (tests/perf/step_vs_rvo2.sh): RVO2 is the reference ORCA library,
+built with g++ -O2 from the workplace's copy (../shared/bench/rvo2, never part of the project; a
+clone without it has no such rows) and run in its own process, interleaved round by round with
+sim_bench's BM_GeneratedStep at the same density (one vehicle per hectare; on our side also one
+obstacle per 10 vehicles); the ratio is of the medians. The rows by part count the instructions
+of Simulator::Step only (callgrind collecting inside it), each function's self cost grouped by
+part: the largest is what to make cheaper first.
+NOTES
 log "rows appended to $out"
