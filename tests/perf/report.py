@@ -209,7 +209,7 @@ def main():
            "ms", 50.0, True, "HourWindow", key="real_time")
 
     rec, _ = load(a.work, "record_bench")
-    versus(rec, "record_bench", "BM_OpenSeekAndNext", "BM_FullScan",
+    versus(rec, "record_bench", "BM_OpenSeekAndNext", "BM_FullScan/iterations:3",
            "recording of one hour (1.44 M entries): open, seek and read one entry, vs a full scan",
            "ms", 1000.0, True, "OpenSeekAndNext|FullScan", key="real_time")
 

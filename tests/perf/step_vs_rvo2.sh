@@ -38,6 +38,10 @@ done
 [[ $rounds =~ ^[1-9][0-9]*$ ]] || { echo "$name: --rounds: not a positive integer: '$rounds'" >&2; exit 2; }
 [[ -x $bin_dir/sim_bench ]] || { echo "$name: not an executable: '$bin_dir/sim_bench'" >&2; exit 2; }
 command -v jq >/dev/null || { echo "$name: needs jq" >&2; exit 1; }
+# The command in the rows, with the binaries' folder as a reader of the
+# repository types it.
+root=$(cd "$(dirname "$0")/../.." && pwd)
+shown_bin=$(realpath -m --relative-to="$root" "$bin_dir")
 
 log() { echo "$name: $*" >&2; }
 row() { printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$@" >>"$out"; }
@@ -69,7 +73,7 @@ if [[ -d $rvo2_dir/src && -f $rvo2_dir/rvo_bench.cpp ]]; then
     met=$(awk -v r="$ratio" 'BEGIN { print (r >= 2 ? "yes" : "no") }')
     row "simulation, $n vehicles at 1 per ha, one thread, vs RVO2 (same density, $rounds rounds interleaved, medians)" \
       "$(printf '%.2f' "$o") M agent-steps/s" "$(printf '%.2f' "$b") M (RVO2)" "$ratio×" "≥ 2×" "$met" \
-      "\`tests/perf/step_vs_rvo2.sh --bin $bin_dir --out ROWS\`"
+      "\`tests/perf/step_vs_rvo2.sh --bin $shown_bin --out ROWS\`"
   done
 else
   log "no RVO2 at $rvo2_dir: the side-by-side rows are skipped"
@@ -86,7 +90,7 @@ valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" \
   --benchmark_format=json > "$work/cg.json" 2> "$work/cg.err"
 agent_steps=$(jq -r '.benchmarks[0].iterations * 1000' "$work/cg.json")
 callgrind_annotate --auto=no --threshold=100 "$work/cg.out" > "$work/cg.txt" 2>/dev/null
-python3 - "$work/cg.txt" "$agent_steps" "\`tests/perf/step_vs_rvo2.sh --bin $bin_dir --out ROWS\` (callgrind)" >> "$out" <<'PY'
+python3 - "$work/cg.txt" "$agent_steps" "\`tests/perf/step_vs_rvo2.sh --bin $shown_bin --out ROWS\` (callgrind)" >> "$out" <<'PY'
 import re, sys
 text, agent_steps, command = open(sys.argv[1]).read(), int(sys.argv[2]), sys.argv[3]
 parts = [  # (label, function-name pattern), the first that matches
