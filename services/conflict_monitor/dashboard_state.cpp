@@ -29,7 +29,7 @@ void DashboardState::SetActive(std::map<PairKey, monitor::Encounter> active) {
 Result<HistoryEvent> DashboardState::Acknowledge(const std::string& first,
                                                  const std::string& second, const std::string& by,
                                                  StampNs now) {
-  const PairKey key = first < second ? PairKey{first, second} : PairKey{second, first};
+  const PairKey key = PairOf(first, second);
   const std::lock_guard lock(mutex_);
   const auto it = active_.find(key);
   if (it == active_.end()) {

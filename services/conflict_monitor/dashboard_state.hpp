@@ -39,6 +39,11 @@ struct Acknowledgement {
 /// A pair of ids, first < second.
 using PairKey = std::pair<std::string, std::string>;
 
+/// The key of the pair `a`/`b`, in either order.
+inline PairKey PairOf(const std::string& a, const std::string& b) {
+  return a < b ? PairKey{a, b} : PairKey{b, a};
+}
+
 class DashboardState {
  public:
   /// Keeps the last `event_history` events.

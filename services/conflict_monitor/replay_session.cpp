@@ -12,11 +12,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-PairKey KeyOf(const ConflictAlert& a) {
-  return a.first_id < a.second_id ? PairKey{a.first_id, a.second_id}
-                                  : PairKey{a.second_id, a.first_id};
-}
-
 Result<double> ParseDouble(const std::string& name, const std::string& value) {
   double v = 0.0;
   const char* end = value.data() + value.size();
@@ -169,7 +164,7 @@ Result<void> ReplaySession::SeekLocked(StampNs t) {
 }
 
 void ReplaySession::OnRecordedAlert(const ConflictAlert& alert) {
-  const PairKey key = KeyOf(alert);
+  const PairKey key = PairOf(alert.first_id, alert.second_id);
   if (alert.level == AlertLevel::kClear) {
     const auto it = recorded_.find(key);
     if (it == recorded_.end()) return;

@@ -129,6 +129,17 @@ void ExpectPng(const fs::path& png) {
   EXPECT_GT(fs::file_size(png), 20'000U) << png << " is suspiciously small";
 }
 
+// The page at `port` shot into the build folder as `name`, checked a PNG.
+void Screenshot(const fs::path& chromium, const TempDir& dir, const std::string& name, int port) {
+  const fs::path png = fs::path(WELLCLEAR_BROWSER_OUTPUT_DIR) / name;
+  fs::remove(png);
+  const Completed shot =
+      RunChromium(chromium, dir, "profile-" + name, {"--screenshot=" + png.string()},
+                  "http://127.0.0.1:" + std::to_string(port) + "/?transport=poll");
+  EXPECT_EQ(shot.exit_code, 0) << shot.err;
+  ExpectPng(png);
+}
+
 // The history panel's rows and the acknowledgement of T2/uav2 by
 // "browser-op", from the page.
 constexpr const char* kHistoryScript = R"(<script>
@@ -220,7 +231,6 @@ TEST(Console, HistoryAcknowledgementStreamAndReplay) {
     return k.count("BEGIN") == 1 && k.count("END") == 1;
   })) << Logs(monitor);
 
-  const fs::path out_dir(WELLCLEAR_BROWSER_OUTPUT_DIR);
   {
     const InjectingProxy proxy(*port, kHistoryScript);
     const Completed dom = RunChromium(*chromium, dir, "profile-history", {"--dump-dom"},
@@ -274,13 +284,7 @@ TEST(Console, HistoryAcknowledgementStreamAndReplay) {
     EXPECT_NE(dom.out.find("uav1"), std::string::npos);
   }
 
-  const fs::path live_png = out_dir / "console-live.png";
-  fs::remove(live_png);
-  const Completed shot =
-      RunChromium(*chromium, dir, "profile-shot", {"--screenshot=" + live_png.string()},
-                  "http://127.0.0.1:" + std::to_string(*port) + "/?transport=poll");
-  EXPECT_EQ(shot.exit_code, 0) << shot.err;
-  ExpectPng(live_png);
+  Screenshot(*chromium, dir, "console-live.png", *port);
 
   traffic.Stop();
   recorder.Signal(SIGINT);
@@ -329,13 +333,7 @@ TEST(Console, HistoryAcknowledgementStreamAndReplay) {
     // 7 s in, uav1 is near x = 5 m: still in its alert with T1.
     EXPECT_GE(result["alerts"].get<int>(), 1) << result.dump();
   }
-  const fs::path replay_png = out_dir / "console-replay.png";
-  fs::remove(replay_png);
-  const Completed replay_shot =
-      RunChromium(*chromium, dir, "profile-replay-shot", {"--screenshot=" + replay_png.string()},
-                  "http://127.0.0.1:" + std::to_string(*replay_port) + "/?transport=poll");
-  EXPECT_EQ(replay_shot.exit_code, 0) << replay_shot.err;
-  ExpectPng(replay_png);
+  Screenshot(*chromium, dir, "console-replay.png", *replay_port);
   replay.Signal(SIGINT);
   EXPECT_EQ(replay.Wait(10s), 0) << Logs(replay);
 }
