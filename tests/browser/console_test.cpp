@@ -267,10 +267,11 @@ TEST(Console, HistoryAcknowledgementStreamAndReplay) {
   {
     // The stream: no ?transport=poll and no virtual time (an open stream
     // would hold it), straight from the monitor (a proxy would buffer the
-    // stream); Chromium stops the page after 5 s. "live" on the stream needs
-    // an event less than 2 s old delivered by the EventSource.
+    // stream); Chromium stops the page after 15 s (5 s flaked once under a loaded full run: still
+    // connecting). "live" on the stream needs an event less than 2 s old delivered by the
+    // EventSource.
     const Completed dom =
-        RunChromium(*chromium, dir, "profile-stream", {"--timeout=5000", "--dump-dom"},
+        RunChromium(*chromium, dir, "profile-stream", {"--timeout=15000", "--dump-dom"},
                     "http://127.0.0.1:" + std::to_string(*port) + "/", 0);
     ASSERT_EQ(dom.exit_code, 0) << dom.err;
     std::smatch m;
