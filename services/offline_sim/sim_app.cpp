@@ -8,6 +8,7 @@
 #include <ostream>
 #include <random>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "svg_plots.hpp"
@@ -278,7 +279,9 @@ int RunScenarioCommand(const RunOptions& options, std::ostream& out, std::ostrea
         if (keep_samples) samples.push_back(snapshot);
         if (options.csv_path) AppendCsvRows(scenario, snapshot, csv);
       },
-      QuarterProgress(scenario, log));
+      QuarterProgress(scenario, log), sim::NeighbourSearch::kGrid,
+      options.threads > 0 ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   const bool written = WriteOutputs(options, scenario, summary, samples, csv, log);
   PrintSummary(scenario, summary, out);
   return written ? 0 : 1;

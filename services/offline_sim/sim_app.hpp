@@ -21,6 +21,9 @@ struct RunOptions {
   std::optional<std::string> csv_path;
   std::optional<std::string> trajectory_svg_path;
   std::optional<std::string> distance_svg_path;
+  /// `--threads`: the step in that many parts at once (the same results on
+  /// any number, bit for bit); 0 = every core.
+  int threads = 1;
 };
 
 /// Loads, runs and writes the requested outputs. Prints warnings and a

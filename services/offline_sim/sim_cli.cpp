@@ -24,6 +24,11 @@ void DefineRun(CLI::App& app, RunOptions& options) {
   run->add_option("--trajectory-svg", options.trajectory_svg_path,
                   "write the positions figure here");
   run->add_option("--distance-svg", options.distance_svg_path, "write the distances figure here");
+  run->add_option("--threads", options.threads,
+                  "step the vehicles on this many threads, 0 = every core (results are the same, "
+                  "bit for bit, on any number)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
 }
 
 CLI::App* DefineBatch(CLI::App& app, BatchOptions& options) {

@@ -84,6 +84,31 @@ TEST(PointGrid, CandidatesHoldEveryPointWithinTheRadius) {
   }
 }
 
+TEST(PointGrid, WithinIsEveryPointWithinTheRadiusAndNoneFurther) {
+  for (const Case& c : kCases) {
+    const std::vector<Vec2> points = Cloud(c.points, c.half_side_m, 10);
+    PointGrid grid;
+    grid.Build(points, c.cell_m);
+    for (const Vec2& q : Cloud(40, 1.2 * c.half_side_m, 11)) {
+      for (const double radius : {0.0, 0.5 * c.cell_m, 3.0 * c.cell_m, 4.0 * c.half_side_m}) {
+        std::vector<std::uint32_t> out(grid.size());
+        const std::size_t n = grid.CollectWithin(q, radius, out.data());
+        std::set<std::uint32_t> within;
+        for (std::size_t m = 0; m < n; ++m) {
+          const std::uint32_t k = out[m];
+          EXPECT_TRUE(within.insert(k).second) << "point twice";
+          EXPECT_LE((points[k] - q).norm(), radius * (1.0 + 1e-8) + 1e-8 * grid.cell_m());
+        }
+        for (std::uint32_t k = 0; k < points.size(); ++k) {
+          if ((points[k] - q).norm() <= radius) {
+            EXPECT_EQ(within.count(k), 1U) << k;
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(PointGrid, RingsFindTheNearestPoint) {
   for (const Case& c : kCases) {
     const std::vector<Vec2> points = Cloud(c.points, c.half_side_m, 8);
@@ -92,7 +117,11 @@ TEST(PointGrid, RingsFindTheNearestPoint) {
     for (const Vec2& q : Cloud(40, 1.5 * c.half_side_m, 9)) {
       double nearest = std::numeric_limits<double>::infinity();
       grid.ForEachByRing(
-          q, [&](std::uint32_t k) { nearest = std::min(nearest, (points[k] - q).norm()); },
+          q,
+          [&](std::uint32_t k, const Vec2& point) {
+            EXPECT_EQ(point, points[k]);
+            nearest = std::min(nearest, (points[k] - q).norm());
+          },
           [&](double bound) { return bound >= nearest; });
       double expected = std::numeric_limits<double>::infinity();
       for (const Vec2& p : points) expected = std::min(expected, (p - q).norm());

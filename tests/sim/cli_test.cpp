@@ -161,6 +161,13 @@ TEST_F(SimCli, GenerateRunsADenseRandomAirspaceTheSameForASeed) {
                               " --summary-json ";
   const Outcome first = Shell(command + (dir_ / "a.json").string());
   const Outcome second = Shell(command + (dir_ / "b.json").string());
+  // (and a third time on two threads, with the CSV of every sample)
+  const Outcome one = Shell(command + (dir_ / "c.json").string() + " --csv " +
+                            (dir_ / "c.csv").string() + " --threads 1");
+  const Outcome two = Shell(command + (dir_ / "d.json").string() + " --csv " +
+                            (dir_ / "d.csv").string() + " --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  ASSERT_EQ(two.exit_code, 0) << two.output;
   ASSERT_EQ(first.exit_code, 0) << first.output;
   ASSERT_EQ(second.exit_code, 0) << second.output;
   // Then it names itself, has 30 vehicles, and the same seed is the same run
@@ -168,6 +175,12 @@ TEST_F(SimCli, GenerateRunsADenseRandomAirspaceTheSameForASeed) {
   const nlohmann::json summary = nlohmann::json::parse(Slurp(dir_ / "a.json"));
   EXPECT_EQ(summary["vehicles"].size(), 30U);
   EXPECT_EQ(Slurp(dir_ / "a.json"), Slurp(dir_ / "b.json"));
+  // And two threads give the same summary and samples, byte for byte
+  EXPECT_EQ(Slurp(dir_ / "a.json"), Slurp(dir_ / "d.json"));
+  EXPECT_EQ(Slurp(dir_ / "c.csv"), Slurp(dir_ / "d.csv"));
+  EXPECT_GT(Slurp(dir_ / "c.csv").size(), 1000U);
+  // A thread count out of range is a usage error
+  EXPECT_EQ(Shell(command + (dir_ / "e.json").string() + " --threads -1").exit_code, 2);
 }
 
 TEST_F(SimCli, GenerateRejectsBadSpecsAsUsageErrors) {

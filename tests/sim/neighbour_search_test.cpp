@@ -1,6 +1,7 @@
 // libs/sim: the grid neighbour search gives the same run as brute force over
 // every pair — every snapshot and the summary equal bit for bit — on the
-// paper's super conflict and on generated dense and sparse airspaces.
+// paper's super conflict and on generated dense and sparse airspaces; and a
+// run on several threads is the run on one.
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
@@ -22,10 +23,17 @@ void ExpectSame(const std::optional<double>& grid, const std::optional<double>& 
   }
 }
 
-// Steps both simulators together and compares every instant.
-void ExpectSameRun(const Scenario& scenario) {
-  Simulator grid(scenario, NeighbourSearch::kGrid);
-  Simulator brute(scenario, NeighbourSearch::kBruteForce);
+struct Setup {
+  NeighbourSearch search = NeighbourSearch::kGrid;
+  int threads = 1;
+};
+
+// Steps both simulators together and compares every instant (by default the
+// grid against brute force, on one thread each).
+void ExpectSameRun(const Scenario& scenario, Setup first = {},
+                   Setup second = {NeighbourSearch::kBruteForce, 1}) {
+  Simulator grid(scenario, first.search, first.threads);
+  Simulator brute(scenario, second.search, second.threads);
   for (;;) {
     const Snapshot& g = grid.snapshot();
     const Snapshot& b = brute.snapshot();
@@ -155,6 +163,39 @@ TEST(NeighbourSearch, SparseAirspaceGridEqualsBruteForce) {
   Scenario scenario = Generated(6, 50'000.0, 3, 5.0);
   scenario.control_period_s = 0.05;
   ExpectSameRun(scenario);
+}
+
+TEST(Threads, SeveralThreadsGiveTheRunOfOne) {
+  // Given the super conflict, the dense airspace with obstacles (combined)
+  // and the layered one, on 2 and 3 threads (parts of unequal size)
+  Scenario layered = Generated(80, 400.0, 20, 10.0);
+  layered.control_period_s = 0.05;
+  for (std::size_t i = 0; i < layered.vehicles.size(); ++i) {
+    layered.vehicles[i].altitude_m = 25.0 * static_cast<double>(i % 3);
+    layered.vehicles[i].safety_half_height_m = 10.0;
+    layered.vehicles[i].avoidance_half_height_m = 20.0;
+  }
+  Scenario dense = Generated(80, 400.0, 20, 10.0);
+  dense.control_period_s = 0.05;
+  const Scenario super_conflict = testing::ShortSuperConflict();
+  for (const Scenario* scenario : std::vector<const Scenario*>{&super_conflict, &dense, &layered}) {
+    for (const int threads : {2, 3}) {
+      SCOPED_TRACE(scenario->name + " on " + std::to_string(threads) + " threads");
+      // Then every instant and the summary are those of one thread, with
+      // the grid and with brute force
+      ExpectSameRun(*scenario, {NeighbourSearch::kGrid, threads}, {NeighbourSearch::kGrid, 1});
+      ExpectSameRun(*scenario, {NeighbourSearch::kBruteForce, threads},
+                    {NeighbourSearch::kGrid, 1});
+    }
+  }
+}
+
+TEST(Threads, MoreThreadsThanVehiclesAndBadCounts) {
+  // Given 3 vehicles on 8 threads: the same run as on one
+  ExpectSameRun(Generated(3, 200.0, 2, 5.0), {NeighbourSearch::kGrid, 8},
+                {NeighbourSearch::kGrid, 1});
+  EXPECT_THROW(Simulator(Generated(3, 200.0, 2, 5.0), NeighbourSearch::kGrid, 0),
+               std::invalid_argument);
 }
 
 TEST(NeighbourSearch, OneVehicleAloneHasNoVehicleClearance) {

@@ -4,12 +4,9 @@
 
 namespace wellclear::avoidance {
 
-Kinematics StepExact(const Kinematics& state, const Vec2& command, double gain_l, double step_s) {
-  const double decay = std::exp(-gain_l * step_s);
-  // (1 − e^{−lh}) computed with expm1 so tiny steps keep their precision.
+ExactStep ExactStepFor(double gain_l, double step_s) {
   const double rise = -std::expm1(-gain_l * step_s);
-  const Vec2 lag = state.velocity - command;
-  return {state.position + command * step_s + lag * (rise / gain_l), command + lag * decay};
+  return {step_s, std::exp(-gain_l * step_s), rise / gain_l};
 }
 
 }  // namespace wellclear::avoidance

@@ -1,8 +1,6 @@
 #include "wellclear/guidance/step.hpp"
 
 #include <algorithm>
-#include <array>
-#include <bit>
 #include <limits>
 #include <stdexcept>
 
@@ -34,9 +32,8 @@ void FollowRoute(const Goal& goal, const avoidance::Kinematics& own, const Vec2&
 // Calls visit(k) for k in 0..count in ascending order: every k, or (indexed
 // world) those the grid finds within `radius_m` of ξ — all that can be
 // active, so the law sees the same active obstacles in the same order.
-// The grid gives them cell by cell; a few hundred fit a bit set, read back
-// in order (cheaper than sorting a handful: no set-up, no swaps), more are
-// sorted.
+// Within the radius there are a few (the area around one vehicle), sorted by
+// insertion; the grid gives them row by row.
 template <typename Visit>
 void ForEachInOrder(const World& world, const PointGrid& grid, std::size_t count, const Vec2& xi,
                     double radius_m, std::vector<std::uint32_t>& candidates, Visit&& visit) {
@@ -44,23 +41,20 @@ void ForEachInOrder(const World& world, const PointGrid& grid, std::size_t count
     for (std::size_t k = 0; k < count; ++k) visit(k);
     return;
   }
-  constexpr std::size_t kWords = 8;
-  if (count <= 64 * kWords) {
-    std::array<std::uint64_t, kWords> bits{};
-    grid.ForEachCandidate(xi, radius_m,
-                          [&](std::uint32_t k) { bits[k >> 6] |= std::uint64_t{1} << (k & 63); });
-    const std::size_t used = (count + 63) / 64;
-    for (std::size_t w = 0; w < used; ++w) {
-      for (std::uint64_t b = bits[w]; b != 0; b &= b - 1) {
-        visit(64 * w + static_cast<std::size_t>(std::countr_zero(b)));
-      }
+  if (candidates.size() < grid.size()) candidates.resize(grid.size());
+  const std::size_t found = grid.CollectWithin(xi, radius_m, candidates.data());
+  const auto first = candidates.begin(), last = first + static_cast<std::ptrdiff_t>(found);
+  if (found > 16) {
+    std::sort(first, last);
+  } else {
+    for (std::size_t a = 1; a < found; ++a) {
+      const std::uint32_t k = candidates[a];
+      std::size_t b = a;
+      for (; b > 0 && candidates[b - 1] > k; --b) candidates[b] = candidates[b - 1];
+      candidates[b] = k;
     }
-    return;
   }
-  candidates.clear();
-  grid.ForEachCandidate(xi, radius_m, [&](std::uint32_t k) { candidates.push_back(k); });
-  std::sort(candidates.begin(), candidates.end());
-  for (const std::uint32_t k : candidates) visit(k);
+  for (auto it = first; it != last; ++it) visit(*it);
 }
 
 }  // namespace

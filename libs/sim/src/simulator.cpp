@@ -10,8 +10,9 @@
 
 namespace wellclear::sim {
 
-Simulator::Simulator(Scenario scenario, NeighbourSearch search)
+Simulator::Simulator(Scenario scenario, NeighbourSearch search, int threads)
     : scenario_(std::move(scenario)), search_(search) {
+  if (threads < 1) throw std::invalid_argument("Simulator: threads must be >= 1");
   for (const Finding& f : CheckScenario(scenario_)) {
     if (f.severity == Finding::Severity::kError) {
       throw std::invalid_argument("Simulator: invalid scenario: " + f.message);
@@ -32,6 +33,10 @@ Simulator::Simulator(Scenario scenario, NeighbourSearch search)
     const guidance::ReaderView view{v.params.avoidance_radius_m, v.avoidance_extent()};
     if (std::find(views_.begin(), views_.end(), view) == views_.end()) views_.push_back(view);
     kinematics_.push_back({v.position, v.velocity});
+    exact_step_.push_back(avoidance::ExactStepFor(v.params.gain_l, scenario_.control_period_s));
+    safety_extent_.push_back(v.safety_extent());
+    safety_radius_m_.push_back(v.params.safety_radius_m);
+    gain_l_.push_back(v.params.gain_l);
     positions.push_back(v.position);
     VehicleSummary summary;
     summary.id = v.id;
@@ -51,8 +56,14 @@ Simulator::Simulator(Scenario scenario, NeighbourSearch search)
     snapshot_.obstacles.push_back(InitialObstacleState(o, positions, target));
   }
   snapshot_.vehicles.resize(nv);
-  ComputeCommands();
-  Observe();
+  next_kinematics_.resize(nv);
+  next_step_length_m_.resize(nv);
+  // No more parts than vehicles; a pool only for two or more.
+  const int parts = static_cast<int>(std::clamp<std::size_t>(nv, 1, threads));
+  guidance_.resize(static_cast<std::size_t>(parts));
+  part_conflicts_.resize(static_cast<std::size_t>(parts));
+  if (parts > 1) pool_ = std::make_unique<WorkerPool>(parts);
+  Advance();
 }
 
 // The World of this instant: the obstacles as they are (truth: stamped now,
@@ -70,11 +81,10 @@ void Simulator::BuildWorld() {
     known.vertical = o.vertical;
     world_.AddObstacle(known);
   }
-  for (std::size_t i = 0; i < scenario_.vehicles.size(); ++i) {
-    const VehicleSpec& spec = scenario_.vehicles[i];
-    guidance::KnownVehicle known{kinematics_[i].position, kinematics_[i].velocity,
-                                 spec.params.gain_l, spec.params.safety_radius_m};
-    known.vertical = spec.safety_extent();
+  for (std::size_t i = 0; i < kinematics_.size(); ++i) {
+    guidance::KnownVehicle known{kinematics_[i].position, kinematics_[i].velocity, gain_l_[i],
+                                 safety_radius_m_[i]};
+    known.vertical = safety_extent_[i];
     world_.AddVehicle(known);
   }
   world_.Finish({views_, max_avoidance_radius_m_, min_gain_l_});
@@ -95,28 +105,61 @@ void Simulator::BuildWorld() {
   }
 }
 
-void Simulator::ComputeCommands() {
-  const std::size_t nv = scenario_.vehicles.size();
-  BuildWorld();
-  const auto vehicles = world_.vehicles();
-  for (std::size_t i = 0; i < nv; ++i) {
-    const VehicleSpec& spec = scenario_.vehicles[i];
-    VehicleSample& s = snapshot_.vehicles[i];
-    s.position = kinematics_[i].position;
-    s.velocity = kinematics_[i].velocity;
-    s.filtered_position = vehicles[i].filtered_position;
-    guidance::VehicleInput input(
-        kinematics_[i], spec.params, spec.law,
-        {spec.waypoints, static_cast<std::uint32_t>(waypoint_index_[i]), spec.arrival_tolerance_m},
-        static_cast<int>(i));
-    input.band = spec.avoidance_extent();
-    const guidance::StepResult& r = guidance_.Step(world_, input);
-    waypoint_index_[i] = static_cast<int>(r.waypoint_index);
-    s.waypoint_index = waypoint_index_[i];
-    s.waypoint_distance_m = (s.filtered_position - r.target).norm();
-    s.command = r.command;
-    s.mode = r.mode;
+// Vehicle i at this instant: its command from the World, the state that
+// command leads to one period on, whether it is outside its arrival tolerance.
+void Simulator::StepVehicle(std::size_t i, guidance::Guidance& guidance) {
+  const VehicleSpec& spec = scenario_.vehicles[i];
+  VehicleSample& s = snapshot_.vehicles[i];
+  s.position = kinematics_[i].position;
+  s.velocity = kinematics_[i].velocity;
+  s.filtered_position = world_.vehicles()[i].filtered_position;
+  guidance::VehicleInput input(
+      kinematics_[i], spec.params, spec.law,
+      {spec.waypoints, static_cast<std::uint32_t>(waypoint_index_[i]), spec.arrival_tolerance_m},
+      static_cast<int>(i));
+  input.band = spec.avoidance_extent();
+  const guidance::StepResult& r = guidance.Step(world_, input);
+  waypoint_index_[i] = static_cast<int>(r.waypoint_index);
+  s.waypoint_index = waypoint_index_[i];
+  s.waypoint_distance_m = (s.filtered_position - r.target).norm();
+  s.command = r.command;
+  s.mode = r.mode;
+  next_kinematics_[i] = avoidance::StepExact(kinematics_[i], r.command, exact_step_[i]);
+  next_step_length_m_[i] = (next_kinematics_[i].position - kinematics_[i].position).norm();
+  if ((s.position - spec.waypoints.back()).norm() > spec.arrival_tolerance_m) {
+    last_outside_time_[i] = snapshot_.time_s;
   }
+}
+
+void Simulator::Advance() {
+  const double t = static_cast<double>(step_) * scenario_.control_period_s;
+  snapshot_.time_s = t;
+  BuildWorld();
+  const std::size_t nv = scenario_.vehicles.size();
+  const bool grid = search_ == NeighbourSearch::kGrid;
+  auto part = [&](int p) {
+    std::vector<std::uint64_t>& conflicts = part_conflicts_[static_cast<std::size_t>(p)];
+    guidance::Guidance& guidance = guidance_[static_cast<std::size_t>(p)];
+    conflicts.clear();
+    const auto [begin, end] = WorkerPool::Slice(nv, p, static_cast<int>(guidance_.size()));
+    // In scenario order: each vehicle's own data are read in sequence (in
+    // the grid's cell order they came in no order at all, which cost more
+    // than the searches' reads gained, measured at 1,000 and 10,000).
+    for (std::size_t i = begin; i < end; ++i) {
+      StepVehicle(i, guidance);
+      if (grid) ObserveGrid(i, conflicts);
+    }
+  };
+  if (pool_) {
+    pool_->Run(part);
+  } else {
+    part(0);
+  }
+  for (const std::vector<std::uint64_t>& c : part_conflicts_) {
+    in_conflict_.insert(in_conflict_.end(), c.begin(), c.end());
+  }
+  if (!grid) ObserveBruteForce();
+  UpdateConflicts(t);
 }
 
 std::uint64_t Simulator::ObstaclePairId(std::size_t i, std::size_t k) const {
@@ -133,113 +176,105 @@ void Simulator::UpdateConflicts(double t) {
   // A conflict begins for a pair in conflict now and not before, and ends
   // for one in conflict before and not now.
   std::sort(in_conflict_.begin(), in_conflict_.end());
-  for (const std::uint64_t id : in_conflict_) {
-    if (!std::binary_search(was_in_conflict_.begin(), was_in_conflict_.end(), id)) ++conflicts_;
-  }
-  for (const std::uint64_t id : was_in_conflict_) {
-    if (!std::binary_search(in_conflict_.begin(), in_conflict_.end(), id)) {
-      last_conflict_end_s_ = t;
+  // One merge of the two sorted lists (most pairs are in both).
+  auto now = in_conflict_.begin(), before = was_in_conflict_.begin();
+  while (now != in_conflict_.end() || before != was_in_conflict_.end()) {
+    if (before == was_in_conflict_.end() || (now != in_conflict_.end() && *now < *before)) {
+      ++conflicts_;  // begins
+      ++now;
+    } else if (now == in_conflict_.end() || *before < *now) {
+      last_conflict_end_s_ = t;  // ends
+      ++before;
+    } else {
+      ++now;
+      ++before;
     }
   }
   std::swap(in_conflict_, was_in_conflict_);
   in_conflict_.clear();
 }
 
-void Simulator::Observe() {
-  const double t = static_cast<double>(step_) * scenario_.control_period_s;
-  snapshot_.time_s = t;
-  if (search_ == NeighbourSearch::kGrid) {
-    ObserveGrid();
-  } else {
-    ObserveBruteForce();
-  }
-  UpdateConflicts(t);
-  for (std::size_t i = 0; i < scenario_.vehicles.size(); ++i) {
-    const VehicleSpec& spec = scenario_.vehicles[i];
-    if ((snapshot_.vehicles[i].position - spec.waypoints.back()).norm() >
-        spec.arrival_tolerance_m) {
-      last_outside_time_[i] = t;
-    }
-  }
-}
-
 namespace {
 
 void Lower(std::optional<double>& slot, double value) {
-  if (!slot || value < *slot) slot = value;
+  slot = slot ? std::min(*slot, value) : value;  // a select, not a branch on the values
 }
 
 }  // namespace
 
-void Simulator::ObserveGrid() {
+// The records of vehicle i at this instant (after StepVehicle set its sample):
+// the nearest obstacle and vehicle and the pairs in conflict, from two ring
+// walks, nearest first, that stop once nothing unseen can lower a minimum or
+// be in conflict. The other vehicles' ξ_j are the World's (the values their
+// samples get). The bodies have no branch that depends on the distances
+// (minima, not comparisons): the walks see a handful of points each, and a
+// mispredicted branch costs more than the arithmetic it would skip.
+void Simulator::ObserveGrid(std::size_t i, std::vector<std::uint64_t>& conflicts) {
   const std::size_t nv = scenario_.vehicles.size();
-  const std::size_t no = scenario_.obstacles.size();
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  const auto& obstacles = snapshot_.obstacles;
-  for (std::size_t i = 0; i < nv; ++i) {
-    const VehicleSpec& spec = scenario_.vehicles[i];
-    VehicleSample& s = snapshot_.vehicles[i];
-    VehicleSummary& sum = per_vehicle_[i];
-    const double l = spec.params.gain_l;
-    const double r_s = spec.params.safety_radius_m;
-    const VerticalExtent safety = spec.safety_extent();
-    s.obstacle_clearance_m.reset();
-    s.vehicle_clearance_m.reset();
-    if (no > 0) {
-      // One walk, nearest ξ first, for three things: the filtered clearance
-      // ‖ξ − ξ_k‖ − r_k (ξ_k is within max |v_k| / l of the indexed p_k),
-      // the true clearance ‖p − p_k‖ − r_k (p_k is within ‖ξ − p‖ = ‖v‖/l
-      // more of ξ than of p) and the conflicts ‖ξ − ξ_k‖ ≤ r_s + r_k. It
-      // stops once nothing unseen can lower either minimum or be in conflict.
-      double filtered_clearance = kNone, true_clearance = kNone;
-      const guidance::ObstacleSet& plain = world_.plain();
-      const double slack = plain.max_speed_mps / l + plain.max_radius_m;
-      const double true_slack = (s.filtered_position - s.position).norm() + plain.max_radius_m;
-      plain.grid.ForEachByRing(
-          s.filtered_position,
-          [&](std::uint32_t k) {
-            const ObstacleState& o = obstacles[k];
-            if (!VerticallyOverlap(safety, o.vertical)) return;  // not a conflict at any distance
-            const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, l);
-            const double filtered = (s.filtered_position - xi_k).norm();
-            filtered_clearance = std::min(filtered_clearance, filtered - o.radius_m);
-            true_clearance =
-                std::min(true_clearance, (s.position - o.position).norm() - o.radius_m);
-            if (filtered <= r_s + o.radius_m) in_conflict_.push_back(ObstaclePairId(i, k));
-          },
-          [&](double bound) {
-            return bound - slack >= filtered_clearance && bound - slack > r_s &&
-                   bound - true_slack >= true_clearance;
-          });
-      if (filtered_clearance != kNone) {
-        s.obstacle_clearance_m = filtered_clearance;
-        Lower(sum.min_obstacle_clearance_m, filtered_clearance);
-        Lower(sum.min_obstacle_clearance_true_m, true_clearance);
-      }
-    }
-    if (nv < 2) continue;
-    // Nearest other vehicle by ξ: separation ‖ξ − ξ_j‖ and clearance
-    // ‖ξ − ξ_j‖ − r_s,j; and, in the same walk, the pairs in conflict
-    // (‖ξ − ξ_j‖ ≤ r_s + r_s,j, each pair once).
-    double separation = kNone, clearance = kNone;
-    world_.vehicle_grid().ForEachByRing(
-        s.filtered_position,
-        [&](std::uint32_t j) {
-          if (j == i || !VerticallyOverlap(safety, scenario_.vehicles[j].safety_extent())) return;
-          const double r_j = scenario_.vehicles[j].params.safety_radius_m;
-          const double d = (s.filtered_position - snapshot_.vehicles[j].filtered_position).norm();
-          separation = std::min(separation, d);
-          clearance = std::min(clearance, d - r_j);
-          if (j > i && d <= r_s + r_j) in_conflict_.push_back(VehiclePairId(i, j));
+  VehicleSample& s = snapshot_.vehicles[i];
+  VehicleSummary& sum = per_vehicle_[i];
+  const double l = gain_l_[i];
+  const double r_s = safety_radius_m_[i];
+  const VerticalExtent& safety = safety_extent_[i];
+  const Vec2 xi = s.filtered_position;
+  const Vec2 p = s.position;
+  s.obstacle_clearance_m.reset();
+  s.vehicle_clearance_m.reset();
+  const guidance::ObstacleSet& plain = world_.plain();
+  if (!plain.obstacles.empty()) {
+    // One walk, nearest ξ first, for three things: the filtered clearance
+    // ‖ξ − ξ_k‖ − r_k (ξ_k is within max |v_k| / l of the indexed p_k), the
+    // true clearance ‖p − p_k‖ − r_k (p_k is within ‖ξ − p‖ = ‖v‖/l more of
+    // ξ than of p) and the conflicts ‖ξ − ξ_k‖ ≤ r_s + r_k.
+    double filtered_clearance = kNone, true_clearance = kNone;
+    const double slack = plain.max_speed_mps / l + plain.max_radius_m;
+    const double true_slack = (xi - p).norm() + plain.max_radius_m;
+    const std::vector<guidance::Obstacle>& obstacles = plain.obstacles;
+    plain.grid.ForEachByRing(
+        xi,
+        [&](std::uint32_t k, const Vec2&) {
+          if (!VerticallyOverlap(safety, plain.vertical[k])) return;  // no conflict at any distance
+          const guidance::Obstacle& o = obstacles[k];
+          const Vec2 xi_k = avoidance::FilteredPosition(o.position, o.velocity, l);
+          const double filtered = (xi - xi_k).norm();
+          filtered_clearance = std::min(filtered_clearance, filtered - o.radius_m);
+          true_clearance = std::min(true_clearance, (p - o.position).norm() - o.radius_m);
+          if (filtered <= r_s + o.radius_m) conflicts.push_back(ObstaclePairId(i, k));
         },
         [&](double bound) {
-          return bound >= separation && bound - max_safety_radius_m_ >= clearance &&
-                 bound > r_s + max_safety_radius_m_;
+          return bound - slack >= filtered_clearance && bound - slack > r_s &&
+                 bound - true_slack >= true_clearance;
         });
-    if (separation == kNone) continue;  // no other vehicle meets it vertically
-    Lower(sum.min_vehicle_separation_m, separation);
-    s.vehicle_clearance_m = clearance;
+    if (filtered_clearance != kNone) {
+      s.obstacle_clearance_m = filtered_clearance;
+      Lower(sum.min_obstacle_clearance_m, filtered_clearance);
+      Lower(sum.min_obstacle_clearance_true_m, true_clearance);
+    }
   }
+  if (nv < 2) return;
+  // Nearest other vehicle by ξ: separation ‖ξ − ξ_j‖ and clearance
+  // ‖ξ − ξ_j‖ − r_s,j; and, in the same walk, the pairs in conflict
+  // (‖ξ − ξ_j‖ ≤ r_s + r_s,j, each pair once).
+  double separation = kNone, clearance = kNone;
+  const double conflict_reach = r_s + max_safety_radius_m_;
+  world_.vehicle_grid().ForEachByRing(
+      xi,
+      [&](std::uint32_t j, const Vec2& xi_j) {
+        if (j == i || !VerticallyOverlap(safety, safety_extent_[j])) return;
+        const double r_j = safety_radius_m_[j];
+        const double d = (xi - xi_j).norm();
+        separation = std::min(separation, d);
+        clearance = std::min(clearance, d - r_j);
+        if (d <= r_s + r_j && j > i) conflicts.push_back(VehiclePairId(i, j));
+      },
+      [&](double bound) {
+        return bound >= separation && bound - max_safety_radius_m_ >= clearance &&
+               bound > conflict_reach;
+      });
+  if (separation == kNone) return;  // no other vehicle meets it vertically
+  Lower(sum.min_vehicle_separation_m, separation);
+  s.vehicle_clearance_m = clearance;
 }
 
 void Simulator::ObserveBruteForce() {
@@ -300,11 +335,9 @@ void Simulator::Step() {
   if (done()) return;
   const double h = scenario_.control_period_s;
   for (std::size_t i = 0; i < kinematics_.size(); ++i) {
-    const avoidance::Kinematics next = avoidance::StepExact(
-        kinematics_[i], snapshot_.vehicles[i].command, scenario_.vehicles[i].params.gain_l, h);
-    per_vehicle_[i].path_length_m += (next.position - kinematics_[i].position).norm();
-    kinematics_[i] = next;
+    per_vehicle_[i].path_length_m += next_step_length_m_[i];
   }
+  std::swap(kinematics_, next_kinematics_);
   // Obstacles aim at this new instant: chase targets are the vehicles' new
   // positions.
   StepObstacles(scenario_.obstacles, h, snapshot_.obstacles,
@@ -314,8 +347,7 @@ void Simulator::Step() {
                   return kinematics_[static_cast<std::size_t>(target)].position;
                 });
   ++step_;
-  ComputeCommands();
-  Observe();
+  Advance();
 }
 
 Summary Simulator::summary() const {
@@ -343,8 +375,8 @@ Summary Simulator::summary() const {
 }
 
 Summary Run(const Scenario& scenario, const std::function<void(const Snapshot&)>& on_sample,
-            const std::function<void(double)>& on_progress, NeighbourSearch search) {
-  Simulator sim(scenario, search);
+            const std::function<void(double)>& on_progress, NeighbourSearch search, int threads) {
+  Simulator sim(scenario, search, threads);
   const long every =
       std::max(1L, std::lround(scenario.output_period_s / scenario.control_period_s));
   const long progress_every = std::max(1L, sim.total_steps() / 100);

@@ -6,7 +6,9 @@
 // nearest-first rings (the caller stops once a lower bound on the distance
 // of everything not yet seen cannot beat what it has). The grid is dense
 // over the points' bounding box, its cells grown so that there are at most
-// about four per point: memory O(n) whatever the spread.
+// about four per point: memory O(n) whatever the spread. The points are kept
+// in cell order (a row of cells is one contiguous run), so a search reads
+// them without touching the caller's arrays.
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +28,7 @@ class PointGrid {
   void Build(std::span<const Vec2> points, double min_cell_m) {
     if (!(min_cell_m > 0.0)) throw std::invalid_argument("PointGrid: cell side must be > 0");
     order_.resize(points.size());
+    sorted_.resize(points.size());
     cell_of_.resize(points.size());
     nx_ = ny_ = 0;
     cell_start_.assign(1, 0);
@@ -58,7 +61,9 @@ class PointGrid {
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
     fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+      const std::uint32_t at = fill_[cell_of_[i]]++;
+      order_[at] = static_cast<std::uint32_t>(i);
+      sorted_[at] = points[i];
     }
   }
 
@@ -70,15 +75,10 @@ class PointGrid {
   /// of `p`, and some further. Ascending indices within a cell.
   template <typename Visit>
   void ForEachCandidate(const Vec2& p, double radius_m, Visit&& visit) const {
-    if (nx_ == 0) return;
-    const double r = radius_m * (1.0 + 1e-9) + 1e-9 * cell_m_;
-    const std::int64_t x0 = std::max<std::int64_t>(CellX(p.x() - r), 0);
-    const std::int64_t x1 = std::min<std::int64_t>(CellX(p.x() + r), nx_ - 1);
-    const std::int64_t y0 = std::max<std::int64_t>(CellY(p.y() - r), 0);
-    const std::int64_t y1 = std::min<std::int64_t>(CellY(p.y() + r), ny_ - 1);
-    for (std::int64_t cy = y0; cy <= y1; ++cy) {
-      for (std::int64_t cx = x0; cx <= x1; ++cx) VisitCell(cy * nx_ + cx, visit);
-    }
+    ForEachRowRun(p, radius_m * (1.0 + 1e-9) + 1e-9 * cell_m_,
+                  [&](std::uint32_t begin, std::uint32_t end) {
+                    for (std::uint32_t k = begin; k < end; ++k) visit(order_[k]);
+                  });
   }
 
   /// Calls visit(i, j) once for every pair of points in the same or
@@ -113,10 +113,14 @@ class PointGrid {
   }
 
   /// Visits the points ring by ring around the cell of `p`: ring k holds the
-  /// cells k cells away (Chebyshev). Before each ring k ≥ 1 it calls
-  /// stop(lower_bound_m), lower_bound_m being a distance from `p` that no
-  /// point of ring k or beyond is closer than; it ends when that returns
-  /// true or after the last ring that holds cells.
+  /// cells k cells away (Chebyshev); visit(index, point) gets the point as
+  /// indexed. Rings 0 and 1 come first, together (the 3 × 3 cells around,
+  /// three runs of a row each: the nearest point is there in most searches
+  /// of a grid whose cells are about the spacing of the points). Before each
+  /// ring k ≥ 2 it calls stop(lower_bound_m), lower_bound_m being a distance
+  /// from `p` that no point of ring k or beyond is closer than (k − 1 cells
+  /// plus the way from `p` to the nearest side of its own cell); it ends when
+  /// that returns true or after the last ring that holds cells.
   template <typename Visit, typename Stop>
   void ForEachByRing(const Vec2& p, Visit&& visit, Stop&& stop) const {
     if (nx_ == 0) return;
@@ -124,28 +128,71 @@ class PointGrid {
     const double py = std::clamp((p.y() - origin_.y()) / cell_m_, -1e15, 1e15);
     const std::int64_t cx = Floor(px);
     const std::int64_t cy = Floor(py);
+    const double fx = px - static_cast<double>(cx), fy = py - static_cast<double>(cy);
+    // The margin covers the rounding of the cell indices.
+    const double inside = std::min({fx, 1.0 - fx, fy, 1.0 - fy}) - 1e-6;
     const std::int64_t last = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy});
-    for (std::int64_t k = 0; k <= last; ++k) {
-      if (k > 0) {
-        // A point k cells away is at least k − 1 whole cells away; the
-        // margin covers the rounding of the cell indices.
-        const double bound = (static_cast<double>(k - 1) - 1e-6) * cell_m_;
-        if (stop(std::max(0.0, bound))) return;
+    auto run = [&](std::int64_t y, std::int64_t x0, std::int64_t x1) {
+      const std::uint32_t end = cell_start_[static_cast<std::size_t>(y * nx_ + x1) + 1];
+      for (std::uint32_t k = cell_start_[static_cast<std::size_t>(y * nx_ + x0)]; k < end; ++k) {
+        visit(order_[k], sorted_[k]);
       }
-      for (std::int64_t y = std::max<std::int64_t>(cy - k, 0);
-           y <= std::min<std::int64_t>(cy + k, ny_ - 1); ++y) {
-        if (y == cy - k || y == cy + k) {
-          for (std::int64_t x = std::max<std::int64_t>(cx - k, 0);
-               x <= std::min<std::int64_t>(cx + k, nx_ - 1); ++x) {
-            VisitCell(y * nx_ + x, visit);
-          }
-        } else {
-          if (cx - k >= 0 && cx - k < nx_) VisitCell(y * nx_ + cx - k, visit);
-          if (k > 0 && cx + k >= 0 && cx + k < nx_) VisitCell(y * nx_ + cx + k, visit);
-        }
+    };
+    Runs3 runs;
+    RowRuns(cx - 1, cx + 1, cy - 1, cy + 1, runs);
+    VisitRuns(runs, [&](std::uint32_t k) { visit(order_[k], sorted_[k]); });
+    for (std::int64_t k = 2; k <= last; ++k) {
+      if (stop(std::max(0.0, (static_cast<double>(k - 1) + inside) * cell_m_))) return;
+      const std::int64_t x0 = std::max<std::int64_t>(cx - k, 0);
+      const std::int64_t x1 = std::min<std::int64_t>(cx + k, nx_ - 1);
+      const std::int64_t y0 = std::max<std::int64_t>(cy - k, 0);
+      const std::int64_t y1 = std::min<std::int64_t>(cy + k, ny_ - 1);
+      if (x0 > x1 || y0 > y1) continue;
+      // The bottom and top rows whole (one run each), the sides a cell each.
+      if (cy - k >= 0 && cy - k < ny_) run(cy - k, x0, x1);
+      if (cy + k >= 0 && cy + k < ny_) run(cy + k, x0, x1);
+      const bool left = cx - k >= 0 && cx - k < nx_;
+      const bool right = cx + k >= 0 && cx + k < nx_;
+      for (std::int64_t y = std::max(y0, cy - k + 1); y <= std::min(y1, cy + k - 1); ++y) {
+        if (left) run(y, cx - k, cx - k);
+        if (right) run(y, cx + k, cx + k);
       }
     }
   }
+
+  /// Writes the indices of the points within `radius_m` of `p` (and, by a
+  /// relative 1e-9 of rounding margin, none much further; in the grid's
+  /// order) to `out`, which has room for size() of them, and returns how
+  /// many it wrote: the candidates with their distance checked on the grid's
+  /// own copy of the points, without a branch on it.
+  std::size_t CollectWithin(const Vec2& p, double radius_m, std::uint32_t* out) const {
+    const double r = radius_m * (1.0 + 1e-9) + 1e-9 * cell_m_;
+    const double r2 = r * r;
+    const double px = p.x(), py = p.y();
+    std::size_t n = 0;
+    auto within = [&](std::uint32_t k) {
+      const double dx = sorted_[k].x() - px, dy = sorted_[k].y() - py;
+      out[n] = order_[k];
+      n += dx * dx + dy * dy <= r2 ? 1 : 0;
+    };
+    if (nx_ == 0) return 0;
+    const std::int64_t x0 = CellX(px - r), x1 = CellX(px + r);
+    const std::int64_t y0 = CellY(py - r), y1 = CellY(py + r);
+    if (y1 - y0 < 3) {
+      // At most three rows (the search of one area): one loop for all.
+      Runs3 runs;
+      RowRuns(x0, x1, y0, y1, runs);
+      VisitRuns(runs, within);
+    } else {
+      ForEachRowRun(p, r, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t k = begin; k < end; ++k) within(k);
+      });
+    }
+    return n;
+  }
+
+  /// Number of points indexed.
+  [[nodiscard]] std::size_t size() const { return order_.size(); }
 
  private:
   // ⌊v⌋ for |v| ≤ 1e15 without a call to floor (not inlined for plain x86-64).
@@ -159,12 +206,65 @@ class PointGrid {
   [[nodiscard]] std::int64_t CellY(double y) const {
     return Floor(std::clamp((y - origin_.y()) / cell_m_, -1e15, 1e15));
   }
-  // Inlined always: it is the inner loop of every search (out of line, a
-  // ring walk costs a call per cell).
+  // The non-empty runs of order_ of up to three rows, with a sentinel.
+  struct Runs3 {
+    std::uint32_t begin[4];
+    std::uint32_t end[4];
+    std::uint32_t total = 0;  // entries in all runs
+    int count = 0;
+  };
+  // The runs of rows y0..y1 (at most three), columns x0..x1, clipped to the grid.
+  void RowRuns(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1,
+               Runs3& runs) const {
+    x0 = std::max<std::int64_t>(x0, 0);
+    x1 = std::min<std::int64_t>(x1, nx_ - 1);
+    y0 = std::max<std::int64_t>(y0, 0);
+    y1 = std::min<std::int64_t>(y1, ny_ - 1);
+    runs.begin[0] = runs.end[0] = 0;
+    if (x0 > x1) return;
+    for (std::int64_t y = y0; y <= y1; ++y) {
+      const std::uint32_t b = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
+      const std::uint32_t e = cell_start_[static_cast<std::size_t>(y * nx_ + x1) + 1];
+      runs.begin[runs.count] = b;
+      runs.end[runs.count] = e;
+      runs.total += e - b;
+      runs.count += static_cast<int>(e > b);
+    }
+    runs.begin[runs.count] = runs.end[runs.count] = 0;
+  }
+  // Calls visit(k) for every entry of the runs in one loop whose only
+  // branch is its end: moving on to the next run is a select, not a branch
+  // (a search sees a few points in each of three rows; a loop per row
+  // mispredicts its exit each time).
   template <typename Visit>
-  [[gnu::always_inline]] void VisitCell(std::int64_t cell, Visit& visit) const {
-    const auto c = static_cast<std::size_t>(cell);
-    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(order_[k]);
+  static void VisitRuns(const Runs3& runs, Visit&& visit) {
+    std::uint32_t k = runs.begin[0];
+    int r = 0;
+    for (std::uint32_t t = 0; t < runs.total; ++t) {
+      visit(k);
+      ++k;
+      // Masks rather than ?: so that the compiler keeps it free of branches.
+      const auto next = static_cast<std::uint32_t>(k == runs.end[r]);
+      r += static_cast<int>(next);
+      const std::uint32_t mask = 0U - next;
+      k = (runs.begin[r] & mask) | (k & ~mask);
+    }
+  }
+
+  // Calls run(begin, end) for the entries of order_ in each row of cells
+  // that the square of half-side r around p touches (a row is contiguous).
+  template <typename Run>
+  void ForEachRowRun(const Vec2& p, double r, Run&& run) const {
+    if (nx_ == 0) return;
+    const std::int64_t x0 = std::max<std::int64_t>(CellX(p.x() - r), 0);
+    const std::int64_t x1 = std::min<std::int64_t>(CellX(p.x() + r), nx_ - 1);
+    const std::int64_t y0 = std::max<std::int64_t>(CellY(p.y() - r), 0);
+    const std::int64_t y1 = std::min<std::int64_t>(CellY(p.y() + r), ny_ - 1);
+    if (x0 > x1) return;
+    for (std::int64_t cy = y0; cy <= y1; ++cy) {
+      run(cell_start_[static_cast<std::size_t>(cy * nx_ + x0)],
+          cell_start_[static_cast<std::size_t>(cy * nx_ + x1) + 1]);
+    }
   }
 
   Vec2 origin_ = Vec2::Zero();
@@ -173,6 +273,7 @@ class PointGrid {
   std::int64_t ny_ = 0;
   std::vector<std::uint32_t> cell_start_{0};  // cell → first entry of order_; one past the end
   std::vector<std::uint32_t> order_;          // point indices in cell order
+  std::vector<Vec2> sorted_;                  // the points in cell order
   std::vector<std::uint32_t> cell_of_;        // build scratch
   std::vector<std::uint32_t> fill_;           // build scratch
 };

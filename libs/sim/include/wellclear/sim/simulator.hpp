@@ -5,6 +5,7 @@
 // held over each control period (exact discretisation, DESIGN.md §4).
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "wellclear/avoidance/law.hpp"
 #include "wellclear/avoidance/vehicle_model.hpp"
 #include "wellclear/core/messages.hpp"
+#include "wellclear/core/worker_pool.hpp"
 #include "wellclear/guidance/step.hpp"
 #include "wellclear/guidance/world.hpp"
 #include "wellclear/sim/obstacle_motion.hpp"
@@ -86,9 +88,15 @@ enum class NeighbourSearch { kGrid, kBruteForce };
 /// Steps a scenario. The caller owns the clock: each Step() advances one
 /// control period. Preconditions (std::invalid_argument): CheckScenario has
 /// no errors.
+///
+/// `threads` > 1 steps the vehicles in that many parts at once (a
+/// WorkerPool started with the Simulator): every vehicle's command and
+/// records depend only on the World of the instant, so the snapshots and the
+/// summary are the same, bit for bit, on any number of threads.
 class Simulator {
  public:
-  explicit Simulator(Scenario scenario, NeighbourSearch search = NeighbourSearch::kGrid);
+  explicit Simulator(Scenario scenario, NeighbourSearch search = NeighbourSearch::kGrid,
+                     int threads = 1);
 
   /// The state at the current instant, including the commands that Step()
   /// will hold over the next period.
@@ -105,11 +113,13 @@ class Simulator {
   [[nodiscard]] Summary summary() const;
 
  private:
-  void ComputeCommands();
+  // One instant: the World, then each vehicle's command, next state and
+  // (grid search) records, in parallel parts; then the conflicts.
+  void Advance();
   void BuildWorld();
-  void Observe();
+  void StepVehicle(std::size_t i, guidance::Guidance& guidance);
+  void ObserveGrid(std::size_t i, std::vector<std::uint64_t>& conflicts);
   void ObserveBruteForce();
-  void ObserveGrid();
   void UpdateConflicts(double t);
   [[nodiscard]] std::uint64_t VehiclePairId(std::size_t i, std::size_t j) const;
   [[nodiscard]] std::uint64_t ObstaclePairId(std::size_t i, std::size_t k) const;
@@ -119,19 +129,32 @@ class Simulator {
   long step_ = 0;
   long total_steps_ = 0;
   std::vector<avoidance::Kinematics> kinematics_;
+  // The state one period on under this instant's command, and how far that
+  // is: what Step() makes current.
+  std::vector<avoidance::Kinematics> next_kinematics_;
+  std::vector<double> next_step_length_m_;
+  std::vector<avoidance::ExactStep> exact_step_;  // per vehicle: its l and the period
+  // Per vehicle, what the records read of every vehicle, packed.
+  std::vector<VerticalExtent> safety_extent_;
+  std::vector<double> safety_radius_m_;
+  std::vector<double> gain_l_;
   std::vector<int> waypoint_index_;
   std::vector<int> chase_target_;  // per obstacle, vehicle index or −1
   Snapshot snapshot_;
   std::vector<VehicleSummary> per_vehicle_;
   std::vector<double> last_outside_time_;  // −1: never outside tolerance
-  // Pairs in conflict at this instant and at the one before, as sorted ids.
+  // Pairs in conflict at this instant and at the one before, as sorted ids;
+  // each part of a step collects its own.
   std::vector<std::uint64_t> in_conflict_;
   std::vector<std::uint64_t> was_in_conflict_;
+  std::vector<std::vector<std::uint64_t>> part_conflicts_;
   int conflicts_ = 0;
   std::optional<double> last_conflict_end_s_;
-  // The guidance of every vehicle at this instant: one World read by all.
+  // The guidance of every vehicle at this instant: one World read by all,
+  // a Guidance (its buffers) per part.
   guidance::World world_;
-  guidance::Guidance guidance_;
+  std::vector<guidance::Guidance> guidance_;
+  std::unique_ptr<WorkerPool> pool_;
   std::vector<guidance::ReaderView> views_;  // distinct (r_a, band), in scenario order
   std::vector<const guidance::ObstacleSet*> listed_sets_;  // scratch of BuildWorld
   std::vector<double> separation_scratch_;
@@ -146,6 +169,6 @@ class Simulator {
 /// `on_progress` (optional) is told the fraction done about 100 times.
 Summary Run(const Scenario& scenario, const std::function<void(const Snapshot&)>& on_sample = {},
             const std::function<void(double)>& on_progress = {},
-            NeighbourSearch search = NeighbourSearch::kGrid);
+            NeighbourSearch search = NeighbourSearch::kGrid, int threads = 1);
 
 }  // namespace wellclear::sim
