@@ -185,7 +185,9 @@ def main():
           f"{rel_bin}/avoidance_bench --benchmark_filter='BM_Command[FA]'")
 
     sim, _ = load(a.work, "sim_bench")
-    for n, bench, target in ((41, "BM_SuperConflict", 3e6), (1000, "BM_GeneratedStep", 2e6),
+    # Issue 26's targets: the super conflict at 8 M; the generated airspaces
+    # against RVO2 (2x its rate) are step_vs_rvo2.sh's rows.
+    for n, bench, target in ((41, "BM_SuperConflict", 8e6), (1000, "BM_GeneratedStep", None),
                              (10000, "BM_GeneratedStep", None)):
         what = "super conflict" if n == 41 else "generated, 1 per ha, +10% obstacles"
         versus(sim, "sim_bench", f"{bench}/vehicles:{n}/grid:1", f"{bench}/vehicles:{n}/grid:0",
@@ -280,7 +282,7 @@ def main():
         versus(agent, "agent_bench", f"BM_AgentTick/tracks:{n}/grid:1",
                f"BM_AgentTick/tracks:{n}/grid:0",
                f"agent tick, {n:,} tracks, parallel ones grouped with the grid vs every pair", "µs",
-               None, True, f"BM_AgentTick/tracks:{n}/")
+               20.0 if n == 1000 else None, True, f"BM_AgentTick/tracks:{n}/")
         t.add(f"agent tick, {n:,} tracks, combining off",
               value_of(agent, f"BM_AgentTick/tracks:{n}/grid:-1", "cpu_time"), None, "µs", None,
               True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTick/tracks:{n}/grid:-1'")

@@ -12,11 +12,13 @@
 #    10,000 m), N rounds each (default 3); the rows give the medians and the
 #    ratio, target ours ≥ 2 × RVO2. Without the RVO2 folder those rows are
 #    skipped (a clone of the project has none).
-# 2. The step by part, 1,000 vehicles, under callgrind (instructions per
-#    agent-step, inclusive): the records (Simulator::Observe: clearances,
-#    separations, conflicts), the world build (grid and per-vehicle world),
-#    the obstacles for the law (candidate walks, combining), the law, the
-#    integration, the rest. About 1 min.
+# 2. The step on 2 threads against 1 (wall time), 1,000 and 10,000 vehicles,
+#    N rounds; target ≥ 1.8×, with the CPU time and the load average.
+# 3. The step by part, 1,000 vehicles, under callgrind (instructions and
+#    mispredicted branches per agent-step, self costs): the records
+#    (clearances, separations, conflicts), the obstacles for the law
+#    (candidate searches), the law, the world build (grids, combining), each
+#    vehicle's own step, the rest. About 1 min.
 # Appends Markdown rows | figure | value | baseline | ratio | target | met? |
 # command | to ROWS_FILE.
 set -euo pipefail
@@ -30,7 +32,7 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;;
     --rounds) rounds=$2; shift 2 ;;
     --rvo2) rvo2_dir=$2; shift 2 ;;
-    -h | --help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "$name: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -79,46 +81,73 @@ else
   log "no RVO2 at $rvo2_dir: the side-by-side rows are skipped"
 fi
 
-# The step by part: the instructions of Simulator::Step only (callgrind
-# collects inside it), each function's own (self) cost summed over its source
+# The step on 2 threads against 1 (BM_GeneratedStepThreads, wall time),
+# interleaved, with the process's CPU time and the load average beside it.
+for n in 1000 10000; do
+  : > "$work/t1.$n" && : > "$work/t2.$n" && : > "$work/cpu2.$n"
+  for r in $(seq "$rounds"); do
+    "$bin_dir/sim_bench" --benchmark_filter="BM_GeneratedStepThreads/vehicles:$n/" \
+      --benchmark_min_time=1 --benchmark_format=json 2>/dev/null > "$work/threads.json"
+    jq -r '.benchmarks[] | select(.name | test("threads:1/")) | .real_time' "$work/threads.json" >> "$work/t1.$n"
+    jq -r '.benchmarks[] | select(.name | test("threads:2/")) | .real_time' "$work/threads.json" >> "$work/t2.$n"
+    jq -r '.benchmarks[] | select(.name | test("threads:2/")) | .cpu_time' "$work/threads.json" >> "$work/cpu2.$n"
+    log "round $r, $n vehicles: 1 thread $(tail -1 "$work/t1.$n") ms, 2 threads $(tail -1 "$work/t2.$n") ms per step (wall)"
+  done
+  one=$(median < "$work/t1.$n") two=$(median < "$work/t2.$n") cpu=$(median < "$work/cpu2.$n")
+  ratio=$(awk -v a="$one" -v b="$two" 'BEGIN { printf "%.2f", a / b }')
+  met=$(awk -v r="$ratio" 'BEGIN { print (r >= 1.8 ? "yes" : "no") }')
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  row "simulation, $n vehicles at 1 per ha, 2 threads vs 1 (wall time per step; CPU of both threads $(printf '%.2f' "$cpu") ms; load average $load; $rounds rounds, medians)" \
+    "$(printf '%.2f' "$two") ms per step" "$(printf '%.2f' "$one") ms (1 thread)" "$ratio×" "≥ 1.8×" "$met" \
+    "\`tests/perf/step_vs_rvo2.sh --bin $shown_bin --out ROWS\`"
+done
+
+# The step by part: the instructions and mispredicted branches of
+# Simulator::Step only (callgrind collects inside it, with its branch
+# predictor model), each function's own (self) cost summed over its source
 # files (code inlined from a header is a line of its own), grouped by part,
 # per agent-step (the benchmark's iterations x 1,000).
-log "profiling BM_GeneratedStep/vehicles:1000 under callgrind (about 20 s)"
-valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" \
+log "profiling BM_GeneratedStep/vehicles:1000 under callgrind (about 30 s)"
+valgrind --tool=callgrind --branch-sim=yes --callgrind-out-file="$work/cg.out" \
   '--toggle-collect=wellclear::sim::Simulator::Step() ?clone .part.0?' "$bin_dir/sim_bench" \
   --benchmark_filter='BM_GeneratedStep/vehicles:1000/grid:1$' --benchmark_min_time=8 \
   --benchmark_format=json > "$work/cg.json" 2> "$work/cg.err"
 agent_steps=$(jq -r '.benchmarks[0].iterations * 1000' "$work/cg.json")
-callgrind_annotate --auto=no --threshold=100 "$work/cg.out" > "$work/cg.txt" 2>/dev/null
+callgrind_annotate --auto=no --threshold=100 --show=Ir,Bcm "$work/cg.out" > "$work/cg.txt" 2>/dev/null
 python3 - "$work/cg.txt" "$agent_steps" "\`tests/perf/step_vs_rvo2.sh --bin $shown_bin --out ROWS\` (callgrind)" >> "$out" <<'PY'
 import re, sys
 text, agent_steps, command = open(sys.argv[1]).read(), int(sys.argv[2]), sys.argv[3]
 parts = [  # (label, function-name pattern), the first that matches
-    ("the records (Simulator::Observe*: nearest obstacle and vehicle at any distance, separations, conflicts)", r"wellclear::sim::Simulator::Observe"),
-    ("the obstacles for the law (Guidance::FillLawObstacles: candidate walks, combining)", r"wellclear::guidance::Guidance::FillLawObstacles"),
+    ("the records (Simulator::ObserveGrid, UpdateConflicts: nearest obstacle and vehicle at any distance, separations, conflicts)", r"wellclear::sim::Simulator::(Observe|UpdateConflicts)"),
+    ("the obstacles for the law (Guidance::FillLawObstacles, PointGrid::CollectWithin)", r"wellclear::(guidance::Guidance::FillLawObstacles|PointGrid::CollectWithin|PointGrid::ForEachRowRun)"),
     ("the law (avoidance::ComputeCommand)", r"wellclear::avoidance::(ComputeCommand|LookAhead|Saturat)"),
-    ("the world build (Simulator::BuildWorld, PointGrid::Build, World)", r"wellclear::(sim::Simulator::BuildWorld|PointGrid::Build|guidance::World)"),
-    ("the integration (avoidance::StepExact)", r"wellclear::avoidance::StepExact"),
-    ("libm's exp and expm1", r"(exp|expm1)[_a-z0-9]*$"),
+    ("the world build (Simulator::BuildWorld, PointGrid::Build, World, combining)", r"wellclear::(sim::Simulator::BuildWorld|PointGrid::Build|guidance::World|avoidance::(CombineParallelObstacles|LabelParallelGroups)|PointGrid::ForEachNearPair)"),
+    ("each vehicle's own step (Simulator::StepVehicle, Guidance::Step: route, mode, integration)", r"wellclear::(sim::Simulator::StepVehicle|guidance::Guidance::Step|avoidance::StepExact)"),
 ]
-costs = [0] * (len(parts) + 1)
-total = 0
+ir_of = [0] * (len(parts) + 1)
+miss_of = [0] * (len(parts) + 1)
+ir_total = miss_total = 0
 for line in text.splitlines():
-    m = re.match(r"\s*([\d,]+) \([ \d.]+%\)\s+(\S.*?):(\S.*)$", line)
-    if not m or m.group(2) == "PROGRAM TOTALS":
+    m = re.match(r"\s*([\d,]+) \([ \d.]+%\)\s+(?:([\d,]+) \([ \d.]+%\)|\.)\s+(\S.*?):(\S.*)$", line)
+    if not m or m.group(3) == "PROGRAM TOTALS":
         continue
-    ir, fn = int(m.group(1).replace(",", "")), m.group(3).split(" [")[0]
-    total += ir
+    ir = int(m.group(1).replace(",", ""))
+    miss = int(m.group(2).replace(",", "")) if m.group(2) else 0
+    fn = m.group(4).split(" [")[0]
+    ir_total += ir
+    miss_total += miss
     for i, (_, pattern) in enumerate(parts):
         if re.search(pattern, fn):
-            costs[i] += ir
+            ir_of[i] += ir
+            miss_of[i] += miss
             break
     else:
-        costs[-1] += ir
-labels = [p[0] for p in parts] + ["the rest of the step (guidance bookkeeping, modes, copies)"]
-for label, c in zip(labels, costs):
-    print(f"| step of 1,000 vehicles by part: {label} | {c / agent_steps:.0f} instructions per agent-step ({100 * c / total:.1f} %) | — | — | — | — | {command} |")
-print(f"| step of 1,000 vehicles, all parts | {total / agent_steps:.0f} instructions per agent-step | — | — | — | — | {command} |")
+        ir_of[-1] += ir
+        miss_of[-1] += miss
+labels = [p[0] for p in parts] + ["the rest of the step (the obstacles' motion, copies)"]
+for label, ir, miss in zip(labels, ir_of, miss_of):
+    print(f"| step of 1,000 vehicles by part: {label} | {ir / agent_steps:.0f} instructions ({100 * ir / ir_total:.1f} %), {miss / agent_steps:.1f} mispredicted branches per agent-step | — | — | — | — | {command} |")
+print(f"| step of 1,000 vehicles, all parts | {ir_total / agent_steps:.0f} instructions, {miss_total / agent_steps:.1f} mispredicted branches per agent-step | — | — | — | — | {command} |")
 PY
 cat > "$out.notes" <<NOTES
 The simulator against RVO2 (tests/perf/step_vs_rvo2.sh): RVO2 is the reference ORCA library,

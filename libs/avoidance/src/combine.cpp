@@ -153,10 +153,13 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
   };
 
   double largest_radius = 0.0;
-  bool finite = true;  // the grid indexes finite positions only
+  bool finite = true;           // the grid indexes finite positions only
+  bool finite_velocity = true;  // and the velocity grid finite velocities
   for (const MovingObstacle& o : obstacles) {
     largest_radius = std::max(largest_radius, o.radius_m);
     finite = finite && std::isfinite(o.position.x()) && std::isfinite(o.position.y());
+    finite_velocity =
+        finite_velocity && std::isfinite(o.velocity.x()) && std::isfinite(o.velocity.y());
   }
   const double cell = 2.0 * params.avoidance_radius_m + 2.0 * largest_radius;
   if (!params.use_grid || n < kGridThreshold || !(cell > 0.0) || !std::isfinite(cell) || !finite) {
@@ -167,10 +170,20 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
     // A uniform grid (cells at least as wide as the longest possible link):
     // the pairs tried are those in neighbouring cells, so the cost grows with
     // the local density, not with n².
+    // The same with velocities, cells of the tolerance: a linked pair is
+    // near in both grids, and the one with fewer pairs to try is searched.
     ws.points.clear();
     for (const MovingObstacle& o : obstacles) ws.points.push_back(o.position);
     ws.grid.Build(ws.points, cell * (1.0 + 1e-6));  // a margin for the rounding of cell indices
-    ws.grid.ForEachNearPair([&](std::uint32_t i, std::uint32_t j) { link_if_close(i, j); });
+    const PointGrid* search = &ws.grid;
+    const double tolerance = params.velocity_tolerance_mps;
+    if (finite_velocity && tolerance > 0.0 && std::isfinite(tolerance)) {
+      ws.velocities.clear();
+      for (const MovingObstacle& o : obstacles) ws.velocities.push_back(o.velocity);
+      ws.velocity_grid.Build(ws.velocities, tolerance * (1.0 + 1e-6));
+      if (ws.velocity_grid.NearPairCount() < ws.grid.NearPairCount()) search = &ws.velocity_grid;
+    }
+    search->ForEachNearPair([&](std::uint32_t i, std::uint32_t j) { link_if_close(i, j); });
   }
 
   // Labels in order of each group's smallest member.

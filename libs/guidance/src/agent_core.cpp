@@ -36,7 +36,17 @@ bool AgentCore::OnMission(const Mission& mission) {
 }
 
 bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
-  TrackEntry& entry = tracks_[track.track_id];
+  const std::size_t call = track_calls_++;
+  TrackEntry* hint = call < track_hints_.size() ? track_hints_[call] : nullptr;
+  if (hint == nullptr || hint->track.track_id != track.track_id) {
+    hint = &tracks_[track.track_id];
+    if (call < track_hints_.size()) {
+      track_hints_[call] = hint;
+    } else if (call == track_hints_.size()) {
+      track_hints_.push_back(hint);
+    }
+  }
+  TrackEntry& entry = *hint;
   entry.track = track;  // assignment reuses the entry's string buffers
   entry.received_ns = received_ns;
   if (!last_position_) return true;
@@ -75,6 +85,7 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
   options.latency_margin_s = settings_.latency_margin_s;
   options.radius_growth_mps = failsafe ? settings_.failsafe_radius_growth_mps : 0.0;
   world_.Begin(now_ns, options);
+  track_calls_ = 0;
   obstacle_ids_.clear();
   vehicle_ids_.clear();
   source_stamps_.clear();
@@ -86,6 +97,7 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
     if (t.status == TrackStatus::kDeleted ||
         NsToSeconds(now_ns - it->second.received_ns) > limit_s) {
       it = tracks_.erase(it);
+      track_hints_.clear();
       continue;
     }
     ++it;

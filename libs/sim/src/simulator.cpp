@@ -261,9 +261,11 @@ void Simulator::ObserveGrid(std::size_t i, std::vector<std::uint64_t>& conflicts
   world_.vehicle_grid().ForEachByRing(
       xi,
       [&](std::uint32_t j, const Vec2& xi_j) {
-        if (j == i || !VerticallyOverlap(safety, safety_extent_[j])) return;
+        // Itself and those its volume does not meet are infinitely far (a
+        // select: which j is i is no pattern a predictor learns).
+        const bool counts = (j != i) & VerticallyOverlap(safety, safety_extent_[j]);
         const double r_j = safety_radius_m_[j];
-        const double d = (xi - xi_j).norm();
+        const double d = counts ? (xi - xi_j).norm() : kNone;
         separation = std::min(separation, d);
         clearance = std::min(clearance, d - r_j);
         if (d <= r_s + r_j && j > i) conflicts.push_back(VehiclePairId(i, j));

@@ -56,17 +56,20 @@ struct CombineParams {
 /// separation condition, eq. 38). Each group becomes the smallest circle
 /// enclosing its members' circles, moving with their mean velocity; a group
 /// of one is the obstacle itself. Groups come out ordered by their smallest
-/// member index. Pairs are found with a uniform grid (wellclear::PointGrid, cells
-/// at least 2 r_a + 2 max r_k wide), so the cost grows with local density
-/// rather than n².
+/// member index. Pairs are found with uniform grids (wellclear::PointGrid):
+/// one over the positions (cells at least 2 r_a + 2 max r_k wide) and one over
+/// the velocities (cells of the tolerance), a linked pair being near in both;
+/// the pairs of the grid with fewer to try are tried (traffic of many
+/// headings: the velocities; a flock or obstacles at rest: the positions),
+/// so the cost grows with local density rather than n².
 std::vector<CombinedObstacle> CombineParallelObstacles(std::span<const MovingObstacle> obstacles,
                                                        const CombineParams& params);
 
 /// Buffers reused by the allocation-free forms below (a control loop keeps
 /// one).
 struct CombineWorkspace {
-  PointGrid grid;
-  std::vector<Vec2> points;
+  PointGrid grid, velocity_grid;
+  std::vector<Vec2> points, velocities;
   std::vector<std::size_t> parent;
   std::vector<int> label_of_root, labels, group_size, members;
   std::vector<Circle> circles;

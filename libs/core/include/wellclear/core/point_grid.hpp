@@ -50,18 +50,24 @@ class PointGrid {
       if (nx_ * ny_ <= limit) break;
       cell_m_ *= 2.0;
     }
-    // Counting sort by cell: indices ascend within a cell.
-    cell_start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+    // Counting sort by cell: counts, their running sums (the end of each
+    // cell), then the points placed from the last, so that indices ascend
+    // within a cell and each end becomes its cell's start. A point is inside
+    // the box from `lo`: its offsets are ≥ 0 and truncate to its cell.
+    const auto cells = static_cast<std::size_t>(nx_ * ny_);
+    cell_start_.assign(cells + 1, 0);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const std::int64_t cx = std::clamp<std::int64_t>(CellX(points[i].x()), 0, nx_ - 1);
-      const std::int64_t cy = std::clamp<std::int64_t>(CellY(points[i].y()), 0, ny_ - 1);
+      const auto cx =
+          std::min(static_cast<std::int64_t>((points[i].x() - lo.x()) / cell_m_), nx_ - 1);
+      const auto cy =
+          std::min(static_cast<std::int64_t>((points[i].y() - lo.y()) / cell_m_), ny_ - 1);
       cell_of_[i] = static_cast<std::uint32_t>(cy * nx_ + cx);
-      ++cell_start_[cell_of_[i] + 1];
+      ++cell_start_[cell_of_[i]];
     }
-    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-    fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const std::uint32_t at = fill_[cell_of_[i]]++;
+    for (std::size_t c = 1; c < cells; ++c) cell_start_[c] += cell_start_[c - 1];
+    cell_start_[cells] = static_cast<std::uint32_t>(points.size());
+    for (std::size_t i = points.size(); i-- > 0;) {
+      const std::uint32_t at = --cell_start_[cell_of_[i]];
       order_[at] = static_cast<std::uint32_t>(i);
       sorted_[at] = points[i];
     }
@@ -85,31 +91,29 @@ class PointGrid {
   /// adjacent cells (each unordered pair once, i and j in no set order):
   /// every pair closer than cell_m() (ask for cells a little wider than
   /// the distance that matters: cell indices are rounded), and some further.
+  /// Point by point in cell order, so empty cells cost nothing: a point
+  /// meets the points after it in its cell and the next one of its row (one
+  /// run), and the three cells below-left, below and below-right of it in
+  /// the next row (one run) — of the eight neighbours, the four "after" it.
   template <typename Visit>
   void ForEachNearPair(Visit&& visit) const {
-    for (std::int64_t cy = 0; cy < ny_; ++cy) {
-      for (std::int64_t cx = 0; cx < nx_; ++cx) {
-        const auto c = static_cast<std::size_t>(cy * nx_ + cx);
-        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
-        if (begin == end) continue;
-        for (std::uint32_t a = begin; a < end; ++a) {
-          for (std::uint32_t b = a + 1; b < end; ++b) visit(order_[a], order_[b]);
-        }
-        // The neighbours "after" this cell, so each pair of cells is seen
-        // once: (x + 1, y), (x − 1, y + 1), (x, y + 1), (x + 1, y + 1).
-        auto with = [&](std::int64_t nx, std::int64_t ny) {
-          if (nx < 0 || nx >= nx_ || ny >= ny_) return;
-          const auto n = static_cast<std::size_t>(ny * nx_ + nx);
-          for (std::uint32_t b = cell_start_[n]; b < cell_start_[n + 1]; ++b) {
-            for (std::uint32_t a = begin; a < end; ++a) visit(order_[a], order_[b]);
-          }
-        };
-        with(cx + 1, cy);
-        with(cx - 1, cy + 1);
-        with(cx, cy + 1);
-        with(cx + 1, cy + 1);
-      }
+    for (std::uint32_t a = 0; a < order_.size(); ++a) {
+      Runs3 runs;
+      NearRuns(a, runs);
+      const std::uint32_t i = order_[a];
+      VisitRuns(runs, [&](std::uint32_t k) { visit(i, order_[k]); });
     }
+  }
+
+  /// How many pairs ForEachNearPair visits, counted in O(n).
+  [[nodiscard]] std::size_t NearPairCount() const {
+    std::size_t count = 0;
+    for (std::uint32_t a = 0; a < order_.size(); ++a) {
+      Runs3 runs;
+      NearRuns(a, runs);
+      count += runs.total;
+    }
+    return count;
   }
 
   /// Visits the points ring by ring around the cell of `p`: ring k holds the
@@ -232,6 +236,28 @@ class PointGrid {
     }
     runs.begin[runs.count] = runs.end[runs.count] = 0;
   }
+  // The partners of the point at entry a of order_ in ForEachNearPair: the
+  // rest of its cell and the next of its row; the three cells around below.
+  void NearRuns(std::uint32_t a, Runs3& runs) const {
+    const auto nx = static_cast<std::uint32_t>(nx_), ny = static_cast<std::uint32_t>(ny_);
+    const std::uint32_t c = cell_of_[order_[a]];
+    const std::uint32_t cx = c % nx, cy = c / nx;
+    runs.begin[0] = a + 1;
+    runs.end[0] = cell_start_[cx + 1 < nx ? c + 2 : c + 1];
+    runs.total = runs.end[0] - runs.begin[0];
+    runs.count = static_cast<int>(runs.total > 0);
+    if (cy + 1 < ny) {
+      const std::uint32_t row = (cy + 1) * nx;
+      const std::uint32_t b = cell_start_[row + (cx > 0 ? cx - 1 : 0)];
+      const std::uint32_t e = cell_start_[row + (cx + 1 < nx ? cx + 2 : cx + 1)];
+      runs.begin[runs.count] = b;
+      runs.end[runs.count] = e;
+      runs.total += e - b;
+      runs.count += static_cast<int>(e > b);
+    }
+    runs.begin[runs.count] = runs.end[runs.count] = 0;
+  }
+
   // Calls visit(k) for every entry of the runs in one loop whose only
   // branch is its end: moving on to the next run is a select, not a branch
   // (a search sees a few points in each of three rows; a loop per row
@@ -274,8 +300,7 @@ class PointGrid {
   std::vector<std::uint32_t> cell_start_{0};  // cell → first entry of order_; one past the end
   std::vector<std::uint32_t> order_;          // point indices in cell order
   std::vector<Vec2> sorted_;                  // the points in cell order
-  std::vector<std::uint32_t> cell_of_;        // build scratch
-  std::vector<std::uint32_t> fill_;           // build scratch
+  std::vector<std::uint32_t> cell_of_;        // point index → its cell
 };
 
 }  // namespace wellclear

@@ -157,6 +157,12 @@ class AgentCore {
   bool has_mission_ = false;
   bool arrived_reported_ = false;
   std::unordered_map<std::string, TrackEntry> tracks_;
+  // The entries OnTrack found, in the order of the calls since the last
+  // tick: a tracker sends its tracks in the same order every cycle, so the
+  // n-th call is usually for the n-th entry again and needs no hashing.
+  // Cleared when an entry is erased (the pointers are the map's nodes).
+  std::vector<TrackEntry*> track_hints_;
+  std::size_t track_calls_ = 0;
   std::unordered_map<std::string, VehicleEntry> vehicles_;
   std::unordered_map<std::string, bool> cooperative_ids_;  // every vehicle_id ever heard
   std::optional<StampNs> last_tracker_heartbeat_ns_;
