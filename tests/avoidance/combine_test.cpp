@@ -142,6 +142,35 @@ TEST(Combine, GridGroupingEqualsBruteForceOnRandomSets) {
   }
 }
 
+TEST(Combine, GroupingThroughTheVelocityGridEqualsBruteForce) {
+  // Given traffic of every heading over 4 km (agent_bench's: few pairs near
+  // in velocity, more near in position), with a twin close by and nearly
+  // parallel for every tenth
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-2000.0, 2000.0), vel(-15.0, 15.0), off(-4.0, 4.0);
+  std::uniform_real_distribution<double> radius(0.5, 20.0), dv(-0.3, 0.3);
+  std::vector<MovingObstacle> obstacles;
+  for (int i = 0; i < 1000; ++i) {
+    obstacles.push_back({Vec2(pos(rng), pos(rng)), Vec2(vel(rng), vel(rng)), radius(rng)});
+    if (i % 10 == 0) {
+      const MovingObstacle& a = obstacles.back();
+      obstacles.push_back(
+          {a.position + Vec2(off(rng), 20.0), a.velocity + Vec2(dv(rng), dv(rng)), radius(rng)});
+    }
+  }
+  CombineWorkspace ws;
+  std::vector<int> labels;
+  LabelParallelGroups(obstacles, {7.5, 0.5}, ws, labels);
+  // (the velocity grid is the one searched: it has fewer pairs to try)
+  ASSERT_LT(ws.velocity_grid.NearPairCount(), ws.grid.NearPairCount());
+  // Then the groups are those of trying every pair, twins included
+  const auto groups = CombineParallelObstacles(obstacles, {7.5, 0.5});
+  const auto expected = BruteForceGroups(obstacles, 7.5, 0.5);
+  ASSERT_EQ(groups.size(), expected.size());
+  ASSERT_LT(expected.size(), obstacles.size() - 50);  // most twins are grouped
+  for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ(groups[g].members, expected[g]);
+}
+
 // Brute force for the enclosing circle: the radius needed around centre c is
 // f(c) = max_i (‖c − c_i‖ + r_i), a convex function, so nested ternary
 // searches over x and y find its minimum to any precision.
