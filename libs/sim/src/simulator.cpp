@@ -58,10 +58,11 @@ Simulator::Simulator(Scenario scenario, NeighbourSearch search, int threads)
   snapshot_.vehicles.resize(nv);
   next_kinematics_.resize(nv);
   next_step_length_m_.resize(nv);
+  next_world_vehicles_.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) world_vehicles_.push_back(WorldVehicle(i, kinematics_[i]));
   // No more parts than vehicles; a pool only for two or more.
   const int parts = static_cast<int>(std::clamp<std::size_t>(nv, 1, threads));
-  guidance_.resize(static_cast<std::size_t>(parts));
-  part_conflicts_.resize(static_cast<std::size_t>(parts));
+  parts_.resize(static_cast<std::size_t>(parts));
   if (parts > 1) pool_ = std::make_unique<WorkerPool>(parts);
   Advance();
 }
@@ -81,12 +82,7 @@ void Simulator::BuildWorld() {
     known.vertical = o.vertical;
     world_.AddObstacle(known);
   }
-  for (std::size_t i = 0; i < kinematics_.size(); ++i) {
-    guidance::KnownVehicle known{kinematics_[i].position, kinematics_[i].velocity, gain_l_[i],
-                                 safety_radius_m_[i]};
-    known.vertical = safety_extent_[i];
-    world_.AddVehicle(known);
-  }
+  world_.AddVehicles(world_vehicles_);
   world_.Finish({views_, max_avoidance_radius_m_, min_gain_l_});
   snapshot_.combined.clear();
   // Each combined set once, in the order the vehicles first use it (views
@@ -126,9 +122,23 @@ void Simulator::StepVehicle(std::size_t i, guidance::Guidance& guidance) {
   s.mode = r.mode;
   next_kinematics_[i] = avoidance::StepExact(kinematics_[i], r.command, exact_step_[i]);
   next_step_length_m_[i] = (next_kinematics_[i].position - kinematics_[i].position).norm();
+  next_world_vehicles_[i] = WorldVehicle(i, next_kinematics_[i]);
   if ((s.position - spec.waypoints.back()).norm() > spec.arrival_tolerance_m) {
     last_outside_time_[i] = snapshot_.time_s;
   }
+}
+
+// Vehicle i in a World: at its state, ξ with its own l, its safety
+// radius and volume (what World::AddVehicle makes of a state stamped now).
+guidance::Vehicle Simulator::WorldVehicle(std::size_t i, const avoidance::Kinematics& state) const {
+  guidance::Vehicle out;
+  out.position = state.position;
+  out.velocity = state.velocity;
+  out.gain_l = gain_l_[i];
+  out.filtered_position = avoidance::FilteredPosition(state.position, state.velocity, gain_l_[i]);
+  out.radius_m = safety_radius_m_[i];
+  out.vertical = safety_extent_[i];
+  return out;
 }
 
 void Simulator::Advance() {
@@ -138,10 +148,10 @@ void Simulator::Advance() {
   const std::size_t nv = scenario_.vehicles.size();
   const bool grid = search_ == NeighbourSearch::kGrid;
   auto part = [&](int p) {
-    std::vector<std::uint64_t>& conflicts = part_conflicts_[static_cast<std::size_t>(p)];
-    guidance::Guidance& guidance = guidance_[static_cast<std::size_t>(p)];
+    std::vector<std::uint64_t>& conflicts = parts_[static_cast<std::size_t>(p)].conflicts;
+    guidance::Guidance& guidance = parts_[static_cast<std::size_t>(p)].guidance;
     conflicts.clear();
-    const auto [begin, end] = WorkerPool::Slice(nv, p, static_cast<int>(guidance_.size()));
+    const auto [begin, end] = WorkerPool::Slice(nv, p, static_cast<int>(parts_.size()));
     // In scenario order: each vehicle's own data are read in sequence (in
     // the grid's cell order they came in no order at all, which cost more
     // than the searches' reads gained, measured at 1,000 and 10,000).
@@ -155,8 +165,8 @@ void Simulator::Advance() {
   } else {
     part(0);
   }
-  for (const std::vector<std::uint64_t>& c : part_conflicts_) {
-    in_conflict_.insert(in_conflict_.end(), c.begin(), c.end());
+  for (const Part& done : parts_) {
+    in_conflict_.insert(in_conflict_.end(), done.conflicts.begin(), done.conflicts.end());
   }
   if (!grid) ObserveBruteForce();
   UpdateConflicts(t);
@@ -340,6 +350,7 @@ void Simulator::Step() {
     per_vehicle_[i].path_length_m += next_step_length_m_[i];
   }
   std::swap(kinematics_, next_kinematics_);
+  std::swap(world_vehicles_, next_world_vehicles_);
   // Obstacles aim at this new instant: chase targets are the vehicles' new
   // positions.
   StepObstacles(scenario_.obstacles, h, snapshot_.obstacles,

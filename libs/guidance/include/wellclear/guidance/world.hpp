@@ -142,6 +142,11 @@ class World {
   std::size_t AddObstacle(const KnownObstacle& obstacle);
   /// Another vehicle, propagated the same way. Returns its index.
   std::size_t AddVehicle(const KnownVehicle& vehicle);
+  /// Vehicles already at the instant (position, velocity, ξ_j with their
+  /// own l > 0, radius, vertical extent), as AddVehicle would make them of
+  /// measurements stamped now: a simulator forms them beside each vehicle's
+  /// step, in parallel, and hands them over in one copy.
+  void AddVehicles(std::span<const Vehicle> vehicles);
   /// Forms the combined sets for the readers' views and, with index, the
   /// grids. Call once after the last Add and before any reader steps.
   /// Preconditions (std::invalid_argument): with index, every vehicle's l
@@ -252,6 +257,18 @@ inline std::size_t World::AddVehicle(const KnownVehicle& v) {
   max_vehicle_speed_mps_ = std::max(max_vehicle_speed_mps_, out.velocity.norm());
   vehicles_.push_back(out);
   return vehicles_.size() - 1;
+}
+
+inline void World::AddVehicles(std::span<const Vehicle> vehicles) {
+  vehicles_.insert(vehicles_.end(), vehicles.begin(), vehicles.end());
+  // The largest speed as the square root of the largest square: the same
+  // value (the rounded square root is monotonic), one root in all.
+  double speed_sq = 0.0;
+  for (const Vehicle& v : vehicles) {
+    max_vehicle_radius_m_ = std::max(max_vehicle_radius_m_, v.radius_m);
+    speed_sq = std::max(speed_sq, v.velocity.squaredNorm());
+  }
+  max_vehicle_speed_mps_ = std::max(max_vehicle_speed_mps_, std::sqrt(speed_sq));
 }
 
 }  // namespace wellclear::guidance

@@ -118,6 +118,8 @@ class Simulator {
   void Advance();
   void BuildWorld();
   void StepVehicle(std::size_t i, guidance::Guidance& guidance);
+  [[nodiscard]] guidance::Vehicle WorldVehicle(std::size_t i,
+                                               const avoidance::Kinematics& state) const;
   void ObserveGrid(std::size_t i, std::vector<std::uint64_t>& conflicts);
   void ObserveBruteForce();
   void UpdateConflicts(double t);
@@ -133,6 +135,10 @@ class Simulator {
   // is: what Step() makes current.
   std::vector<avoidance::Kinematics> next_kinematics_;
   std::vector<double> next_step_length_m_;
+  // Each vehicle as the World of this instant and of the next one has it
+  // (formed in the parallel pass, handed to World::AddVehicles).
+  std::vector<guidance::Vehicle> world_vehicles_;
+  std::vector<guidance::Vehicle> next_world_vehicles_;
   std::vector<avoidance::ExactStep> exact_step_;  // per vehicle: its l and the period
   // Per vehicle, what the records read of every vehicle, packed.
   std::vector<VerticalExtent> safety_extent_;
@@ -143,17 +149,22 @@ class Simulator {
   Snapshot snapshot_;
   std::vector<VehicleSummary> per_vehicle_;
   std::vector<double> last_outside_time_;  // −1: never outside tolerance
-  // Pairs in conflict at this instant and at the one before, as sorted ids;
-  // each part of a step collects its own.
+  // Pairs in conflict at this instant and at the one before, as sorted ids.
   std::vector<std::uint64_t> in_conflict_;
   std::vector<std::uint64_t> was_in_conflict_;
-  std::vector<std::vector<std::uint64_t>> part_conflicts_;
   int conflicts_ = 0;
   std::optional<double> last_conflict_end_s_;
-  // The guidance of every vehicle at this instant: one World read by all,
-  // a Guidance (its buffers) per part.
+  // The guidance of every vehicle at this instant: one World read by all.
   guidance::World world_;
-  std::vector<guidance::Guidance> guidance_;
+  // What one part of a step writes: its Guidance's buffers and the pairs it
+  // found in conflict, each part on cache lines of its own (parts side by
+  // side on one line made every vehicle's step a line taken from the other
+  // core: the second thread gained nothing in some runs).
+  struct alignas(64) Part {
+    guidance::Guidance guidance;
+    std::vector<std::uint64_t> conflicts;
+  };
+  std::vector<Part> parts_;
   std::unique_ptr<WorkerPool> pool_;
   std::vector<guidance::ReaderView> views_;  // distinct (r_a, band), in scenario order
   std::vector<const guidance::ObstacleSet*> listed_sets_;  // scratch of BuildWorld
