@@ -93,8 +93,8 @@ class PointGrid {
   /// the distance that matters: cell indices are rounded), and some further.
   /// Point by point in cell order, so empty cells cost nothing: a point
   /// meets the points after it in its cell and the next one of its row (one
-  /// run), and the three cells below-left, below and below-right of it in
-  /// the next row (one run) — of the eight neighbours, the four "after" it.
+  /// run), and the three cells of the next row around its column (one run):
+  /// of the eight neighbours, the four "after" it.
   template <typename Visit>
   void ForEachNearPair(Visit&& visit) const {
     for (std::uint32_t a = 0; a < order_.size(); ++a) {
@@ -237,7 +237,7 @@ class PointGrid {
     runs.begin[runs.count] = runs.end[runs.count] = 0;
   }
   // The partners of the point at entry a of order_ in ForEachNearPair: the
-  // rest of its cell and the next of its row; the three cells around below.
+  // rest of its cell and the next of its row; three cells of the next row.
   void NearRuns(std::uint32_t a, Runs3& runs) const {
     const auto nx = static_cast<std::uint32_t>(nx_), ny = static_cast<std::uint32_t>(ny_);
     const std::uint32_t c = cell_of_[order_[a]];
