@@ -17,6 +17,18 @@ inline void Relax() {
 #endif
 }
 
+// Returns once `value` is no longer `old`: polls first, then sleeps.
+template <typename T>
+void WaitWhile(const std::atomic<T>& value, T old) {
+  for (int spin = 0; value.load() == old; ++spin) {
+    if (spin < kSpins) {
+      Relax();
+    } else {
+      value.wait(old);
+    }
+  }
+}
+
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) {
@@ -50,14 +62,7 @@ void WorkerPool::Run(const std::function<void(int part)>& task) {
   generation_.fetch_add(1);  // releases task_ to the workers
   generation_.notify_all();
   RunPart(0);
-  for (int spin = 0; pending_.load() != 0; ++spin) {
-    if (spin < kSpins) {
-      Relax();
-    } else {
-      const int left = pending_.load();
-      if (left != 0) pending_.wait(left);
-    }
-  }
+  for (int left = pending_.load(); left != 0; left = pending_.load()) WaitWhile(pending_, left);
   task_ = nullptr;
   if (error_) std::rethrow_exception(error_);
 }
@@ -65,13 +70,7 @@ void WorkerPool::Run(const std::function<void(int part)>& task) {
 void WorkerPool::Work(int part) {
   std::uint32_t seen = 0;
   for (;;) {
-    for (int spin = 0; generation_.load() == seen; ++spin) {
-      if (spin < kSpins) {
-        Relax();
-      } else {
-        generation_.wait(seen);
-      }
-    }
+    WaitWhile(generation_, seen);
     seen = generation_.load();
     if (stop_.load()) return;
     RunPart(part);

@@ -128,17 +128,12 @@ void Simulator::StepVehicle(std::size_t i, guidance::Guidance& guidance) {
   }
 }
 
-// Vehicle i in a World: at its state, ξ with its own l, its safety
-// radius and volume (what World::AddVehicle makes of a state stamped now).
+// Vehicle i in a World: at its state (stamped now), its l, its safety
+// radius and volume.
 guidance::Vehicle Simulator::WorldVehicle(std::size_t i, const avoidance::Kinematics& state) const {
-  guidance::Vehicle out;
-  out.position = state.position;
-  out.velocity = state.velocity;
-  out.gain_l = gain_l_[i];
-  out.filtered_position = avoidance::FilteredPosition(state.position, state.velocity, gain_l_[i]);
-  out.radius_m = safety_radius_m_[i];
-  out.vertical = safety_extent_[i];
-  return out;
+  guidance::KnownVehicle known{state.position, state.velocity, gain_l_[i], safety_radius_m_[i]};
+  known.vertical = safety_extent_[i];
+  return guidance::VehicleAfter(known, 0.0);
 }
 
 void Simulator::Advance() {

@@ -212,50 +212,47 @@ class PointGrid {
   }
   // The non-empty runs of order_ of up to three rows, with a sentinel.
   struct Runs3 {
-    std::uint32_t begin[4];
-    std::uint32_t end[4];
+    std::uint32_t begin[4] = {0, 0, 0, 0};
+    std::uint32_t end[4] = {0, 0, 0, 0};
     std::uint32_t total = 0;  // entries in all runs
     int count = 0;
+    // Keeps [b, e) when it is not empty, without a branch; the slot after
+    // the last run stays the sentinel.
+    void Add(std::uint32_t b, std::uint32_t e) {
+      begin[count] = b;
+      end[count] = e;
+      total += e - b;
+      count += static_cast<int>(e > b);
+      begin[count] = end[count] = 0;
+    }
   };
-  // The runs of rows y0..y1 (at most three), columns x0..x1, clipped to the grid.
+  // The runs of rows y0..y1 (at most three), columns x0..x1, clipped to the
+  // grid, added to `runs` (empty).
   void RowRuns(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1,
                Runs3& runs) const {
     x0 = std::max<std::int64_t>(x0, 0);
     x1 = std::min<std::int64_t>(x1, nx_ - 1);
     y0 = std::max<std::int64_t>(y0, 0);
     y1 = std::min<std::int64_t>(y1, ny_ - 1);
-    runs.begin[0] = runs.end[0] = 0;
     if (x0 > x1) return;
     for (std::int64_t y = y0; y <= y1; ++y) {
-      const std::uint32_t b = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
-      const std::uint32_t e = cell_start_[static_cast<std::size_t>(y * nx_ + x1) + 1];
-      runs.begin[runs.count] = b;
-      runs.end[runs.count] = e;
-      runs.total += e - b;
-      runs.count += static_cast<int>(e > b);
+      runs.Add(cell_start_[static_cast<std::size_t>(y * nx_ + x0)],
+               cell_start_[static_cast<std::size_t>(y * nx_ + x1) + 1]);
     }
-    runs.begin[runs.count] = runs.end[runs.count] = 0;
   }
   // The partners of the point at entry a of order_ in ForEachNearPair: the
-  // rest of its cell and the next of its row; three cells of the next row.
+  // rest of its cell and the next of its row; three cells of the next row
+  // (`runs` empty).
   void NearRuns(std::uint32_t a, Runs3& runs) const {
     const auto nx = static_cast<std::uint32_t>(nx_), ny = static_cast<std::uint32_t>(ny_);
     const std::uint32_t c = cell_of_[order_[a]];
     const std::uint32_t cx = c % nx, cy = c / nx;
-    runs.begin[0] = a + 1;
-    runs.end[0] = cell_start_[cx + 1 < nx ? c + 2 : c + 1];
-    runs.total = runs.end[0] - runs.begin[0];
-    runs.count = static_cast<int>(runs.total > 0);
+    runs.Add(a + 1, cell_start_[cx + 1 < nx ? c + 2 : c + 1]);
     if (cy + 1 < ny) {
       const std::uint32_t row = (cy + 1) * nx;
-      const std::uint32_t b = cell_start_[row + (cx > 0 ? cx - 1 : 0)];
-      const std::uint32_t e = cell_start_[row + (cx + 1 < nx ? cx + 2 : cx + 1)];
-      runs.begin[runs.count] = b;
-      runs.end[runs.count] = e;
-      runs.total += e - b;
-      runs.count += static_cast<int>(e > b);
+      runs.Add(cell_start_[row + (cx > 0 ? cx - 1 : 0)],
+               cell_start_[row + (cx + 1 < nx ? cx + 2 : cx + 1)]);
     }
-    runs.begin[runs.count] = runs.end[runs.count] = 0;
   }
 
   // Calls visit(k) for every entry of the runs in one loop whose only

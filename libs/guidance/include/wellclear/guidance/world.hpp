@@ -142,10 +142,9 @@ class World {
   std::size_t AddObstacle(const KnownObstacle& obstacle);
   /// Another vehicle, propagated the same way. Returns its index.
   std::size_t AddVehicle(const KnownVehicle& vehicle);
-  /// Vehicles already at the instant (position, velocity, ξ_j with their
-  /// own l > 0, radius, vertical extent), as AddVehicle would make them of
-  /// measurements stamped now: a simulator forms them beside each vehicle's
-  /// step, in parallel, and hands them over in one copy.
+  /// Vehicles already at the instant (VehicleAfter of each, ξ_j with its
+  /// own l > 0): a simulator forms them beside each vehicle's step, in
+  /// parallel, and hands them over in one copy.
   void AddVehicles(std::span<const Vehicle> vehicles);
   /// Forms the combined sets for the readers' views and, with index, the
   /// grids. Call once after the last Add and before any reader steps.
@@ -240,8 +239,9 @@ inline std::size_t World::AddObstacle(const KnownObstacle& o) {
   return plain_.obstacles.size() - 1;
 }
 
-inline std::size_t World::AddVehicle(const KnownVehicle& v) {
-  const double age_s = AgeSeconds(v.stamp_ns, now_ns_);
+/// A known vehicle `age_s` after its stamp, as a World holds it: position
+/// and altitude propagated, ξ_j with its own l (when known).
+inline Vehicle VehicleAfter(const KnownVehicle& v, double age_s) {
   Vehicle out;
   out.position = PropagatedPosition(v.position, v.velocity, age_s);
   out.velocity = v.velocity;
@@ -253,6 +253,11 @@ inline std::size_t World::AddVehicle(const KnownVehicle& v) {
   if (v.gain_l > 0.0) {
     out.filtered_position = avoidance::FilteredPosition(out.position, out.velocity, v.gain_l);
   }
+  return out;
+}
+
+inline std::size_t World::AddVehicle(const KnownVehicle& v) {
+  const Vehicle out = VehicleAfter(v, AgeSeconds(v.stamp_ns, now_ns_));
   max_vehicle_radius_m_ = std::max(max_vehicle_radius_m_, out.radius_m);
   max_vehicle_speed_mps_ = std::max(max_vehicle_speed_mps_, out.velocity.norm());
   vehicles_.push_back(out);
