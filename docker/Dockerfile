@@ -36,13 +36,14 @@ RUN apt-get update -q \
  && rm -rf /var/lib/apt/lists/*
 RUN useradd --system --uid 10001 --user-group --create-home --home-dir /var/lib/wellclear \
       --shell /usr/sbin/nologin wellclear \
- && install -d -o wellclear -g wellclear /var/lib/wellclear/recordings
+ && install -d -o wellclear -g wellclear /var/lib/wellclear/recordings /var/lib/wellclear/history
 COPY deploy/configs /etc/wellclear/configs
 COPY deploy/scenarios /etc/wellclear/scenarios
 COPY deploy/cyclonedds /etc/wellclear/cyclonedds
-COPY docker/monitor.compose.textproto /etc/wellclear/compose/monitor.textproto
 COPY docker/entrypoint.sh /usr/local/bin/wellclear-entrypoint
 COPY docker/healthcheck.sh /usr/local/bin/wellclear-healthcheck
+COPY docker/missions.sh /usr/local/bin/wellclear-missions
+COPY docker/verdict.sh /usr/local/bin/wellclear-verdict
 COPY --from=build /out/ /usr/local/bin/
 RUN if ldd /usr/local/bin/wellclear-* | grep 'not found'; then \
       echo 'runtime stage: add the package of the library above' >&2; exit 1; fi

@@ -3,7 +3,7 @@
 # no picture is made by hand. Only after a change that shows in them: review
 # `git diff --stat docs/images` and say why in the commit.
 #
-#   docs/images/update.sh [--bin DIR] [--no-dashboard]
+#   docs/images/update.sh [--bin DIR] [--no-dashboard] [--compose]
 #
 #   - paper_*.{positions,distances}.svg: wellclear-sim on the paper's
 #     scenarios (deploy/scenarios/paper_*.textproto, the ones sim_paper_test
@@ -12,17 +12,21 @@
 #     --duration 70 --headless`, the demo as a test), shot with Debian's
 #     headless Chromium (installed by deploy/install-deps.sh with the tests).
 #     About 80 s; --no-dashboard skips it.
+#   - compose-dashboard.png (with --compose): the dashboard 45 s into the
+#     compose demo, shot by tests/docker/compose_test.sh --screenshot (which
+#     builds the image and runs the whole compose test; root, a Docker engine).
 # --bin defaults to build/release/bin (what deploy/demo.sh builds).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bin=build/release/bin
-dashboard=1
+dashboard=1 compose=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --bin) [[ $# -ge 2 ]] || { echo "update.sh: --bin needs a directory (see --help)" >&2; exit 2; }
            bin=$2; shift 2 ;;
     --no-dashboard) dashboard=0; shift ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --compose) compose=1; shift ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "update.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -34,6 +38,10 @@ for name in paper_converging paper_super_conflict paper_v_formation_combined; do
     --distance-svg "docs/images/$name.distances.svg" >/dev/null
   echo "wrote docs/images/$name.positions.svg, $name.distances.svg"
 done
+
+if [[ $compose == 1 ]]; then
+  bash tests/docker/compose_test.sh --screenshot docs/images/compose-dashboard.png
+fi
 
 [[ $dashboard == 1 ]] || exit 0
 chromium=$(command -v chromium || command -v chromium-browser || true)

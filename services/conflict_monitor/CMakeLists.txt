@@ -12,5 +12,6 @@ add_custom_command(OUTPUT ${web_assets_cpp}
 
 wellclear_add_service(wellclear-monitor wellclear_monitor_app
   SOURCES monitor_config.cpp snapshot.cpp metrics.cpp dashboard_state.cpp dashboard_server.cpp
+    verdict.cpp
     alert_history.cpp replay_session.cpp conflict_monitor_app.cpp ${web_assets_cpp}
   PUBLIC wellclear::monitor wellclear::web wellclear::geo wellclear::record PkgConfig::SQLITE3)

@@ -16,6 +16,7 @@
 #include "metrics.hpp"
 #include "replay_session.hpp"
 #include "snapshot.hpp"
+#include "verdict.hpp"
 
 #include "wellclear/core/format.hpp"
 #include "wellclear/monitor/monitor.hpp"
@@ -112,6 +113,7 @@ class MonitorLoop {
     // a document without its fields.
     now_ = WallClockNowNs();
     dashboard_.Publish(now_, SnapshotJson(Inputs(monitor::CycleReport{})).dump(), {}, metrics_);
+    PublishVerdict();
   }
 
   void Tick(const service::Cycle& cycle) {
@@ -137,6 +139,7 @@ class MonitorLoop {
     UpdateMetrics(report);
     metrics_.cycle_seconds.Observe(NsToSeconds(MonotonicNowNs() - started_));
     dashboard_.Publish(now_, std::move(snapshot), std::move(stored), metrics_);
+    PublishVerdict();
   }
 
   /// The dashboard's server, stopped with the loop, and its port.
@@ -197,6 +200,16 @@ class MonitorLoop {
   void WriteAlert(const ConflictAlert& alert) {
     if (auto w = alert_writer_.Write(alert); !w) log_.warn("{}", w.error().message);
     ++metrics_.alerts_published;
+    verdict_.CountSample(alert.level);
+  }
+
+  // Every vehicle with a mission or heard, and what the run has counted.
+  void PublishVerdict() {
+    VehicleModes modes;
+    for (const auto& [id, mission] : missions_by_vehicle_) modes[id] = std::nullopt;
+    for (const auto& [id, v] : monitor_.vehicles()) modes[id] = v.state.mode;
+    dashboard_.PublishVerdict(
+        VerdictJson(modes, verdict_, NsToSeconds(MonotonicNowNs() - start_mono_ns_)).dump());
   }
   void DisposeAlert(const ConflictAlert& alert) {
     if (auto d = alert_writer_.Dispose(alert); !d) log_.warn("{}", d.error().message);
@@ -214,7 +227,9 @@ class MonitorLoop {
       seen |= 1U << level;
       ++metrics_.reached_by_level[level];
     }
+    if (event.kind == monitor::AlertEventKind::kBegin) ++verdict_.encounters_began;
     if (event.kind == monitor::AlertEventKind::kEnd) {
+      verdict_.CountEnd(e.worst_level);
       ended_[key] = {e.alert, started_ + refresh_ns_};
       published_mono_.erase(key);
       levels_seen_.erase(key);
@@ -342,6 +357,8 @@ class MonitorLoop {
   // Levels each active encounter has been at, one bit per level.
   std::map<PairKey, unsigned> levels_seen_;
   MonitorMetrics metrics_;
+  VerdictCounts verdict_;
+  std::int64_t start_mono_ns_ = MonotonicNowNs();
   bus::Reader<VehicleState>& vehicles_;
   bus::Reader<Mission>& missions_;
   bus::Reader<Track>& tracks_;

@@ -129,6 +129,8 @@ void ServeDashboard(web::HttpServer& server, DashboardState& state, const Monito
         [&state] { state.CountBadRequest(); }, web::Access::kToken);
   }
   server.ServeJson("/api/snapshot", [&state] { return state.Snapshot(); });
+  // The live run's verdict; a replay has none.
+  if (replay == nullptr) server.ServeJson("/api/verdict", [&state] { return state.Verdict(); });
   server.ServeJsonQuery(
       "/api/alerts",
       [&state](const web::QueryParams& params) -> Result<std::string> {

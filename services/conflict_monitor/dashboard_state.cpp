@@ -53,6 +53,16 @@ std::string DashboardState::Snapshot() const {
   return snapshot_;
 }
 
+void DashboardState::PublishVerdict(std::string verdict_json) {
+  const std::lock_guard lock(mutex_);
+  verdict_ = std::move(verdict_json);
+}
+
+std::string DashboardState::Verdict() const {
+  const std::lock_guard lock(mutex_);
+  return verdict_;
+}
+
 std::string DashboardState::AlertsSince(StampNs since) const {
   const std::lock_guard lock(mutex_);
   // Events are in time order: skip to the first one after `since`.

@@ -65,6 +65,10 @@ class DashboardState {
   /// The acknowledgements of active alerts.
   [[nodiscard]] std::map<PairKey, Acknowledgement> Acknowledgements() const;
 
+  /// The run's verdict document (/api/verdict), replaced each cycle.
+  void PublishVerdict(std::string verdict_json);
+  [[nodiscard]] std::string Verdict() const;
+
   /// The latest snapshot ("{}" before the first cycle).
   [[nodiscard]] std::string Snapshot() const;
   /// The /api/alerts document: every event with stamp_ns > `since`.
@@ -78,6 +82,7 @@ class DashboardState {
   std::size_t event_history_;
   StampNs stamp_ns_ = 0;
   std::string snapshot_ = "{}";
+  std::string verdict_ = "{}";
   std::deque<StoredEvent> events_;
   std::map<PairKey, monitor::Encounter> active_;
   std::map<PairKey, Acknowledgement> acks_;

@@ -11,6 +11,7 @@
 #include "monitor_config.hpp"
 #include "prometheus_check.hpp"
 #include "snapshot.hpp"
+#include "verdict.hpp"
 
 namespace wellclear::conflict_monitor {
 namespace {
@@ -168,6 +169,59 @@ TEST(Snapshot, HasTheContractFields) {
   EXPECT_DOUBLE_EQ(j["separation"]["min_distance_m"].get<double>(), 12.0);
   EXPECT_TRUE(j["separation"]["min_clearance_m"].is_null());  // not given here
   EXPECT_EQ(j["peers"][0]["state"], "RUNNING");
+}
+
+TEST(Verdict, PendingUntilEveryVehicleArrivedFailOnAConflictSample) {
+  VerdictCounts counts;
+  EXPECT_EQ(Judge({}, counts), Verdict::kPending);  // nothing heard yet
+  VehicleModes modes{
+      {"uav1", VehicleMode::kArrived}, {"uav2", VehicleMode::kEnRoute}, {"uav3", std::nullopt}};
+  EXPECT_EQ(Judge(modes, counts), Verdict::kPending);
+  modes["uav2"] = VehicleMode::kArrived;
+  modes["uav3"] = VehicleMode::kArrived;
+  EXPECT_EQ(Judge(modes, counts), Verdict::kPass);
+  counts.CountSample(AlertLevel::kWarning);
+  counts.CountSample(AlertLevel::kAdvisory);
+  EXPECT_EQ(Judge(modes, counts), Verdict::kPass);
+  for (const AlertLevel bad : {AlertLevel::kConflict, AlertLevel::kCollision}) {
+    VerdictCounts c;
+    c.CountSample(bad);
+    EXPECT_EQ(Judge(modes, c), Verdict::kFail);
+    EXPECT_EQ(Judge({{"uav1", VehicleMode::kEnRoute}}, c), Verdict::kFail);  // final at once
+  }
+}
+
+TEST(Verdict, TheDocumentAndDemoShLine) {
+  VerdictCounts counts;
+  counts.encounters_began = 5;
+  for (const AlertLevel l : {AlertLevel::kAdvisory, AlertLevel::kAdvisory, AlertLevel::kAdvisory,
+                             AlertLevel::kWarning}) {
+    counts.CountEnd(l);
+  }
+  counts.CountSample(AlertLevel::kWarning);
+  const VehicleModes modes{
+      {"uav1", VehicleMode::kArrived}, {"uav2", VehicleMode::kAvoiding}, {"uav3", std::nullopt}};
+  const nlohmann::ordered_json j = VerdictJson(modes, counts, 94.6);
+  EXPECT_EQ(j["verdict"], "PENDING");
+  EXPECT_EQ(j["line"],
+            "PENDING after 95 s: 1/3 vehicles arrived (not: uav2 uav3), encounters ended "
+            "ADVISORY 3, WARNING 1; CONFLICT samples 0, COLLISION samples 0");
+  EXPECT_EQ(j["vehicles"], 3);
+  EXPECT_EQ(j["arrived"], 1);
+  EXPECT_EQ(j["not_arrived"], nlohmann::json::array({"uav2", "uav3"}));
+  EXPECT_EQ(j["encounters_began"], 5);
+  EXPECT_EQ(j["encounters_ended"].dump(),
+            R"({"ADVISORY":3,"WARNING":1,"CONFLICT":0,"COLLISION":0})");
+  EXPECT_EQ(j["conflict_samples"], 0);
+  counts.CountSample(AlertLevel::kCollision);
+  counts.CountSample(AlertLevel::kCollision);
+  const nlohmann::ordered_json failed =
+      VerdictJson({{"uav1", VehicleMode::kArrived}}, counts, 10.2);
+  EXPECT_EQ(failed["verdict"], "FAIL");
+  EXPECT_EQ(failed["collision_samples"], 2);
+  EXPECT_EQ(failed["line"],
+            "FAIL after 10 s: 1/1 vehicles arrived, encounters ended ADVISORY 3, WARNING 1; "
+            "CONFLICT samples 0, COLLISION samples 2");
 }
 
 }  // namespace
