@@ -213,6 +213,13 @@ while [[ $duration -eq 0 || $((SECONDS - started)) -lt $duration ]]; do
   done
   sleep 1
 done
+# 5. The verdict (--duration), the monitor's own (GET /api/verdict, asked
+#    by the script the compose demo's verdict container runs): every
+#    vehicle ARRIVED and no ConflictAlert sample was CONFLICT or COLLISION.
+verdict=""
+if [[ -z $died && $duration -gt 0 ]]; then
+  verdict=$(bash docker/verdict.sh --monitor "127.0.0.1:$http_port" --timeout 0) && passed=1 || passed=0
+fi
 stop_all
 if [[ -n $died ]]; then
   echo "demo: $died stopped unexpectedly after $((SECONDS - started)) s; its last lines:" >&2
@@ -221,21 +228,5 @@ if [[ -n $died ]]; then
 fi
 
 [[ $duration -gt 0 ]] || exit 0
-
-# 5. The verdict (--duration): every vehicle's last mode ARRIVED, and no
-#    ConflictAlert sample on the bus was CONFLICT or COLLISION.
-arrived=0 not_arrived=()
-for id in "${vehicles[@]}"; do
-  last=$(grep -o 'mode [A-Z_]*' "$run_dir/agent-$id.log" | tail -n 1 || true)
-  if [[ $last == "mode ARRIVED" ]]; then arrived=$((arrived + 1)); else not_arrived+=("$id"); fi
-done
-samples() { grep -c "\"level\":\"$1\"" "$run_dir/conflicts.log" || true; }
-conflict=$(samples CONFLICT) collision=$(samples COLLISION)
-# Encounters by worst level, from the monitor's end lines.
-ended() { grep -c "alert end .* worst $1 " "$run_dir/monitor.log" || true; }
-advisory=$(ended ADVISORY) warning=$(ended WARNING)
-verdict=PASS
-[[ $arrived -eq ${#vehicles[@]} && $conflict -eq 0 && $collision -eq 0 ]] || verdict=FAIL
-echo "demo: $verdict after $((SECONDS - started)) s: $arrived/${#vehicles[@]} vehicles arrived${not_arrived:+ (not: ${not_arrived[*]})}," \
-  "encounters ended ADVISORY $advisory, WARNING $warning; CONFLICT samples $conflict, COLLISION samples $collision; logs in $run_dir"
-[[ $verdict == PASS ]]
+echo "demo: ${verdict#verdict: }; logs in $run_dir"
+[[ $passed -eq 1 ]]

@@ -28,7 +28,7 @@ host=${monitor%:*} port=${monitor##*:}
 
 # The body of GET /api/verdict, or nothing.
 fetch() {
-  exec 3<>"/dev/tcp/$host/$port" 2>/dev/null || return 1
+  { exec 3<>"/dev/tcp/$host/$port"; } 2>/dev/null || return 1
   printf 'GET /api/verdict HTTP/1.0\r\nHost: %s\r\n\r\n' "$host" >&3
   local response
   response=$(timeout 5 cat <&3)
@@ -48,7 +48,12 @@ while :; do
   esac
   elapsed=$((SECONDS - start))
   if [[ $elapsed -ge $timeout_s ]]; then
-    echo "verdict: FAIL: no final verdict within $timeout_s s; last: ${line:-the monitor at $monitor did not answer}"
+    # e.g. "FAIL: not final after 313 s: 5/6 vehicles arrived (not: uav3), ..."
+    if [[ -n $line ]]; then
+      echo "verdict: FAIL: ${line/#PENDING/not final}"
+    else
+      echo "verdict: FAIL: the monitor at $monitor did not answer within $timeout_s s"
+    fi
     exit 1
   fi
   if [[ $((elapsed - last_print)) -ge 10 ]]; then

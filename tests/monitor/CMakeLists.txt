@@ -25,3 +25,10 @@ foreach(it encounter:50:180 http:51:120 vertical:63:180 history:71:120)
     DOMAIN ${domain} TIMEOUT ${timeout})
 endforeach()
 target_link_libraries(monitor_history_integration_test PRIVATE PkgConfig::SQLITE3)
+
+# The verdict (/api/verdict) through docker/verdict.sh against a real
+# monitor and wellclear-topic publishers (issue 27).
+add_test(NAME monitor_verdict_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verdict_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(monitor_verdict_test PROPERTIES LABELS integration TIMEOUT 120
+  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds/loopback.xml;WELLCLEAR_TEST_DOMAIN=66")
