@@ -176,7 +176,7 @@ start tracker "$bin/wellclear-tracker" --config "$tracker_config" "${common[@]}"
 start monitor "$bin/wellclear-monitor" --config "$monitor_config" \
   --http-port "$http_port" --history "$run_dir/alerts.sqlite" "${common[@]}"
 start recorder "$bin/wellclear-record" --out "$run_dir/demo.wcr" "${record_flags[@]}" "${common[@]}"
-# Every ConflictAlert sample on the bus, for the verdict and for the record.
+# Every ConflictAlert sample on the bus, for the record (conflicts.log).
 start conflicts "$bin/wellclear-topic" "${common[@]}" echo conflict
 # The routes as Missions (transient local): the dashboard draws them, and a
 # monitor started later still gets them. demo.sh is the scenario's operator.

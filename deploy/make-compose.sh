@@ -311,20 +311,25 @@ EOF
 
 # ---- the services' configs inside the network: demo.sh's, with the hosts
 #      that differ. Each substitution must have matched.
-derive() {  # derive SOURCE TARGET WHAT SED
-  local source=$deploy/configs/$1 target=$tmp/configs/compose/$2 what=$3 expr=$4
+derive() {  # derive SOURCE TARGET WHAT SED_EXPRESSION...
+  local name=$1 source=$deploy/configs/$1 target=$tmp/configs/compose/$2 what=$3 e
+  shift 3
+  local sed_args=()
+  for e in "$@"; do
+    sed -e "$e" "$source" | cmp -s - "$source" &&
+      fail "configs/$name: '$e' matches nothing (the generator is stale)"
+    sed_args+=(-e "$e")
+  done
   {
     echo "# $generated"
     echo "#"
-    echo "# configs/$1 inside docker-compose.yml: $what."
-    sed -e "$expr" "$source"
+    echo "# configs/$name inside docker-compose.yml: $what."
+    sed "${sed_args[@]}" "$source"
   } >"$target"
-  cmp -s <(sed 1,3d "$target") "$source" && fail "configs/$1: '$expr' matched nothing (the generator is stale)"
-  return 0
 }
 derive traffic_demo.textproto traffic.textproto \
   "the SBS-1 server on every interface of its container, for the tracker's" \
-  's|^\(sbs_server {.*host: \)"127.0.0.1"|\1"0.0.0.0"|; s|^scenario: "\.\./|scenario: "../../|'
+  's|^\(sbs_server {.*host: \)"127.0.0.1"|\1"0.0.0.0"|' 's|^scenario: "\.\./|scenario: "../../|'
 derive tracker_demo.textproto tracker.textproto \
   "the SBS-1 feed from the traffic container" \
   's|^\(sbs {.*host: \)"127.0.0.1"|\1"traffic"|'

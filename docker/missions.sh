@@ -27,6 +27,5 @@ echo "missions: ${#missions[@]} published from $scenario"
 # Any publisher that ends on its own is an error: the container restarts.
 wait -n "${pids[@]}"
 echo "missions: a publisher ended" >&2
-stop_rc=1
 kill -TERM "${pids[@]}" 2>/dev/null
-exit "$stop_rc"
+exit 1
