@@ -7,7 +7,7 @@
 #   tests/docker/base-image.sh            build debian:bookworm-slim if missing
 #   tests/docker/base-image.sh --force    rebuild it even if present
 #
-# Needs root (debootstrap) and a running dockerd (tests/docker/dockerd.sh).
+# Needs root (debootstrap) and a running dockerd (compose_test.sh starts one).
 set -euo pipefail
 
 image=debian:bookworm-slim

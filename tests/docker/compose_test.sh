@@ -102,11 +102,14 @@ up_and_judge() {
   log "up (WELLCLEAR_AGENTS=$1): $("${compose[@]}" ps -q | wc -l) containers"
   url="http://$("${compose[@]}" port monitor 8080)"
   log "dashboard at $url"
-  if [[ -n $screenshot && $1 -eq 0 ]]; then shoot "$url" & fi
+  # Its own pid: a bare `wait` would also wait for the dockerd this script
+  # may have started above, which never ends.
+  local shooter=""
+  if [[ -n $screenshot && $1 -eq 0 ]]; then shoot "$url" & shooter=$!; fi
   local expect=$2
   timeout "$verdict_timeout_s" "${compose[@]}" run --rm -T verdict >"$work/verdict.out" 2>&1 || true
   sed 's/^/  /' "$work/verdict.out"
-  wait
+  [[ -z $shooter ]] || wait "$shooter"
   line=$(grep '^verdict: ' "$work/verdict.out" | tail -n 1)
   [[ $line == "verdict: PASS "*" $expect/$expect vehicles arrived,"* ]] ||
     fail "the verdict is not PASS with $expect/$expect vehicles: ${line:-none within $verdict_timeout_s s}"
