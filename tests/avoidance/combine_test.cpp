@@ -139,6 +139,11 @@ TEST(Combine, GridGroupingEqualsBruteForceOnRandomSets) {
         EXPECT_EQ(lean[g].velocity, groups[g].obstacle.velocity);
       }
     }
+    // (flocks of 100 and more: too many pairs near in velocity, the
+    // position grid was built too)
+    if (n >= 400) {
+      EXPECT_GT(ws.grid.size(), 0u) << "trial " << trial;
+    }
   }
 }
 
@@ -161,8 +166,11 @@ TEST(Combine, GroupingThroughTheVelocityGridEqualsBruteForce) {
   CombineWorkspace ws;
   std::vector<int> labels;
   LabelParallelGroups(obstacles, {7.5, 0.5}, ws, labels);
-  // (the velocity grid is the one searched: it has fewer pairs to try)
-  ASSERT_LT(ws.velocity_grid.NearPairCount(), ws.grid.NearPairCount());
+  // (the velocity grid is the one searched: it has few pairs to try, so few
+  // that the position grid is not even built)
+  ASSERT_GT(ws.velocity_grid.size(), 0u);
+  ASSERT_LT(ws.velocity_grid.NearPairCount(), 8 * obstacles.size());
+  ASSERT_EQ(ws.grid.size(), 0u);
   // Then the groups are those of trying every pair, twins included
   const auto groups = CombineParallelObstacles(obstacles, {7.5, 0.5});
   const auto expected = BruteForceGroups(obstacles, 7.5, 0.5);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -145,6 +146,57 @@ TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
   std::vector<std::string> ids;
   for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
   EXPECT_THAT(ids, ::testing::UnorderedElementsAre("bird", "uav2"));
+}
+
+// The obstacles of a tick as id → position.
+std::map<std::string, Vec2> InUse(const AgentCore& core) {
+  std::map<std::string, Vec2> out;
+  for (const ObstacleInUse& o : core.obstacles_in_use()) out.emplace(std::string(o.id), o.position);
+  return out;
+}
+
+TEST(AgentCore, TheTrackTableFollowsTracksThatComeGoAndComeBackInAnyOrder) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  const Vec2 zero = Vec2::Zero();
+  auto track = [&](const std::string& id, double x) {
+    return MakeTrack(id, Vec2(x, 0.0), zero, kT0);  // stamped kT0: no propagation
+  };
+  // Given three tracks in one order, a tick, then the same in another order
+  // with new positions (the n-th call no longer names the n-th track)
+  for (const char* id : {"a", "b", "c"}) core.OnTrack(track(id, 10.0), kT0);
+  core.Tick(kAtOrigin, kT0);
+  core.OnTrack(track("c", 33.0), kT0 + kTick);
+  core.OnTrack(track("a", 31.0), kT0 + kTick);
+  core.OnTrack(track("b", 32.0), kT0 + kTick);
+  core.Tick(kAtOrigin, kT0 + kTick);
+  // Then each id has its own new state
+  EXPECT_EQ(InUse(core),
+            (std::map<std::string, Vec2>{
+                {"a", Vec2(31.0, 0.0)}, {"b", Vec2(32.0, 0.0)}, {"c", Vec2(33.0, 0.0)}}));
+  // When b goes stale and is dropped, c is deleted, and two new tracks come
+  // (they take the freed places): only a and the new ones are obstacles
+  const StampNs later = kT0 + 2 * kNsPerSecond;
+  core.OnTrack(track("a", 41.0), later);
+  Track deleted = track("c", 43.0);
+  deleted.status = TrackStatus::kDeleted;
+  core.OnTrack(deleted, later);
+  core.Tick(kAtOrigin, later);
+  EXPECT_EQ(InUse(core), (std::map<std::string, Vec2>{{"a", Vec2(41.0, 0.0)}}));
+  core.OnTrack(track("d", 54.0), later + kTick);
+  core.OnTrack(track("a", 51.0), later + kTick);
+  core.OnTrack(track("e", 55.0), later + kTick);
+  core.Tick(kAtOrigin, later + kTick);
+  EXPECT_EQ(InUse(core),
+            (std::map<std::string, Vec2>{
+                {"a", Vec2(51.0, 0.0)}, {"d", Vec2(54.0, 0.0)}, {"e", Vec2(55.0, 0.0)}}));
+  // And a deleted id that comes back is a track again
+  core.OnTrack(track("c", 63.0), later + 2 * kTick);
+  core.OnTrack(track("a", 61.0), later + 2 * kTick);
+  const TickResult r = core.Tick(kAtOrigin, later + 2 * kTick);
+  EXPECT_EQ(InUse(core).at("c"), Vec2(63.0, 0.0));
+  EXPECT_EQ(InUse(core).size(), 4u);      // a, c and d, e (heard 0.1 s ago)
+  EXPECT_EQ(r.nearest_obstacle_id, "d");  // at rest, r_k alike: the nearest position
 }
 
 TEST(AgentCore, VehiclesAreObstaclesAtTheirFilteredPositionWithTheirSafetyRadius) {

@@ -17,6 +17,11 @@ constexpr double kContainTolerance_m = 1e-7;
 // Below this many obstacles the pairwise loop is cheaper than a grid.
 constexpr std::size_t kGridThreshold = 32;
 
+// Pairs near in velocity per obstacle below which trying them costs less
+// than building the position grid to look for fewer (a pair tried is a few
+// instructions, a grid built and counted about a hundred per obstacle).
+constexpr std::size_t kFewPairsPerObstacle = 8;
+
 bool Contains(const Circle& outer, const Circle& inner) {
   return (inner.centre - outer.centre).norm() + inner.radius_m <=
          outer.radius_m + kContainTolerance_m;
@@ -167,21 +172,31 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
       for (std::size_t j = i + 1; j < n; ++j) link_if_close(i, j);
     }
   } else {
-    // A uniform grid (cells at least as wide as the longest possible link):
-    // the pairs tried are those in neighbouring cells, so the cost grows with
-    // the local density, not with n².
-    // The same with velocities, cells of the tolerance: a linked pair is
-    // near in both grids, and the one with fewer pairs to try is searched.
-    ws.points.clear();
-    for (const MovingObstacle& o : obstacles) ws.points.push_back(o.position);
-    ws.grid.Build(ws.points, cell * (1.0 + 1e-6));  // a margin for the rounding of cell indices
-    const PointGrid* search = &ws.grid;
+    // A uniform grid over the velocities (cells of the tolerance) or the
+    // positions (cells at least as wide as the longest possible link): a
+    // linked pair is near in both, and the pairs tried are those of
+    // neighbouring cells, so the cost grows with the local density, not with
+    // n². Traffic of many headings has few pairs near in velocity: when
+    // those are few the position grid is not built at all; otherwise (a
+    // flock, obstacles at rest) the grid with fewer pairs is searched. Which
+    // grid is searched never changes the groups: a group's root is always
+    // its smallest member, whatever the order in which pairs are linked.
+    // The margins cover the rounding of cell indices.
+    const PointGrid* search = nullptr;
+    std::size_t velocity_pairs = 0;
     const double tolerance = params.velocity_tolerance_mps;
     if (finite_velocity && tolerance > 0.0 && std::isfinite(tolerance)) {
       ws.velocities.clear();
       for (const MovingObstacle& o : obstacles) ws.velocities.push_back(o.velocity);
       ws.velocity_grid.Build(ws.velocities, tolerance * (1.0 + 1e-6));
-      if (ws.velocity_grid.NearPairCount() < ws.grid.NearPairCount()) search = &ws.velocity_grid;
+      search = &ws.velocity_grid;
+      velocity_pairs = ws.velocity_grid.NearPairCount();
+    }
+    if (search == nullptr || velocity_pairs > kFewPairsPerObstacle * n) {
+      ws.points.clear();
+      for (const MovingObstacle& o : obstacles) ws.points.push_back(o.position);
+      ws.grid.Build(ws.points, cell * (1.0 + 1e-6));
+      if (search == nullptr || ws.grid.NearPairCount() <= velocity_pairs) search = &ws.grid;
     }
     search->ForEachNearPair([&](std::uint32_t i, std::uint32_t j) { link_if_close(i, j); });
   }

@@ -35,20 +35,58 @@ bool AgentCore::OnMission(const Mission& mission) {
   return true;
 }
 
+std::uint32_t AgentCore::SlotFor(const std::string& track_id) {
+  if (const auto it = slot_of_.find(track_id); it != slot_of_.end()) return it->second;
+  std::uint32_t slot;
+  if (free_slots_.empty()) {
+    slot = static_cast<std::uint32_t>(slots_.size());
+    slots_.emplace_back();
+    in_use_current_ = false;  // the ids' strings may have moved
+  } else {
+    slot = free_slots_.back();
+    free_slots_.pop_back();
+  }
+  slots_[slot].track_id = track_id;
+  slots_[slot].used = true;
+  slot_of_.emplace(track_id, slot);
+  return slot;
+}
+
+void AgentCore::FreeSlot(std::uint32_t slot) {
+  TrackSlot& s = slots_[slot];
+  slot_of_.erase(s.track_id);
+  s.used = false;
+  s.track_id.clear();  // no hint matches it
+  free_slots_.push_back(slot);
+}
+
 bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
   const std::size_t call = track_calls_++;
-  TrackEntry* hint = call < track_hints_.size() ? track_hints_[call] : nullptr;
-  if (hint == nullptr || hint->track.track_id != track.track_id) {
-    hint = &tracks_[track.track_id];
+  std::uint32_t slot = 0;
+  if (call < track_hints_.size() && slots_[track_hints_[call]].used &&
+      slots_[track_hints_[call]].track_id == track.track_id) {
+    slot = track_hints_[call];
+  } else {
+    slot = SlotFor(track.track_id);
     if (call < track_hints_.size()) {
-      track_hints_[call] = hint;
+      track_hints_[call] = slot;
     } else if (call == track_hints_.size()) {
-      track_hints_.push_back(hint);
+      track_hints_.push_back(slot);
     }
   }
-  TrackEntry& entry = *hint;
-  entry.track = track;  // assignment reuses the entry's string buffers
-  entry.received_ns = received_ns;
+  TrackSlot& s = slots_[slot];
+  if (s.external_id != track.external_id) s.external_id = track.external_id;
+  s.deleted = track.status == TrackStatus::kDeleted;
+  s.has_altitude = track.has_altitude;
+  s.received_ns = received_ns;
+  s.stamp_ns = track.stamp_ns;
+  s.source_stamp_ns = track.source_stamp_ns;
+  s.position = track.position;
+  s.velocity = track.velocity;
+  s.position_covariance = track.position_covariance;
+  s.radius_m = track.radius_m;
+  s.altitude_m = track.altitude_m;
+  s.vertical_speed_mps = track.vertical_speed_mps;
   if (!last_position_) return true;
   const double reach =
       settings_.vehicle.avoidance_radius_m + track.radius_m +
@@ -86,21 +124,18 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
   options.radius_growth_mps = failsafe ? settings_.failsafe_radius_growth_mps : 0.0;
   world_.Begin(now_ns, options);
   track_calls_ = 0;
-  obstacle_ids_.clear();
+  obstacle_slots_.clear();
   vehicle_ids_.clear();
-  source_stamps_.clear();
   in_use_current_ = false;
   const double limit_s =
       failsafe ? settings_.failsafe_max_track_age_s : settings_.staleness_timeout_s;
-  for (auto it = tracks_.begin(); it != tracks_.end();) {
-    const Track& t = it->second.track;
-    if (t.status == TrackStatus::kDeleted ||
-        NsToSeconds(now_ns - it->second.received_ns) > limit_s) {
-      it = tracks_.erase(it);
-      track_hints_.clear();
+  for (std::uint32_t slot = 0; slot < slots_.size(); ++slot) {
+    const TrackSlot& t = slots_[slot];
+    if (!t.used) continue;
+    if (t.deleted || NsToSeconds(now_ns - t.received_ns) > limit_s) {
+      FreeSlot(slot);
       continue;
     }
-    ++it;
     // A track of a cooperative vehicle is that vehicle, which is avoided
     // through its own VehicleState (or is this vehicle itself).
     if (!t.external_id.empty() && cooperative_ids_.count(t.external_id) != 0) continue;
@@ -109,8 +144,7 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
     if (t.has_altitude) known.vertical = {t.altitude_m, 0.0};
     known.vertical_speed_mps = t.has_altitude ? t.vertical_speed_mps : 0.0;
     world_.AddObstacle(known);
-    obstacle_ids_.emplace_back(t.track_id);
-    source_stamps_.push_back(t.source_stamp_ns);
+    obstacle_slots_.push_back(slot);
     out.newest_source_stamp_ns = std::max(out.newest_source_stamp_ns, t.source_stamp_ns);
   }
   for (auto it = vehicles_.begin(); it != vehicles_.end();) {
@@ -205,7 +239,8 @@ TickResult AgentCore::Tick(const avoidance::Kinematics& own, StampNs now_ns) {
   const Nearest nearest = FindNearest(world_, xi, vehicle.gain_l, -1, band());
   if (nearest.index >= 0) {
     const auto k = static_cast<std::size_t>(nearest.index);
-    out.nearest_obstacle_id.assign(nearest.is_vehicle ? vehicle_ids_[k] : obstacle_ids_[k]);
+    out.nearest_obstacle_id.assign(nearest.is_vehicle ? std::string_view(vehicle_ids_[k])
+                                                      : slots_[obstacle_slots_[k]].track_id);
     out.nearest_clearance_m = std::isfinite(nearest.clearance_m) ? nearest.clearance_m : 0.0;
   }
   return out;
@@ -218,9 +253,10 @@ const std::vector<ObstacleInUse>& AgentCore::obstacles_in_use() const {
   const auto obstacles = world_.obstacles();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const Obstacle& o = obstacles[k];
-    in_use_.push_back({obstacle_ids_[k], o.position, o.velocity,
+    const TrackSlot& slot = slots_[obstacle_slots_[k]];
+    in_use_.push_back({slot.track_id, o.position, o.velocity,
                        avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m, false,
-                       source_stamps_[k]});
+                       slot.source_stamp_ns});
   }
   const auto vehicles = world_.vehicles();
   for (std::size_t j = 0; j < vehicles.size(); ++j) {

@@ -132,9 +132,22 @@ class AgentCore {
   [[nodiscard]] const std::vector<ObstacleInUse>& obstacles_in_use() const;
 
  private:
-  struct TrackEntry {
-    Track track;
+  // What a tick takes of a Track (the rest of the sample is not kept).
+  struct TrackSlot {
+    std::string track_id;  // the table's key for this slot
+    std::string external_id;
+    bool used = false;  // false: on the free list
+    bool deleted = false;
+    bool has_altitude = false;
     StampNs received_ns = 0;
+    StampNs stamp_ns = 0;
+    StampNs source_stamp_ns = 0;
+    Vec2 position = Vec2::Zero();
+    Vec2 velocity = Vec2::Zero();
+    Mat2 position_covariance = Mat2::Zero();
+    double radius_m = 0.0;
+    double altitude_m = 0.0;
+    double vertical_speed_mps = 0.0;
   };
   struct VehicleEntry {
     VehicleState state;
@@ -156,12 +169,20 @@ class AgentCore {
   std::uint32_t mission_revision_ = 0;
   bool has_mission_ = false;
   bool arrived_reported_ = false;
-  std::unordered_map<std::string, TrackEntry> tracks_;
-  // The entries OnTrack found, in the order of the calls since the last
-  // tick: a tracker sends its tracks in the same order every cycle, so the
-  // n-th call is usually for the n-th entry again and needs no hashing.
-  // Cleared when an entry is erased (the pointers are the map's nodes).
-  std::vector<TrackEntry*> track_hints_;
+  [[nodiscard]] std::uint32_t SlotFor(const std::string& track_id);
+  void FreeSlot(std::uint32_t slot);
+
+  // The track table: slots in one array (a tick walks them in order; a
+  // dropped track's slot goes on the free list and is taken again by the
+  // next new track) and the slot of each track id.
+  std::vector<TrackSlot> slots_;
+  std::vector<std::uint32_t> free_slots_;
+  std::unordered_map<std::string, std::uint32_t> slot_of_;
+  // The slots OnTrack found, in the order of the calls since the last tick:
+  // a tracker sends its tracks in the same order every cycle, so the n-th
+  // call is usually for the n-th slot again and needs no hashing (a hint is
+  // taken when the slot still holds that id).
+  std::vector<std::uint32_t> track_hints_;
   std::size_t track_calls_ = 0;
   std::unordered_map<std::string, VehicleEntry> vehicles_;
   std::unordered_map<std::string, bool> cooperative_ids_;  // every vehicle_id ever heard
@@ -176,11 +197,13 @@ class AgentCore {
   double vertical_speed_mps_ = 0.0;
   std::vector<AgentEvent> pending_events_;
   // The last tick's view: obstacles then vehicles in the World's order, with
-  // the id and source stamp of each; in_use_ is formed from them on demand.
+  // where each one's id is (an obstacle's slot stays in use until the next
+  // tick); in_use_ is formed from them on demand, again after a new slot
+  // (the slots may have moved).
   World world_;
   Guidance guidance_;
-  std::vector<std::string_view> obstacle_ids_, vehicle_ids_;
-  std::vector<StampNs> source_stamps_;
+  std::vector<std::uint32_t> obstacle_slots_;
+  std::vector<std::string_view> vehicle_ids_;
   mutable std::vector<ObstacleInUse> in_use_;
   mutable bool in_use_current_ = false;
 };
