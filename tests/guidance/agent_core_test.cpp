@@ -158,42 +158,34 @@ std::map<std::string, Vec2> InUse(const AgentCore& core) {
 TEST(AgentCore, TheTrackTableFollowsTracksThatComeGoAndComeBackInAnyOrder) {
   AgentCore core(Settings());
   core.SetRoute({Vec2(100.0, 0.0)});
-  const Vec2 zero = Vec2::Zero();
-  auto track = [&](const std::string& id, double x) {
-    return MakeTrack(id, Vec2(x, 0.0), zero, kT0);  // stamped kT0: no propagation
+  using Positions = std::map<std::string, Vec2>;
+  // Feeds tracks at rest on the x axis (stamped kT0: no propagation, x is
+  // what the tick sees) in the order given, then ticks.
+  auto tick = [&](StampNs now, std::initializer_list<std::pair<const char*, double>> tracks) {
+    for (const auto& [id, x] : tracks)
+      core.OnTrack(MakeTrack(id, Vec2(x, 0.0), Vec2::Zero(), kT0), now);
+    return core.Tick(kAtOrigin, now);
   };
   // Given three tracks in one order, a tick, then the same in another order
   // with new positions (the n-th call no longer names the n-th track)
-  for (const char* id : {"a", "b", "c"}) core.OnTrack(track(id, 10.0), kT0);
-  core.Tick(kAtOrigin, kT0);
-  core.OnTrack(track("c", 33.0), kT0 + kTick);
-  core.OnTrack(track("a", 31.0), kT0 + kTick);
-  core.OnTrack(track("b", 32.0), kT0 + kTick);
-  core.Tick(kAtOrigin, kT0 + kTick);
+  tick(kT0, {{"a", 10.0}, {"b", 10.0}, {"c", 10.0}});
+  tick(kT0 + kTick, {{"c", 33.0}, {"a", 31.0}, {"b", 32.0}});
   // Then each id has its own new state
   EXPECT_EQ(InUse(core),
-            (std::map<std::string, Vec2>{
-                {"a", Vec2(31.0, 0.0)}, {"b", Vec2(32.0, 0.0)}, {"c", Vec2(33.0, 0.0)}}));
-  // When b goes stale and is dropped, c is deleted, and two new tracks come
-  // (they take the freed places): only a and the new ones are obstacles
+            (Positions{{"a", Vec2(31.0, 0.0)}, {"b", Vec2(32.0, 0.0)}, {"c", Vec2(33.0, 0.0)}}));
+  // When b goes stale and is dropped and c is deleted, only a is left
   const StampNs later = kT0 + 2 * kNsPerSecond;
-  core.OnTrack(track("a", 41.0), later);
-  Track deleted = track("c", 43.0);
+  Track deleted = MakeTrack("c", Vec2(43.0, 0.0), Vec2::Zero(), kT0);
   deleted.status = TrackStatus::kDeleted;
   core.OnTrack(deleted, later);
-  core.Tick(kAtOrigin, later);
-  EXPECT_EQ(InUse(core), (std::map<std::string, Vec2>{{"a", Vec2(41.0, 0.0)}}));
-  core.OnTrack(track("d", 54.0), later + kTick);
-  core.OnTrack(track("a", 51.0), later + kTick);
-  core.OnTrack(track("e", 55.0), later + kTick);
-  core.Tick(kAtOrigin, later + kTick);
+  tick(later, {{"a", 41.0}});
+  EXPECT_EQ(InUse(core), (Positions{{"a", Vec2(41.0, 0.0)}}));
+  // and two new tracks take the freed places
+  tick(later + kTick, {{"d", 54.0}, {"a", 51.0}, {"e", 55.0}});
   EXPECT_EQ(InUse(core),
-            (std::map<std::string, Vec2>{
-                {"a", Vec2(51.0, 0.0)}, {"d", Vec2(54.0, 0.0)}, {"e", Vec2(55.0, 0.0)}}));
+            (Positions{{"a", Vec2(51.0, 0.0)}, {"d", Vec2(54.0, 0.0)}, {"e", Vec2(55.0, 0.0)}}));
   // And a deleted id that comes back is a track again
-  core.OnTrack(track("c", 63.0), later + 2 * kTick);
-  core.OnTrack(track("a", 61.0), later + 2 * kTick);
-  const TickResult r = core.Tick(kAtOrigin, later + 2 * kTick);
+  const TickResult r = tick(later + 2 * kTick, {{"c", 63.0}, {"a", 61.0}});
   EXPECT_EQ(InUse(core).at("c"), Vec2(63.0, 0.0));
   EXPECT_EQ(InUse(core).size(), 4u);      // a, c and d, e (heard 0.1 s ago)
   EXPECT_EQ(r.nearest_obstacle_id, "d");  // at rest, r_k alike: the nearest position
