@@ -168,7 +168,38 @@ TEST(Guidance, AVehicleIsNotItsOwnObstacle) {
 
 // The grid leaves out only inactive obstacles and keeps the order: the
 // command is the same, bit for bit, as with every obstacle and vehicle.
-TEST(Guidance, AnIndexedWorldGivesTheSameCommandsAsEveryObstacle) {
+// The law on every obstacle of the reader's set and every other vehicle, in
+// the World's order, nothing left out: what a step must give.
+Vec2 CommandOnEverything(const World& world, const VehicleInput& in, const Vec2& target) {
+  const double l = in.vehicle.gain_l;
+  const ObstacleSet& set = world.ForReader({in.vehicle.avoidance_radius_m, in.band});
+  std::vector<avoidance::FilteredObstacle> all;
+  std::vector<Vec2> velocities;
+  for (const Obstacle& o : set.obstacles) {
+    all.push_back({avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m});
+    velocities.push_back(o.velocity);
+  }
+  const auto vehicles = world.vehicles();
+  for (std::size_t j = 0; j < vehicles.size(); ++j) {
+    if (static_cast<int>(j) == in.self_index) continue;
+    all.push_back({vehicles[j].filtered_position, vehicles[j].radius_m});
+    velocities.push_back(vehicles[j].velocity);
+  }
+  const avoidance::Motion motion{in.own.velocity, velocities};
+  const Vec2 xi = avoidance::FilteredPosition(in.own.position, in.own.velocity, l);
+  return avoidance::ComputeCommand(xi, target, all, in.vehicle, in.law,
+                                   in.law.extended() ? &motion : nullptr)
+      .command;
+}
+
+TEST(Guidance, IndexedOrNotAWorldGivesTheCommandsOfTheLawOnEveryObstacle) {
+  // The paper's law, and one with every extension (their look-ahead widens
+  // what can matter).
+  avoidance::LawParams extended;
+  extended.closing_speed_tau_s = 1.0;
+  extended.look_ahead_s = 2.0;
+  extended.vo_filter_horizon_s = 3.0;
+  extended.overtaking_gain = 0.5;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pos(-300.0, 300.0), vel(-8.0, 8.0), r(0.5, 15.0);
   for (int trial = 0; trial < 10; ++trial) {
@@ -198,15 +229,20 @@ TEST(Guidance, AnIndexedWorldGivesTheSameCommandsAsEveryObstacle) {
     Guidance a, b;
     const std::vector<Vec2> route{Vec2(0.0, 0.0)};
     int active = 0;
-    for (std::size_t i = 0; i < vehicles.size(); ++i) {
-      VehicleInput in = Flying(vehicles[i], route);
-      in.self_index = static_cast<int>(i);
-      const StepResult& all = a.Step(plain, in);
-      const StepResult& near = b.Step(indexed, in);
-      EXPECT_EQ(all.command, near.command) << "trial " << trial << " vehicle " << i;
-      EXPECT_EQ(all.law->active_count, near.law->active_count);
-      EXPECT_LE(near.law_obstacles.size(), all.law_obstacles.size());
-      active += all.law->active_count;
+    for (const avoidance::LawParams& law : {kLaw, extended}) {
+      for (std::size_t i = 0; i < vehicles.size(); ++i) {
+        VehicleInput in{vehicles[i], kVehicle, law, {route, 0, 1.0}};
+        in.self_index = static_cast<int>(i);
+        const StepResult& all = a.Step(plain, in);
+        const StepResult& near = b.Step(indexed, in);
+        const Vec2 expected = CommandOnEverything(plain, in, all.target);
+        EXPECT_EQ(all.command, expected) << "trial " << trial << " vehicle " << i;
+        EXPECT_EQ(near.command, expected) << "trial " << trial << " vehicle " << i;
+        EXPECT_EQ(all.law->active_count, near.law->active_count);
+        // (both leave out what cannot be active)
+        EXPECT_LT(all.law_obstacles.size(), obstacles.size() + vehicles.size() - 1);
+        active += all.law->active_count;
+      }
     }
     EXPECT_GT(active, 0) << "the trial must have vehicles that avoid something";
   }

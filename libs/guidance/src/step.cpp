@@ -135,9 +135,10 @@ const StepResult& Guidance::Step(const World& world, const VehicleInput& in) {
 
 // The law's obstacles: those of `set` (as they are, or combined for this
 // r_a), then the other vehicles, each in the World's order, those whose
-// volumes meet the vehicle's band (a combined set holds only its band's). An
-// indexed World leaves out only what is beyond the avoidance area (inactive:
-// the law adds nothing for it), so the command is the same.
+// volumes meet the vehicle's band (a combined set holds only its band's).
+// Obstacles beyond the avoidance area and what the extensions look ahead are
+// left out (inactive: the law adds nothing for them), so the command is the
+// same; an indexed World leaves out such vehicles too.
 void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, const Vec2& xi,
                                 const ObstacleSet& set) {
   const double l = in.vehicle.gain_l;
@@ -159,14 +160,20 @@ void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, cons
       std::max({in.law.closing_speed_tau_s, in.law.look_ahead_s, in.law.vo_filter_horizon_s});
   const double own_speed = in.own.velocity.norm();
   const double obstacle_growth = tau > 0.0 ? tau * (own_speed + set.max_speed_mps) : 0.0;
-  ForEachInOrder(world, set.grid, set.obstacles.size(), xi,
-                 r_a + set.max_radius_m + set.max_speed_mps / l + obstacle_growth, candidates_,
-                 [&](std::size_t k) {
-                   if (filter && !VerticallyOverlap(band, set.vertical[k])) return;
-                   const Obstacle& o = set.obstacles[k];
-                   if (motion) velocity[n] = o.velocity;
-                   out[n++] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
-                 });
+  // Every obstacle that can be active has its p_k within this of ξ: the
+  // grid of an indexed World finds those; without one each is checked here
+  // (with the grid's margin for rounding).
+  const double reach = r_a + set.max_radius_m + set.max_speed_mps / l + obstacle_growth;
+  const bool check_reach = !world.options().index;
+  const double margined = reach * (1.0 + 1e-9);
+  const double reach_sq = margined * margined;
+  ForEachInOrder(world, set.grid, set.obstacles.size(), xi, reach, candidates_, [&](std::size_t k) {
+    const Obstacle& o = set.obstacles[k];
+    if (check_reach && (o.position - xi).squaredNorm() > reach_sq) return;
+    if (filter && !VerticallyOverlap(band, set.vertical[k])) return;
+    if (motion) velocity[n] = o.velocity;
+    out[n++] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
+  });
   if (world.options().vehicles_are_obstacles) {
     const int self = in.self_index;
     const double vehicle_growth =

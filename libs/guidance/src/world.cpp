@@ -22,6 +22,7 @@ void World::Begin(StampNs now_ns, const WorldOptions& options) {
   plain_.vertical.clear();
   vehicles_.clear();
   any_bounded_obstacle_ = false;
+  plain_max_radius_m_ = plain_max_speed_sq_ = 0.0;
   combined_used_ = 0;
   max_vehicle_radius_m_ = 0.0;
   max_vehicle_speed_mps_ = 0.0;
@@ -39,8 +40,10 @@ void World::Finish(const Readers& readers) {
       points_.push_back(v.filtered_position);
     }
     vehicle_grid_.Build(points_, readers.max_avoidance_radius_m + max_vehicle_radius_m_);
-    Index(plain_, readers);
   }
+  plain_.max_radius_m = plain_max_radius_m_;
+  plain_.max_speed_mps = std::sqrt(plain_max_speed_sq_);
+  if (options_.index) Index(plain_, readers);
   // Combined obstacles depend only on the grouping reader's r_a; one
   // obstacle is a group of one, itself.
   if (!CombinesAny()) return;
@@ -71,19 +74,24 @@ void World::Finish(const Readers& readers) {
         {view.avoidance_radius_m, options_.combine_velocity_tolerance_mps,
          options_.combine_with_grid},
         set.workspace, set.obstacles);
+    Bound(set);
     if (options_.index) Index(set, readers);
   }
 }
 
+void World::Bound(ObstacleSet& set) {
+  double radius = 0.0, speed_sq = 0.0;
+  for (const Obstacle& o : set.obstacles) {
+    radius = std::max(radius, o.radius_m);
+    speed_sq = std::max(speed_sq, o.velocity.squaredNorm());
+  }
+  set.max_radius_m = radius;
+  set.max_speed_mps = std::sqrt(speed_sq);
+}
+
 void World::Index(ObstacleSet& set, const Readers& readers) {
   points_.clear();
-  set.max_radius_m = 0.0;
-  set.max_speed_mps = 0.0;
-  for (const Obstacle& o : set.obstacles) {
-    points_.push_back(o.position);
-    set.max_radius_m = std::max(set.max_radius_m, o.radius_m);
-    set.max_speed_mps = std::max(set.max_speed_mps, o.velocity.norm());
-  }
+  for (const Obstacle& o : set.obstacles) points_.push_back(o.position);
   set.grid.Build(points_, readers.max_avoidance_radius_m + set.max_radius_m +
                               set.max_speed_mps / readers.min_gain_l);
 }

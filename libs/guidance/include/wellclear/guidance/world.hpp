@@ -111,8 +111,9 @@ struct Vehicle {
 };
 
 /// The obstacles as the law of some readers sees them: as they are, or
-/// combined for one r_a; with a grid and the bounds its searches need (a
-/// reader's ξ_k = p_k + v_k/l lies within max |v_k| / l of the indexed p_k).
+/// combined for one r_a; with the bounds a search for the ones near a reader
+/// needs (its ξ_k = p_k + v_k/l lies within max |v_k| / l of p_k) and, in a
+/// World with index, a grid.
 struct ObstacleSet {
   /// The grouping's view (combined sets): its r_a and the band whose
   /// obstacles were grouped (everywhere when no band applies).
@@ -124,8 +125,8 @@ struct ObstacleSet {
   std::vector<VerticalExtent> vertical;
   avoidance::CombineWorkspace workspace;  ///< labels/group_size of the grouping when combined
   PointGrid grid;                         ///< over the positions (World with index)
-  double max_radius_m = 0.0;
-  double max_speed_mps = 0.0;
+  double max_radius_m = 0.0;              ///< max r_k
+  double max_speed_mps = 0.0;             ///< max ‖v_k‖
 
   /// Members of group g (1 for a set that is not combined).
   [[nodiscard]] int members(std::size_t g) const { return combined ? workspace.group_size[g] : 1; }
@@ -177,6 +178,11 @@ class World {
   [[nodiscard]] double max_vehicle_speed_mps() const { return max_vehicle_speed_mps_; }
 
  private:
+  /// A combined set's max_radius_m and max_speed_mps (the plain set's are
+  /// kept as obstacles are added). The largest speed is the square root of
+  /// the largest square: the same value, the rounded square root being
+  /// monotonic, and one root in all.
+  static void Bound(ObstacleSet& set);
   void Index(ObstacleSet& set, const Readers& readers);
   [[nodiscard]] const ObstacleSet& Combined(const ReaderView& view) const;
   /// The view whose combined set a reader uses: without a band when it has
@@ -199,7 +205,8 @@ class World {
   double max_vehicle_radius_m_ = 0.0;
   double max_vehicle_speed_mps_ = 0.0;
   bool any_bounded_obstacle_ = false;
-  std::vector<Vec2> points_;       // scratch for the grids
+  double plain_max_radius_m_ = 0.0, plain_max_speed_sq_ = 0.0;  // of the obstacles added
+  std::vector<Vec2> points_;                                    // scratch for the grids
   std::vector<Obstacle> in_band_;  // scratch: a band's obstacles, for combining
 };
 
@@ -230,6 +237,8 @@ inline std::size_t World::AddObstacle(const KnownObstacle& o) {
   }
   if (options_.radius_growth_mps > 0.0) out.radius_m += options_.radius_growth_mps * age_s;
   plain_.obstacles.push_back(out);
+  plain_max_radius_m_ = std::max(plain_max_radius_m_, out.radius_m);
+  plain_max_speed_sq_ = std::max(plain_max_speed_sq_, out.velocity.squaredNorm());
   VerticalExtent vertical = o.vertical;
   if (vertical.bounded()) {
     vertical.altitude_m += o.vertical_speed_mps * age_s;
