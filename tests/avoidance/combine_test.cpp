@@ -179,6 +179,35 @@ TEST(Combine, GroupingThroughTheVelocityGridEqualsBruteForce) {
   for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ(groups[g].members, expected[g]);
 }
 
+TEST(Combine, ManyPairsNearInVelocityButMoreInPositionGroupAsBruteForce) {
+  // Given 500 obstacles packed within 60 m (every pair near in position) in
+  // twenty streams of nearly one velocity each (more than 8 pairs per
+  // obstacle near in velocity, far fewer than in position)
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-30.0, 30.0), dv(-0.15, 0.15), radius(0.5, 3.0);
+  std::uniform_int_distribution<int> stream(0, 19);
+  std::vector<MovingObstacle> obstacles;
+  for (int i = 0; i < 500; ++i) {
+    const int s = stream(rng);
+    obstacles.push_back({Vec2(pos(rng), pos(rng)),
+                         Vec2(3.0 * (s % 5) + dv(rng), 3.0 * (s / 5) + dv(rng)), radius(rng)});
+  }
+  CombineWorkspace ws;
+  std::vector<int> labels;
+  LabelParallelGroups(obstacles, {7.5, 0.5}, ws, labels);
+  // (both grids were built: the velocity pairs are over the budget, and
+  // still the fewer)
+  ASSERT_GT(ws.velocity_grid.NearPairCount(), 8 * obstacles.size());
+  ASSERT_LT(ws.velocity_grid.NearPairCount(), ws.grid.NearPairCount());
+  // Then the groups are those of trying every pair: the streams, a few
+  // split where their members are too sparse to chain
+  const auto groups = CombineParallelObstacles(obstacles, {7.5, 0.5});
+  const auto expected = BruteForceGroups(obstacles, 7.5, 0.5);
+  ASSERT_EQ(groups.size(), expected.size());
+  EXPECT_LT(groups.size(), 50U);
+  for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ(groups[g].members, expected[g]);
+}
+
 // Brute force for the enclosing circle: the radius needed around centre c is
 // f(c) = max_i (‖c − c_i‖ + r_i), a convex function, so nested ternary
 // searches over x and y find its minimum to any precision.

@@ -62,6 +62,37 @@ TEST(PointGrid, NearPairsAreEveryPairCloserThanACellOnce) {
   }
 }
 
+TEST(PointGrid, NearPairsWithinABudgetAreAllOrStopBeforeTheBudgetIsPassed) {
+  const std::vector<Vec2> points = Cloud(400, 200.0, 5);
+  PointGrid grid;
+  grid.Build(points, 7.0);
+  using Pairs = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+  Pairs all;
+  grid.ForEachNearPair([&](std::uint32_t i, std::uint32_t j) {
+    all.insert({std::min(i, j), std::max(i, j)});
+  });
+  ASSERT_EQ(all.size(), grid.NearPairCount());
+  ASSERT_GT(all.size(), 100U);
+  for (const std::size_t budget :
+       {all.size(), all.size() + 1, all.size() - 1, all.size() / 2, std::size_t{0}}) {
+    Pairs seen;
+    std::size_t visits = 0;
+    const bool whole = grid.ForEachNearPairWithin(budget, [&](std::uint32_t i, std::uint32_t j) {
+      ++visits;
+      seen.insert({std::min(i, j), std::max(i, j)});
+    });
+    // Within the budget: every pair once; past it: false, having visited
+    // pairs of the whole once each and no more than the budget.
+    EXPECT_EQ(whole, budget >= all.size()) << budget;
+    EXPECT_EQ(visits, seen.size()) << budget;
+    EXPECT_LE(visits, budget);
+    EXPECT_TRUE(std::includes(all.begin(), all.end(), seen.begin(), seen.end())) << budget;
+    if (whole) {
+      EXPECT_EQ(seen, all);
+    }
+  }
+}
+
 TEST(PointGrid, CandidatesHoldEveryPointWithinTheRadius) {
   for (const Case& c : kCases) {
     const std::vector<Vec2> points = Cloud(c.points, c.half_side_m, 6);

@@ -147,7 +147,7 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
   parent.resize(n);
   for (std::size_t i = 0; i < n; ++i) parent[i] = i;
   const double tol_sq = params.velocity_tolerance_mps * params.velocity_tolerance_mps;
-  auto link_if_close = [&](std::size_t i, std::size_t j) {
+  auto link = [&](std::size_t i, std::size_t j) {
     const MovingObstacle& a = obstacles[i];
     const MovingObstacle& b = obstacles[j];
     if ((a.velocity - b.velocity).squaredNorm() > tol_sq) return;
@@ -169,36 +169,35 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
   const double cell = 2.0 * params.avoidance_radius_m + 2.0 * largest_radius;
   if (!params.use_grid || n < kGridThreshold || !(cell > 0.0) || !std::isfinite(cell) || !finite) {
     for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) link_if_close(i, j);
+      for (std::size_t j = i + 1; j < n; ++j) link(i, j);
     }
   } else {
     // A uniform grid over the velocities (cells of the tolerance) or the
     // positions (cells at least as wide as the longest possible link): a
     // linked pair is near in both, and the pairs tried are those of
     // neighbouring cells, so the cost grows with the local density, not with
-    // n². Traffic of many headings has few pairs near in velocity: when
-    // those are few the position grid is not built at all; otherwise (a
-    // flock, obstacles at rest) the grid with fewer pairs is searched. Which
-    // grid is searched never changes the groups: a group's root is always
-    // its smallest member, whatever the order in which pairs are linked.
+    // n². Traffic of many headings has few pairs near in velocity: they are
+    // tried at once, and the position grid is not built. When they are many
+    // (a flock, obstacles at rest) the grid with fewer pairs is searched
+    // (the links made before stay: they are links). Which pairs are tried
+    // never changes the groups, as long as every linked pair is among them:
+    // a group's root is always its smallest member.
     // The margins cover the rounding of cell indices.
-    const PointGrid* search = nullptr;
-    std::size_t velocity_pairs = 0;
     const double tolerance = params.velocity_tolerance_mps;
-    if (finite_velocity && tolerance > 0.0 && std::isfinite(tolerance)) {
+    const bool by_velocity = finite_velocity && tolerance > 0.0 && std::isfinite(tolerance);
+    if (by_velocity) {
       ws.velocities.clear();
       for (const MovingObstacle& o : obstacles) ws.velocities.push_back(o.velocity);
       ws.velocity_grid.Build(ws.velocities, tolerance * (1.0 + 1e-6));
-      search = &ws.velocity_grid;
-      velocity_pairs = ws.velocity_grid.NearPairCount();
     }
-    if (search == nullptr || velocity_pairs > kFewPairsPerObstacle * n) {
+    if (!by_velocity || !ws.velocity_grid.ForEachNearPairWithin(kFewPairsPerObstacle * n, link)) {
       ws.points.clear();
       for (const MovingObstacle& o : obstacles) ws.points.push_back(o.position);
       ws.grid.Build(ws.points, cell * (1.0 + 1e-6));
-      if (search == nullptr || ws.grid.NearPairCount() <= velocity_pairs) search = &ws.grid;
+      const bool positions =
+          !by_velocity || ws.grid.NearPairCount() <= ws.velocity_grid.NearPairCount();
+      (positions ? ws.grid : ws.velocity_grid).ForEachNearPair(link);
     }
-    search->ForEachNearPair([&](std::uint32_t i, std::uint32_t j) { link_if_close(i, j); });
   }
 
   // Labels in order of each group's smallest member.

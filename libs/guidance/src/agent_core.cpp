@@ -77,16 +77,17 @@ bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
   TrackSlot& s = slots_[slot];
   if (s.external_id != track.external_id) s.external_id = track.external_id;
   s.deleted = track.status == TrackStatus::kDeleted;
-  s.has_altitude = track.has_altitude;
   s.received_ns = received_ns;
-  s.stamp_ns = track.stamp_ns;
   s.source_stamp_ns = track.source_stamp_ns;
-  s.position = track.position;
-  s.velocity = track.velocity;
-  s.position_covariance = track.position_covariance;
-  s.radius_m = track.radius_m;
-  s.altitude_m = track.altitude_m;
-  s.vertical_speed_mps = track.vertical_speed_mps;
+  KnownObstacle& known = s.known;
+  known.position = track.position;
+  known.velocity = track.velocity;
+  known.radius_m = track.radius_m;
+  known.stamp_ns = track.stamp_ns;
+  known.position_covariance = track.position_covariance;
+  known.vertical =
+      track.has_altitude ? VerticalExtent{track.altitude_m, 0.0} : VerticalExtent::Everywhere();
+  known.vertical_speed_mps = track.has_altitude ? track.vertical_speed_mps : 0.0;
   if (!last_position_) return true;
   const double reach =
       settings_.vehicle.avoidance_radius_m + track.radius_m +
@@ -139,11 +140,7 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
     // A track of a cooperative vehicle is that vehicle, which is avoided
     // through its own VehicleState (or is this vehicle itself).
     if (!t.external_id.empty() && cooperative_ids_.count(t.external_id) != 0) continue;
-    KnownObstacle known{t.position, t.velocity, t.radius_m, t.stamp_ns, t.position_covariance};
-    // A track's h_k is 0: its altitude is a point (the tracker's estimate).
-    if (t.has_altitude) known.vertical = {t.altitude_m, 0.0};
-    known.vertical_speed_mps = t.has_altitude ? t.vertical_speed_mps : 0.0;
-    world_.AddObstacle(known);
+    world_.AddObstacle(t.known);
     obstacle_slots_.push_back(slot);
     out.newest_source_stamp_ns = std::max(out.newest_source_stamp_ns, t.source_stamp_ns);
   }

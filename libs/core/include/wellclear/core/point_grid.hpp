@@ -105,6 +105,24 @@ class PointGrid {
     }
   }
 
+  /// ForEachNearPair as long as the pairs stay within `budget`: before the
+  /// partners of a point would take the pairs visited past it, it returns
+  /// false (the pairs visited until then were visited once each); true
+  /// when it visited them all.
+  template <typename Visit>
+  bool ForEachNearPairWithin(std::size_t budget, Visit&& visit) const {
+    std::size_t visited = 0;
+    for (std::uint32_t a = 0; a < order_.size(); ++a) {
+      Runs3 runs;
+      NearRuns(a, runs);
+      visited += runs.total;
+      if (visited > budget) return false;
+      const std::uint32_t i = order_[a];
+      VisitRuns(runs, [&](std::uint32_t k) { visit(i, order_[k]); });
+    }
+    return true;
+  }
+
   /// How many pairs ForEachNearPair visits, counted in O(n).
   [[nodiscard]] std::size_t NearPairCount() const {
     std::size_t count = 0;

@@ -138,16 +138,9 @@ class AgentCore {
     std::string external_id;
     bool used = false;  // false: on the free list
     bool deleted = false;
-    bool has_altitude = false;
     StampNs received_ns = 0;
-    StampNs stamp_ns = 0;
     StampNs source_stamp_ns = 0;
-    Vec2 position = Vec2::Zero();
-    Vec2 velocity = Vec2::Zero();
-    Mat2 position_covariance = Mat2::Zero();
-    double radius_m = 0.0;
-    double altitude_m = 0.0;
-    double vertical_speed_mps = 0.0;
+    KnownObstacle known;  // h_k = 0: a track's altitude is a point (the tracker's estimate)
   };
   struct VehicleEntry {
     VehicleState state;
