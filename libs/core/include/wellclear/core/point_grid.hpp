@@ -97,12 +97,11 @@ class PointGrid {
   /// of the eight neighbours, the four "after" it.
   template <typename Visit>
   void ForEachNearPair(Visit&& visit) const {
-    for (std::uint32_t a = 0; a < order_.size(); ++a) {
-      Runs3 runs;
-      NearRuns(a, runs);
+    ForEachNearRuns([&](std::uint32_t a, const Runs3& runs) {
       const std::uint32_t i = order_[a];
       VisitRuns(runs, [&](std::uint32_t k) { visit(i, order_[k]); });
-    }
+      return true;
+    });
   }
 
   /// ForEachNearPair as long as the pairs stay within `budget`: before the
@@ -112,25 +111,22 @@ class PointGrid {
   template <typename Visit>
   bool ForEachNearPairWithin(std::size_t budget, Visit&& visit) const {
     std::size_t visited = 0;
-    for (std::uint32_t a = 0; a < order_.size(); ++a) {
-      Runs3 runs;
-      NearRuns(a, runs);
+    return ForEachNearRuns([&](std::uint32_t a, const Runs3& runs) {
       visited += runs.total;
       if (visited > budget) return false;
       const std::uint32_t i = order_[a];
       VisitRuns(runs, [&](std::uint32_t k) { visit(i, order_[k]); });
-    }
-    return true;
+      return true;
+    });
   }
 
   /// How many pairs ForEachNearPair visits, counted in O(n).
   [[nodiscard]] std::size_t NearPairCount() const {
     std::size_t count = 0;
-    for (std::uint32_t a = 0; a < order_.size(); ++a) {
-      Runs3 runs;
-      NearRuns(a, runs);
+    ForEachNearRuns([&](std::uint32_t, const Runs3& runs) {
       count += runs.total;
-    }
+      return true;
+    });
     return count;
   }
 
@@ -258,19 +254,34 @@ class PointGrid {
                cell_start_[static_cast<std::size_t>(y * nx_ + x1) + 1]);
     }
   }
-  // The partners of the point at entry a of order_ in ForEachNearPair: the
-  // rest of its cell and the next of its row; three cells of the next row
-  // (`runs` empty).
-  void NearRuns(std::uint32_t a, Runs3& runs) const {
+  // Calls f(a, runs) for each entry a of order_ in turn, `runs` being the
+  // partners of its point in ForEachNearPair: the rest of its cell and the
+  // next of its row; three cells of the next row. Stops when f returns
+  // false (and returns false). The entries are in cell order, so the cell's
+  // column and row are carried from one entry to the next rather than
+  // divided out (the rows stepped over add up to the grid's rows).
+  template <typename F>
+  bool ForEachNearRuns(F&& f) const {
     const auto nx = static_cast<std::uint32_t>(nx_), ny = static_cast<std::uint32_t>(ny_);
-    const std::uint32_t c = cell_of_[order_[a]];
-    const std::uint32_t cx = c % nx, cy = c / nx;
-    runs.Add(a + 1, cell_start_[cx + 1 < nx ? c + 2 : c + 1]);
-    if (cy + 1 < ny) {
-      const std::uint32_t row = (cy + 1) * nx;
-      runs.Add(cell_start_[row + (cx > 0 ? cx - 1 : 0)],
-               cell_start_[row + (cx + 1 < nx ? cx + 2 : cx + 1)]);
+    std::uint32_t last = 0, cx = 0, cy = 0;
+    for (std::uint32_t a = 0; a < order_.size(); ++a) {
+      const std::uint32_t c = cell_of_[order_[a]];
+      cx += c - last;
+      last = c;
+      while (cx >= nx) {
+        cx -= nx;
+        ++cy;
+      }
+      Runs3 runs;
+      runs.Add(a + 1, cell_start_[cx + 1 < nx ? c + 2 : c + 1]);
+      if (cy + 1 < ny) {
+        const std::uint32_t row = (cy + 1) * nx;
+        runs.Add(cell_start_[row + (cx > 0 ? cx - 1 : 0)],
+                 cell_start_[row + (cx + 1 < nx ? cx + 2 : cx + 1)]);
+      }
+      if (!f(a, runs)) return false;
     }
+    return true;
   }
 
   // Calls visit(k) for every entry of the runs in one loop whose only
