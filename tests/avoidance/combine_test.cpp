@@ -147,22 +147,28 @@ TEST(Combine, GridGroupingEqualsBruteForceOnRandomSets) {
   }
 }
 
-TEST(Combine, GroupingThroughTheVelocityGridEqualsBruteForce) {
-  // Given traffic of every heading over 4 km (agent_bench's: few pairs near
-  // in velocity, more near in position), with a twin close by and nearly
-  // parallel for every tenth
-  std::mt19937 rng(7);
+// Traffic of every heading over 4 km (agent_bench's: few pairs near in
+// velocity, more near in position), with a twin 20 m off and nearly parallel
+// after every `every`-th of the n.
+std::vector<MovingObstacle> TrafficWithTwins(int n, int every, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> pos(-2000.0, 2000.0), vel(-15.0, 15.0), off(-4.0, 4.0);
   std::uniform_real_distribution<double> radius(0.5, 20.0), dv(-0.3, 0.3);
-  std::vector<MovingObstacle> obstacles;
-  for (int i = 0; i < 1000; ++i) {
-    obstacles.push_back({Vec2(pos(rng), pos(rng)), Vec2(vel(rng), vel(rng)), radius(rng)});
-    if (i % 10 == 0) {
-      const MovingObstacle& a = obstacles.back();
-      obstacles.push_back(
+  std::vector<MovingObstacle> out;
+  for (int i = 0; i < n; ++i) {
+    out.push_back({Vec2(pos(rng), pos(rng)), Vec2(vel(rng), vel(rng)), radius(rng)});
+    if (i % every == 0) {
+      const MovingObstacle& a = out.back();
+      out.push_back(
           {a.position + Vec2(off(rng), 20.0), a.velocity + Vec2(dv(rng), dv(rng)), radius(rng)});
     }
   }
+  return out;
+}
+
+TEST(Combine, GroupingThroughTheVelocityGridEqualsBruteForce) {
+  // Given traffic of every heading, with a twin for every tenth
+  std::vector<MovingObstacle> obstacles = TrafficWithTwins(1000, 10, 7);
   CombineWorkspace ws;
   std::vector<int> labels;
   LabelParallelGroups(obstacles, {7.5, 0.5}, ws, labels);
@@ -206,6 +212,49 @@ TEST(Combine, ManyPairsNearInVelocityButMoreInPositionGroupAsBruteForce) {
   ASSERT_EQ(groups.size(), expected.size());
   EXPECT_LT(groups.size(), 50U);
   for (std::size_t g = 0; g < groups.size(); ++g) EXPECT_EQ(groups[g].members, expected[g]);
+}
+
+TEST(Combine, AWorkspaceReusedAcrossCallsGroupsAsBruteForceEachTime) {
+  // Given the velocity-grid traffic of above, grouped again and again with
+  // one workspace as a control loop does: positions moved (velocities the
+  // same: the parallel pairs are reused), then one velocity changed, the
+  // tolerance changed, and an obstacle fewer
+  std::vector<MovingObstacle> obstacles = TrafficWithTwins(600, 5, 5);
+  CombineWorkspace ws;
+  std::vector<MovingObstacle> out;
+  auto expect_brute_force = [&](const std::vector<MovingObstacle>& set, double tolerance,
+                                const char* when) {
+    CombineParallelObstacles(set, {7.5, tolerance}, ws, out);
+    const auto expected = BruteForceGroups(set, 7.5, tolerance);
+    ASSERT_EQ(out.size(), expected.size()) << when;
+    for (std::size_t g = 0; g < expected.size(); ++g) {
+      EXPECT_EQ(ws.group_size[g], static_cast<int>(expected[g].size())) << when << " group " << g;
+    }
+    std::vector<int> labels;
+    LabelParallelGroups(set, {7.5, tolerance}, ws, labels);
+    for (std::size_t g = 0; g < expected.size(); ++g) {
+      for (int m : expected[g])
+        EXPECT_EQ(labels[static_cast<std::size_t>(m)], static_cast<int>(g)) << when;
+    }
+  };
+  expect_brute_force(obstacles, 0.5, "first");
+  ASSERT_TRUE(ws.parallel_pairs_are_all);
+  // The twins drift apart by 20 m a call and their partners' positions
+  // change: the same velocities, other links.
+  for (int call = 0; call < 3; ++call) {
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      obstacles[k].position += Vec2(0.0, (k % 2 == 0 ? 10.0 : -10.0));
+    }
+    expect_brute_force(obstacles, 0.5, "moved");
+  }
+  // Two obstacles of unrelated headings (not a twin pair): one turns
+  // parallel to the other, beside it.
+  obstacles[2].velocity = obstacles[40].velocity;
+  obstacles[2].position = obstacles[40].position + Vec2(3.0, 0.0);
+  expect_brute_force(obstacles, 0.5, "a velocity changed");
+  expect_brute_force(obstacles, 2.0, "a wider tolerance");
+  obstacles.pop_back();
+  expect_brute_force(obstacles, 2.0, "an obstacle fewer");
 }
 
 // Brute force for the enclosing circle: the radius needed around centre c is

@@ -71,6 +71,30 @@ BENCHMARK(BM_AgentTick)
     ->ArgNames({"tracks", "grid"})
     ->Unit(benchmark::kMicrosecond);
 
+// The same with every track's velocity new at every tick (two sets taken in
+// turn, 1 cm/s apart): a tracker that updates every track between two
+// ticks. The ticks of BM_AgentTick see the velocities of the tick before (a
+// track coasting between measurements), whose parallel pairs combining
+// reuses; these cannot.
+void BM_AgentTickFreshTracks(benchmark::State& state) {
+  const std::vector<Track> tracks = RandomTracks(static_cast<int>(state.range(0)));
+  std::vector<Track> turned = tracks;
+  for (Track& t : turned) t.velocity += Vec2(0.01, 0.0);
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(1000.0, 0.0)});
+  const avoidance::Kinematics own{Vec2::Zero(), Vec2(3.0, 0.0)};
+  StampNs now = kT0;
+  bool odd = false;
+  for (auto _ : state) {
+    now += 50'000'000;
+    for (const Track& t : odd ? turned : tracks) core.OnTrack(t, now);
+    odd = !odd;
+    const TickResult r = core.Tick(own, now);
+    benchmark::DoNotOptimize(r.command);
+  }
+}
+BENCHMARK(BM_AgentTickFreshTracks)->Arg(1000)->ArgName("tracks")->Unit(benchmark::kMicrosecond);
+
 // How far a sample goes in RunDdsTake.
 enum class Stage {
   kCdr,      // dds_takecdr: Cyclone's take without deserialising (the floor)

@@ -138,6 +138,26 @@ std::size_t Find(std::vector<std::size_t>& parent, std::size_t i) {
   return i;
 }
 
+// The root of a union is the smaller root: every root is its set's smallest
+// member.
+void Unite(std::vector<std::size_t>& parent, std::size_t i, std::size_t j) {
+  const std::size_t ri = Find(parent, i), rj = Find(parent, j);
+  if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+}
+
+// Whether the workspace's parallel pairs are those of these velocities.
+bool SameVelocities(std::span<const MovingObstacle> obstacles, double tolerance_mps,
+                    const CombineWorkspace& ws) {
+  if (!ws.parallel_pairs_known || ws.parallel_tolerance_mps != tolerance_mps ||
+      ws.velocities.size() != obstacles.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (obstacles[i].velocity != ws.velocities[i]) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const CombineParams& params,
@@ -147,14 +167,17 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
   parent.resize(n);
   for (std::size_t i = 0; i < n; ++i) parent[i] = i;
   const double tol_sq = params.velocity_tolerance_mps * params.velocity_tolerance_mps;
+  // Too close to pass between (the negation of eq. 38).
+  const double r_a = params.avoidance_radius_m;
+  auto too_close = [r_a](const MovingObstacle& a, const MovingObstacle& b) {
+    const double reach = 2.0 * r_a + a.radius_m + b.radius_m;
+    return (a.position - b.position).squaredNorm() < reach * reach;
+  };
   auto link = [&](std::size_t i, std::size_t j) {
     const MovingObstacle& a = obstacles[i];
     const MovingObstacle& b = obstacles[j];
     if ((a.velocity - b.velocity).squaredNorm() > tol_sq) return;
-    const double reach = 2.0 * params.avoidance_radius_m + a.radius_m + b.radius_m;
-    if ((a.position - b.position).squaredNorm() >= reach * reach) return;
-    std::size_t ri = Find(parent, i), rj = Find(parent, j);
-    if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+    if (too_close(a, b)) Unite(parent, i, j);
   };
 
   double largest_radius = 0.0;
@@ -176,21 +199,36 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
     // positions (cells at least as wide as the longest possible link): a
     // linked pair is near in both, and the pairs tried are those of
     // neighbouring cells, so the cost grows with the local density, not with
-    // n². Traffic of many headings has few pairs near in velocity: they are
-    // tried at once, and the position grid is not built. When they are many
-    // (a flock, obstacles at rest) the grid with fewer pairs is searched
-    // (the links made before stay: they are links). Which pairs are tried
-    // never changes the groups, as long as every linked pair is among them:
-    // a group's root is always its smallest member.
-    // The margins cover the rounding of cell indices.
+    // n². Traffic of many headings has few pairs near in velocity: those
+    // parallel within the tolerance are kept (they depend on the velocities
+    // alone: a control loop whose obstacles' velocities have not changed
+    // since its last call reuses them) and tried for their positions, and
+    // the position grid is not built. When the pairs near in velocity are
+    // many (a flock, obstacles at rest) the grid with fewer pairs is
+    // searched. Which pairs are tried never changes the groups, as long as
+    // every linked pair is among them: a group's root is always its
+    // smallest member. The margins cover the rounding of cell indices.
     const double tolerance = params.velocity_tolerance_mps;
     const bool by_velocity = finite_velocity && tolerance > 0.0 && std::isfinite(tolerance);
-    if (by_velocity) {
+    if (by_velocity && !SameVelocities(obstacles, tolerance, ws)) {
       ws.velocities.clear();
       for (const MovingObstacle& o : obstacles) ws.velocities.push_back(o.velocity);
       ws.velocity_grid.Build(ws.velocities, tolerance * (1.0 + 1e-6));
+      ws.parallel_pairs.clear();
+      ws.parallel_pairs_are_all = ws.velocity_grid.ForEachNearPairWithin(
+          kFewPairsPerObstacle * n, [&](std::uint32_t i, std::uint32_t j) {
+            if ((obstacles[i].velocity - obstacles[j].velocity).squaredNorm() <= tol_sq) {
+              ws.parallel_pairs.push_back({i, j});
+            }
+          });
+      ws.parallel_tolerance_mps = tolerance;
+      ws.parallel_pairs_known = true;
     }
-    if (!by_velocity || !ws.velocity_grid.ForEachNearPairWithin(kFewPairsPerObstacle * n, link)) {
+    if (by_velocity && ws.parallel_pairs_are_all) {
+      for (const auto& [i, j] : ws.parallel_pairs) {
+        if (too_close(obstacles[i], obstacles[j])) Unite(parent, i, j);
+      }
+    } else {
       ws.points.clear();
       for (const MovingObstacle& o : obstacles) ws.points.push_back(o.position);
       ws.grid.Build(ws.points, cell * (1.0 + 1e-6));

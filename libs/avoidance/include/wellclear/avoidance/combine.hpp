@@ -4,7 +4,9 @@
 // obstacles that move in parallel and are too close for the law to pass
 // between them one at a time become one obstacle.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -69,7 +71,16 @@ std::vector<CombinedObstacle> CombineParallelObstacles(std::span<const MovingObs
 /// one).
 struct CombineWorkspace {
   PointGrid grid, velocity_grid;
-  std::vector<Vec2> points, velocities;
+  std::vector<Vec2> points;
+  /// The velocities of the last grouping that built velocity_grid, and the
+  /// pairs of them parallel within parallel_tolerance_mps (all of them when
+  /// parallel_pairs_are_all; too many to list otherwise): a grouping of
+  /// obstacles with the same velocities in the same order reuses them.
+  std::vector<Vec2> velocities;
+  std::vector<std::array<std::uint32_t, 2>> parallel_pairs;
+  double parallel_tolerance_mps = 0.0;
+  bool parallel_pairs_known = false;
+  bool parallel_pairs_are_all = false;
   std::vector<std::size_t> parent;
   std::vector<int> label_of_root, labels, group_size, members;
   std::vector<Circle> circles;

@@ -257,21 +257,15 @@ class PointGrid {
   // Calls f(a, runs) for each entry a of order_ in turn, `runs` being the
   // partners of its point in ForEachNearPair: the rest of its cell and the
   // next of its row; three cells of the next row. Stops when f returns
-  // false (and returns false). The entries are in cell order, so the cell's
-  // column and row are carried from one entry to the next rather than
-  // divided out (the rows stepped over add up to the grid's rows).
+  // false (and returns false). (Carrying the column and row from one entry
+  // to the next instead of dividing them out was measured: more
+  // instructions and mispredicted branches, not fewer.)
   template <typename F>
   bool ForEachNearRuns(F&& f) const {
     const auto nx = static_cast<std::uint32_t>(nx_), ny = static_cast<std::uint32_t>(ny_);
-    std::uint32_t last = 0, cx = 0, cy = 0;
     for (std::uint32_t a = 0; a < order_.size(); ++a) {
       const std::uint32_t c = cell_of_[order_[a]];
-      cx += c - last;
-      last = c;
-      while (cx >= nx) {
-        cx -= nx;
-        ++cy;
-      }
+      const std::uint32_t cx = c % nx, cy = c / nx;
       Runs3 runs;
       runs.Add(a + 1, cell_start_[cx + 1 < nx ? c + 2 : c + 1]);
       if (cy + 1 < ny) {
