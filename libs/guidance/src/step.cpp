@@ -160,20 +160,25 @@ void Guidance::FillLawObstacles(const World& world, const VehicleInput& in, cons
       std::max({in.law.closing_speed_tau_s, in.law.look_ahead_s, in.law.vo_filter_horizon_s});
   const double own_speed = in.own.velocity.norm();
   const double obstacle_growth = tau > 0.0 ? tau * (own_speed + set.max_speed_mps) : 0.0;
+  auto add = [&](std::size_t k) {
+    if (filter && !VerticallyOverlap(band, set.vertical[k])) return;
+    const Obstacle& o = set.obstacles[k];
+    if (motion) velocity[n] = o.velocity;
+    out[n++] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
+  };
   // Every obstacle that can be active has its p_k within this of ξ: the
   // grid of an indexed World finds those; without one each is checked here
   // (with the grid's margin for rounding).
   const double reach = r_a + set.max_radius_m + set.max_speed_mps / l + obstacle_growth;
-  const bool check_reach = !world.options().index;
-  const double margined = reach * (1.0 + 1e-9);
-  const double reach_sq = margined * margined;
-  ForEachInOrder(world, set.grid, set.obstacles.size(), xi, reach, candidates_, [&](std::size_t k) {
-    const Obstacle& o = set.obstacles[k];
-    if (check_reach && (o.position - xi).squaredNorm() > reach_sq) return;
-    if (filter && !VerticallyOverlap(band, set.vertical[k])) return;
-    if (motion) velocity[n] = o.velocity;
-    out[n++] = {avoidance::FilteredPosition(o.position, o.velocity, l), o.radius_m};
-  });
+  if (world.options().index) {
+    ForEachInOrder(world, set.grid, set.obstacles.size(), xi, reach, candidates_, add);
+  } else {
+    const double margined = reach * (1.0 + 1e-9);
+    const double reach_sq = margined * margined;
+    for (std::size_t k = 0; k < set.obstacles.size(); ++k) {
+      if ((set.obstacles[k].position - xi).squaredNorm() <= reach_sq) add(k);
+    }
+  }
   if (world.options().vehicles_are_obstacles) {
     const int self = in.self_index;
     const double vehicle_growth =
