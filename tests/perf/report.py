@@ -281,7 +281,8 @@ def main():
     for n in (10, 100, 1000):
         versus(agent, "agent_bench", f"BM_AgentTick/tracks:{n}/grid:1",
                f"BM_AgentTick/tracks:{n}/grid:0",
-               f"agent tick, {n:,} tracks, parallel ones grouped with the grid vs every pair", "µs",
+               f"agent tick, {n:,} tracks (the velocities of the tick before), parallel ones "
+               "grouped with the grid vs every pair", "µs",
                20.0 if n == 1000 else None, True, f"BM_AgentTick/tracks:{n}/")
         t.add(f"agent tick, {n:,} tracks, combining off",
               value_of(agent, f"BM_AgentTick/tracks:{n}/grid:-1", "cpu_time"), None, "µs", None,
@@ -289,6 +290,11 @@ def main():
         t.add(f"agent tick with DDS take, {n:,} tracks",
               value_of(agent, f"BM_AgentTickWithDdsTake/{n}", "cpu_time"), None, "µs", None,
               True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTickWithDdsTake/{n}$'")
+    t.add("agent tick, 1,000 tracks, every velocity new since the tick before (no parallel "
+          "pairs to reuse: a tracker that updated every track between two ticks)",
+          value_of(agent, "BM_AgentTickFreshTracks/tracks:1000", "cpu_time"), None, "µs", 20.0,
+          True, f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTickFreshTracks'",
+          (f"{a.bin}/agent_bench", "BM_AgentTickFreshTracks"))
     t.add("agent take + conversion + OnTrack per sample, 1,000 tracks through DDS (no tick)",
           value_of(agent, "BM_AgentTakePerSample/1000", "per_sample_us"), None, "µs", 0.2, True,
           f"{rel_bin}/agent_bench --benchmark_filter='BM_AgentTakePerSample/1000$'",
