@@ -173,11 +173,11 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
     const double reach = 2.0 * r_a + a.radius_m + b.radius_m;
     return (a.position - b.position).squaredNorm() < reach * reach;
   };
+  auto parallel = [&](std::size_t i, std::size_t j) {
+    return (obstacles[i].velocity - obstacles[j].velocity).squaredNorm() <= tol_sq;
+  };
   auto link = [&](std::size_t i, std::size_t j) {
-    const MovingObstacle& a = obstacles[i];
-    const MovingObstacle& b = obstacles[j];
-    if ((a.velocity - b.velocity).squaredNorm() > tol_sq) return;
-    if (too_close(a, b)) Unite(parent, i, j);
+    if (parallel(i, j) && too_close(obstacles[i], obstacles[j])) Unite(parent, i, j);
   };
 
   double largest_radius = 0.0;
@@ -217,9 +217,7 @@ int LabelParallelGroups(std::span<const MovingObstacle> obstacles, const Combine
       ws.parallel_pairs.clear();
       ws.parallel_pairs_are_all = ws.velocity_grid.ForEachNearPairWithin(
           kFewPairsPerObstacle * n, [&](std::uint32_t i, std::uint32_t j) {
-            if ((obstacles[i].velocity - obstacles[j].velocity).squaredNorm() <= tol_sq) {
-              ws.parallel_pairs.push_back({i, j});
-            }
+            if (parallel(i, j)) ws.parallel_pairs.push_back({i, j});
           });
       ws.parallel_tolerance_mps = tolerance;
       ws.parallel_pairs_known = true;

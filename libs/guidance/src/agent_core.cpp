@@ -55,8 +55,7 @@ std::uint32_t AgentCore::SlotFor(const std::string& track_id) {
 void AgentCore::FreeSlot(std::uint32_t slot) {
   TrackSlot& s = slots_[slot];
   slot_of_.erase(s.track_id);
-  s.used = false;
-  s.track_id.clear();  // no hint matches it
+  s.used = false;  // no hint takes it, SlotFor gives it the next new id
   free_slots_.push_back(slot);
 }
 
@@ -75,7 +74,7 @@ bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
     }
   }
   TrackSlot& s = slots_[slot];
-  if (s.external_id != track.external_id) s.external_id = track.external_id;
+  s.external_id = track.external_id;  // reuses the slot's buffer
   s.deleted = track.status == TrackStatus::kDeleted;
   s.received_ns = received_ns;
   s.source_stamp_ns = track.source_stamp_ns;

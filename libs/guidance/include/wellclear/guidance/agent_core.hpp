@@ -155,6 +155,9 @@ class AgentCore {
   void UpdateFailsafe(const Vec2& xi, StampNs now_ns, TickResult& out);
   [[nodiscard]] Goal ChooseGoal(const Vec2& xi);
   void CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out);
+  /// The slot of a track id, a new one (from the free list first) for an id not in the table.
+  [[nodiscard]] std::uint32_t SlotFor(const std::string& track_id);
+  void FreeSlot(std::uint32_t slot);
 
   AgentSettings settings_;
   std::vector<Vec2> route_;
@@ -162,9 +165,6 @@ class AgentCore {
   std::uint32_t mission_revision_ = 0;
   bool has_mission_ = false;
   bool arrived_reported_ = false;
-  [[nodiscard]] std::uint32_t SlotFor(const std::string& track_id);
-  void FreeSlot(std::uint32_t slot);
-
   // The track table: slots in one array (a tick walks them in order; a
   // dropped track's slot goes on the free list and is taken again by the
   // next new track) and the slot of each track id.
