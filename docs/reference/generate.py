@@ -574,7 +574,17 @@ def run_help(bin_dir, exe, args, env):
     if run.returncode != 0:
         raise GenerateError(f"{exe} {' '.join(args)} --help exited {run.returncode}:\n{run.stderr}")
     text = run.stdout.replace(os.path.abspath(bin_dir) + os.sep, "").replace(bin_dir + os.sep, "")
-    return "\n".join(line.rstrip() for line in text.rstrip("\n").split("\n"))
+    return "\n".join(sorted_option_lists(line.rstrip()) for line in text.rstrip("\n").split("\n"))
+
+
+def sorted_option_lists(line):
+    """CLI11 lists an option's "Excludes:" and "Needs:" in the order of a set of
+    pointers (heap addresses, which another build may lay out otherwise):
+    sorted, so the page does not change with the build."""
+    def sort(m):
+        names = m.group(2).split()
+        return f"{m.group(1)}: {' '.join(sorted(names))}{m.group(3)}"
+    return re.sub(r"(Excludes|Needs): ((?:-{1,2}[\w-]+ ?)+?)( |$)(?!-)", sort, line)
 
 
 def subcommands(help_text):

@@ -13,7 +13,9 @@
 # uav1 flies the paper's converging encounter from (-30, 0) to (30, 0) —
 # along the border of the south and north hosts, from the west hosts' cells
 # into the east ones' — while the obstacle comes down the border x = 0. As
-# the encounter begins, host "ne"'s link goes down for 5 s. Checked: the
+# the encounter begins, host "ne"'s link goes down for 5 s; when it comes
+# back, ne reaches sw only 3 s later (so ne's tracker has the radar's plots
+# but not uav1's states: it cannot fuse uav1). Checked: the
 # vehicle arrives and keeps clear (the true clearance from the monitors'
 # truth), the processes of the other hosts keep running, every alert sample
 # (from all shards) stays below CONFLICT, and every alert the other hosts'
@@ -23,11 +25,11 @@
 #   netns_sectors_test.sh --agent EXE --traffic EXE --tracker EXE --monitor EXE
 #                         --topic EXE [--source-dir DIR]
 set -euo pipefail
-test_name=netns_sectors_test usage_lines=2,25
+test_name=netns_sectors_test usage_lines=2,27
 # shellcheck source=tests/integration/netns_lib.sh
 source "$(dirname "$0")/netns_lib.sh"
 netns_parse_args "$@"
-readonly link_down_s=5
+readonly link_down_s=5 sw_late_s=3
 readonly sectors='sectors { side_m: 40 reach_m: 30 }'
 declare -A block=([sw]='-5:-1,-5:-1' [se]='0:4,-5:-1' [nw]='-5:-1,0:4' [ne]='0:4,0:4')
 
@@ -76,8 +78,16 @@ link ne down
 down_ms=$(now_ms)
 log "host ne's link down"
 while [[ $(($(now_ms) - down_ms)) -lt $((link_down_s * 1000)) ]]; do sleep 0.2; done
+ip -n "${ns[ne]}" route add blackhole "${address[sw]}/32"
 link ne up
-log "host ne's link up after $(($(now_ms) - down_ms)) ms"
+log "host ne's link up after $(($(now_ms) - down_ms)) ms, but not to sw for ${sw_late_s} s"
+# The order in which the hosts find each other again is rediscovery's: here
+# host ne hears the radar (nw) before uav1's states (sw), so tracker-ne
+# publishes uav1's own returns as a RADAR track on top of it; the monitors
+# that have uav1's state take it for uav1 (libs/tracking cooperative.hpp).
+sleep "$sw_late_s"
+ip -n "${ns[ne]}" route del blackhole "${address[sw]}/32"
+log "host ne reaches sw again"
 
 wait_for_line "$work/agent.log" 'mode ARRIVED' 40 "uav1 ARRIVED"
 sleep 3  # the last alert's END (hold 1 s) and a snapshot
@@ -112,8 +122,10 @@ for pair in "${ended[@]}"; do
       "its last samples: $(grep -F "\"first_id\":\"${pair%/*}\"" "$work/conflicts.out" | tail -n 2 | jq -c '{level, stamp_ns}' | paste -sd' '))"
 done
 ne_ended=$(grep -c 'alert end ' "$work/monitor-ne.log" || true)
+own_returns=$(grep -h -o "track [^ ]* is uav1's own radar return" "$work"/monitor-*.log |
+  awk '{ print $2 }' | sort -u | paste -sd' ' || true)
 owners=$(grep -l -e 'alert begin ' -e 'alert taken over ' "$work"/monitor-*.log |
   xargs -r -n1 basename | sed 's/\.log$//' | paste -sd' ' || true)
 log "uav1 arrived; smallest true clearance $clearance m; alert samples: $levels;" \
   "${#ended[@]} alert(s) ended at sw, se, nw and reached the bus, $ne_ended at ne;" \
-  "alerting shards: $owners; PASS"
+  "alerting shards: $owners; uav1's own returns taken for it: ${own_returns:-none}; PASS"

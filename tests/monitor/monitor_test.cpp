@@ -229,6 +229,88 @@ TEST(Monitor, ACooperativeTrackIsTheVehicleItself) {
   EXPECT_TRUE(m.Tracks().empty());
 }
 
+// A RADAR track on top of a moving vehicle with its velocity, from a
+// tracker that has no track carrying the vehicle's id: the vehicle's own
+// return (tracking/cooperative.hpp), not an obstacle.
+Track Return(const std::string& id, Vec2 p, StampNs stamp, Vec2 v) {
+  Track t = Obstacle(id, p, stamp, v);
+  t.radius_m = 1;
+  t.position_covariance = Mat2::Identity() * 4;
+  t.velocity_covariance = Mat2::Identity() * 9;
+  return t;
+}
+
+TEST(Monitor, AVehiclesOwnReturnIsNotAnObstacle) {
+  Monitor m{MonitorConfig{}};
+  m.OnVehicleState(Uav("uav1", {0, 0}, At(0), {6, 0}));
+  m.OnTrack(Return("tracker-ne/45", {0.3, 0.2}, At(0), {5.5, 0.4}));
+  const CycleReport r = m.Evaluate(At(0));
+  EXPECT_TRUE(r.events.empty());
+  EXPECT_EQ(r.pairs_checked, 0U);
+  EXPECT_TRUE(m.Tracks().empty());
+  using Found = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(r.new_own_returns, (Found{{"tracker-ne/45", "uav1"}}));
+  EXPECT_TRUE(m.Evaluate(At(0.05)).new_own_returns.empty());  // said once
+}
+
+// Same place, another velocity: an object on top of the vehicle.
+TEST(Monitor, ATrackOnTopOfAVehicleWithAnotherVelocityIsACollision) {
+  Monitor m{MonitorConfig{}};
+  m.OnVehicleState(Uav("uav1", {0, 0}, At(0), {6, 0}));
+  m.OnTrack(Return("tracker-ne/45", {0.3, 0.2}, At(0), {-6, 0}));
+  const CycleReport r = m.Evaluate(At(0));
+  ASSERT_EQ(r.events.size(), 1U);
+  EXPECT_EQ(r.events[0].encounter.alert.level, AlertLevel::kCollision);
+  EXPECT_EQ(m.Tracks().size(), 1U);
+}
+
+// The tracker that published the track has fused the vehicle (a track with
+// its id): it has made its choice, and its other track is another object —
+// while a second tracker's duplicate, not fused, is still the return.
+TEST(Monitor, NotAReturnWhereItsTrackerHasFusedTheVehicle) {
+  Monitor m{MonitorConfig{}};
+  m.OnVehicleState(Uav("uav1", {0, 0}, At(0), {6, 0}));
+  Track fused = Return("tracker-sw/3", {0.1, 0}, At(0), {6, 0});
+  fused.source = TrackSource::kFused;
+  fused.external_id = "uav1";
+  m.OnTrack(fused);
+  m.OnTrack(Return("tracker-sw/9", {0.4, 0.2}, At(0), {5.5, 0.4}));
+  m.OnTrack(Return("tracker-ne/45", {0.3, 0.2}, At(0), {5.5, 0.4}));
+  const CycleReport r = m.Evaluate(At(0));
+  ASSERT_EQ(r.events.size(), 1U);
+  EXPECT_EQ(r.events[0].encounter.alert.second_id, "uav1");
+  EXPECT_EQ(r.events[0].encounter.alert.first_id, "tracker-sw/9");
+  ASSERT_EQ(m.Tracks().size(), 1U);
+  EXPECT_EQ(m.Tracks()[0].track_id, "tracker-sw/9");
+}
+
+// Two tracks of one tracker within the vehicle's gate: the nearer is its
+// return, the other an object beside it; an encounter the return was in
+// ends when it is found to be the return.
+TEST(Monitor, OneReturnPerVehicleAndTrackerAndItsEncounterEnds) {
+  Monitor m{MonitorConfig{}};
+  m.OnVehicleState(Uav("uav1", {0, 0}, At(0), {6, 0}));
+  Track early = Return("tracker-ne/45", {0.3, 0.2}, At(0), {5.5, 0.4});
+  early.external_id = "not-yet-known";  // before the rule can apply
+  m.OnTrack(early);
+  ASSERT_EQ(m.Evaluate(At(0)).events.size(), 1U);  // a BEGIN
+  m.OnVehicleState(Uav("uav1", {0.6, 0}, At(0.1), {6, 0}));
+  m.OnTrack(Return("tracker-ne/45", {0.9, 0.2}, At(0.1), {5.5, 0.4}));
+  m.OnTrack(Return("tracker-ne/46", {3.0, 1.0}, At(0.1), {6, 0}));
+  const CycleReport r = m.Evaluate(At(0.1));
+  ASSERT_EQ(r.events.size(), 2U);
+  for (const AlertEvent& e : r.events) {
+    if (e.encounter.alert.first_id == "tracker-ne/45") {
+      EXPECT_EQ(e.kind, AlertEventKind::kEnd);
+    } else {
+      EXPECT_EQ(e.encounter.alert.first_id, "tracker-ne/46");
+      EXPECT_EQ(e.kind, AlertEventKind::kBegin);
+    }
+  }
+  ASSERT_EQ(m.Tracks().size(), 1U);
+  EXPECT_EQ(m.Tracks()[0].track_id, "tracker-ne/46");
+}
+
 TEST(Monitor, ObjectsArePropagatedToTheEvaluationInstant) {
   Monitor m{MonitorConfig{}};
   // The track's sample is 1 s old: at 26 m, closing at 10 m/s, so at `now`

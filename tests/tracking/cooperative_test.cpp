@@ -179,5 +179,90 @@ TEST(Cooperative, AManoeuvringVehicleKeepsOneTrack) {
   }
 }
 
+// A tracker's track as the bus carries it (bus::ToBusTrack's fields that
+// the own-return test reads).
+wellclear::Track OnTheBus(const Track& t) {
+  wellclear::Track b;
+  b.track_id = t.track_id;
+  b.stamp_ns = t.stamp_ns;
+  b.source = t.source;
+  b.external_id = t.external_id;
+  b.position = t.position;
+  b.velocity = t.velocity;
+  b.position_covariance = t.state_covariance.topLeftCorner<2, 2>();
+  b.velocity_covariance = t.state_covariance.bottomRightCorner<2, 2>();
+  b.position_velocity_covariance = t.state_covariance.topRightCorner<2, 2>();
+  b.status = t.status;
+  return b;
+}
+
+// A tracker without the vehicle's state (its radar returns, 2 m σ, 10 Hz,
+// the vehicle flying 6 m/s east): the track it confirms after 3 scans is the
+// vehicle's own return for whoever has the state, tested with the track's
+// own velocity covariance — so large then that a state in the same place
+// with the opposite velocity passes too (the fresh track cannot tell them
+// apart); after 2 s of returns only the vehicle's velocity does. Never a
+// state 40 m away, a track with an identity or a tentative one.
+TEST(OwnReturns, ATrackOfTheVehiclesReturnsIsItsOwnReturn) {
+  TrackerConfig config;
+  config.track_id_prefix = "tracker-ne/";
+  Tracker tracker(config);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  const auto truth = [](StampNs t) { return Vec2(6.0 * NsToSeconds(t - kT0), 10.0); };
+  const CooperativeGate gate;
+  for (int k = 0; k < 20; ++k) {
+    const StampNs t = kT0 + k * kNsPerSecond / 10;
+    Plot p;
+    p.stamp_ns = t;
+    p.position = truth(t) + Vec2(noise(rng), noise(rng));
+    p.covariance = Mat2::Identity() * 4.0;
+    ASSERT_TRUE(tracker.Update(std::vector<Plot>{p}, t).empty());
+    if (k != 2 && k != 19) continue;
+    ASSERT_EQ(tracker.Tracks().size(), 1U);
+    const wellclear::Track echo = OnTheBus(tracker.Tracks()[0]);
+    ASSERT_EQ(echo.status, TrackStatus::kConfirmed);
+    EXPECT_EQ(TrackerOf(echo.track_id), "tracker-ne");
+    const StampNs now = t + kNsPerSecond / 20;
+    const auto explains = [&](Vec2 at, Vec2 v, const wellclear::Track& track) {
+      return OwnReturnDistance2(Vehicle("uav1", at, v, now), track, gate).has_value();
+    };
+    EXPECT_TRUE(explains(truth(now), Vec2(6, 0), echo)) << "scan " << k + 1;
+    EXPECT_EQ(explains(truth(now), Vec2(-6, 0), echo), k == 2) << "scan " << k + 1;
+    EXPECT_FALSE(explains(truth(now) + Vec2(0, 40), Vec2(6, 0), echo)) << "scan " << k + 1;
+    wellclear::Track identified = echo;
+    identified.external_id = "4840d6";
+    EXPECT_FALSE(explains(truth(now), Vec2(6, 0), identified));
+    wellclear::Track tentative = echo;
+    tentative.status = TrackStatus::kTentative;
+    EXPECT_FALSE(explains(truth(now), Vec2(6, 0), tentative));
+    // Without its velocity covariance (a writer older than it) the report's
+    // σ alone: 4 m/s off fails.
+    wellclear::Track old_writer = echo;
+    old_writer.velocity_covariance = Mat2::Zero();
+    old_writer.position_velocity_covariance = Mat2::Zero();
+    old_writer.velocity = Vec2(10.0, 0.0);
+    EXPECT_FALSE(explains(truth(now), Vec2(6, 0), old_writer));
+  }
+}
+
+TEST(OwnReturns, TheTrackerIsTheTrackIdUpToItsLastSlash) {
+  EXPECT_EQ(TrackerOf("tracker-ne/45"), "tracker-ne");
+  EXPECT_EQ(TrackerOf("site/a/7"), "site/a");
+  EXPECT_EQ(TrackerOf("T7"), "");
+}
+
+// Per tracker one track per vehicle and one vehicle per track, nearest first.
+TEST(OwnReturns, OneTrackPerVehicleAndTrackerNearestFirst) {
+  const std::vector<OwnReturnCandidate> candidates = {
+      {0, 10, "a", 4.0},  // uav 0's second-best in a
+      {0, 11, "a", 0.5},  // uav 0's return in a
+      {0, 20, "b", 3.0},  // uav 0's return in b (another tracker's duplicate)
+      {1, 11, "a", 0.1},  // track 11 is nearer to uav 1: it is uav 1's
+      {1, 12, "a", 2.0},
+  };
+  EXPECT_EQ(ChooseOwnReturns(candidates), (std::vector<int>{11, 20, 10}));
+}
+
 }  // namespace
 }  // namespace wellclear::tracking
