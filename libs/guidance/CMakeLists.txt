@@ -3,4 +3,4 @@
 add_library(wellclear_guidance src/world.cpp src/step.cpp src/agent_core.cpp)
 add_library(wellclear::guidance ALIAS wellclear_guidance)
 target_include_directories(wellclear_guidance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(wellclear_guidance PUBLIC wellclear::avoidance wellclear::core wellclear::tracking)
+target_link_libraries(wellclear_guidance PUBLIC wellclear::avoidance wellclear::core)

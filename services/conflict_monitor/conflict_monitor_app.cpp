@@ -120,10 +120,6 @@ class MonitorLoop {
     now_ = cycle.now;
     started_ = cycle.mono_ns;
     const monitor::CycleReport report = monitor_.Evaluate(now_);
-    for (const auto& [track_id, vehicle_id] : report.new_own_returns) {
-      log_.info("track {} is {}'s own radar return (its tracker has no track of {}): not an object",
-                track_id, vehicle_id, vehicle_id);
-    }
     std::vector<StoredEvent> stored;
     if (shard_) {
       const monitor::ShardCycle sorted = shard_->Sort(monitor_, report);

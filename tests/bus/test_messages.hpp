@@ -66,8 +66,6 @@ inline Track FullTrack() {
   m.position = {1500.0, -2200.0};
   m.velocity = {-60.0, 45.0};
   m.position_covariance << 25.0, 1.5, 1.25, 36.0;
-  m.velocity_covariance << 4.0, 0.5, 0.5, 9.0;
-  m.position_velocity_covariance << 2.5, -0.25, 0.75, 3.0;
   m.radius_m = 40.0;
   m.altitude_m = 300.0;
   m.status = TrackStatus::kCoasting;

@@ -148,44 +148,6 @@ TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
   EXPECT_THAT(ids, ::testing::UnorderedElementsAre("bird", "uav2"));
 }
 
-// A RADAR track with a fresh track's covariances (2 m, 3 m/s).
-Track RadarTrack(std::string id, Vec2 p, Vec2 v, StampNs stamp) {
-  Track t = MakeTrack(std::move(id), p, v, stamp, 1.0);
-  t.position_covariance = Mat2::Identity() * 4.0;
-  t.velocity_covariance = Mat2::Identity() * 9.0;
-  return t;
-}
-
-// The vehicle's own radar return from a tracker that lacks its state (no
-// track of that tracker carries the vehicle's id) is not avoided; a track in
-// the same place with another velocity is; and once that tracker has a track
-// with the vehicle's id, its identity-less track beside it is an obstacle.
-TEST(AgentCore, ItsOwnRadarReturnIsNotAvoided) {
-  for (const bool fused_elsewhere : {false, true}) {
-    AgentCore core(Settings());
-    core.SetRoute({Vec2(100.0, 0.0)});
-    core.Tick({Vec2::Zero(), Vec2(6.0, 0.0)}, kT0);
-    core.OnTrack(RadarTrack("tracker-ne/45", Vec2(0.3, 0.2), Vec2(5.5, 0.4), kT0), kT0);
-    core.OnTrack(RadarTrack("tracker-ne/46", Vec2(0.5, -0.2), Vec2(-6.0, 0.0), kT0), kT0);
-    if (fused_elsewhere) {
-      Track own = RadarTrack("tracker-ne/3", Vec2(0.1, 0.0), Vec2(6.0, 0.0), kT0);
-      own.source = TrackSource::kFused;
-      own.external_id = "uav1";
-      core.OnTrack(own, kT0);
-      // Its own state on the bus: the fused track is this vehicle.
-      core.OnVehicleState(MakeVehicle("uav1", Vec2::Zero(), Vec2(6.0, 0.0), kT0), kT0);
-    }
-    core.Tick({Vec2(0.3, 0.0), Vec2(6.0, 0.0)}, kT0 + kTick);
-    std::vector<std::string> ids;
-    for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
-    if (fused_elsewhere) {
-      EXPECT_THAT(ids, ::testing::UnorderedElementsAre("tracker-ne/45", "tracker-ne/46"));
-    } else {
-      EXPECT_THAT(ids, ::testing::UnorderedElementsAre("tracker-ne/46"));
-    }
-  }
-}
-
 // The obstacles of a tick as id → position.
 std::map<std::string, Vec2> InUse(const AgentCore& core) {
   std::map<std::string, Vec2> out;

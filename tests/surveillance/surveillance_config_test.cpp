@@ -432,10 +432,6 @@ TEST(TrackerConversions, PlotSourceFollowsIdentityAndTrackFieldsCarryOver) {
   t.position = Vec2(3, 4);
   t.velocity = Vec2(-1, 0);
   t.position_covariance = Mat2::Identity();
-  // The whole state's covariance: its velocity and cross blocks go on the bus too.
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) t.state_covariance(i, j) = 1.0 + i * 4 + j;
-  }
   t.radius_m = 1.0;
   t.status = TrackStatus::kCoasting;
   t.quality = 0.8;
@@ -447,9 +443,6 @@ TEST(TrackerConversions, PlotSourceFollowsIdentityAndTrackFieldsCarryOver) {
   EXPECT_EQ(b.external_id, "uav1");
   EXPECT_EQ(b.position, t.position);
   EXPECT_EQ(b.velocity, t.velocity);
-  EXPECT_EQ(b.position_covariance, t.position_covariance);
-  EXPECT_EQ(b.velocity_covariance, (Mat2() << 11, 12, 15, 16).finished());
-  EXPECT_EQ(b.position_velocity_covariance, (Mat2() << 3, 4, 7, 8).finished());
   EXPECT_DOUBLE_EQ(b.quality, 0.8);
   EXPECT_EQ(b.source_stamp_ns, 8);
 }

@@ -41,8 +41,6 @@ Track ToBusTrack(const tracking::Track& track) {
   out.position = track.position;
   out.velocity = track.velocity;
   out.position_covariance = track.position_covariance;
-  out.velocity_covariance = track.state_covariance.bottomRightCorner<2, 2>();
-  out.position_velocity_covariance = track.state_covariance.topRightCorner<2, 2>();
   out.radius_m = track.radius_m;
   out.altitude_m = track.altitude_m.value_or(0.0);
   out.has_altitude = track.altitude_m.has_value();

@@ -184,7 +184,6 @@ constexpr Meaning MeaningOf(std::string_view name) {
       {"distance_at_cpa_m", Meaning::kDistance},
       {"covariance", Meaning::kCovariance},
       {"position_covariance", Meaning::kCovariance},
-      {"velocity_covariance", Meaning::kCovariance},
   };
   for (const auto& [field, meaning] : kTable) {
     if (field == name) return meaning;

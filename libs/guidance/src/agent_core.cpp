@@ -87,21 +87,11 @@ bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
   known.vertical =
       track.has_altitude ? VerticalExtent{track.altitude_m, 0.0} : VerticalExtent::Everywhere();
   known.vertical_speed_mps = track.has_altitude ? track.vertical_speed_mps : 0.0;
-  s.own_return_d2.reset();
   if (!last_position_) return true;
-  const double d2 = (track.position - *last_position_).squaredNorm();
-  // Inside the avoidance area (the only place it would move the vehicle), a
-  // track without identity may be the vehicle's own radar return from a
-  // tracker that lacks its state (tracking/cooperative.hpp).
-  const double area = settings_.vehicle.avoidance_radius_m + track.radius_m;
-  if (d2 <= area * area && track.external_id.empty()) {
-    s.own_return_d2 =
-        tracking::OwnReturnDistance2({settings_.id, last_step_ns_, *last_position_, last_velocity_},
-                                     track, settings_.own_return_gate);
-  }
-  const double reach = area + (settings_.vehicle.max_speed_mps + track.velocity.norm()) *
-                                  settings_.track_wake_look_ahead_s;
-  return d2 <= reach * reach;
+  const double reach =
+      settings_.vehicle.avoidance_radius_m + track.radius_m +
+      (settings_.vehicle.max_speed_mps + track.velocity.norm()) * settings_.track_wake_look_ahead_s;
+  return (track.position - *last_position_).squaredNorm() <= reach * reach;
 }
 
 void AgentCore::OnVehicleState(const VehicleState& state, StampNs received_ns) {
@@ -139,14 +129,6 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
   in_use_current_ = false;
   const double limit_s =
       failsafe ? settings_.failsafe_max_track_age_s : settings_.staleness_timeout_s;
-  own_return_candidates_.clear();
-  own_fused_by_.clear();
-  const auto add = [&](std::uint32_t slot) {
-    const TrackSlot& t = slots_[slot];
-    world_.AddObstacle(t.known);
-    obstacle_slots_.push_back(slot);
-    out.newest_source_stamp_ns = std::max(out.newest_source_stamp_ns, t.source_stamp_ns);
-  };
   for (std::uint32_t slot = 0; slot < slots_.size(); ++slot) {
     const TrackSlot& t = slots_[slot];
     if (!t.used) continue;
@@ -156,30 +138,10 @@ void AgentCore::CollectObstacles(StampNs now_ns, bool failsafe, TickResult& out)
     }
     // A track of a cooperative vehicle is that vehicle, which is avoided
     // through its own VehicleState (or is this vehicle itself).
-    if (!t.external_id.empty()) {
-      if (t.external_id == settings_.id) own_fused_by_.push_back(tracking::TrackerOf(t.track_id));
-      if (cooperative_ids_.count(t.external_id) != 0) continue;
-    }
-    if (t.own_return_d2) {  // decided below, once every tracker's fused track is known
-      own_return_candidates_.push_back(
-          {0, static_cast<int>(slot), tracking::TrackerOf(t.track_id), *t.own_return_d2});
-      continue;
-    }
-    add(slot);
-  }
-  if (!own_return_candidates_.empty()) {
-    // The vehicle itself, seen by a radar: not avoided.
-    std::erase_if(own_return_candidates_, [&](const tracking::OwnReturnCandidate& c) {
-      return std::find(own_fused_by_.begin(), own_fused_by_.end(), c.tracker) !=
-             own_fused_by_.end();
-    });
-    const std::vector<int> returns = tracking::ChooseOwnReturns(own_return_candidates_);
-    for (std::uint32_t slot = 0; slot < slots_.size(); ++slot) {
-      if (slots_[slot].used && slots_[slot].own_return_d2 &&
-          std::find(returns.begin(), returns.end(), static_cast<int>(slot)) == returns.end()) {
-        add(slot);
-      }
-    }
+    if (!t.external_id.empty() && cooperative_ids_.count(t.external_id) != 0) continue;
+    world_.AddObstacle(t.known);
+    obstacle_slots_.push_back(slot);
+    out.newest_source_stamp_ns = std::max(out.newest_source_stamp_ns, t.source_stamp_ns);
   }
   for (auto it = vehicles_.begin(); it != vehicles_.end();) {
     const VehicleState& v = it->second.state;
@@ -243,8 +205,6 @@ TickResult AgentCore::Tick(const avoidance::Kinematics& own, StampNs now_ns) {
   pending_events_.clear();
   if (!first_tick_ns_) first_tick_ns_ = now_ns;
   last_position_ = own.position;
-  last_velocity_ = own.velocity;
-  last_step_ns_ = now_ns;
   const avoidance::VehicleParams& vehicle = settings_.vehicle;
   const Vec2 xi = avoidance::FilteredPosition(own.position, own.velocity, vehicle.gain_l);
   UpdateFailsafe(xi, now_ns, out);

@@ -89,7 +89,7 @@ bool Monitor::IsCooperative(const Track& track) const {
 std::vector<Track> Monitor::Tracks() const {
   std::vector<Track> out;
   for (const auto& [id, t] : tracks_) {
-    if (!IsCooperative(t) && own_returns_.count(id) == 0) out.push_back(t);
+    if (!IsCooperative(t)) out.push_back(t);
   }
   return out;
 }
@@ -114,14 +114,12 @@ void Monitor::ExpireStale(StampNs now) {
   std::erase_if(truths_, [&](const auto& kv) { return stale(kv.second.stamp_ns); });
 }
 
-std::vector<Object> Monitor::PropagatedObjects(StampNs now, std::vector<const std::string*>& ids,
-                                               std::vector<ObjectSource>& sources) const {
+std::vector<Object> Monitor::PropagatedObjects(StampNs now,
+                                               std::vector<const std::string*>& ids) const {
   std::vector<Object> objects;
   objects.reserve(vehicles_.size() + tracks_.size());
   ids.clear();
   ids.reserve(vehicles_.size() + tracks_.size());
-  sources.clear();
-  sources.reserve(vehicles_.size() + tracks_.size());
   for (const auto& [id, v] : vehicles_) {
     if (!v.alive) continue;
     const VehicleState& s = v.state;
@@ -140,7 +138,6 @@ std::vector<Object> Monitor::PropagatedObjects(StampNs now, std::vector<const st
     o.altitude_known = !SaysNoAltitude(s);
     objects.push_back(o);
     ids.push_back(&id);
-    sources.push_back({&s, nullptr});
   }
   for (const auto& [id, t] : tracks_) {
     if (IsCooperative(t)) continue;
@@ -158,7 +155,6 @@ std::vector<Object> Monitor::PropagatedObjects(StampNs now, std::vector<const st
     o.manned = IsManned(t.category);
     objects.push_back(o);
     ids.push_back(&id);
-    sources.push_back({nullptr, &t});
   }
   return objects;
 }
@@ -226,77 +222,14 @@ bool Monitor::Advance(const PairKey& key, PairState& state, const PairAssessment
   return true;
 }
 
-bool Monitor::DropOwnReturns(std::vector<Object>& objects, std::vector<const std::string*>& ids,
-                             std::vector<ObjectSource>& sources, const PairSearchResult& found,
-                             CycleReport& report) {
-  std::set<std::string> before;
-  before.swap(own_returns_);
-  // A vehicle's own return is on top of it: a pair in trouble, (vehicle,
-  // track without identity) within the vehicle's gate.
-  std::vector<tracking::OwnReturnCandidate> candidates;
-  for (const PairAssessment& a : found.alerting) {
-    const Track* track = sources[a.second].track;  // a pair's first is its vehicle
-    if (track == nullptr || !track->external_id.empty()) continue;
-    const VehicleState& s = *sources[a.first].vehicle;
-    if (const std::optional<double> d2 = tracking::OwnReturnDistance2(
-            {s.vehicle_id, s.stamp_ns, s.position, s.velocity}, *track, config_.own_return_gate)) {
-      candidates.push_back({static_cast<int>(a.first), static_cast<int>(a.second),
-                            tracking::TrackerOf(*ids[a.second]), *d2});
-    }
-  }
-  if (candidates.empty()) return false;
-  // Not where the candidate's tracker has a track carrying the vehicle's id.
-  std::set<std::pair<std::string_view, std::string_view>> fused;  // (tracker, vehicle_id)
-  for (const auto& [id, t] : tracks_) {
-    if (IsCooperative(t)) fused.emplace(tracking::TrackerOf(id), t.external_id);
-  }
-  std::erase_if(candidates, [&](const tracking::OwnReturnCandidate& c) {
-    return fused.count({c.tracker, *ids[static_cast<std::size_t>(c.vehicle)]}) != 0;
-  });
-  const std::vector<int> returns = tracking::ChooseOwnReturns(candidates);
-  if (returns.empty()) return false;
-  std::vector<bool> drop(objects.size(), false);
-  for (const int k : returns) {
-    drop[static_cast<std::size_t>(k)] = true;
-    const std::string& track_id = *ids[static_cast<std::size_t>(k)];
-    own_returns_.insert(track_id);
-    if (before.count(track_id) == 0) {
-      for (const tracking::OwnReturnCandidate& c : candidates) {
-        if (c.track == k) {
-          report.new_own_returns.emplace_back(track_id, *ids[static_cast<std::size_t>(c.vehicle)]);
-          break;
-        }
-      }
-    }
-  }
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    if (drop[i]) continue;
-    objects[kept] = objects[i];
-    ids[kept] = ids[i];
-    sources[kept] = sources[i];
-    ++kept;
-  }
-  objects.resize(kept);
-  ids.resize(kept);
-  sources.resize(kept);
-  return true;
-}
-
 CycleReport Monitor::Evaluate(StampNs now) {
   ExpireStale(now);
   std::vector<const std::string*> ids;
-  std::vector<ObjectSource> sources;
-  std::vector<Object> objects = PropagatedObjects(now, ids, sources);
-  PairSearchResult found =
+  const std::vector<Object> objects = PropagatedObjects(now, ids);
+  const PairSearchResult found =
       FindPairs(objects, config_.look_ahead_s, config_.search, config_.manned_profile);
+
   CycleReport report;
-  // A vehicle's own radar return (tracking/cooperative.hpp) is a pair in
-  // trouble: found among those, and the search run again without it — only
-  // in the cycles that find one.
-  if (DropOwnReturns(objects, ids, sources, found, report)) {
-    found = FindPairs(objects, config_.look_ahead_s, config_.search, config_.manned_profile);
-  }
   report.stamp_ns = now;
   report.pairs_checked = found.pairs_checked;
   report.reach_m = found.reach_m;

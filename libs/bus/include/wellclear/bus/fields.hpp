@@ -133,10 +133,7 @@ struct Fields<Track> {
       MakeField("has_altitude", &D::has_altitude, &S::has_altitude),
       MakeField("vertical_speed_mps", &D::vertical_speed_mps, &S::vertical_speed_mps),
       MakeField("altitude_source", &D::altitude_source, &S::altitude_source),
-      MakeField("category", &D::category, &S::category),
-      MakeField("velocity_covariance", &D::velocity_covariance, &S::velocity_covariance),
-      MakeField("position_velocity_covariance", &D::position_velocity_covariance,
-                &S::position_velocity_covariance));
+      MakeField("category", &D::category, &S::category));
 };
 
 template <>

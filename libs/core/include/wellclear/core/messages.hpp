@@ -176,11 +176,6 @@ struct Track {
   double vertical_speed_mps = 0.0;        ///< m/s, up; meaningful when has_altitude
   AltitudeSource altitude_source = AltitudeSource::kUnknown;
   ObjectCategory category = ObjectCategory::kUnknown;
-  /// The rest of the state's covariance (x, y, vx, vy): of the velocity, m²/s², and between
-  /// position and velocity, E[(p − p̂)(v − v̂)ᵀ] (row: position axis), m²/s. Both all 0:
-  /// unknown (a writer older than these fields).
-  Mat2 velocity_covariance = Mat2::Zero();
-  Mat2 position_velocity_covariance = Mat2::Zero();
 
   bool operator==(const Track&) const = default;
 };

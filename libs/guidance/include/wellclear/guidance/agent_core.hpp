@@ -21,7 +21,6 @@
 #include "wellclear/core/time.hpp"
 #include "wellclear/guidance/step.hpp"
 #include "wellclear/guidance/world.hpp"
-#include "wellclear/tracking/cooperative.hpp"
 
 namespace wellclear::guidance {
 
@@ -61,10 +60,6 @@ struct AgentSettings {
   /// it and the vehicle can close in this long (s) of the vehicle's last
   /// position.
   double track_wake_look_ahead_s = 1.0;
-  /// The test that takes a track without identity inside the avoidance area
-  /// for the vehicle's own radar return (tracking/cooperative.hpp), which is
-  /// not avoided.
-  tracking::CooperativeGate own_return_gate;
 };
 
 /// Something the agent wants logged (it never logs itself).
@@ -143,9 +138,6 @@ class AgentCore {
     std::string external_id;
     bool used = false;  // false: on the free list
     bool deleted = false;
-    // d² when it may be the vehicle's own radar return (OnTrack; the tick
-    // decides, tracking/cooperative.hpp).
-    std::optional<double> own_return_d2;
     StampNs received_ns = 0;
     StampNs source_stamp_ns = 0;
     KnownObstacle known;  // h_k = 0: a track's altitude is a point (the tracker's estimate)
@@ -193,9 +185,7 @@ class AgentCore {
   std::optional<Vec2> hold_point_;  // where it waits while IDLE or in FAILSAFE
   std::optional<StampNs> first_tick_ns_;
   double speed_limit_mps_ = 0.0;       // from the Mission; 0 = none
-  std::optional<Vec2> last_position_;  // the vehicle's, at the last step...
-  Vec2 last_velocity_ = Vec2::Zero();  // ...its velocity...
-  StampNs last_step_ns_ = 0;           // ...and when
+  std::optional<Vec2> last_position_;  // the vehicle's, at the last step
   double altitude_m_ = 0.0;
   double vertical_speed_mps_ = 0.0;
   std::vector<AgentEvent> pending_events_;
@@ -206,8 +196,6 @@ class AgentCore {
   World world_;
   Guidance guidance_;
   std::vector<std::uint32_t> obstacle_slots_;
-  std::vector<tracking::OwnReturnCandidate> own_return_candidates_;  // of this tick
-  std::vector<std::string_view> own_fused_by_;  // trackers with a track of this vehicle's id
   std::vector<std::string_view> vehicle_ids_;
   mutable std::vector<ObstacleInUse> in_use_;
   mutable bool in_use_current_ = false;

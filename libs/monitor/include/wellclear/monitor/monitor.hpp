@@ -9,10 +9,7 @@
 //    `now` (latency compensation, DESIGN.md §4);
 // 2. the pairs within reach are assessed (pairs.hpp, geometry.hpp); a track
 //    whose external_id is the id of a live vehicle is that vehicle (FUSED,
-//    libs/tracking cooperative.hpp) and not an object of its own; so is a
-//    track without identity that is a vehicle's own return by that
-//    header's rules (its radar return from a tracker that had not heard
-//    from the vehicle and could not fuse it);
+//    libs/tracking cooperative.hpp) and not an object of its own;
 // 3. hysteresis: a pair's level rises at once to its raw level; it falls
 //    below a level only after that level's condition, with every threshold
 //    grown by the margin (and WARNING's look-ahead by the time margin), has
@@ -38,7 +35,6 @@
 #include "wellclear/core/checks.hpp"
 #include "wellclear/core/messages.hpp"
 #include "wellclear/monitor/pairs.hpp"
-#include "wellclear/tracking/cooperative.hpp"
 
 namespace wellclear::monitor {
 
@@ -55,9 +51,6 @@ struct MonitorConfig {
   /// The volumes a vehicle keeps from manned traffic (tracks of category
   /// manned aircraft or rotorcraft); every other pair keeps the paper's.
   WellClearProfile manned_profile = WellClearProfile::kPaper;
-  /// The test that takes a track without identity for a vehicle's own return
-  /// (the tracker's default σ of a vehicle's self-report).
-  tracking::CooperativeGate own_return_gate;
 };
 
 /// One violated constraint of a MonitorConfig (the one issue type of
@@ -115,9 +108,6 @@ struct CycleReport {
   double reach_m = 0.0;
   std::optional<double> min_distance_m;   ///< over the pairs checked
   std::optional<double> min_clearance_m;  ///< distance − both physical radii
-  /// (track_id, vehicle_id): the tracks first found to be a vehicle's own
-  /// return at this cycle.
-  std::vector<std::pair<std::string, std::string>> new_own_returns;
 };
 
 class Monitor {
@@ -137,8 +127,7 @@ class Monitor {
   /// Encounters in progress, most severe first, then the oldest.
   [[nodiscard]] std::vector<Encounter> ActiveEncounters() const;
   [[nodiscard]] const std::map<std::string, VehicleEntry>& vehicles() const { return vehicles_; }
-  /// Tracks that are not a live vehicle (nor, at the last Evaluate, a
-  /// vehicle's own return), by track_id.
+  /// Tracks that are not a live vehicle, by track_id.
   [[nodiscard]] std::vector<Track> Tracks() const;
   [[nodiscard]] const std::map<std::string, TruthState>& truths() const { return truths_; }
   [[nodiscard]] const TruthSummary& truth_summary() const { return truth_summary_; }
@@ -160,31 +149,19 @@ class Monitor {
   [[nodiscard]] bool IsCooperative(const Track& track) const;
   void ExpireStale(StampNs now);
   /// The live objects at `now`; `ids[i]` is the id of object i.
-  /// What object i was made of: a vehicle's state or a track.
-  struct ObjectSource {
-    const VehicleState* vehicle = nullptr;
-    const Track* track = nullptr;
-  };
-  std::vector<Object> PropagatedObjects(StampNs now, std::vector<const std::string*>& ids,
-                                        std::vector<ObjectSource>& sources) const;
+  std::vector<Object> PropagatedObjects(StampNs now, std::vector<const std::string*>& ids) const;
   /// Hysteresis and lifecycle of one pair; false when it ended.
   bool Advance(const PairKey& key, PairState& state, const PairAssessment& a, StampNs now,
                std::vector<AlertEvent>& events) const;
   void EvaluateTruth(const std::vector<Object>& objects, const std::vector<const std::string*>& ids,
                      StampNs now);
-  /// Removes the tracks that are a vehicle's own return (among the pairs
-  /// `found` in trouble) from the objects; whether there were any.
-  bool DropOwnReturns(std::vector<Object>& objects, std::vector<const std::string*>& ids,
-                      std::vector<ObjectSource>& sources, const PairSearchResult& found,
-                      CycleReport& report);
 
   MonitorConfig config_;
   std::map<std::string, VehicleEntry> vehicles_;
   std::map<std::string, Track> tracks_;
   std::map<std::string, TruthState> truths_;
   std::map<PairKey, PairState> pairs_;
-  std::set<std::string> own_returns_;  // at the last Evaluate, by track_id
-  std::set<PairKey> truth_losses_;     // (vehicle, truth object) inside r_s + r_truth now
+  std::set<PairKey> truth_losses_;  // (vehicle, truth object) inside r_s + r_truth now
   TruthSummary truth_summary_;
 };
 

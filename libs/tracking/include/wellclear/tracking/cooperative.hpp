@@ -31,10 +31,8 @@
 // with any other external_id (an ADS-B identity, another vehicle) is never
 // a candidate. Only CONFIRMED and COASTING tracks are matched.
 
-#include <optional>
 #include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "wellclear/tracking/gating.hpp"
@@ -61,41 +59,6 @@ struct VehicleMatch {
 std::vector<VehicleMatch> MatchVehiclesToTracks(std::span<const Track> tracks,
                                                 std::span<const VehicleReport> vehicles,
                                                 const CooperativeGate& gate);
-
-// Own returns. A tracker fuses only the vehicles whose states it has; one
-// that has not heard from a vehicle (a tracker shard whose host's link has
-// just come back, before discovery brought the states) publishes the
-// vehicle's own radar returns as a RADAR track on top of it. The consumers
-// that do have the state — the monitor, the vehicle's agent — apply the
-// rules above to the tracks they get: a CONFIRMED or COASTING track without
-// external_id within a vehicle's gate is that vehicle's own return, unless
-// the same tracker (TrackerOf) has a live track carrying the vehicle's id
-// (identity is sticky: that tracker has made its choice); per tracker, one
-// track per vehicle and one vehicle per track, the smallest d² first.
-
-/// The tracker a bus track comes from: its track_id up to the last '/'
-/// (wellclear-tracker's ids are "<service_id>/<n>"); empty when it has none.
-std::string_view TrackerOf(std::string_view track_id);
-
-/// The d² of the test above between the report and a bus track
-/// (wellclear/track) without identity, when it passes; none otherwise. A track
-/// without velocity_covariance (all 0: a writer older than it) is tested with
-/// the report's σ alone.
-std::optional<double> OwnReturnDistance2(const VehicleReport& report, const wellclear::Track& track,
-                                         const CooperativeGate& gate);
-
-struct OwnReturnCandidate {
-  int vehicle = 0;           ///< the caller's index
-  int track = 0;             ///< the caller's index
-  std::string_view tracker;  ///< TrackerOf(the track's id)
-  double distance2 = 0.0;    ///< OwnReturnDistance2
-};
-
-/// Of candidates whose vehicle has no live track of their tracker carrying
-/// its id (the caller leaves the others out), the tracks that are own
-/// returns: per tracker, one per vehicle and one vehicle per track, the
-/// smallest d² first. The tracks' indices, in that order.
-std::vector<int> ChooseOwnReturns(std::vector<OwnReturnCandidate> candidates);
 
 /// A report as a state at `stamp_ns` (before or after its own stamp) under
 /// the constant-velocity model: mean F(Δt) x, covariance
