@@ -148,6 +148,49 @@ TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
   EXPECT_THAT(ids, ::testing::UnorderedElementsAre("bird", "uav2"));
 }
 
+// A track's identity is the newest sample's: one that loses it, or a new
+// track in the slot of one that had it, is an obstacle again.
+TEST(AgentCore, ATracksIdentityIsItsNewestSamples) {
+  AgentCore core(Settings());
+  core.SetRoute({Vec2(100.0, 0.0)});
+  core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), kT0), kT0);
+  Track peer = MakeTrack("t-1", Vec2(40.0, 0.0), Vec2::Zero(), kT0);
+  peer.external_id = "uav2";
+  core.OnTrack(peer, kT0);
+  core.Tick(kAtOrigin, kT0);
+  std::vector<std::string> ids;
+  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
+  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("uav2"));  // the track is uav2
+
+  core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), kT0 + kTick), kT0 + kTick);
+  peer.external_id.clear();  // the tracker no longer says it is uav2
+  peer.stamp_ns = kT0 + kTick;
+  core.OnTrack(peer, kT0 + kTick);
+  core.Tick(kAtOrigin, kT0 + kTick);
+  ids.clear();
+  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
+  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("t-1", "uav2"));
+
+  // t-1 goes with uav2's id; t-2, without one, takes its slot.
+  const StampNs t = kT0 + 2 * kTick;
+  core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), t), t);
+  peer.external_id = "uav2";
+  peer.stamp_ns = t;
+  core.OnTrack(peer, t);
+  core.Tick(kAtOrigin, t);
+  peer.status = TrackStatus::kDeleted;
+  core.OnTrack(peer, t + kTick);
+  core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), t + kTick), t + kTick);
+  core.Tick(kAtOrigin, t + kTick);  // frees t-1's slot
+  core.OnTrack(MakeTrack("t-2", Vec2(60.0, 0.0), Vec2::Zero(), t + 2 * kTick), t + 2 * kTick);
+  core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), t + 2 * kTick),
+                      t + 2 * kTick);
+  core.Tick(kAtOrigin, t + 2 * kTick);
+  ids.clear();
+  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
+  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("t-2", "uav2"));
+}
+
 // The obstacles of a tick as id → position.
 std::map<std::string, Vec2> InUse(const AgentCore& core) {
   std::map<std::string, Vec2> out;

@@ -35,6 +35,23 @@ bool AgentCore::OnMission(const Mission& mission) {
   return true;
 }
 
+namespace {
+
+// a == b, without a call to memcmp for the short ids trackers give (the
+// same-order hint compares one per sample).
+bool SameId(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size();
+  if (n != b.size()) return false;
+  const char* x = a.data();
+  const char* y = b.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (x[i] != y[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::uint32_t AgentCore::SlotFor(const std::string& track_id) {
   if (const auto it = slot_of_.find(track_id); it != slot_of_.end()) return it->second;
   std::uint32_t slot;
@@ -63,7 +80,7 @@ bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
   const std::size_t call = track_calls_++;
   std::uint32_t slot = 0;
   if (call < track_hints_.size() && slots_[track_hints_[call]].used &&
-      slots_[track_hints_[call]].track_id == track.track_id) {
+      SameId(slots_[track_hints_[call]].track_id, track.track_id)) {
     slot = track_hints_[call];
   } else {
     slot = SlotFor(track.track_id);
@@ -74,7 +91,8 @@ bool AgentCore::OnTrack(const Track& track, StampNs received_ns) {
     }
   }
   TrackSlot& s = slots_[slot];
-  s.external_id = track.external_id;  // reuses the slot's buffer
+  // Reuses the slot's buffer; most tracks (radar) have no id: no call then.
+  if (!(s.external_id.empty() && track.external_id.empty())) s.external_id = track.external_id;
   s.deleted = track.status == TrackStatus::kDeleted;
   s.received_ns = received_ns;
   s.source_stamp_ns = track.source_stamp_ns;
