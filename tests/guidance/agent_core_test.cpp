@@ -125,6 +125,13 @@ TEST(AgentCore, ObstaclesInUseCarryTheirTracksSourceStamp) {
   EXPECT_EQ(core.obstacles_in_use()[0].source_stamp_ns, kT0 - 120'000'000);
 }
 
+// The ids of the last tick's obstacles.
+std::vector<std::string> IdsInUse(const AgentCore& core) {
+  std::vector<std::string> ids;
+  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
+  return ids;
+}
+
 TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
   AgentCore core(Settings());
   core.SetRoute({Vec2(100.0, 0.0)});
@@ -143,9 +150,7 @@ TEST(AgentCore, SkipsDeletedStaleAndCooperativeTracksAndItself) {
   core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), kT0), kT0);
   core.OnVehicleState(MakeVehicle("uav1", Vec2(0.0, 0.0), Vec2::Zero(), kT0), kT0);  // own echo
   core.Tick(kAtOrigin, kT0);
-  std::vector<std::string> ids;
-  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
-  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("bird", "uav2"));
+  EXPECT_THAT(IdsInUse(core), ::testing::UnorderedElementsAre("bird", "uav2"));
 }
 
 // A track's identity is the newest sample's: one that loses it, or a new
@@ -158,18 +163,14 @@ TEST(AgentCore, ATracksIdentityIsItsNewestSamples) {
   peer.external_id = "uav2";
   core.OnTrack(peer, kT0);
   core.Tick(kAtOrigin, kT0);
-  std::vector<std::string> ids;
-  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
-  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("uav2"));  // the track is uav2
+  EXPECT_THAT(IdsInUse(core), ::testing::UnorderedElementsAre("uav2"));  // the track is uav2
 
   core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), kT0 + kTick), kT0 + kTick);
   peer.external_id.clear();  // the tracker no longer says it is uav2
   peer.stamp_ns = kT0 + kTick;
   core.OnTrack(peer, kT0 + kTick);
   core.Tick(kAtOrigin, kT0 + kTick);
-  ids.clear();
-  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
-  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("t-1", "uav2"));
+  EXPECT_THAT(IdsInUse(core), ::testing::UnorderedElementsAre("t-1", "uav2"));
 
   // t-1 goes with uav2's id; t-2, without one, takes its slot.
   const StampNs t = kT0 + 2 * kTick;
@@ -186,9 +187,7 @@ TEST(AgentCore, ATracksIdentityIsItsNewestSamples) {
   core.OnVehicleState(MakeVehicle("uav2", Vec2(40.0, 0.0), Vec2::Zero(), t + 2 * kTick),
                       t + 2 * kTick);
   core.Tick(kAtOrigin, t + 2 * kTick);
-  ids.clear();
-  for (const ObstacleInUse& o : core.obstacles_in_use()) ids.emplace_back(o.id);
-  EXPECT_THAT(ids, ::testing::UnorderedElementsAre("t-2", "uav2"));
+  EXPECT_THAT(IdsInUse(core), ::testing::UnorderedElementsAre("t-2", "uav2"));
 }
 
 // The obstacles of a tick as id → position.

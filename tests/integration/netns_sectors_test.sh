@@ -114,9 +114,10 @@ levels=$(jq -r '.level' "$work/conflicts.out" | sort | uniq -c | paste -sd' ')
 own_return='(.first_id | startswith("tracker-ne/")) and .second_id == "uav1" and .distance_m < 2
   and .stamp_ns >= $up and .stamp_ns <= $up + 3000000000'
 alarming='.level == "CONFLICT" or .level == "COLLISION"'
-jq -s -e --argjson up "$((up_ms * 1000000))" "any(.[]; ($alarming) and (($own_return) | not))" \
+up_ns=$((up_ms * 1000000))
+jq -s -e --argjson up "$up_ns" "any(.[]; ($alarming) and (($own_return) | not))" \
   "$work/conflicts.out" >/dev/null && fail "a CONFLICT or COLLISION sample: $levels"
-own_returns=$(jq -s -r --argjson up "$((up_ms * 1000000))" \
+own_returns=$(jq -s -r --argjson up "$up_ns" \
   "[.[] | select(($alarming) and ($own_return)) | .first_id] | unique | join(\" \")" \
   "$work/conflicts.out")
 mapfile -t ended < <(grep -h -o 'alert end [^ ]*' "$work"/monitor-{sw,se,nw}.log | awk '{ print $3 }' | sort -u)
